@@ -1,0 +1,8 @@
+# porthos_api: request types, their strict JSON parsing and the error model of api/openapi.yaml.
+add_library(porthos_api
+  src/error.cpp
+  src/json_input.cpp
+  src/requests.cpp)
+target_include_directories(porthos_api PUBLIC include)
+target_link_libraries(porthos_api PUBLIC nlohmann_json::nlohmann_json)
+porthos_embed(porthos_api ${CMAKE_CURRENT_SOURCE_DIR}/openapi.yaml openapi_yaml)

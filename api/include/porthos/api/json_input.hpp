@@ -1,0 +1,60 @@
+#pragma once
+// Strict reading of JSON request bodies: wrong types, non-finite numbers, missing or unknown fields
+// become 400 errors that name the offending field.
+
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace porthos::api {
+
+using Json = nlohmann::json;
+
+// Parses a body that must hold one JSON object (an empty body reads as {}).
+Json parse_object(std::string_view body);
+
+// Reads one JSON object field by field. finish() rejects the fields nobody asked for, so a typo
+// ("omgea") is an error rather than a silently ignored value.
+class ObjectReader {
+ public:
+  explicit ObjectReader(const Json& object, std::string path = "");
+
+  bool has(std::string_view key) const;
+
+  double number(std::string_view key);
+  std::optional<double> optional_number(std::string_view key);
+  std::int64_t integer(std::string_view key);
+  std::optional<std::int64_t> optional_integer(std::string_view key);
+  bool boolean(std::string_view key);
+  std::optional<bool> optional_boolean(std::string_view key);
+  std::string string(std::string_view key);
+  std::optional<std::string> optional_string(std::string_view key);
+  const Json& object(std::string_view key);
+  const Json* optional_object(std::string_view key);
+  const Json& array(std::string_view key);
+  const Json* optional_array(std::string_view key);
+  // Any JSON value (for fields that accept several types); marks the field as read.
+  const Json* optional_value(std::string_view key);
+
+  // Name of a field for messages: "goal.pose.position".
+  std::string field(std::string_view key) const;
+
+  void finish() const;
+
+ private:
+  const Json& require(std::string_view key);
+  const Json* find(std::string_view key);
+
+  const Json& object_;
+  std::string path_;
+  std::set<std::string, std::less<>> read_;
+};
+
+// A JSON value as a finite double, or a 400 naming `field`.
+double finite_number(const Json& value, const std::string& field);
+
+}  // namespace porthos::api

@@ -1,0 +1,154 @@
+#include "porthos/api/json_input.hpp"
+
+#include <cmath>
+
+#include "porthos/api/error.hpp"
+
+namespace porthos::api {
+
+namespace {
+
+const char* type_name(const Json& value) { return value.type_name(); }
+
+ApiError wrong_type(const std::string& field, const char* expected, const Json& value) {
+  return bad_request("field '" + field + "' must be " + expected + ", got " + type_name(value),
+                     "invalid_type");
+}
+
+}  // namespace
+
+Json parse_object(std::string_view body) {
+  if (body.find_first_not_of(" \t\r\n") == std::string_view::npos) return Json::object();
+  Json parsed;
+  try {
+    parsed = Json::parse(body);
+  } catch (const Json::parse_error& e) {
+    throw bad_request(std::string("malformed JSON: ") + e.what(), "malformed_json");
+  } catch (const Json::out_of_range& e) {
+    // nlohmann refuses numbers beyond double range (1e999) while parsing.
+    throw bad_request(std::string("number out of range: ") + e.what(), "invalid_number");
+  }
+  if (!parsed.is_object()) {
+    throw bad_request(std::string("request body must be a JSON object, got ") + type_name(parsed),
+                      "invalid_type");
+  }
+  return parsed;
+}
+
+double finite_number(const Json& value, const std::string& field) {
+  if (!value.is_number()) throw wrong_type(field, "a number", value);
+  const double x = value.get<double>();
+  if (!std::isfinite(x)) {
+    throw bad_request("field '" + field + "' must be a finite number", "invalid_number");
+  }
+  return x;
+}
+
+ObjectReader::ObjectReader(const Json& object, std::string path)
+    : object_(object), path_(std::move(path)) {
+  if (!object_.is_object()) {
+    throw wrong_type(path_.empty() ? std::string("body") : path_, "an object", object_);
+  }
+}
+
+std::string ObjectReader::field(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+bool ObjectReader::has(std::string_view key) const {
+  return object_.find(std::string(key)) != object_.end();
+}
+
+const Json* ObjectReader::find(std::string_view key) {
+  auto it = object_.find(std::string(key));
+  if (it == object_.end()) return nullptr;
+  read_.emplace(key);
+  return &*it;
+}
+
+const Json& ObjectReader::require(std::string_view key) {
+  const Json* value = find(key);
+  if (value == nullptr) {
+    throw bad_request("missing required field '" + field(key) + "'", "missing_field");
+  }
+  return *value;
+}
+
+double ObjectReader::number(std::string_view key) { return finite_number(require(key), field(key)); }
+
+std::optional<double> ObjectReader::optional_number(std::string_view key) {
+  const Json* value = find(key);
+  if (value == nullptr) return std::nullopt;
+  return finite_number(*value, field(key));
+}
+
+std::int64_t ObjectReader::integer(std::string_view key) {
+  const Json& value = require(key);
+  const double x = finite_number(value, field(key));
+  if (value.is_number_integer()) return value.get<std::int64_t>();
+  if (std::floor(x) != x || std::abs(x) > 9.0e15) {
+    throw bad_request("field '" + field(key) + "' must be an integer", "invalid_type");
+  }
+  return static_cast<std::int64_t>(x);
+}
+
+std::optional<std::int64_t> ObjectReader::optional_integer(std::string_view key) {
+  if (!has(key)) return std::nullopt;
+  return integer(key);
+}
+
+bool ObjectReader::boolean(std::string_view key) {
+  const Json& value = require(key);
+  if (!value.is_boolean()) throw wrong_type(field(key), "a boolean", value);
+  return value.get<bool>();
+}
+
+std::optional<bool> ObjectReader::optional_boolean(std::string_view key) {
+  if (!has(key)) return std::nullopt;
+  return boolean(key);
+}
+
+std::string ObjectReader::string(std::string_view key) {
+  const Json& value = require(key);
+  if (!value.is_string()) throw wrong_type(field(key), "a string", value);
+  return value.get<std::string>();
+}
+
+std::optional<std::string> ObjectReader::optional_string(std::string_view key) {
+  if (!has(key)) return std::nullopt;
+  return string(key);
+}
+
+const Json& ObjectReader::object(std::string_view key) {
+  const Json& value = require(key);
+  if (!value.is_object()) throw wrong_type(field(key), "an object", value);
+  return value;
+}
+
+const Json* ObjectReader::optional_object(std::string_view key) {
+  if (!has(key)) return nullptr;
+  return &object(key);
+}
+
+const Json& ObjectReader::array(std::string_view key) {
+  const Json& value = require(key);
+  if (!value.is_array()) throw wrong_type(field(key), "an array", value);
+  return value;
+}
+
+const Json* ObjectReader::optional_array(std::string_view key) {
+  if (!has(key)) return nullptr;
+  return &array(key);
+}
+
+const Json* ObjectReader::optional_value(std::string_view key) { return find(key); }
+
+void ObjectReader::finish() const {
+  for (const auto& [key, value] : object_.items()) {
+    if (read_.find(key) == read_.end()) {
+      throw bad_request("unknown field '" + field(key) + "'", "unknown_field");
+    }
+  }
+}
+
+}  // namespace porthos::api

@@ -1,0 +1,31 @@
+# porthos_server: simulation loop, controllers, HTTP layer and routes; porthos-server: the binary.
+add_library(porthos_server
+  control/arm_controller.cpp
+  control/base_controller.cpp
+  control/joint_setpoint.cpp
+  control/odometry.cpp
+  control/pid.cpp
+  http/message.cpp
+  http/router.cpp
+  http/server.cpp
+  routes/command_routes.cpp
+  routes/context.cpp
+  routes/json_views.cpp
+  routes/meta_routes.cpp
+  routes/sim_routes.cpp
+  routes/state_routes.cpp
+  sim/command_checks.cpp
+  sim/mujoco_ptr.cpp
+  sim/robot_layout.cpp
+  sim/scene.cpp
+  sim/sim_loop.cpp
+  sim/simulation.cpp)
+target_include_directories(porthos_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(porthos_server PUBLIC PORTHOS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(porthos_server PUBLIC
+  porthos_api porthos_planning
+  mujoco::mujoco Boost::headers spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads)
+
+add_executable(porthos-server main.cpp)
+target_compile_definitions(porthos-server PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
+target_link_libraries(porthos-server PRIVATE porthos_server CLI11::CLI11)

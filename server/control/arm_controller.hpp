@@ -1,0 +1,65 @@
+#pragma once
+// One PID per position-controlled joint (7 arm joints, 2 claws) with the thesis gains, running
+// every simulation step, output saturated at the joint's torque limit. In the default
+// `feedforward` mode each PID adds MuJoCo's inverse dynamics of its reference (mass matrix times
+// reference acceleration, gravity and Coriolis bias, joint damping) so the PIDs only correct
+// residuals; `thesis` mode is the thesis's controller alone.
+
+#include <string_view>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "control/joint_setpoint.hpp"
+#include "control/pid.hpp"
+#include "sim/robot_layout.hpp"
+
+namespace porthos::control {
+
+enum class ArmMode { feedforward, thesis };
+std::string_view to_string(ArmMode mode);
+
+// Thesis table 3.2 (ROBOT.md 2.7), by joint name.
+PidGains thesis_gains(std::string_view joint);
+
+class ArmController {
+ public:
+  explicit ArmController(const sim::RobotLayout& layout, ArmMode mode = ArmMode::feedforward);
+
+  ArmMode mode() const { return mode_; }
+  // Switching modes resets the integrators (their meaning changes with the feedforward).
+  void set_mode(ArmMode mode);
+
+  // Setpoints at the current positions, integrators cleared.
+  void reset(const mjData& data);
+  void set_goal(std::size_t joint, double goal, double velocity_scale = 1.0);
+  void set_reference(std::size_t joint, const JointReference& reference);
+
+  // Call after mj_step1 (needs qM and qfrc_bias of the current state); writes data.ctrl.
+  void update(const mjModel& model, mjData& data);
+
+  std::size_t size() const { return joints_.size(); }
+  double goal(std::size_t joint) const { return joints_[joint].setpoint.goal(); }
+  const JointReference& reference(std::size_t joint) const {
+    return joints_[joint].setpoint.reference();
+  }
+  double effort(std::size_t joint) const { return joints_[joint].effort; }
+  bool at_goal(std::size_t joint) const { return joints_[joint].setpoint.at_goal(); }
+
+ private:
+  struct Joint {
+    const sim::ControlledJoint* info = nullptr;
+    JointSetpoint setpoint;
+    Pid pid;
+    double effort = 0.0;
+  };
+  void configure_pids();
+
+  const sim::RobotLayout& layout_;
+  ArmMode mode_;
+  std::vector<Joint> joints_;
+  std::vector<mjtNum> reference_acceleration_;  // nv, scratch for the feedforward
+  std::vector<mjtNum> inertial_torque_;         // nv, scratch
+};
+
+}  // namespace porthos::control

@@ -1,0 +1,122 @@
+// porthos-server: simulates Porthos in MuJoCo and serves it over HTTP/JSON (see README.md).
+
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "http/server.hpp"
+#include "routes/routes.hpp"
+#include "sim/command_checks.hpp"
+#include "sim/mujoco_ptr.hpp"
+#include "sim/scene.hpp"
+#include "sim/sim_loop.hpp"
+
+namespace {
+
+struct Options {
+  std::string host = "127.0.0.1";
+  unsigned short port = 8080;
+  std::string scene = "empty";
+  std::string rtf = "1";
+  std::string mjcf_dir = PORTHOS_MJCF_DIR;
+  bool paused = false;
+  int http_threads = 2;
+  std::string log_level = "info";
+};
+
+std::optional<double> parse_rtf(const std::string& text) {
+  if (text == "max") return std::nullopt;
+  std::size_t used = 0;
+  const double value = std::stod(text, &used);
+  if (used != text.size() || !(value > 0.0) || value > porthos::sim::kMaxRealTimeFactor) {
+    throw std::invalid_argument("--rtf must be a number in (0, 1000] or 'max'");
+  }
+  return value;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  CLI::App app{"Porthos simulation server: MuJoCo + HTTP/JSON"};
+  app.add_option("--host", options.host, "address to listen on")->capture_default_str();
+  app.add_option("--port", options.port, "TCP port (0 picks a free one)")->capture_default_str();
+  app.add_option("--scene", options.scene, "scene name (mjcf/scenes/NAME.xml) or MJCF path")
+      ->capture_default_str();
+  app.add_option("--rtf", options.rtf, "real-time factor, or 'max' for as fast as possible")
+      ->capture_default_str();
+  app.add_option("--mjcf-dir", options.mjcf_dir, "directory holding porthos.xml and scenes/")
+      ->capture_default_str();
+  app.add_flag("--paused", options.paused, "start with the simulation paused");
+  app.add_option("--http-threads", options.http_threads, "HTTP I/O threads")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  app.add_option("--log-level", options.log_level, "trace|debug|info|warn|error")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  // stdout carries only the "listening on" line; logs go to stderr.
+  auto logger = spdlog::stderr_color_mt("porthos");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(spdlog::level::from_str(options.log_level));
+  porthos::sim::install_mujoco_handlers();
+
+  std::optional<double> rtf;
+  porthos::sim::ScenePtr scene;
+  try {
+    rtf = parse_rtf(options.rtf);
+    scene = porthos::sim::load_scene(options.scene, options.mjcf_dir);
+  } catch (const std::exception& error) {
+    spdlog::error("{}", error.what());
+    return 2;
+  }
+  if (!scene->compiler_warnings.empty()) spdlog::warn("scene: {}", scene->compiler_warnings);
+
+  porthos::sim::SimLoop sim(scene, {rtf, options.paused});
+  porthos::routes::Context context{sim};
+  porthos::http::Router router;
+  porthos::routes::add_meta_routes(router, context);
+  porthos::routes::add_state_routes(router, context);
+  porthos::routes::add_command_routes(router, context);
+  porthos::routes::add_sim_routes(router, context);
+
+  boost::asio::io_context io(options.http_threads);
+  std::unique_ptr<porthos::http::HttpServer> server;
+  try {
+    server = std::make_unique<porthos::http::HttpServer>(io, options.host, options.port, router);
+  } catch (const std::exception& error) {
+    spdlog::error("cannot listen on {}:{}: {}", options.host, options.port, error.what());
+    return 2;
+  }
+  sim.start();
+  server->start();
+
+  boost::asio::signal_set signals(io, SIGINT, SIGTERM);
+  signals.async_wait([&](const boost::system::error_code& ec, int signal) {
+    if (ec) return;
+    spdlog::info("signal {}: shutting down", signal);
+    server->stop();
+    sim.stop();
+    io.stop();
+  });
+
+  std::cout << "listening on http://" << options.host << ":" << server->port() << std::endl;
+  spdlog::info("scene '{}' ({}), rtf {}", scene->name, scene->path.string(), options.rtf);
+
+  std::vector<std::thread> threads;
+  for (int i = 1; i < options.http_threads; ++i) threads.emplace_back([&io] { io.run(); });
+  io.run();
+  for (auto& thread : threads) thread.join();
+  sim.stop();
+  spdlog::info("stopped");
+  return 0;
+}

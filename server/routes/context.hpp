@@ -1,0 +1,23 @@
+#pragma once
+// What the route handlers share: the simulation loop and the immutable scene it runs.
+
+#include <chrono>
+#include <string>
+
+#include "http/message.hpp"
+#include "sim/sim_loop.hpp"
+
+namespace porthos::routes {
+
+struct Context {
+  sim::SimLoop& sim;
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+};
+
+// A ReplyFn that answers a command's outcome on `respond` (errors keep their status).
+sim::ReplyFn respond_with(http::Responder respond, unsigned ok_status = 200);
+
+// The request body as a JSON object (400 on malformed JSON or a non-object).
+api::Json json_body(const http::Request& request);
+
+}  // namespace porthos::routes

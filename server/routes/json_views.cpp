@@ -1,0 +1,144 @@
+#include "routes/json_views.hpp"
+
+#include <string>
+
+namespace porthos::routes {
+
+using nlohmann::json;
+
+json pose2d_json(const planning::Pose2D& pose) {
+  return {{"x", pose.x}, {"y", pose.y}, {"theta", pose.theta}};
+}
+
+namespace {
+
+json twist_json(const planning::Twist2D& twist) {
+  return {{"v", twist.v}, {"omega", twist.omega}};
+}
+
+json rate_json(const std::optional<double>& rtf) { return rtf ? json(*rtf) : json("max"); }
+
+}  // namespace
+
+json state_json(const sim::StateSnapshot& s, const sim::Scene& scene) {
+  json joints = json::object();
+  const auto& layout = scene.robot.joints();
+  for (std::size_t i = 0; i < layout.size() && i < s.joints.size(); ++i) {
+    const auto& j = s.joints[i];
+    joints[layout[i].name] = {{"position", j.position},
+                              {"velocity", j.velocity},
+                              {"effort", j.effort},
+                              {"target", j.target},
+                              {"reference", j.reference}};
+  }
+  const auto& cmd = s.base_command;
+  json command = {{"v", cmd.commanded.v},
+                  {"omega", cmd.commanded.omega},
+                  {"reference", twist_json(cmd.reference)},
+                  {"active", cmd.active},
+                  {"has_duration", cmd.has_duration},
+                  {"expires_at", cmd.expires_at},
+                  {"last_stop", cmd.last_stop}};
+  json odometry = pose2d_json(s.odometry);
+  odometry["heading_source"] = s.odometry_heading;
+  const double target_opening =
+      layout.size() > scene.robot.claw_left_index()
+          ? s.joints[scene.robot.claw_right_index()].target -
+                s.joints[scene.robot.claw_left_index()].target
+          : 0.0;
+  return {
+      {"sim_time", s.sim_time},
+      {"step", s.step},
+      {"real_time_factor", s.real_time_factor},
+      {"rtf", rate_json(s.requested_rtf)},
+      {"paused", s.paused},
+      {"base",
+       {{"pose", pose2d_json(s.base_pose)},
+        {"height", s.base_height},
+        {"twist", twist_json(s.base_twist)},
+        {"odometry", odometry},
+        {"command", command},
+        {"slip_factor", {{"v", s.slip_factor_v}, {"omega", s.slip_factor_omega}}}}},
+      {"joints", joints},
+      {"gripper", {{"opening", s.gripper_opening}, {"target_opening", target_opening}}},
+      {"end_effector",
+       {{"link", "link7"},
+        {"pose",
+         {{"frame", "world"},
+          {"position", s.end_effector_position},
+          {"orientation", s.end_effector_orientation}}}}},
+      {"control",
+       {{"arm_mode", s.arm_mode},
+        {"slip_compensation", s.slip_compensation},
+        {"watchdog_timeout", s.watchdog_timeout},
+        {"odometry_heading", s.odometry_heading}}},
+      {"instability_resets", s.instability_resets},
+  };
+}
+
+json robot_json(const sim::Scene& scene) {
+  const mjModel& m = *scene.model;
+  const auto& robot = scene.robot;
+  json joints = json::array();
+  for (const auto& j : robot.joints()) {
+    joints.push_back({{"name", j.name},
+                      {"type", j.prismatic ? "prismatic" : "revolute"},
+                      {"group", j.group == sim::JointGroup::arm ? "arm" : "gripper"},
+                      {"lower", j.lower},
+                      {"upper", j.upper},
+                      {"effort", j.effort},
+                      {"velocity", j.velocity},
+                      {"acceleration", j.acceleration}});
+  }
+  json wheels = json::array();
+  for (const auto& w : robot.wheels()) {
+    wheels.push_back({{"name", w.name}, {"side", w.left ? "left" : "right"},
+                      {"torque_limit", w.torque_limit}});
+  }
+  json links = json::array();
+  for (int body : robot.bodies()) {
+    const int parent = m.body_parentid[body];
+    links.push_back({{"name", mj_id2name(&m, mjOBJ_BODY, body)},
+                     {"parent", body == robot.base_body() ? "world"
+                                                          : mj_id2name(&m, mjOBJ_BODY, parent)},
+                     {"mass", m.body_mass[body]}});
+  }
+  json cameras = json::array();
+  for (int c = 0; c < m.ncam; ++c) {
+    const char* name = mj_id2name(&m, mjOBJ_CAMERA, c);
+    cameras.push_back({{"name", name != nullptr ? name : ""},
+                       {"body", mj_id2name(&m, mjOBJ_BODY, m.cam_bodyid[c])},
+                       {"fovy", m.cam_fovy[c]},
+                       {"width", 640},
+                       {"height", 480}});
+  }
+  json keyframes = json::array();
+  for (int k = 0; k < m.nkey; ++k) {
+    const char* name = mj_id2name(&m, mjOBJ_KEY, k);
+    if (name != nullptr) keyframes.push_back(name);
+  }
+  const auto& drive = robot.drive();
+  const auto& limits = robot.drive_limits();
+  return {
+      {"name", "porthos"},
+      {"scene", scene.name},
+      {"timestep", m.opt.timestep},
+      {"joints", joints},
+      {"links", links},
+      {"cameras", cameras},
+      {"keyframes", keyframes},
+      {"end_effector", "link7"},
+      {"gripper", {{"max_opening", robot.max_gripper_opening()}}},
+      {"base",
+       {{"wheel_radius", drive.wheel_radius},
+        {"wheel_separation", drive.wheel_separation},
+        {"wheels", wheels},
+        {"limits",
+         {{"v", limits.max_v},
+          {"omega", limits.max_omega},
+          {"linear_acceleration", limits.max_accel},
+          {"angular_acceleration", limits.max_alpha}}}}},
+  };
+}
+
+}  // namespace porthos::routes

@@ -1,0 +1,40 @@
+#include <chrono>
+#include <string_view>
+
+#include "routes/json_views.hpp"
+#include "routes/routes.hpp"
+
+namespace porthos::embedded {
+extern const std::string_view openapi_yaml;
+}
+
+namespace porthos::routes {
+
+using http::Method;
+using http::Request;
+using http::Responder;
+using http::Response;
+
+void add_meta_routes(http::Router& router, Context& context) {
+  router.add(Method::get, "/v1/health", [&context](const Request&, Responder respond) {
+    const auto snapshot = context.sim.latest();
+    const double uptime = std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                        context.started)
+                              .count();
+    respond(Response::json({{"status", "ok"},
+                            {"version", PORTHOS_VERSION},
+                            {"scene", context.sim.scene()->name},
+                            {"sim_time", snapshot->sim_time},
+                            {"uptime", uptime}}));
+  });
+
+  router.add(Method::get, "/v1/robot", [&context](const Request&, Responder respond) {
+    respond(Response::json(robot_json(*context.sim.scene())));
+  });
+
+  router.add(Method::get, "/openapi.yaml", [](const Request&, Responder respond) {
+    respond(Response::bytes(std::string(embedded::openapi_yaml), "application/yaml"));
+  });
+}
+
+}  // namespace porthos::routes

@@ -1,0 +1,14 @@
+#pragma once
+// Registration of the /v1 API's routes, one function per resource family.
+
+#include "http/router.hpp"
+#include "routes/context.hpp"
+
+namespace porthos::routes {
+
+void add_meta_routes(http::Router& router, Context& context);     // health, openapi, robot
+void add_state_routes(http::Router& router, Context& context);    // state, control config
+void add_command_routes(http::Router& router, Context& context);  // base, arm, gripper
+void add_sim_routes(http::Router& router, Context& context);      // pause, resume, step, ...
+
+}  // namespace porthos::routes

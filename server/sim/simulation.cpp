@@ -1,0 +1,134 @@
+#include "sim/simulation.hpp"
+
+#include <spdlog/spdlog.h>
+
+namespace porthos::sim {
+
+Simulation::Simulation(ScenePtr scene)
+    : scene_(std::move(scene)),
+      data_(make_data(*scene_->model)),
+      arm_(scene_->robot),
+      base_(scene_->robot),
+      odometry_(scene_->robot) {
+  reset();
+}
+
+void Simulation::restart_controllers() {
+  arm_.reset(*data_);
+  base_.reset();
+  const double heading = control::base_heading(*data_, scene_->robot);
+  const mjtNum* base = data_->qpos + scene_->robot.base_qpos_adr();
+  odometry_.reset(*data_, {base[0], base[1], heading});
+}
+
+void Simulation::reset(const std::optional<std::string>& keyframe) {
+  const mjModel& model = *scene_->model;
+  const int key = find_keyframe(model, keyframe.value_or("home"));
+  if (key >= 0) {
+    mj_resetDataKeyframe(&model, data_.get(), key);
+  } else {
+    mj_resetData(&model, data_.get());
+  }
+  mj_forward(&model, data_.get());
+  seen_bad_qacc_ = data_->warning[mjWARN_BADQACC].number;
+  steps_ = 0;
+  restart_controllers();
+}
+
+void Simulation::step() {
+  const mjModel& model = *scene_->model;
+  mjData& data = *data_;
+  mj_step1(&model, &data);
+  arm_.update(model, data);
+  base_.update(model, data);
+  mj_step2(&model, &data);
+  odometry_.update(data, model.opt.timestep);
+  ++steps_;
+
+  if (data.warning[mjWARN_BADQACC].number != seen_bad_qacc_) {
+    // MuJoCo reset the state itself after a divergence; bring the controllers back in line.
+    ++instability_resets_;
+    spdlog::error("simulation diverged at t = {:.3f} s; reset to the start state", data.time);
+    reset();
+  }
+}
+
+void Simulation::apply(const api::BaseVelocityRequest& request) {
+  base_.command({request.v, request.omega}, request.duration, data_->time);
+}
+
+void Simulation::apply(const api::ArmJointsRequest& request) {
+  const double scale = request.velocity_scale.value_or(1.0);
+  for (const auto& [name, position] : request.positions) {
+    if (const auto index = scene_->robot.joint_index(name)) arm_.set_goal(*index, position, scale);
+  }
+}
+
+void Simulation::apply(const api::GripperRequest& request) {
+  const auto& robot = scene_->robot;
+  double opening = 0.0;
+  switch (request.kind) {
+    case api::GripperRequest::Kind::open: opening = robot.max_gripper_opening(); break;
+    case api::GripperRequest::Kind::close: opening = 0.0; break;
+    case api::GripperRequest::Kind::opening: opening = request.opening; break;
+  }
+  // The two fingers move symmetrically: claw_right opens positive, claw_left negative.
+  arm_.set_goal(robot.claw_right_index(), opening / 2.0);
+  arm_.set_goal(robot.claw_left_index(), -opening / 2.0);
+}
+
+void Simulation::apply(const api::ControlConfigRequest& request) {
+  if (request.arm_mode) {
+    arm_.set_mode(*request.arm_mode == "thesis" ? control::ArmMode::thesis
+                                                : control::ArmMode::feedforward);
+  }
+  if (request.slip_compensation) base_.set_slip_compensation(*request.slip_compensation);
+  if (request.watchdog_timeout) base_.set_watchdog_timeout(*request.watchdog_timeout);
+  if (request.odometry_heading) {
+    odometry_.set_heading_source(*request.odometry_heading == "wheels"
+                                     ? control::HeadingSource::wheels
+                                     : control::HeadingSource::gyro);
+  }
+}
+
+void Simulation::fill_snapshot(StateSnapshot& snapshot) {
+  const mjModel& model = *scene_->model;
+  mjData& data = *data_;
+  const auto& robot = scene_->robot;
+  // Body poses of the post-step state (mj_step leaves them one step behind qpos).
+  mj_kinematics(&model, &data);
+
+  snapshot.step = steps_;
+  snapshot.sim_time = data.time;
+  const mjtNum* base = data.qpos + robot.base_qpos_adr();
+  snapshot.base_pose = {base[0], base[1], control::base_heading(data, robot)};
+  snapshot.base_height = base[2];
+  snapshot.base_twist = control::base_twist(data, robot);
+  snapshot.odometry = odometry_.pose();
+  snapshot.base_command = base_.state();
+  snapshot.slip_factor_v = base_.slip_factor_v();
+  snapshot.slip_factor_omega = base_.slip_factor_omega();
+
+  snapshot.joints.resize(robot.joints().size());
+  for (std::size_t i = 0; i < robot.joints().size(); ++i) {
+    const auto& joint = robot.joints()[i];
+    snapshot.joints[i] = {data.qpos[joint.qpos_adr], data.qvel[joint.dof_adr], arm_.effort(i),
+                          arm_.goal(i), arm_.reference(i).position};
+  }
+  const int ee = robot.end_effector_body();
+  for (int k = 0; k < 3; ++k) snapshot.end_effector_position[k] = data.xpos[3 * ee + k];
+  const mjtNum* q = data.xquat + 4 * ee;  // MuJoCo order w x y z
+  snapshot.end_effector_orientation = {q[1], q[2], q[3], q[0]};
+  snapshot.gripper_opening = data.qpos[robot.joints()[robot.claw_right_index()].qpos_adr] -
+                             data.qpos[robot.joints()[robot.claw_left_index()].qpos_adr];
+
+  snapshot.arm_mode = std::string(control::to_string(arm_.mode()));
+  snapshot.odometry_heading = std::string(control::to_string(odometry_.heading_source()));
+  snapshot.slip_compensation = base_.slip_compensation();
+  snapshot.watchdog_timeout = base_.watchdog_timeout();
+  snapshot.instability_resets = instability_resets_;
+  snapshot.qpos.assign(data.qpos, data.qpos + model.nq);
+  snapshot.qvel.assign(data.qvel, data.qvel + model.nv);
+}
+
+}  // namespace porthos::sim

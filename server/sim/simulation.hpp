@@ -1,0 +1,65 @@
+#pragma once
+// The simulated robot and world: one mjData, stepped at the model's fixed timestep with the
+// controllers running between mj_step1 and mj_step2 of every step.
+//
+// Thread ownership: a Simulation and its mjData belong to exactly one thread (the SimLoop's
+// thread in the server, the test's thread in unit tests). Nothing here is synchronised.
+// Given the same scene and the same calls, it produces bit-identical states.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "control/arm_controller.hpp"
+#include "control/base_controller.hpp"
+#include "control/odometry.hpp"
+#include "porthos/api/requests.hpp"
+#include "sim/mujoco_ptr.hpp"
+#include "sim/scene.hpp"
+#include "sim/snapshot.hpp"
+
+namespace porthos::sim {
+
+class Simulation {
+ public:
+  explicit Simulation(ScenePtr scene);
+
+  const Scene& scene() const { return *scene_; }
+  const ScenePtr& scene_ptr() const { return scene_; }
+  const mjData& data() const { return *data_; }
+  std::uint64_t step_count() const { return steps_; }
+  double time() const { return data_->time; }
+  double timestep() const { return scene_->model->opt.timestep; }
+
+  void step();
+  // To `keyframe` ("home" by default when the scene has one, else the model's qpos0). Controllers
+  // restart with it: setpoints at the new positions, integrators cleared, base stopped.
+  void reset(const std::optional<std::string>& keyframe = std::nullopt);
+
+  // Commands, already checked against the limits (sim/command_checks.hpp).
+  void apply(const api::BaseVelocityRequest& request);
+  void apply(const api::ArmJointsRequest& request);
+  void apply(const api::GripperRequest& request);
+  void apply(const api::ControlConfigRequest& request);
+
+  control::ArmController& arm() { return arm_; }
+  const control::ArmController& arm() const { return arm_; }
+  control::BaseController& base() { return base_; }
+
+  // Physical and controller state; the loop adds its pacing fields.
+  void fill_snapshot(StateSnapshot& snapshot);
+
+ private:
+  void restart_controllers();
+
+  ScenePtr scene_;
+  DataPtr data_;  // owned by this Simulation's thread
+  control::ArmController arm_;
+  control::BaseController base_;
+  control::WheelOdometry odometry_;
+  std::uint64_t steps_ = 0;
+  int instability_resets_ = 0;
+  int seen_bad_qacc_ = 0;
+};
+
+}  // namespace porthos::sim

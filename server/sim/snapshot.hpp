@@ -1,0 +1,57 @@
+#pragma once
+// An immutable picture of the simulation at one step, published by the simulation thread for every
+// reader (HTTP handlers, renderers, planners). Readers never touch the simulation's mjData.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/base_controller.hpp"
+#include "porthos/planning/diff_drive.hpp"
+
+namespace porthos::sim {
+
+struct JointSnapshot {
+  double position = 0.0;
+  double velocity = 0.0;
+  double effort = 0.0;     // actuator output (N*m or N)
+  double target = 0.0;     // hold goal
+  double reference = 0.0;  // setpoint tracked this step (moves toward the goal)
+};
+
+struct StateSnapshot {
+  std::uint64_t step = 0;
+  double sim_time = 0.0;
+  double real_time_factor = 0.0;        // measured over the last second of wall time
+  std::optional<double> requested_rtf;  // empty: as fast as possible
+  bool paused = false;
+
+  planning::Pose2D base_pose;           // ground truth
+  double base_height = 0.0;
+  planning::Twist2D base_twist;         // ground truth (forward speed, yaw rate)
+  planning::Pose2D odometry;
+  control::BaseCommandState base_command;
+  double slip_factor_v = 1.0;
+  double slip_factor_omega = 1.0;
+
+  std::vector<JointSnapshot> joints;    // RobotLayout::joints() order
+  std::array<double, 3> end_effector_position{};
+  std::array<double, 4> end_effector_orientation{0, 0, 0, 1};  // x y z w
+  double gripper_opening = 0.0;
+
+  std::string arm_mode;
+  std::string odometry_heading;
+  bool slip_compensation = true;
+  double watchdog_timeout = 0.5;
+  int instability_resets = 0;           // MuJoCo's automatic resets after a divergence
+
+  // The full physical state, for threads that rebuild their own mjData (rendering, planning).
+  std::vector<double> qpos;
+  std::vector<double> qvel;
+};
+using SnapshotPtr = std::shared_ptr<const StateSnapshot>;
+
+}  // namespace porthos::sim

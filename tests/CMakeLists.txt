@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(porthos_unit_tests
+  unit/test_api_requests.cpp
+  unit/test_controllers.cpp
+  unit/test_diff_drive.cpp
+  unit/test_joint_setpoint.cpp
+  unit/test_model.cpp
+  unit/test_pid.cpp
+  unit/test_router.cpp
+  unit/test_sim_loop.cpp)
+target_compile_definitions(porthos_unit_tests PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
+target_link_libraries(porthos_unit_tests PRIVATE porthos_server GTest::gtest_main)
+gtest_discover_tests(porthos_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# API contract and end-to-end tests: pytest against the real server binary on a free port.
+add_test(NAME api_contract
+  COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/api
+          --server=$<TARGET_FILE:porthos-server> --junitxml=${CMAKE_BINARY_DIR}/api-tests.xml)
+set_tests_properties(api_contract PROPERTIES LABELS api TIMEOUT 1800)

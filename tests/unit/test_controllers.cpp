@@ -1,0 +1,220 @@
+// Controller behaviour on the real model: arm PIDs, the drive, watchdog, reset, determinism.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+#include "test_support.hpp"
+
+using namespace porthos;
+
+namespace {
+
+api::ArmJointsRequest arm_targets(std::map<std::string, double> positions) {
+  api::ArmJointsRequest request;
+  request.positions = std::move(positions);
+  return request;
+}
+
+api::BaseVelocityRequest drive(double v, double omega, std::optional<double> duration) {
+  return {v, omega, duration};
+}
+
+void set_mode(sim::Simulation& simulation, const char* mode) {
+  api::ControlConfigRequest config;
+  config.arm_mode = mode;
+  simulation.apply(config);
+}
+
+// Mean measured twist over [from, to] s after the command starts.
+planning::Twist2D mean_twist(sim::Simulation& simulation, double from, double to) {
+  test::run(simulation, from);
+  planning::Twist2D sum;
+  int n = 0;
+  const long steps = std::lround((to - from) / simulation.timestep());
+  for (long i = 0; i < steps; ++i) {
+    simulation.step();
+    const auto twist = control::base_twist(simulation.data(), simulation.scene().robot);
+    sum.v += twist.v;
+    sum.omega += twist.omega;
+    ++n;
+  }
+  return {sum.v / n, sum.omega / n};
+}
+
+}  // namespace
+
+TEST(Controllers, StandingStillNothingDriftsFor60Seconds) {
+  sim::Simulation simulation(test::scene());
+  test::run(simulation, 0.5);  // settle on the contacts
+  const auto start = test::snapshot(simulation);
+  test::run(simulation, 60.0);
+  const auto end = test::snapshot(simulation);
+  const double drift = std::hypot(end.base_pose.x - start.base_pose.x,
+                                  end.base_pose.y - start.base_pose.y,
+                                  end.base_height - start.base_height);
+  EXPECT_LT(drift, 1e-3);
+  EXPECT_LT(std::abs(end.base_pose.theta - start.base_pose.theta), 1e-3);
+  for (std::size_t i = 0; i < 7; ++i) {
+    EXPECT_NEAR(end.joints[i].position, end.joints[i].target, 0.01) << i;
+  }
+}
+
+TEST(Controllers, EveryArmJointReachesItsTargetInBothModes) {
+  const std::map<std::string, double> goal = {
+      {"shoulder_base", 0.8}, {"shoulder_pitch", 0.7}, {"shoulder_yaw", -0.8}, {"elbow_pitch", 1.0},
+      {"wrist_roll", 1.0},    {"wrist_yaw", -0.8},     {"wrist_pitch", 0.9}};
+  for (const char* mode : {"feedforward", "thesis"}) {
+    sim::Simulation simulation(test::scene());
+    set_mode(simulation, mode);
+    simulation.apply(arm_targets(goal));
+    test::run(simulation, 6.0);
+    const auto state = test::snapshot(simulation);
+    const auto& joints = simulation.scene().robot.joints();
+    for (std::size_t i = 0; i < 7; ++i) {
+      EXPECT_NEAR(state.joints[i].position, goal.at(joints[i].name), 0.02)
+          << mode << " " << joints[i].name;
+    }
+  }
+}
+
+TEST(Controllers, FeedforwardTracksBetterThanThesisGainsAlone) {
+  double worst[2] = {0.0, 0.0};
+  const char* modes[2] = {"feedforward", "thesis"};
+  for (int k = 0; k < 2; ++k) {
+    sim::Simulation simulation(test::scene());
+    set_mode(simulation, modes[k]);
+    simulation.apply(arm_targets({{"shoulder_pitch", 0.7}, {"elbow_pitch", 1.0}}));
+    for (int i = 0; i < 2500; ++i) {
+      simulation.step();
+      const auto state = test::snapshot(simulation);
+      for (std::size_t j = 0; j < 7; ++j) {
+        worst[k] = std::max(worst[k], std::abs(state.joints[j].position - state.joints[j].reference));
+      }
+    }
+  }
+  EXPECT_LT(worst[0], 0.02);
+  EXPECT_LT(worst[0] * 3, worst[1]);
+}
+
+TEST(Controllers, GripperOpensAndCloses) {
+  sim::Simulation simulation(test::scene());
+  api::GripperRequest open;
+  open.kind = api::GripperRequest::Kind::open;
+  simulation.apply(open);
+  test::run(simulation, 2.5);
+  EXPECT_NEAR(test::snapshot(simulation).gripper_opening, 0.034, 0.002);
+  api::GripperRequest half;
+  half.kind = api::GripperRequest::Kind::opening;
+  half.opening = 0.02;
+  simulation.apply(half);
+  test::run(simulation, 2.5);
+  EXPECT_NEAR(test::snapshot(simulation).gripper_opening, 0.02, 0.002);
+}
+
+TEST(Controllers, BaseDrivesOneMetreStraight) {
+  sim::Simulation simulation(test::scene());
+  test::run(simulation, 0.5);
+  simulation.apply(drive(0.5, 0.0, 2.0));
+  test::run(simulation, 4.0);
+  const auto state = test::snapshot(simulation);
+  EXPECT_NEAR(state.base_pose.x, 1.0, 0.01);
+  EXPECT_LT(std::abs(state.base_pose.y), 0.01);
+  EXPECT_LT(std::abs(state.base_twist.v), 1e-3);  // stopped at the end of the duration
+  EXPECT_EQ(state.base_command.last_stop, "duration");
+}
+
+TEST(Controllers, BaseTurnsNinetyDegreesInPlace) {
+  sim::Simulation simulation(test::scene());
+  test::run(simulation, 0.5);
+  const double omega = 0.5;
+  simulation.apply(drive(0.0, omega, (std::numbers::pi / 2) / omega));
+  test::run(simulation, 5.0);
+  const auto state = test::snapshot(simulation);
+  EXPECT_NEAR(state.base_pose.theta, std::numbers::pi / 2, 0.05);
+  EXPECT_LT(std::hypot(state.base_pose.x, state.base_pose.y), 0.05);
+}
+
+TEST(Controllers, MeasuredTwistFollowsCommandWithinTwoPercent) {
+  const std::array<planning::Twist2D, 4> commands = {{{0.5, 0.0}, {0.0, 1.0}, {0.4, 0.4}, {0.2, -0.6}}};
+  for (const auto& command : commands) {
+    sim::Simulation simulation(test::scene());
+    test::run(simulation, 0.5);
+    simulation.apply(drive(command.v, command.omega, 10.0));
+    const auto mean = mean_twist(simulation, 2.0, 6.0);
+    EXPECT_NEAR(mean.v, command.v, 0.02 * std::max(std::abs(command.v), 0.5))
+        << command.v << " " << command.omega;
+    EXPECT_NEAR(mean.omega, command.omega, 0.02 * std::max(std::abs(command.omega), 0.5))
+        << command.v << " " << command.omega;
+  }
+}
+
+TEST(Controllers, WithoutSlipCompensationSkidSteeringUnderturns) {
+  sim::Simulation simulation(test::scene());
+  api::ControlConfigRequest config;
+  config.slip_compensation = false;
+  simulation.apply(config);
+  test::run(simulation, 0.5);
+  simulation.apply(drive(0.0, 1.0, 10.0));
+  const auto mean = mean_twist(simulation, 2.0, 4.0);
+  EXPECT_LT(mean.omega, 0.8);  // the unicycle model alone overstates rotation
+}
+
+TEST(Controllers, WatchdogStopsTheBaseWhenCommandsStop) {
+  sim::Simulation simulation(test::scene());
+  simulation.apply(drive(0.5, 0.0, std::nullopt));
+  test::run(simulation, 0.4);
+  EXPECT_TRUE(test::snapshot(simulation).base_command.active);
+  test::run(simulation, 1.6);
+  const auto state = test::snapshot(simulation);
+  EXPECT_FALSE(state.base_command.active);
+  EXPECT_EQ(state.base_command.last_stop, "watchdog");
+  EXPECT_LT(std::abs(state.base_twist.v), 1e-3);
+  EXPECT_LT(state.base_pose.x, 0.5 * 0.5 + 0.2);  // ran for about the watchdog timeout only
+}
+
+TEST(Controllers, ResetRestoresAFreshStateBitForBit) {
+  const auto scene = test::scene();
+  sim::Simulation fresh(scene);
+  test::run(fresh, 1.0);
+
+  sim::Simulation used(scene);
+  used.apply(drive(0.8, 1.5, 5.0));
+  used.apply(arm_targets({{"shoulder_pitch", 1.4}, {"elbow_pitch", -1.4}}));
+  test::run(used, 3.0);  // integrators wound up, slip learned, watchdog armed
+  used.reset();
+  test::run(used, 1.0);
+
+  const mjModel& m = *scene->model;
+  EXPECT_EQ(std::memcmp(fresh.data().qpos, used.data().qpos, sizeof(mjtNum) * m.nq), 0);
+  EXPECT_EQ(std::memcmp(fresh.data().qvel, used.data().qvel, sizeof(mjtNum) * m.nv), 0);
+  EXPECT_EQ(std::memcmp(fresh.data().ctrl, used.data().ctrl, sizeof(mjtNum) * m.nu), 0);
+}
+
+TEST(Controllers, SameCommandsGiveBitIdenticalStates) {
+  const auto scene = test::scene("table_can");
+  auto script = [](sim::Simulation& simulation) {
+    simulation.apply(drive(0.3, -0.4, 2.0));
+    test::run(simulation, 1.0);
+    simulation.apply(arm_targets({{"shoulder_base", 0.5}, {"wrist_yaw", -0.3}}));
+    test::run(simulation, 1.5);
+  };
+  sim::Simulation a(scene);
+  sim::Simulation b(scene);
+  script(a);
+  script(b);
+  const mjModel& m = *scene->model;
+  EXPECT_EQ(std::memcmp(a.data().qpos, b.data().qpos, sizeof(mjtNum) * m.nq), 0);
+  EXPECT_EQ(std::memcmp(a.data().qvel, b.data().qvel, sizeof(mjtNum) * m.nv), 0);
+}
+
+TEST(Controllers, OdometryFollowsGroundTruthOnAStraightRun) {
+  sim::Simulation simulation(test::scene());
+  simulation.apply(drive(0.5, 0.0, 3.0));
+  test::run(simulation, 4.0);
+  const auto state = test::snapshot(simulation);
+  EXPECT_NEAR(state.odometry.x, state.base_pose.x, 0.01);
+  EXPECT_NEAR(state.odometry.y, state.base_pose.y, 0.01);
+}

@@ -1,0 +1,31 @@
+#pragma once
+// Shared helpers of the unit tests: the real MJCF scenes, the real Simulation.
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/scene.hpp"
+#include "sim/simulation.hpp"
+
+namespace porthos::test {
+
+inline sim::ScenePtr scene(const char* name = "empty") {
+  static bool handlers = (sim::install_mujoco_handlers(), true);
+  (void)handlers;
+  return sim::load_scene(name, PORTHOS_MJCF_DIR);
+}
+
+inline void run(sim::Simulation& simulation, double seconds) {
+  const auto steps = static_cast<long>(std::llround(seconds / simulation.timestep()));
+  for (long i = 0; i < steps; ++i) simulation.step();
+}
+
+inline sim::StateSnapshot snapshot(sim::Simulation& simulation) {
+  sim::StateSnapshot s;
+  simulation.fill_snapshot(s);
+  return s;
+}
+
+inline double angle_difference(double a, double b) { return std::remainder(a - b, 2 * std::numbers::pi); }
+
+}  // namespace porthos::test
