@@ -1,0 +1,657 @@
+openapi: 3.0.3
+info:
+  title: Porthos simulation server
+  version: 0.1.0
+  description: |
+    Simulates the Porthos mobile manipulator (Pioneer P3-AT base, Cyton I 7-DOF arm with a
+    2-finger gripper, Kinect v1) in MuJoCo and serves it over HTTP/JSON.
+
+    Conventions
+    - SI units: m, rad, s, kg, N, N*m. Angles in radians; quaternions are [x, y, z, w].
+    - Simulated time (`sim_time`) is the simulation's own clock; durations in commands are in
+      simulated seconds.
+    - Every error is `{"error": {"code": "...", "message": "..."}}` with the HTTP status:
+      400 malformed JSON, wrong types, NaN/infinite numbers, unknown fields; 404 unknown route or
+      resource; 405 method not allowed on a known route; 409 conflict with the current state;
+      413 body over the route's limit; 422 well-formed but out of limits or unknown names;
+      503 shutting down. Errors never change the simulation.
+    - Any route may also answer the HTTP layer's own errors: 400 `malformed_http` (not HTTP, or a
+      bad percent-encoding), 413 `payload_too_large`, 431 `headers_too_large` (over 16 KiB).
+    - Request bodies are JSON objects whatever the Content-Type (so plain `curl -d` works).
+servers:
+  - url: http://127.0.0.1:8080
+tags:
+  - name: meta
+  - name: state
+  - name: commands
+  - name: simulation
+
+paths:
+  /openapi.yaml:
+    get:
+      tags: [meta]
+      summary: This document.
+      operationId: getOpenApi
+      responses:
+        '200':
+          description: The OpenAPI document.
+          content:
+            application/yaml:
+              schema: {type: string}
+
+  /v1/health:
+    get:
+      tags: [meta]
+      summary: Liveness and version.
+      operationId: getHealth
+      responses:
+        '200':
+          description: The server is up.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Health'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+
+  /v1/robot:
+    get:
+      tags: [meta]
+      summary: The robot's joints (with limits), links, cameras and drive parameters.
+      operationId: getRobot
+      responses:
+        '200':
+          description: Robot description.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Robot'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+
+  /v1/state:
+    get:
+      tags: [state]
+      summary: The latest published state of the simulation.
+      operationId: getState
+      responses:
+        '200':
+          description: State snapshot.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/State'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+
+  /v1/control:
+    get:
+      tags: [state]
+      summary: Controller configuration.
+      operationId: getControl
+      responses:
+        '200':
+          description: Current configuration.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ControlConfig'}
+    put:
+      tags: [state]
+      summary: Change controller configuration (fields not given stay as they are).
+      description: |
+        `arm_mode`: `feedforward` (default; PID with the thesis gains plus MuJoCo inverse-dynamics
+        feedforward) or `thesis` (the thesis's PIDs alone). Switching clears the integrators.
+        `slip_compensation`: adapt the wheel speeds so the measured twist follows the command.
+        `watchdog_timeout`: seconds of simulated time a velocity command without duration lasts.
+        `odometry_heading`: `gyro` (default) or `wheels`.
+      operationId: putControl
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/ControlConfigRequest'}
+      responses:
+        '200':
+          description: The configuration now in force.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ControlConfig'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+  /v1/base/velocity:
+    post:
+      tags: [commands]
+      summary: Drive the base with a (v, omega) command.
+      description: |
+        The command is ramped within the acceleration limits and held until `duration` seconds of
+        simulated time have passed; without `duration` the watchdog stops the base when no new
+        command arrives within `watchdog_timeout` (default 0.5 s). Commands beyond the speed limits
+        of `GET /v1/robot` (`base.limits`) are refused with 422.
+      operationId: postBaseVelocity
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/BaseVelocityRequest'}
+            example: {v: 0.3, omega: 0.2, duration: 2.0}
+      responses:
+        '200':
+          description: Command accepted.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/BaseVelocityResponse'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+  /v1/arm/joints:
+    post:
+      tags: [commands]
+      summary: Set hold targets of arm joints.
+      description: |
+        Each named joint moves to its target on a trapezoidal profile within its velocity limit
+        (scaled by `velocity_scale`) and acceleration limit, tracked by its PID. Unknown joints,
+        the gripper's joints (use /v1/gripper) and targets outside the limits are refused with 422.
+      operationId: postArmJoints
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/ArmJointsRequest'}
+            example: {positions: {elbow_pitch: 0.5, shoulder_pitch: 0.3}}
+      responses:
+        '200':
+          description: Targets set.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ArmJointsResponse'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+  /v1/gripper:
+    post:
+      tags: [commands]
+      summary: Open or close the gripper, or set the opening between the fingers.
+      operationId: postGripper
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/GripperRequest'}
+            examples:
+              close: {value: {command: close}}
+              opening: {value: {opening: 0.02}}
+      responses:
+        '200':
+          description: Target set.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/GripperResponse'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+  /v1/sim/pause:
+    post:
+      tags: [simulation]
+      summary: Pause the simulation.
+      operationId: postSimPause
+      requestBody:
+        required: false
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/EmptyObject'}
+      responses:
+        '200':
+          description: Paused.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/PausedResponse'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+
+  /v1/sim/resume:
+    post:
+      tags: [simulation]
+      summary: Resume the simulation (pacing restarts from now).
+      operationId: postSimResume
+      requestBody:
+        required: false
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/EmptyObject'}
+      responses:
+        '200':
+          description: Running.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/PausedResponse'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+
+  /v1/sim/step:
+    post:
+      tags: [simulation]
+      summary: Advance a paused simulation by N steps; answers when they have run.
+      operationId: postSimStep
+      requestBody:
+        required: false
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/StepRequest'}
+      responses:
+        '200':
+          description: The steps ran.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/StepResponse'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '409': {$ref: '#/components/responses/Conflict'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+  /v1/sim/reset:
+    post:
+      tags: [simulation]
+      summary: Reset to a keyframe (default `home`); controllers restart with it.
+      operationId: postSimReset
+      requestBody:
+        required: false
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/ResetRequest'}
+      responses:
+        '200':
+          description: Reset done.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ResetResponse'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+  /v1/sim/rate:
+    put:
+      tags: [simulation]
+      summary: Set the real-time factor, or "max" to run as fast as possible.
+      operationId: putSimRate
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/RateRequest'}
+      responses:
+        '200':
+          description: Rate set.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/RateResponse'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+components:
+  responses:
+    BadRequest:
+      description: Malformed JSON, wrong types, non-finite numbers or unknown fields.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    NotFound:
+      description: Unknown route or resource.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    MethodNotAllowed:
+      description: The route exists but not with this method (see the Allow header).
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    Conflict:
+      description: The request conflicts with the current state.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    PayloadTooLarge:
+      description: The body exceeds the route's limit (1 MiB unless stated).
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    Unprocessable:
+      description: Well-formed but outside limits or naming something unknown.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+
+  schemas:
+    Error:
+      type: object
+      additionalProperties: false
+      required: [error]
+      properties:
+        error:
+          type: object
+          additionalProperties: false
+          required: [code, message]
+          properties:
+            code: {type: string, example: out_of_range}
+            message: {type: string}
+
+    EmptyObject:
+      type: object
+      additionalProperties: false
+
+    Vector3:
+      type: array
+      items: {type: number}
+      minItems: 3
+      maxItems: 3
+    Quaternion:
+      description: Unit quaternion [x, y, z, w].
+      type: array
+      items: {type: number}
+      minItems: 4
+      maxItems: 4
+    Pose2D:
+      type: object
+      additionalProperties: false
+      required: [x, y, theta]
+      properties:
+        x: {type: number}
+        y: {type: number}
+        theta: {type: number, description: 'heading, rad in (-pi, pi]'}
+    Twist2D:
+      type: object
+      additionalProperties: false
+      required: [v, omega]
+      properties:
+        v: {type: number, description: forward speed (m/s)}
+        omega: {type: number, description: yaw rate (rad/s)}
+    Rate:
+      description: A real-time factor, or "max" for as fast as possible.
+      oneOf:
+        - {type: number, exclusiveMinimum: true, minimum: 0}
+        - {type: string, enum: [max]}
+
+    Health:
+      type: object
+      additionalProperties: false
+      required: [status, version, scene, sim_time, uptime]
+      properties:
+        status: {type: string, enum: [ok]}
+        version: {type: string}
+        scene: {type: string}
+        sim_time: {type: number}
+        uptime: {type: number, description: seconds since start (wall clock)}
+
+    Robot:
+      type: object
+      additionalProperties: false
+      required: [name, scene, timestep, joints, links, cameras, keyframes, end_effector, gripper, base]
+      properties:
+        name: {type: string}
+        scene: {type: string}
+        timestep: {type: number}
+        joints:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, type, group, lower, upper, effort, velocity, acceleration]
+            properties:
+              name: {type: string}
+              type: {type: string, enum: [revolute, prismatic]}
+              group: {type: string, enum: [arm, gripper]}
+              lower: {type: number}
+              upper: {type: number}
+              effort: {type: number, description: torque (N*m) or force (N) limit}
+              velocity: {type: number}
+              acceleration: {type: number, description: limit used for setpoints and trajectories}
+        links:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, parent, mass]
+            properties:
+              name: {type: string}
+              parent: {type: string}
+              mass: {type: number}
+        cameras:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, body, fovy, width, height]
+            properties:
+              name: {type: string}
+              body: {type: string}
+              fovy: {type: number, description: vertical field of view (degrees)}
+              width: {type: integer}
+              height: {type: integer}
+        keyframes:
+          type: array
+          items: {type: string}
+        end_effector: {type: string}
+        gripper:
+          type: object
+          additionalProperties: false
+          required: [max_opening]
+          properties:
+            max_opening: {type: number}
+        base:
+          type: object
+          additionalProperties: false
+          required: [wheel_radius, wheel_separation, wheels, limits]
+          properties:
+            wheel_radius: {type: number}
+            wheel_separation: {type: number}
+            wheels:
+              type: array
+              items:
+                type: object
+                additionalProperties: false
+                required: [name, side, torque_limit]
+                properties:
+                  name: {type: string}
+                  side: {type: string, enum: [left, right]}
+                  torque_limit: {type: number}
+            limits:
+              type: object
+              additionalProperties: false
+              required: [v, omega, linear_acceleration, angular_acceleration]
+              properties:
+                v: {type: number}
+                omega: {type: number}
+                linear_acceleration: {type: number}
+                angular_acceleration: {type: number}
+
+    JointState:
+      type: object
+      additionalProperties: false
+      required: [position, velocity, effort, target, reference]
+      properties:
+        position: {type: number}
+        velocity: {type: number}
+        effort: {type: number, description: actuator output (N*m or N)}
+        target: {type: number, description: hold goal}
+        reference: {type: number, description: setpoint tracked this step}
+
+    State:
+      type: object
+      additionalProperties: false
+      required: [sim_time, step, real_time_factor, rtf, paused, base, joints, gripper,
+                 end_effector, control, instability_resets]
+      properties:
+        sim_time: {type: number}
+        step: {type: integer, minimum: 0}
+        real_time_factor: {type: number, description: measured over the last second}
+        rtf: {$ref: '#/components/schemas/Rate'}
+        paused: {type: boolean}
+        base:
+          type: object
+          additionalProperties: false
+          required: [pose, height, twist, odometry, command, slip_factor]
+          properties:
+            pose: {$ref: '#/components/schemas/Pose2D'}
+            height: {type: number}
+            twist: {$ref: '#/components/schemas/Twist2D'}
+            odometry:
+              type: object
+              additionalProperties: false
+              required: [x, y, theta, heading_source]
+              properties:
+                x: {type: number}
+                y: {type: number}
+                theta: {type: number}
+                heading_source: {type: string, enum: [gyro, wheels]}
+            command:
+              type: object
+              additionalProperties: false
+              required: [v, omega, reference, active, has_duration, expires_at, last_stop]
+              properties:
+                v: {type: number}
+                omega: {type: number}
+                reference: {$ref: '#/components/schemas/Twist2D'}
+                active: {type: boolean}
+                has_duration: {type: boolean}
+                expires_at: {type: number}
+                last_stop:
+                  type: string
+                  enum: ['', watchdog, duration, stop, reset]
+            slip_factor:
+              $ref: '#/components/schemas/Twist2D'
+        joints:
+          type: object
+          description: Keyed by joint name (7 arm joints, claw_right, claw_left).
+          additionalProperties: {$ref: '#/components/schemas/JointState'}
+        gripper:
+          type: object
+          additionalProperties: false
+          required: [opening, target_opening]
+          properties:
+            opening: {type: number}
+            target_opening: {type: number}
+        end_effector:
+          type: object
+          additionalProperties: false
+          required: [link, pose]
+          properties:
+            link: {type: string}
+            pose:
+              type: object
+              additionalProperties: false
+              required: [frame, position, orientation]
+              properties:
+                frame: {type: string, enum: [world]}
+                position: {$ref: '#/components/schemas/Vector3'}
+                orientation: {$ref: '#/components/schemas/Quaternion'}
+        control: {$ref: '#/components/schemas/ControlConfig'}
+        instability_resets:
+          type: integer
+          description: Times the physics diverged and the simulation reset itself.
+
+    ControlConfig:
+      type: object
+      additionalProperties: false
+      required: [arm_mode, slip_compensation, watchdog_timeout, odometry_heading]
+      properties:
+        arm_mode: {type: string, enum: [feedforward, thesis]}
+        slip_compensation: {type: boolean}
+        watchdog_timeout: {type: number}
+        odometry_heading: {type: string, enum: [gyro, wheels]}
+    ControlConfigRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        arm_mode: {type: string, enum: [feedforward, thesis]}
+        slip_compensation: {type: boolean}
+        watchdog_timeout: {type: number, exclusiveMinimum: true, minimum: 0}
+        odometry_heading: {type: string, enum: [gyro, wheels]}
+
+    BaseVelocityRequest:
+      type: object
+      additionalProperties: false
+      required: [v, omega]
+      properties:
+        v: {type: number, description: m/s}
+        omega: {type: number, description: rad/s}
+        duration: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 3600}
+    BaseVelocityResponse:
+      type: object
+      additionalProperties: false
+      required: [v, omega, has_duration, expires_at]
+      properties:
+        v: {type: number}
+        omega: {type: number}
+        has_duration: {type: boolean}
+        expires_at: {type: number, description: sim time at which the command ends}
+
+    ArmJointsRequest:
+      type: object
+      additionalProperties: false
+      required: [positions]
+      properties:
+        positions:
+          type: object
+          minProperties: 1
+          additionalProperties: {type: number}
+        velocity_scale: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 1}
+    ArmJointsResponse:
+      type: object
+      additionalProperties: false
+      required: [targets]
+      properties:
+        targets:
+          type: object
+          additionalProperties: {type: number}
+
+    GripperRequest:
+      type: object
+      additionalProperties: false
+      description: Exactly one of `command` and `opening`.
+      properties:
+        command: {type: string, enum: [open, close]}
+        opening: {type: number, minimum: 0, description: distance between the fingers (m)}
+    GripperResponse:
+      type: object
+      additionalProperties: false
+      required: [target_opening]
+      properties:
+        target_opening: {type: number}
+
+    PausedResponse:
+      type: object
+      additionalProperties: false
+      required: [paused]
+      properties:
+        paused: {type: boolean}
+    StepRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        steps: {type: integer, minimum: 1, maximum: 1000000, default: 1}
+    StepResponse:
+      type: object
+      additionalProperties: false
+      required: [sim_time, step]
+      properties:
+        sim_time: {type: number}
+        step: {type: integer}
+    ResetRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        keyframe: {type: string, default: home}
+    ResetResponse:
+      type: object
+      additionalProperties: false
+      required: [sim_time, keyframe]
+      properties:
+        sim_time: {type: number}
+        keyframe: {type: string}
+    RateRequest:
+      type: object
+      additionalProperties: false
+      required: [rtf]
+      properties:
+        rtf: {$ref: '#/components/schemas/Rate'}
+    RateResponse:
+      type: object
+      additionalProperties: false
+      required: [rtf]
+      properties:
+        rtf: {$ref: '#/components/schemas/Rate'}

@@ -1,1 +1,8 @@
+# Benchmarks print figures (ratios against a baseline measured in the same run); they are not tests.
+add_executable(porthos-bench-sim bench_sim.cpp)
+target_compile_definitions(porthos-bench-sim PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
+target_link_libraries(porthos-bench-sim PRIVATE porthos_server)
 
+add_executable(porthos-bench-http bench_http.cpp)
+target_link_libraries(porthos-bench-http PRIVATE Boost::headers nlohmann_json::nlohmann_json
+                      Threads::Threads)

@@ -36,9 +36,15 @@ struct Options {
 std::optional<double> parse_rtf(const std::string& text) {
   if (text == "max") return std::nullopt;
   std::size_t used = 0;
-  const double value = std::stod(text, &used);
-  if (used != text.size() || !(value > 0.0) || value > porthos::sim::kMaxRealTimeFactor) {
-    throw std::invalid_argument("--rtf must be a number in (0, 1000] or 'max'");
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !(value > 0.0) ||
+      value > porthos::sim::kMaxRealTimeFactor) {
+    throw std::invalid_argument("--rtf must be a number in (0, 1000] or 'max', got '" + text + "'");
   }
   return value;
 }

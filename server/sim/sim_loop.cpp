@@ -167,9 +167,9 @@ void SimLoop::run_pending_steps() {
   for (std::int64_t i = 0; i < chunk; ++i) simulation_.step();
   left -= chunk;
   if (left == 0) {
-    publish();
     ReplyFn reply = std::move(done);
     pending_steps_.pop_front();
+    publish();
     if (reply) {
       reply(CommandReply{std::nullopt,
                          {{"sim_time", simulation_.time()}, {"step", simulation_.step_count()}}});

@@ -118,7 +118,8 @@ void Simulation::fill_snapshot(StateSnapshot& snapshot) {
   const int ee = robot.end_effector_body();
   for (int k = 0; k < 3; ++k) snapshot.end_effector_position[k] = data.xpos[3 * ee + k];
   const mjtNum* q = data.xquat + 4 * ee;  // MuJoCo order w x y z
-  snapshot.end_effector_orientation = {q[1], q[2], q[3], q[0]};
+  const double sign = q[0] < 0.0 ? -1.0 : 1.0;  // report the w >= 0 half of the double cover
+  snapshot.end_effector_orientation = {sign * q[1], sign * q[2], sign * q[3], sign * q[0]};
   snapshot.gripper_opening = data.qpos[robot.joints()[robot.claw_right_index()].qpos_adr] -
                              data.qpos[robot.joints()[robot.claw_left_index()].qpos_adr];
 

@@ -1,0 +1,47 @@
+import pytest
+
+from porthos_testing import Server, Spec, server_binary
+
+
+def pytest_addoption(parser):
+    parser.addoption("--server", default=None, help="path to porthos-server")
+
+
+@pytest.fixture(scope="session")
+def spec():
+    return Spec()
+
+
+@pytest.fixture(scope="session")
+def binary(pytestconfig):
+    return server_binary(pytestconfig)
+
+
+@pytest.fixture(scope="module")
+def server(binary):
+    """A server on the empty scene at real time, shared by a module's tests."""
+    process = Server(binary)
+    yield process
+    assert process.stop() == 0, process.stderr_text()
+
+
+@pytest.fixture
+def client(server, spec):
+    c = server.client(spec)
+    yield c
+    c.close()
+
+
+@pytest.fixture
+def start_server(binary, spec):
+    """Starts extra servers (scene, rtf) for one test; stops them after it."""
+    started = []
+
+    def start(scene="empty", rtf="1", extra=()):
+        process = Server(binary, scene=scene, rtf=rtf, extra=extra)
+        started.append(process)
+        return process, process.client(spec)
+
+    yield start
+    for process in started:
+        assert process.stop() == 0, process.stderr_text()

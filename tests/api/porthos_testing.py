@@ -1,0 +1,214 @@
+"""Test support: start the real porthos-server on a free port and talk to it over real sockets,
+validating every response against api/openapi.yaml (status documented, body matches its schema)."""
+
+import http.client
+import json
+import os
+import re
+import select
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+REPO = Path(__file__).resolve().parents[2]
+SPEC_PATH = REPO / "api" / "openapi.yaml"
+
+
+# Errors of the HTTP layer itself, which any route may answer.
+PROTOCOL_ERRORS = {"malformed_http", "payload_too_large", "headers_too_large"}
+
+
+class Spec:
+    def __init__(self, path=SPEC_PATH):
+        self.document = yaml.safe_load(path.read_text())
+        self.resolver = jsonschema.RefResolver.from_schema(self.document)
+        self.templates = []
+        for template in self.document["paths"]:
+            pattern = "^" + re.sub(r"\{[^/]+\}", "[^/]+", template) + "$"
+            self.templates.append((re.compile(pattern), template))
+
+    def operation(self, method, path):
+        for pattern, template in self.templates:
+            if pattern.match(path):
+                return template, self.document["paths"][template].get(method.lower())
+        return None, None
+
+    def schema(self, name):
+        return {"$ref": f"#/components/schemas/{name}"}
+
+    def validate(self, instance, schema):
+        jsonschema.Draft4Validator(schema, resolver=self.resolver).validate(instance)
+
+    def check_response(self, method, path, status, content_type, body):
+        """Raises AssertionError when the response is not what the spec documents."""
+        template, operation = self.operation(method, path)
+        if status >= 400:
+            # Every error, documented route or not, has the error shape.
+            assert content_type.startswith("application/json"), (status, content_type)
+            error = json.loads(body)
+            self.validate(error, self.schema("Error"))
+            if error["error"]["code"] in PROTOCOL_ERRORS:
+                return  # documented once for every route (info.description)
+        if template is None or operation is None:
+            assert status in (404, 405), f"{method} {path} -> {status}: not in the spec"
+            return
+        responses = operation["responses"]
+        assert str(status) in responses, f"{method} {template}: status {status} is not documented"
+        response = responses[str(status)]
+        if "$ref" in response:
+            response = self.resolver.resolve(response["$ref"])[1]
+        content = response.get("content", {})
+        if "application/json" in content:
+            assert content_type.startswith("application/json"), content_type
+            self.validate(json.loads(body), content["application/json"]["schema"])
+        elif content:
+            media = next(iter(content))
+            assert content_type.startswith(media), (content_type, media)
+
+
+class Response:
+    def __init__(self, status, headers, body):
+        self.status = status
+        self.headers = headers
+        self.body = body
+
+    @property
+    def content_type(self):
+        return self.headers.get("content-type", "")
+
+    def json(self):
+        return json.loads(self.body)
+
+
+class Client:
+    """One keep-alive connection; every exchange is checked against the spec."""
+
+    def __init__(self, port, spec, timeout=60):
+        self.port = port
+        self.spec = spec
+        self.timeout = timeout
+        self.connection = http.client.HTTPConnection("127.0.0.1", port, timeout=timeout)
+
+    def close(self):
+        self.connection.close()
+
+    def request(self, method, path, body=None, raw=None, headers=None, check=True):
+        data = raw if raw is not None else (None if body is None else json.dumps(body))
+        if isinstance(data, str):
+            data = data.encode()
+        all_headers = {"Content-Type": "application/json"} if data is not None else {}
+        all_headers.update(headers or {})
+        for attempt in range(2):
+            try:
+                self.connection.request(method, path, body=data, headers=all_headers)
+                reply = self.connection.getresponse()
+                payload = reply.read()
+                break
+            except (http.client.RemoteDisconnected, ConnectionResetError, BrokenPipeError):
+                # A connection the server closed (413, shutdown): reconnect once.
+                self.connection.close()
+                self.connection = http.client.HTTPConnection("127.0.0.1", self.port,
+                                                             timeout=self.timeout)
+                if attempt:
+                    raise
+        response = Response(reply.status, {k.lower(): v for k, v in reply.getheaders()}, payload)
+        if reply.getheader("connection", "").lower() == "close":
+            self.connection.close()
+            self.connection = http.client.HTTPConnection("127.0.0.1", self.port,
+                                                         timeout=self.timeout)
+        if check:
+            self.spec.check_response(method, path.split("?")[0], response.status,
+                                     response.content_type, payload)
+        return response
+
+    def get(self, path, **kw):
+        return self.request("GET", path, **kw)
+
+    def post(self, path, body=None, **kw):
+        return self.request("POST", path, body=body, **kw)
+
+    def put(self, path, body=None, **kw):
+        return self.request("PUT", path, body=body, **kw)
+
+    def delete(self, path, **kw):
+        return self.request("DELETE", path, **kw)
+
+    # Conveniences used by many tests.
+    def state(self):
+        response = self.get("/v1/state")
+        assert response.status == 200
+        return response.json()
+
+    def pause(self):
+        assert self.post("/v1/sim/pause").status == 200
+
+    def step(self, steps):
+        response = self.post("/v1/sim/step", {"steps": steps})
+        assert response.status == 200, response.body
+        return response.json()
+
+    def reset(self):
+        assert self.post("/v1/sim/reset").status == 200
+
+
+class Server:
+    """A porthos-server process on a free port."""
+
+    def __init__(self, binary, scene="empty", rtf="1", extra=()):
+        self.binary = binary
+        self.args = [binary, "--port", "0", "--scene", scene, "--rtf", rtf, *extra]
+        self.process = subprocess.Popen(self.args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                        text=True)
+        self.first_line = self._read_line(timeout=30)
+        match = re.fullmatch(r"listening on http://127\.0\.0\.1:(\d+)", self.first_line)
+        if not match:
+            self.stop()
+            raise RuntimeError(f"unexpected first line {self.first_line!r}: {self.stderr_text()}")
+        self.port = int(match.group(1))
+
+    def _read_line(self, timeout):
+        ready, _, _ = select.select([self.process.stdout], [], [], timeout)
+        if not ready:
+            return ""
+        return self.process.stdout.readline().rstrip("\n")
+
+    def client(self, spec):
+        return Client(self.port, spec)
+
+    def stderr_text(self):
+        if self.process.poll() is None:
+            return ""
+        return self.process.stderr.read()
+
+    def stop(self, sig=signal.SIGTERM, timeout=15):
+        if self.process.poll() is None:
+            self.process.send_signal(sig)
+            try:
+                self.process.wait(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+                self.process.wait()
+                raise AssertionError("server did not shut down within %s s" % timeout)
+        return self.process.returncode
+
+
+def wait_until(predicate, timeout=10.0, interval=0.02):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(interval)
+    return predicate()
+
+
+def server_binary(config):
+    path = config.getoption("--server") or os.environ.get("PORTHOS_SERVER") or str(
+        REPO / "build" / "bin" / "porthos-server")
+    if not Path(path).exists():
+        raise RuntimeError(f"server binary {path} not found; build first or pass --server")
+    return path

@@ -1,0 +1,48 @@
+"""End-to-end: the shipped Python client and the curl examples against a real server."""
+
+import os
+import subprocess
+import sys
+
+from porthos_testing import REPO
+
+sys.path.insert(0, str(REPO / "clients"))
+from porthos_client import Porthos, PorthosError  # noqa: E402
+
+
+def test_python_client_drives_the_robot(server):
+    robot = Porthos(f"http://127.0.0.1:{server.port}")
+    robot.reset()
+    robot.drive(0.3, 0.0, duration=1.0)
+    state = robot.wait_until(lambda s: s["base"]["command"]["last_stop"] == "duration", timeout=10)
+    assert state["base"]["pose"]["x"] > 0.2
+    robot.arm({"elbow_pitch": 0.4})
+    robot.wait_until(lambda s: abs(s["joints"]["elbow_pitch"]["position"] - 0.4) < 0.02)
+    try:
+        robot.drive(10.0, 0.0)
+    except PorthosError as error:
+        assert error.status == 422 and error.code == "out_of_range"
+    else:
+        raise AssertionError("expected a 422")
+    robot.close()
+
+
+def test_python_client_command_line(server):
+    url = f"http://127.0.0.1:{server.port}"
+    script = str(REPO / "clients" / "porthos_client.py")
+    out = subprocess.run([sys.executable, script, "--url", url, "arm", "wrist_roll=0.3"],
+                         capture_output=True, text=True, timeout=30)
+    assert out.returncode == 0, out.stderr
+    assert '"wrist_roll": 0.3' in out.stdout
+    bad = subprocess.run([sys.executable, script, "--url", url, "gripper", "0.9"],
+                         capture_output=True, text=True, timeout=30)
+    assert bad.returncode == 1
+    assert "422 out_of_range" in bad.stderr
+
+
+def test_curl_examples_run_clean(server):
+    env = dict(os.environ, PORTHOS=f"http://127.0.0.1:{server.port}")
+    out = subprocess.run(["bash", str(REPO / "clients" / "curl_examples.sh")], env=env,
+                         capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "-> HTTP 422" in out.stdout
