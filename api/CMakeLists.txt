@@ -2,6 +2,8 @@
 add_library(porthos_api
   src/error.cpp
   src/json_input.cpp
+  src/perception_requests.cpp
+  src/query_input.cpp
   src/requests.cpp)
 target_include_directories(porthos_api PUBLIC include)
 target_link_libraries(porthos_api PUBLIC nlohmann_json::nlohmann_json)

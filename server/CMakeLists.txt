@@ -6,12 +6,23 @@ add_library(porthos_server
   control/odometry.cpp
   control/pid.cpp
   http/message.cpp
+  perception/octomap_integrator.cpp
+  perception/octomap_service.cpp
+  perception/png.cpp
+  perception/self_filter.cpp
+  perception/point_cloud.cpp
+  render/kinect_model.cpp
+  render/osmesa_context.cpp
+  render/render_service.cpp
+  render/renderer.cpp
   http/router.cpp
   http/server.cpp
   routes/command_routes.cpp
   routes/context.cpp
   routes/json_views.cpp
   routes/meta_routes.cpp
+  routes/octomap_routes.cpp
+  routes/render_routes.cpp
   routes/sim_routes.cpp
   routes/state_routes.cpp
   sim/command_checks.cpp
@@ -24,7 +35,8 @@ target_include_directories(porthos_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(porthos_server PUBLIC PORTHOS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(porthos_server PUBLIC
   porthos_api porthos_planning
-  mujoco::mujoco Boost::headers spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads)
+  mujoco::mujoco Boost::headers spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads
+  PkgConfig::OSMESA PNG::PNG octomap octomath)
 
 add_executable(porthos-server main.cpp)
 target_compile_definitions(porthos-server PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")

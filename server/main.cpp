@@ -14,6 +14,9 @@
 #include <spdlog/spdlog.h>
 
 #include "http/server.hpp"
+#include "perception/kinect_settings.hpp"
+#include "perception/octomap_service.hpp"
+#include "render/render_service.hpp"
 #include "routes/routes.hpp"
 #include "sim/command_checks.hpp"
 #include "sim/mujoco_ptr.hpp"
@@ -29,6 +32,8 @@ struct Options {
   std::string rtf = "1";
   std::string mjcf_dir = PORTHOS_MJCF_DIR;
   bool paused = false;
+  bool no_octomap = false;
+  double octomap_rate = 3.0;
   int http_threads = 2;
   std::string log_level = "info";
 };
@@ -63,6 +68,10 @@ int main(int argc, char** argv) {
   app.add_option("--mjcf-dir", options.mjcf_dir, "directory holding porthos.xml and scenes/")
       ->capture_default_str();
   app.add_flag("--paused", options.paused, "start with the simulation paused");
+  app.add_flag("--no-octomap", options.no_octomap, "do not integrate the Kinect into the OctoMap");
+  app.add_option("--octomap-rate", options.octomap_rate, "OctoMap frames per second")
+      ->check(CLI::Range(0.1, 30.0))
+      ->capture_default_str();
   app.add_option("--http-threads", options.http_threads, "HTTP I/O threads")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
@@ -88,12 +97,20 @@ int main(int argc, char** argv) {
   if (!scene->compiler_warnings.empty()) spdlog::warn("scene: {}", scene->compiler_warnings);
 
   porthos::sim::SimLoop sim(scene, {rtf, options.paused});
-  porthos::routes::Context context{sim};
+  porthos::render::RenderService render(scene);
+  porthos::perception::KinectSettings kinect;
+  porthos::perception::OctomapConfig octomap_config;
+  octomap_config.enabled = !options.no_octomap;
+  octomap_config.rate_hz = options.octomap_rate;
+  porthos::perception::OctomapService octomap(sim, render, kinect, octomap_config);
+  porthos::routes::Context context{sim, render, kinect, octomap};
   porthos::http::Router router;
   porthos::routes::add_meta_routes(router, context);
   porthos::routes::add_state_routes(router, context);
   porthos::routes::add_command_routes(router, context);
   porthos::routes::add_sim_routes(router, context);
+  porthos::routes::add_render_routes(router, context);
+  porthos::routes::add_octomap_routes(router, context);
 
   boost::asio::io_context io(options.http_threads);
   std::unique_ptr<porthos::http::HttpServer> server;
@@ -104,6 +121,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   sim.start();
+  octomap.start();
   server->start();
 
   boost::asio::signal_set signals(io, SIGINT, SIGTERM);
@@ -111,6 +129,8 @@ int main(int argc, char** argv) {
     if (ec) return;
     spdlog::info("signal {}: shutting down", signal);
     server->stop();
+    octomap.stop();
+    render.stop();
     sim.stop();
     io.stop();
   });
@@ -122,6 +142,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < options.http_threads; ++i) threads.emplace_back([&io] { io.run(); });
   io.run();
   for (auto& thread : threads) thread.join();
+  octomap.stop();
+  render.stop();
   sim.stop();
   spdlog::info("stopped");
   return 0;

@@ -7,10 +7,12 @@ add_executable(porthos_unit_tests
   unit/test_diff_drive.cpp
   unit/test_joint_setpoint.cpp
   unit/test_model.cpp
+  unit/test_perception.cpp
   unit/test_pid.cpp
   unit/test_router.cpp
   unit/test_sim_loop.cpp)
-target_compile_definitions(porthos_unit_tests PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
+target_compile_definitions(porthos_unit_tests PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}"
+                           PORTHOS_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 target_link_libraries(porthos_unit_tests PRIVATE porthos_server GTest::gtest_main)
 gtest_discover_tests(porthos_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 

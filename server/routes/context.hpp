@@ -5,12 +5,18 @@
 #include <string>
 
 #include "http/message.hpp"
+#include "perception/kinect_settings.hpp"
+#include "perception/octomap_service.hpp"
+#include "render/render_service.hpp"
 #include "sim/sim_loop.hpp"
 
 namespace porthos::routes {
 
 struct Context {
   sim::SimLoop& sim;
+  render::RenderService& render;
+  perception::KinectSettings& kinect;
+  perception::OctomapService& octomap;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 };
 

@@ -10,5 +10,7 @@ void add_meta_routes(http::Router& router, Context& context);     // health, ope
 void add_state_routes(http::Router& router, Context& context);    // state, control config
 void add_command_routes(http::Router& router, Context& context);  // base, arm, gripper
 void add_sim_routes(http::Router& router, Context& context);      // pause, resume, step, ...
+void add_render_routes(http::Router& router, Context& context);   // render, pointcloud, kinect
+void add_octomap_routes(http::Router& router, Context& context);  // octomap and its config
 
 }  // namespace porthos::routes

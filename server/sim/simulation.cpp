@@ -98,6 +98,7 @@ void Simulation::fill_snapshot(StateSnapshot& snapshot) {
   // Body poses of the post-step state (mj_step leaves them one step behind qpos).
   mj_kinematics(&model, &data);
 
+  snapshot.scene = scene_;
   snapshot.step = steps_;
   snapshot.sim_time = data.time;
   const mjtNum* base = data.qpos + robot.base_qpos_adr();

@@ -11,6 +11,7 @@
 
 #include "control/base_controller.hpp"
 #include "porthos/planning/diff_drive.hpp"
+#include "sim/scene.hpp"
 
 namespace porthos::sim {
 
@@ -23,6 +24,7 @@ struct JointSnapshot {
 };
 
 struct StateSnapshot {
+  ScenePtr scene;  // the model this state belongs to
   std::uint64_t step = 0;
   double sim_time = 0.0;
   double real_time_factor = 0.0;        // measured over the last second of wall time

@@ -1,0 +1,71 @@
+#include "porthos/api/query_input.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "porthos/api/error.hpp"
+
+namespace porthos::api {
+
+const std::string* QueryReader::find(const std::string& key) {
+  const auto it = query_.find(key);
+  if (it == query_.end()) return nullptr;
+  read_.insert(key);
+  return &it->second;
+}
+
+std::optional<std::string> QueryReader::string(const std::string& key) {
+  const auto* value = find(key);
+  return value ? std::optional<std::string>(*value) : std::nullopt;
+}
+
+std::optional<std::int64_t> QueryReader::integer(const std::string& key) {
+  const auto* value = find(key);
+  if (value == nullptr) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const long long parsed = std::strtoll(value->c_str(), &end, 10);
+  if (value->empty() || *end != '\0' || errno == ERANGE) {
+    throw bad_request("query parameter '" + key + "' must be an integer, got '" + *value + "'",
+                      "invalid_type");
+  }
+  return parsed;
+}
+
+double parse_query_number(const std::string& text, const std::string& name) {
+  char* end = nullptr;
+  const double parsed = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0') {
+    throw bad_request("query parameter '" + name + "' must be a number, got '" + text + "'",
+                      "invalid_type");
+  }
+  if (!std::isfinite(parsed)) {
+    throw bad_request("query parameter '" + name + "' must be finite", "invalid_number");
+  }
+  return parsed;
+}
+
+std::optional<double> QueryReader::number(const std::string& key) {
+  const auto* value = find(key);
+  if (value == nullptr) return std::nullopt;
+  return parse_query_number(*value, key);
+}
+
+std::optional<bool> QueryReader::boolean(const std::string& key) {
+  const auto* value = find(key);
+  if (value == nullptr) return std::nullopt;
+  if (*value == "true" || *value == "1") return true;
+  if (*value == "false" || *value == "0") return false;
+  throw bad_request("query parameter '" + key + "' must be true or false, got '" + *value + "'",
+                    "invalid_type");
+}
+
+void QueryReader::finish() const {
+  for (const auto& [key, value] : query_) {
+    if (read_.count(key) == 0) {
+      throw bad_request("unknown query parameter '" + key + "'", "unknown_parameter");
+    }
+  }
+}
+
+}  // namespace porthos::api

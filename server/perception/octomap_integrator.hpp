@@ -1,0 +1,35 @@
+#pragma once
+// Integration of one depth frame into an OctoMap with OctoMap's log-odds update and clamping.
+//
+// Equivalent to OcTree::insertPointCloud with discretize = true and lazy evaluation: every valid,
+// non-robot pixel's end point marks its voxel occupied; a ray from the sensor to the centre of
+// every distinct end-point voxel marks the voxels it crosses free (unless also hit). End points
+// beyond max_range only clear space up to max_range. Duplicate cells are removed with a dense
+// grid over the frame's bounding box instead of hash sets, which is most of the speed-up.
+
+#include <cstdint>
+#include <vector>
+
+#include <octomap/OcTree.h>
+
+#include "render/frame.hpp"
+
+namespace porthos::perception {
+
+struct IntegratorOptions {
+  double max_range = 4.0;  // m; beyond it a point only clears space
+};
+
+struct IntegrationResult {
+  std::size_t points = 0;          // valid pixels used
+  std::size_t self_filtered = 0;   // pixels dropped as the robot
+  std::size_t occupied_cells = 0;  // distinct voxels hit
+  std::size_t free_cells = 0;      // distinct voxels cleared
+  double milliseconds = 0.0;
+};
+
+IntegrationResult integrate_frame(octomap::OcTree& tree, const render::Frame& frame,
+                                  const std::vector<std::uint8_t>& self_mask,
+                                  const IntegratorOptions& options);
+
+}  // namespace porthos::perception

@@ -1,0 +1,332 @@
+// Rendering and perception on the real model: metric depth against known geometry, the Kinect
+// model, point clouds, self-filtering and OctoMap integration.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "perception/octomap_integrator.hpp"
+#include "perception/point_cloud.hpp"
+#include "perception/self_filter.hpp"
+#include "render/kinect_model.hpp"
+#include "render/renderer.hpp"
+#include "test_support.hpp"
+
+using namespace porthos;
+
+namespace {
+
+sim::ScenePtr depth_box_scene() {
+  return sim::load_scene(PORTHOS_TEST_SCENES "/depth_box.xml", PORTHOS_MJCF_DIR);
+}
+
+double& qpos_of(const sim::Scene& scene, sim::StateSnapshot& state, const char* joint) {
+  return state.qpos[scene.model->jnt_qposadr[mj_name2id(scene.model.get(), mjOBJ_JOINT, joint)]];
+}
+
+// A snapshot of `scene` at its home keyframe with the target box's face at x = face_x and the
+// arm lowered out of the Kinect's view.
+sim::StateSnapshot box_state(const sim::ScenePtr& scene, double face_x) {
+  sim::Simulation simulation(scene);
+  auto state = test::snapshot(simulation);
+  qpos_of(*scene, state, "target_x") = face_x;
+  qpos_of(*scene, state, "shoulder_base") = -1.2;
+  qpos_of(*scene, state, "shoulder_pitch") = 0.9;
+  qpos_of(*scene, state, "elbow_pitch") = 0.9;
+  return state;
+}
+
+render::RenderRequest camera(const sim::Scene& scene, const char* name, int w = 640, int h = 480) {
+  render::RenderRequest request;
+  request.view.camera_id = mj_name2id(scene.model.get(), mjOBJ_CAMERA, name);
+  request.width = w;
+  request.height = h;
+  return request;
+}
+
+}  // namespace
+
+class RendererTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene_ = depth_box_scene();
+    renderer_ = std::make_unique<render::Renderer>(scene_);
+  }
+  static void TearDownTestSuite() { renderer_.reset(); }
+  static sim::ScenePtr scene_;
+  static std::unique_ptr<render::Renderer> renderer_;
+};
+sim::ScenePtr RendererTest::scene_;
+std::unique_ptr<render::Renderer> RendererTest::renderer_;
+
+TEST_F(RendererTest, DepthOfAFacingWallIsItsDistanceAtEveryPixel) {
+  for (double face : {0.8, 1.5, 2.5, 3.5, 4.5}) {
+    const auto frame = renderer_->render(box_state(scene_, face), camera(*scene_, "level_cam"));
+    // Every pixel whose ray meets the face above the floor reads the face's distance (the face
+    // is perpendicular to the optical axis), and its point lies on the face's plane.
+    int checked = 0;
+    for (int v = 0; v < frame.height; ++v) {
+      const double slope = (v + 0.5 - frame.intrinsics.cy) / frame.intrinsics.fy;  // down
+      if (1.2 - slope * (face - 0.3) < 0.02) continue;  // this row meets the floor first
+      for (int u = 0; u < frame.width; ++u) {
+        const float z = frame.depth[static_cast<std::size_t>(v) * frame.width + u];
+        ASSERT_NEAR(z, face - 0.3, 0.01) << u << "," << v << " face at " << face;
+        const auto p = perception::camera_to_world(
+            frame.camera, perception::back_project(frame.intrinsics, u, v, z));
+        ASSERT_NEAR(p[0], face, 0.01);
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 100000) << face;
+  }
+}
+
+TEST_F(RendererTest, KinectDepthAndCloudAgreeWithAnInclinedView) {
+  // The Kinect looks 45 degrees down: its rays meet the face x = d at different depths.
+  for (double face : {0.9, 1.3}) {
+    const auto frame = renderer_->render(box_state(scene_, face), camera(*scene_, "kinect"));
+    const auto& k = frame.intrinsics;
+    int checked = 0;
+    for (int v = 0; v < frame.height; v += 5) {
+      for (int u = 0; u < frame.width; u += 5) {
+        // Where this pixel's ray meets the plane x = face.
+        const auto ray = perception::camera_to_world(frame.camera,
+                                                     perception::back_project(k, u, v, 1.0));
+        const double dx = ray[0] - frame.camera.position[0];
+        if (dx <= 1e-6) continue;
+        const double depth = (face - frame.camera.position[0]) / dx;
+        const double hit_z = frame.camera.position[2] + depth * (ray[2] - frame.camera.position[2]);
+        if (hit_z < 0.05) continue;  // the floor comes first
+        const float measured = frame.depth[static_cast<std::size_t>(v) * frame.width + u];
+        if (measured < 0.6) continue;  // the lowered arm, near the camera
+        ASSERT_NEAR(measured, depth, 0.01) << u << "," << v << " face " << face;
+        const auto p = perception::camera_to_world(frame.camera,
+                                                   perception::back_project(k, u, v, measured));
+        ASSERT_NEAR(p[0], face, 0.01);
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 500) << face;
+  }
+}
+
+TEST_F(RendererTest, KinectPoseAndOpticsMatchTheModel) {
+  const auto frame = renderer_->render(box_state(scene_, 2.0), camera(*scene_, "kinect"));
+  EXPECT_NEAR(frame.camera.position[0], 0.0681, 1e-3);
+  EXPECT_NEAR(frame.camera.position[1], -0.0100, 1e-3);
+  // vertical field of view 44 degrees at 480 rows
+  EXPECT_NEAR(frame.intrinsics.fy, 240.0 / std::tan(22.0 * M_PI / 180.0), 0.5);
+  // optical axis (third column) points ahead and 45 degrees down
+  EXPECT_NEAR(frame.camera.rotation[2], 0.705, 0.01);
+  EXPECT_NEAR(frame.camera.rotation[8], -0.709, 0.01);
+}
+
+TEST_F(RendererTest, RecoversFromALostContext) {
+  const auto state = box_state(scene_, 2.0);
+  const auto before = renderer_->render(state, camera(*scene_, "level_cam", 64, 48));
+  renderer_->lose_context();
+  const auto after = renderer_->render(state, camera(*scene_, "level_cam", 64, 48));
+  EXPECT_EQ(renderer_->context_rebuilds(), 1);
+  EXPECT_EQ(before.depth, after.depth);
+}
+
+TEST_F(RendererTest, RejectsSizesBeyondTheOffscreenBuffer) {
+  const auto state = box_state(scene_, 2.0);
+  EXPECT_THROW(renderer_->render(state, camera(*scene_, "kinect", renderer_->max_width() + 1, 10)),
+               std::invalid_argument);
+  EXPECT_THROW(renderer_->render(state, camera(*scene_, "kinect", 0, 10)), std::invalid_argument);
+}
+
+TEST(KinectModel, RangeLimitsQuantisationAndNoiseGrowingWithDistance) {
+  render::KinectModel model;
+  std::vector<float> near(20000, 0.3f), far(20000, 4.5f), one(20000, 1.0f), three(20000, 3.0f);
+  model.apply(near, 0);
+  model.apply(far, 0);
+  EXPECT_TRUE(std::all_of(near.begin(), near.end(), [](float z) { return z == 0.0f; }));
+  EXPECT_TRUE(std::all_of(far.begin(), far.end(), [](float z) { return z == 0.0f; }));
+  model.apply(one, 1);
+  model.apply(three, 1);
+  const auto stddev = [](const std::vector<float>& v, double truth) {
+    double sum = 0.0;
+    for (float z : v) sum += (z - truth) * (z - truth);
+    return std::sqrt(sum / v.size());
+  };
+  // sigma = 1.425e-3 z^2 plus the quantisation step (2.9e-3 z^2) / sqrt(12)
+  const double s1 = stddev(one, 1.0);
+  const double s3 = stddev(three, 3.0);
+  EXPECT_NEAR(s1, 1.425e-3 * std::hypot(1.0, 0.58), 0.5e-3);
+  EXPECT_NEAR(s3 / s1, 9.0, 1.5);
+}
+
+TEST(KinectModel, SeededNoiseIsReproducible) {
+  render::KinectModel model;
+  std::vector<float> a(1000, 2.0f), b(1000, 2.0f), c(1000, 2.0f);
+  model.apply(a, 7);
+  model.apply(b, 7);
+  model.apply(c, 8);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  model.noise = false;
+  std::vector<float> d(10, 2.0f);
+  model.apply(d, 0);
+  EXPECT_NEAR(d[0], 2.0, 2.0 * 2.0 * 2.9e-3);  // quantised only
+}
+
+TEST(PointCloud, PcdHeaderAndBinaryLayout) {
+  perception::PointCloud cloud;
+  cloud.points = {{1.0f, 2.0f, 3.0f}, {-1.0f, 0.5f, 0.25f}};
+  const auto pcd = perception::encode_pcd_binary(cloud);
+  const auto header_end = pcd.find("DATA binary\n") + 12;
+  EXPECT_NE(pcd.find("FIELDS x y z\n"), std::string::npos);
+  EXPECT_NE(pcd.find("POINTS 2\n"), std::string::npos);
+  ASSERT_EQ(pcd.size(), header_end + 24);
+  float y = 0.0f;
+  std::memcpy(&y, pcd.data() + header_end + 16, 4);
+  EXPECT_EQ(y, 0.5f);
+}
+
+// --- OctoMap integration in table_can ------------------------------------------------------
+
+namespace {
+
+struct TableCan {
+  sim::ScenePtr scene = test::scene("table_can");
+  sim::Simulation simulation{scene};
+  render::Renderer renderer{scene};
+
+  void move_arm(std::map<std::string, double> positions, double seconds) {
+    api::ArmJointsRequest request;
+    request.positions = std::move(positions);
+    simulation.apply(request);
+    test::run(simulation, seconds);
+  }
+
+  // Renders a Kinect frame (noise on) and returns it with the robot's posed shapes.
+  std::pair<render::Frame, std::vector<perception::RobotShape>> sense(std::uint64_t index) {
+    const auto state = test::snapshot(simulation);
+    render::RenderRequest request;
+    request.view.camera_id = scene->robot.kinect_camera();
+    request.rgb = false;
+    auto frame = renderer.render(state, request);
+    render::KinectModel{}.apply(frame.depth, index);
+    auto shapes = perception::robot_shapes(*scene->model, renderer.pose(state), scene->robot);
+    return {std::move(frame), std::move(shapes)};
+  }
+};
+
+bool occupied(const octomap::OcTree& tree, double x, double y, double z) {
+  const auto* node = tree.search(x, y, z);
+  return node != nullptr && tree.isNodeOccupied(node);
+}
+
+bool known_free(const octomap::OcTree& tree, double x, double y, double z) {
+  const auto* node = tree.search(x, y, z);
+  return node != nullptr && !tree.isNodeOccupied(node);
+}
+
+// Occupied voxels whose centre lies inside the robot's (unpadded) geometry.
+int voxels_on_robot(const octomap::OcTree& tree, const std::vector<perception::RobotShape>& robot) {
+  int count = 0;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const std::array<double, 3> c{it.getX(), it.getY(), it.getZ()};
+    for (const auto& shape : robot) {
+      if (perception::inside_padded(shape, c, 0.0)) {
+        ++count;
+        break;
+      }
+    }
+  }
+  return count;
+}
+
+}  // namespace
+
+TEST(Octomap, TableTopAndCanAreOccupiedAtTheRightCells) {
+  TableCan world;
+  // Move the arm out of the Kinect's view of the can.
+  world.move_arm({{"shoulder_base", -1.2}, {"shoulder_pitch", 0.9}, {"elbow_pitch", 0.9}}, 3.0);
+  octomap::OcTree tree(0.03);
+  for (std::uint64_t i = 0; i < 3; ++i) {
+    const auto [frame, robot] = world.sense(i);
+    const auto result = perception::integrate_frame(
+        tree, frame, perception::self_mask(frame, robot, 0.03), {4.0});
+    EXPECT_GT(result.occupied_cells, 1000u);
+  }
+  // The table top (0.38 m) in view, ahead and to both sides of the can.
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
+           {0.62, 0.0}, {0.7, 0.25}, {0.7, -0.25}, {0.9, 0.1}}) {
+    EXPECT_TRUE(occupied(tree, x, y, 0.375)) << x << "," << y;
+  }
+  // The can: its face toward the camera (x = 0.45) at several heights.
+  for (double z : {0.41, 0.44, 0.47}) EXPECT_TRUE(occupied(tree, 0.455, 0.0, z)) << z;
+  // Space above the table and in front of the can was seen free.
+  EXPECT_TRUE(known_free(tree, 0.7, 0.0, 0.55));
+  EXPECT_TRUE(known_free(tree, 0.6, 0.2, 0.50));
+  // Nothing where there is nothing: above the can.
+  EXPECT_FALSE(occupied(tree, 0.48, 0.0, 0.56));
+}
+
+TEST(Octomap, SelfFilterKeepsTheMovingArmOutOfTheMap) {
+  for (const double padding : {0.03, -1.0}) {  // -1: filter off, to show the check can fail
+    TableCan world;
+    octomap::OcTree tree(0.03);
+    int worst = 0;
+    const std::vector<std::map<std::string, double>> poses = {
+        {{"shoulder_base", 0.0}, {"shoulder_pitch", 0.7}, {"elbow_pitch", 0.8}},
+        {{"shoulder_base", 0.4}, {"shoulder_pitch", 0.9}, {"elbow_pitch", 0.6}},
+        {{"shoulder_base", -0.5}, {"shoulder_pitch", 1.0}, {"elbow_pitch", 0.3}}};
+    std::uint64_t index = 0;
+    for (const auto& pose : poses) {
+      api::ArmJointsRequest request;
+      request.positions = pose;
+      world.simulation.apply(request);
+      for (int k = 0; k < 4; ++k) {  // integrate while the arm is moving there
+        test::run(world.simulation, 0.25);
+        const auto [frame, robot] = world.sense(index++);
+        const auto mask = padding >= 0 ? perception::self_mask(frame, robot, padding)
+                                       : std::vector<std::uint8_t>{};
+        perception::integrate_frame(tree, frame, mask, {4.0});
+        worst = std::max(worst, voxels_on_robot(tree, robot));
+      }
+    }
+    if (padding >= 0) {
+      EXPECT_EQ(worst, 0);
+    } else {
+      EXPECT_GT(worst, 10);
+    }
+  }
+}
+
+TEST(Octomap, IntegrationMatchesOctomapsOwnInsertion) {
+  TableCan world;
+  world.move_arm({{"shoulder_base", -1.2}, {"shoulder_pitch", 0.9}, {"elbow_pitch", 0.9}}, 2.0);
+  const auto [frame, robot] = world.sense(0);
+  const auto mask = perception::self_mask(frame, robot, 0.03);
+  octomap::OcTree ours(0.03);
+  perception::integrate_frame(ours, frame, mask, {4.0});
+
+  octomap::Pointcloud cloud;
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * frame.width + u;
+      if (!(frame.depth[i] > 0.0f) || mask[i]) continue;
+      const auto p = perception::camera_to_world(
+          frame.camera, perception::back_project(frame.intrinsics, u, v, frame.depth[i]));
+      cloud.push_back(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
+    }
+  }
+  octomap::OcTree reference(0.03);
+  const auto& c = frame.camera.position;
+  reference.insertPointCloud(cloud, octomap::point3d(c[0], c[1], c[2]), 4.0, true, true);
+  reference.updateInnerOccupancy();
+
+  EXPECT_EQ(ours.getNumLeafNodes(), reference.getNumLeafNodes());
+  int differing = 0;
+  for (auto it = reference.begin_leafs(); it != reference.end_leafs(); ++it) {
+    const auto* node = ours.search(it.getKey());
+    if (node == nullptr || node->getLogOdds() != it->getLogOdds()) ++differing;
+  }
+  EXPECT_EQ(differing, 0);
+}
