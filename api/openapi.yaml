@@ -25,6 +25,7 @@ tags:
   - name: state
   - name: commands
   - name: simulation
+  - name: perception
 
 paths:
   /openapi.yaml:
@@ -283,6 +284,195 @@ paths:
         '400': {$ref: '#/components/responses/BadRequest'}
         '422': {$ref: '#/components/responses/Unprocessable'}
 
+  /v1/render:
+    get:
+      tags: [perception]
+      summary: Render a camera image (PNG), off-screen.
+      description: |
+        `kind=rgb` gives an 8-bit RGB PNG; `kind=depth` a 16-bit grayscale PNG in millimetres
+        along the optical axis (Kinect convention, 0 = no reading). The `kinect` camera's depth
+        follows the Kinect model of `/v1/kinect/config` (range 0.5-4 m, noise and disparity
+        quantisation) unless `realism=false`. The free `overview` camera orbits `lookat`
+        (default: near the robot) at `distance`, `azimuth` and `elevation` (degrees).
+        Headers: `X-Sim-Time`, `X-Sim-Step` (the state rendered), `X-Render-Ms`, and for depth
+        `X-Depth-Units: mm`.
+      operationId: getRender
+      parameters:
+        - {name: camera, in: query, schema: {type: string, default: kinect}, description: 'kinect, overview or a model camera'}
+        - {name: kind, in: query, schema: {type: string, enum: [rgb, depth], default: rgb}}
+        - {name: width, in: query, schema: {type: integer, minimum: 1, maximum: 1280, default: 640}}
+        - {name: height, in: query, schema: {type: integer, minimum: 1, maximum: 960, default: 480}}
+        - {name: lookat, in: query, schema: {type: string, example: '0.5,0,0.4'}, description: 'x,y,z (overview)'}
+        - {name: distance, in: query, schema: {type: number, default: 3.0}}
+        - {name: azimuth, in: query, schema: {type: number, default: 135}}
+        - {name: elevation, in: query, schema: {type: number, default: -25}}
+        - {name: realism, in: query, schema: {type: boolean}, description: Kinect depth model on or off}
+      responses:
+        '200':
+          description: The image.
+          content:
+            image/png:
+              schema: {type: string, format: binary}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '429': {$ref: '#/components/responses/Busy'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+
+  /v1/pointcloud:
+    get:
+      tags: [perception]
+      summary: A camera's depth as a point cloud, binary PCD (PCL's format).
+      description: |
+        One point per valid depth pixel, every `stride`-th pixel in both directions, in the world
+        frame or the camera's optical frame (x right, y down, z forward). `rgb=true` adds PCL's
+        packed `rgb` field. The PCD VIEWPOINT is the sensor's pose in the cloud's frame.
+        Header `X-Points` gives the point count.
+      operationId: getPointCloud
+      parameters:
+        - {name: camera, in: query, schema: {type: string, default: kinect}}
+        - {name: frame, in: query, schema: {type: string, enum: [world, camera], default: world}}
+        - {name: stride, in: query, schema: {type: integer, minimum: 1, maximum: 64, default: 1}}
+        - {name: rgb, in: query, schema: {type: boolean, default: false}}
+        - {name: width, in: query, schema: {type: integer, minimum: 1, maximum: 1280, default: 640}}
+        - {name: height, in: query, schema: {type: integer, minimum: 1, maximum: 960, default: 480}}
+        - {name: realism, in: query, schema: {type: boolean}}
+      responses:
+        '200':
+          description: The cloud.
+          content:
+            application/x-pcd:
+              schema: {type: string, format: binary}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '429': {$ref: '#/components/responses/Busy'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+
+  /v1/kinect/config:
+    get:
+      tags: [perception]
+      summary: The Kinect depth model.
+      operationId: getKinectConfig
+      responses:
+        '200':
+          description: Current model.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/KinectConfig'}
+    put:
+      tags: [perception]
+      summary: Change the Kinect depth model (fields not given stay).
+      operationId: putKinectConfig
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/KinectConfigRequest'}
+      responses:
+        '200':
+          description: The model now in force.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/KinectConfig'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+  /v1/octomap:
+    get:
+      tags: [perception]
+      summary: The current OctoMap, as OctoMap's binary `.bt` (default) or full `.ot` file.
+      description: Readable by octovis and the octomap tools. Header `X-Octomap-Version`.
+      operationId: getOctomap
+      parameters:
+        - {name: format, in: query, schema: {type: string, enum: [bt, ot], default: bt}}
+      responses:
+        '200':
+          description: The tree.
+          content:
+            application/octet-stream:
+              schema: {type: string, format: binary}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+  /v1/octomap/stats:
+    get:
+      tags: [perception]
+      summary: Size and integration figures of the OctoMap.
+      operationId: getOctomapStats
+      responses:
+        '200':
+          description: Stats.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/OctomapStats'}
+
+  /v1/octomap/reset:
+    post:
+      tags: [perception]
+      summary: Empty the OctoMap.
+      operationId: postOctomapReset
+      requestBody:
+        required: false
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/EmptyObject'}
+      responses:
+        '200':
+          description: Emptied; the stats after it.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/OctomapStats'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+
+  /v1/octomap/integrate:
+    post:
+      tags: [perception]
+      summary: Integrate one Kinect frame of the current state now (whatever the rate).
+      operationId: postOctomapIntegrate
+      requestBody:
+        required: false
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/EmptyObject'}
+      responses:
+        '200':
+          description: Integrated; the stats after it.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/OctomapStats'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+
+  /v1/octomap/config:
+    get:
+      tags: [perception]
+      summary: OctoMap integration settings.
+      operationId: getOctomapConfig
+      responses:
+        '200':
+          description: Current settings.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/OctomapConfig'}
+    put:
+      tags: [perception]
+      summary: Change OctoMap integration settings (fields not given stay; a new resolution empties the map).
+      operationId: putOctomapConfig
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/OctomapConfigRequest'}
+      responses:
+        '200':
+          description: The settings now in force.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/OctomapConfig'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+
 components:
   responses:
     BadRequest:
@@ -312,6 +502,16 @@ components:
           schema: {$ref: '#/components/schemas/Error'}
     Unprocessable:
       description: Well-formed but outside limits or naming something unknown.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    Busy:
+      description: A bounded queue is full; retry later.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    Unavailable:
+      description: The service needed cannot run now (rendering failed, shutting down).
       content:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
@@ -655,3 +855,77 @@ components:
       required: [rtf]
       properties:
         rtf: {$ref: '#/components/schemas/Rate'}
+
+    KinectConfig:
+      type: object
+      additionalProperties: false
+      required: [realism, noise, min_range, max_range, seed]
+      properties:
+        realism: {type: boolean, description: range limits, quantisation and noise}
+        noise: {type: boolean}
+        min_range: {type: number}
+        max_range: {type: number}
+        seed: {type: integer, minimum: 0}
+    KinectConfigRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        realism: {type: boolean}
+        noise: {type: boolean}
+        min_range: {type: number, minimum: 0}
+        max_range: {type: number, exclusiveMinimum: true, minimum: 0}
+        seed: {type: integer, minimum: 0}
+
+    OctomapConfig:
+      type: object
+      additionalProperties: false
+      required: [enabled, rate_hz, resolution, prob_hit, prob_miss, clamping_min, clamping_max,
+                 max_range, self_filter_padding]
+      properties:
+        enabled: {type: boolean}
+        rate_hz: {type: number}
+        resolution: {type: number}
+        prob_hit: {type: number}
+        prob_miss: {type: number}
+        clamping_min: {type: number}
+        clamping_max: {type: number}
+        max_range: {type: number}
+        self_filter_padding: {type: number}
+    OctomapConfigRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        enabled: {type: boolean}
+        rate_hz: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 30}
+        resolution: {type: number, minimum: 0.005, maximum: 1}
+        prob_hit: {type: number, exclusiveMinimum: true, minimum: 0.5, exclusiveMaximum: true, maximum: 1}
+        prob_miss: {type: number, exclusiveMinimum: true, minimum: 0, exclusiveMaximum: true, maximum: 0.5}
+        clamping_min: {type: number, exclusiveMinimum: true, minimum: 0, exclusiveMaximum: true, maximum: 1}
+        clamping_max: {type: number, exclusiveMinimum: true, minimum: 0, exclusiveMaximum: true, maximum: 1}
+        max_range: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 20}
+        self_filter_padding: {type: number, minimum: 0, maximum: 0.2}
+    OctomapStats:
+      type: object
+      additionalProperties: false
+      required: [resolution, leaf_count, occupied_count, memory_bytes, frames_integrated, version,
+                 last_frame_sim_time, last_integration_ms, mean_integration_ms, last_frame, config]
+      properties:
+        resolution: {type: number}
+        leaf_count: {type: integer}
+        occupied_count: {type: integer}
+        memory_bytes: {type: integer}
+        frames_integrated: {type: integer}
+        version: {type: integer}
+        last_frame_sim_time: {type: number, description: -1 before the first frame}
+        last_integration_ms: {type: number}
+        mean_integration_ms: {type: number}
+        last_frame:
+          type: object
+          additionalProperties: false
+          required: [points, self_filtered, occupied_cells, free_cells]
+          properties:
+            points: {type: integer}
+            self_filtered: {type: integer}
+            occupied_cells: {type: integer}
+            free_cells: {type: integer}
+        config: {$ref: '#/components/schemas/OctomapConfig'}

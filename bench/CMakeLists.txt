@@ -6,3 +6,7 @@ target_link_libraries(porthos-bench-sim PRIVATE porthos_server)
 add_executable(porthos-bench-http bench_http.cpp)
 target_link_libraries(porthos-bench-http PRIVATE Boost::headers nlohmann_json::nlohmann_json
                       Threads::Threads)
+
+add_executable(porthos-bench-perception bench_perception.cpp)
+target_compile_definitions(porthos-bench-perception PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
+target_link_libraries(porthos-bench-perception PRIVATE porthos_server)

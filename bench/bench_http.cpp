@@ -1,6 +1,7 @@
 // HTTP load: N keep-alive clients poll a route as fast as they can for T seconds against a running
 // porthos-server. Prints latency percentiles, throughput, and the simulation's real-time factor
 // over the run (from sim_time, and the server's own measurement sampled during the run).
+// With 0 clients it only watches the real-time factor.
 //
 //   porthos-bench-http PORT [clients=16] [seconds=10] [path=/v1/state]
 

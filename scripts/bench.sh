@@ -3,14 +3,36 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh >/dev/null
-echo "== simulation loop"
+
+# Starts a server (extra args), waits for its port; sets $port and $server.
+start_server() {
+  log=$(mktemp)
+  build/bin/porthos-server --port 0 "$@" >"$log" 2>/dev/null &
+  server=$!
+  for _ in $(seq 100); do grep -q listening "$log" && break; sleep 0.1; done
+  port=$(sed -n 's/.*:\([0-9]*\)$/\1/p' "$log")
+  rm -f "$log"
+}
+trap 'kill ${server:-} 2>/dev/null || true' EXIT
+
+echo "== simulation loop (issue 2)"
 build/bin/porthos-bench-sim empty 3
-echo "== /v1/state under load (server at rtf 1)"
-log=$(mktemp)
-build/bin/porthos-server --port 0 >"$log" 2>/dev/null &
-server=$!
-trap 'kill $server 2>/dev/null || true; rm -f "$log"' EXIT
-for _ in $(seq 50); do grep -q listening "$log" && break; sleep 0.1; done
-port=$(sed -n 's/.*:\([0-9]*\)$/\1/p' "$log")
+
+echo "== /v1/state under load, server at rtf 1 (issue 2)"
+start_server --no-octomap
 build/bin/porthos-bench-http "$port" 16 10 /v1/state
 build/bin/porthos-bench-http "$port" 1 5 /v1/state
+kill $server; wait $server 2>/dev/null || true
+
+echo "== perception in the render thread (issue 3)"
+build/bin/porthos-bench-perception
+
+echo "== perception through the server: table_can, OctoMap at its default rate (issue 3)"
+start_server --scene table_can
+curl -s -X POST "localhost:$port/v1/arm/joints" \
+  -d '{"positions":{"shoulder_base":-1.2,"shoulder_pitch":0.9,"elbow_pitch":0.9}}' >/dev/null
+build/bin/porthos-bench-http "$port" 0 20
+curl -s "localhost:$port/v1/octomap/stats"; echo
+build/bin/porthos-bench-http "$port" 1 10 "/v1/render?kind=depth&width=320&height=240"
+build/bin/porthos-bench-http "$port" 4 10 "/v1/render?kind=depth&width=320&height=240"
+build/bin/porthos-bench-http "$port" 4 10 "/v1/render?kind=rgb&width=640&height=480"

@@ -41,3 +41,7 @@ target_link_libraries(porthos_server PUBLIC
 add_executable(porthos-server main.cpp)
 target_compile_definitions(porthos-server PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
 target_link_libraries(porthos-server PRIVATE porthos_server CLI11::CLI11)
+
+add_executable(porthos-snapshot snapshot_main.cpp)
+target_compile_definitions(porthos-snapshot PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
+target_link_libraries(porthos-snapshot PRIVATE porthos_server CLI11::CLI11)

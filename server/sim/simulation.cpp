@@ -1,5 +1,7 @@
 #include "sim/simulation.hpp"
 
+#include <cmath>
+
 #include <spdlog/spdlog.h>
 
 namespace porthos::sim {
@@ -32,6 +34,28 @@ void Simulation::reset(const std::optional<std::string>& keyframe) {
   mj_forward(&model, data_.get());
   seen_bad_qacc_ = data_->warning[mjWARN_BADQACC].number;
   steps_ = 0;
+  restart_controllers();
+}
+
+void Simulation::teleport(const std::optional<planning::Pose2D>& base,
+                          const std::map<std::string, double>& joints) {
+  const mjModel& model = *scene_->model;
+  mjData& data = *data_;
+  const auto& robot = scene_->robot;
+  if (base) {
+    mjtNum* q = data.qpos + robot.base_qpos_adr();
+    q[0] = base->x;
+    q[1] = base->y;
+    q[3] = std::cos(base->theta / 2.0);
+    q[4] = 0.0;
+    q[5] = 0.0;
+    q[6] = std::sin(base->theta / 2.0);
+  }
+  for (const auto& [name, value] : joints) {
+    if (const auto* joint = robot.find_joint(name)) data.qpos[joint->qpos_adr] = value;
+  }
+  mju_zero(data.qvel, model.nv);
+  mj_forward(&model, &data);
   restart_controllers();
 }
 

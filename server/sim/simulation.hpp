@@ -7,6 +7,7 @@
 // Given the same scene and the same calls, it produces bit-identical states.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -35,6 +36,11 @@ class Simulation {
   // To `keyframe` ("home" by default when the scene has one, else the model's qpos0). Controllers
   // restart with it: setpoints at the new positions, integrators cleared, base stopped.
   void reset(const std::optional<std::string>& keyframe = std::nullopt);
+
+  // Places the robot instantly (no dynamics): the base at `base` (on the floor) and the named
+  // joints at their values; velocities zeroed and controllers restarted to hold the new pose.
+  void teleport(const std::optional<planning::Pose2D>& base,
+                const std::map<std::string, double>& joints);
 
   // Commands, already checked against the limits (sim/command_checks.hpp).
   void apply(const api::BaseVelocityRequest& request);

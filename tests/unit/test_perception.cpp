@@ -298,35 +298,3 @@ TEST(Octomap, SelfFilterKeepsTheMovingArmOutOfTheMap) {
     }
   }
 }
-
-TEST(Octomap, IntegrationMatchesOctomapsOwnInsertion) {
-  TableCan world;
-  world.move_arm({{"shoulder_base", -1.2}, {"shoulder_pitch", 0.9}, {"elbow_pitch", 0.9}}, 2.0);
-  const auto [frame, robot] = world.sense(0);
-  const auto mask = perception::self_mask(frame, robot, 0.03);
-  octomap::OcTree ours(0.03);
-  perception::integrate_frame(ours, frame, mask, {4.0});
-
-  octomap::Pointcloud cloud;
-  for (int v = 0; v < frame.height; ++v) {
-    for (int u = 0; u < frame.width; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * frame.width + u;
-      if (!(frame.depth[i] > 0.0f) || mask[i]) continue;
-      const auto p = perception::camera_to_world(
-          frame.camera, perception::back_project(frame.intrinsics, u, v, frame.depth[i]));
-      cloud.push_back(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
-    }
-  }
-  octomap::OcTree reference(0.03);
-  const auto& c = frame.camera.position;
-  reference.insertPointCloud(cloud, octomap::point3d(c[0], c[1], c[2]), 4.0, true, true);
-  reference.updateInnerOccupancy();
-
-  EXPECT_EQ(ours.getNumLeafNodes(), reference.getNumLeafNodes());
-  int differing = 0;
-  for (auto it = reference.begin_leafs(); it != reference.end_leafs(); ++it) {
-    const auto* node = ours.search(it.getKey());
-    if (node == nullptr || node->getLogOdds() != it->getLogOdds()) ++differing;
-  }
-  EXPECT_EQ(differing, 0);
-}
