@@ -231,6 +231,12 @@
   <!-- Per-joint velocity limits (rad/s, m/s) from the data sheet; MuJoCo has no such attribute, so
        the controllers and the planners read them from here. shoulder_yaw uses the URDF's 3.74. -->
   <custom>
+    <!-- Planning groups and the end effector (MoveIt's group "arm", end-effector link link7). -->
+    <text name="group/arm"
+          data="shoulder_base shoulder_pitch shoulder_yaw elbow_pitch wrist_roll wrist_yaw wrist_pitch"/>
+    <text name="group/gripper" data="claw_right claw_left"/>
+    <text name="group/wheels" data="front_left_wheel front_right_wheel rear_left_wheel rear_right_wheel"/>
+    <text name="end_effector" data="link7"/>
     <numeric name="velocity_limit/shoulder_base" data="7.48"/>
     <numeric name="velocity_limit/shoulder_pitch" data="6.16"/>
     <numeric name="velocity_limit/shoulder_yaw" data="3.74"/>

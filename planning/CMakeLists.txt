@@ -1,6 +1,17 @@
 # porthos_planning: robot model, collision world, planners, IK, time parameterisation.
 # No HTTP and no server dependency: unit-testable alone.
 add_library(porthos_planning
-  src/diff_drive.cpp)
+  src/acm.cpp
+  src/arm_planner.cpp
+  src/collision_checker.cpp
+  src/diff_drive.cpp
+  src/ik.cpp
+  src/kinematics.cpp
+  src/ompl_support.cpp
+  src/planners.cpp
+  src/robot_model.cpp
+  src/robot_model_mujoco.cpp
+  src/trajectory.cpp)
 target_include_directories(porthos_planning PUBLIC include)
-target_link_libraries(porthos_planning PUBLIC Eigen3::Eigen)
+target_link_libraries(porthos_planning PUBLIC Eigen3::Eigen mujoco::mujoco fcl octomap octomath
+                      porthos_ompl)

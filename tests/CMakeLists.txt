@@ -8,6 +8,7 @@ add_executable(porthos_unit_tests
   unit/test_joint_setpoint.cpp
   unit/test_model.cpp
   unit/test_perception.cpp
+  unit/test_planning.cpp
   unit/test_pid.cpp
   unit/test_router.cpp
   unit/test_sim_loop.cpp)

@@ -1,0 +1,103 @@
+#pragma once
+// Planning arm motions: a joint or gripper-pose goal, OMPL's geometric planners over the group's
+// joint space with FCL collision checking, optional orientation path constraint, then path
+// simplification and time parameterisation.
+//
+// Two phases, so a bad request fails before any planning time is spent:
+//   prepare_arm_plan() validates (planner, limits, start and goal collisions, IK reachability)
+//   and throws PlanRequestError; solve_arm_plan() plans and returns the result.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "porthos/planning/collision_checker.hpp"
+#include "porthos/planning/planners.hpp"
+#include "porthos/planning/planning_scene.hpp"
+#include "porthos/planning/trajectory.hpp"
+
+namespace porthos::planning {
+
+class PlanRequestError : public std::runtime_error {
+ public:
+  PlanRequestError(std::string code, const std::string& message)
+      : std::runtime_error(message), code_(std::move(code)) {}
+  const std::string& code() const { return code_; }
+
+ private:
+  std::string code_;
+};
+
+struct JointGoal {
+  std::vector<double> positions;  // in the group's joint order
+};
+
+struct PoseGoal {
+  Isometry target;                    // the end effector's pose in the robot's root frame
+  double position_tolerance = 1e-3;   // m
+  double orientation_tolerance = 0.01;  // rad
+  bool orientation = true;
+};
+
+// Keep the end effector's orientation within `tolerance` (rad, about each axis of the target
+// frame) of `orientation` (root frame) along the whole path.
+struct OrientationConstraint {
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d tolerance = Eigen::Vector3d::Constant(0.1);
+};
+
+struct ArmPlanRequest {
+  std::string group = "arm";
+  std::variant<JointGoal, PoseGoal> goal;
+  std::string planner = "RRTConnect";
+  PlannerParams params;
+  double timeout = 5.0;                    // s of planning
+  std::optional<std::uint64_t> seed;       // reproducible runs
+  CollisionOptions collision;              // sources and padding (moving joints are the group's)
+  std::optional<OrientationConstraint> path_constraint;
+  double velocity_scale = 1.0;
+  double acceleration_scale = 1.0;
+  double simplify_timeout = 0.5;           // s
+  double resolution = 0.004;               // motion checking step, fraction of the space extent
+  int goal_samples = 4;                    // IK solutions offered to the planner for a pose goal
+};
+
+struct ArmPlanResult {
+  bool success = false;
+  std::string error;
+  std::string planner;
+  double planning_time = 0.0;   // s
+  double simplify_time = 0.0;   // s
+  std::size_t states_sampled = 0;
+  std::size_t validity_checks = 0;
+  std::vector<int> variables;                 // the group's variables
+  std::vector<std::string> joint_names;
+  std::vector<std::vector<double>> path;      // waypoints, group order
+  Trajectory trajectory;
+  double path_length = 0.0;                   // joint space (rad)
+  double ee_path_length = 0.0;                // m, the end effector's origin
+  bool valid = false;                         // the timed path re-checked against collisions
+  double max_orientation_deviation = 0.0;     // rad, when path constrained
+};
+
+struct ArmPlanProblem;  // opaque: the validated problem
+using ArmPlanProblemPtr = std::shared_ptr<const ArmPlanProblem>;
+
+ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanRequest& request);
+
+// `cancelled` is polled while planning; returning true stops the planner.
+ArmPlanResult solve_arm_plan(const ArmPlanProblemPtr& problem,
+                             const std::function<bool()>& cancelled = {});
+
+// Convenience: both phases.
+ArmPlanResult plan_arm(const PlanningScenePtr& scene, const ArmPlanRequest& request,
+                       const std::function<bool()>& cancelled = {});
+
+}  // namespace porthos::planning

@@ -1,0 +1,65 @@
+#pragma once
+// Collision checking of robot configurations with FCL: self-collision (minus the allowed pairs),
+// the robot against the known objects and the OctoMap (as an fcl::OcTree), objects the robot holds
+// included. Broad-phase: a dynamic AABB tree over the world, AABB pre-tests for self pairs.
+//
+// Thread ownership: a CollisionChecker holds FCL objects whose transforms change with every
+// query; each thread builds its own from a shared, immutable PlanningScene.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "porthos/planning/planning_scene.hpp"
+
+namespace porthos::planning {
+
+struct CollisionOptions {
+  bool objects = true;     // check the known objects
+  bool octomap = true;     // check the OctoMap
+  bool self = true;        // check self-collision
+  double padding = 0.0;    // m added around the robot's shapes (not around attached objects)
+  // Only links moved by these variables (and what they hold) are checked against the world and
+  // each other; empty: every link.
+  std::vector<int> moving_variables;
+};
+
+struct Contact {
+  std::string first;    // "link7", "object:can", "octomap", "attached:cup"
+  std::string second;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world
+  double depth = 0.0;
+};
+
+struct Clearance {
+  double distance = 0.0;  // m; negative or 0 when in collision
+  std::string first;
+  std::string second;
+};
+
+class CollisionChecker {
+ public:
+  CollisionChecker(PlanningScenePtr scene, CollisionOptions options);
+  ~CollisionChecker();
+  CollisionChecker(const CollisionChecker&) = delete;
+  CollisionChecker& operator=(const CollisionChecker&) = delete;
+
+  // True when configuration q (a full RobotModel vector) collides with nothing checked.
+  bool valid(const JointVector& q);
+  // The contacts of q (up to max_contacts), empty when valid.
+  std::vector<Contact> contacts(const JointVector& q, int max_contacts = 16);
+  // The smallest distance between a checked robot part and anything it is checked against.
+  Clearance clearance(const JointVector& q);
+
+  const PlanningScene& scene() const;
+  std::size_t checks() const;  // number of valid() calls so far
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace porthos::planning

@@ -1,0 +1,26 @@
+#pragma once
+// OMPL's geometric planners by name, with their parameters passed through as strings.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/SpaceInformation.h>
+
+namespace porthos::planning {
+
+using PlannerParams = std::map<std::string, std::string>;
+
+// The geometric planners that apply to a joint space (single-threaded, no extra inputs).
+const std::vector<std::string>& geometric_planner_names();
+
+// Throws std::invalid_argument for an unknown name, an unknown parameter or a refused value.
+ompl::base::PlannerPtr make_geometric_planner(const std::string& name,
+                                              const ompl::base::SpaceInformationPtr& si,
+                                              const PlannerParams& params = {});
+
+// The parameters a planner accepts, with their current (default) values.
+PlannerParams planner_parameters(const ompl::base::PlannerPtr& planner);
+
+}  // namespace porthos::planning

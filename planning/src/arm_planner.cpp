@@ -1,0 +1,359 @@
+#include "porthos/planning/arm_planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include <ompl/base/ConstrainedSpaceInformation.h>
+#include <ompl/base/Constraint.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include "porthos/planning/ik.hpp"
+#include "porthos/planning/ompl_support.hpp"
+
+namespace porthos::planning {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+struct ArmPlanProblem {
+  PlanningScenePtr scene;
+  ArmPlanRequest request;
+  std::vector<int> variables;
+  JointVector start;               // full vector
+  std::vector<JointVector> goals;  // full vectors
+};
+
+namespace {
+
+constexpr double kLimitSlack = 0.02;  // rad: measured joints may sit a little past a limit
+constexpr double kMaxTimeout = 300.0;
+constexpr double kBlendRadius = 0.15;  // rad, joint-space distance of a corner blend
+
+std::string describe(const std::vector<Contact>& contacts) {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < contacts.size() && i < 4; ++i) {
+    out << (i ? ", " : "") << contacts[i].first << " / " << contacts[i].second;
+  }
+  return out.str();
+}
+
+CollisionOptions collision_options(const ArmPlanRequest& request, const std::vector<int>& vars) {
+  CollisionOptions options = request.collision;
+  options.moving_variables = vars;
+  return options;
+}
+
+// The end effector's orientation error against the constraint, in the target's axes.
+Eigen::Vector3d orientation_deviation(const RobotModel& robot, const Isometry& base,
+                                      const JointVector& q, const OrientationConstraint& c) {
+  const Eigen::Matrix3d actual = (base * link_pose(robot, q, robot.end_effector())).linear();
+  const Eigen::Matrix3d target = c.orientation.toRotationMatrix();
+  return target.transpose() * rotation_error(actual, target);
+}
+
+bool satisfies(const Eigen::Vector3d& deviation, const OrientationConstraint& c) {
+  return (deviation.array().abs() <= c.tolerance.array() + 1e-9).all();
+}
+
+// OMPL constraint: the orientation error, zero on the manifold; satisfied within the smallest
+// per-axis tolerance (a ball inside the tolerance box).
+class OrientationManifold : public ob::Constraint {
+ public:
+  OrientationManifold(const ArmPlanProblem& problem, const OrientationConstraint& c)
+      : ob::Constraint(static_cast<unsigned>(problem.variables.size()), 3, c.tolerance.minCoeff()),
+        problem_(problem), constraint_(c) {}
+
+  void function(const Eigen::Ref<const Eigen::VectorXd>& x,
+                Eigen::Ref<Eigen::VectorXd> out) const override {
+    JointVector q = problem_.start;
+    for (std::size_t k = 0; k < problem_.variables.size(); ++k) q[problem_.variables[k]] = x[k];
+    out = orientation_deviation(*problem_.scene->robot, problem_.scene->base_pose, q, constraint_);
+  }
+
+ private:
+  const ArmPlanProblem& problem_;
+  OrientationConstraint constraint_;
+};
+
+std::vector<double> group_values(const JointVector& q, const std::vector<int>& vars) {
+  std::vector<double> out;
+  for (int v : vars) out.push_back(q[v]);
+  return out;
+}
+
+JointVector full_vector(const JointVector& base, const std::vector<int>& vars, const double* x) {
+  JointVector q = base;
+  for (std::size_t k = 0; k < vars.size(); ++k) q[vars[k]] = x[k];
+  return q;
+}
+
+}  // namespace
+
+ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanRequest& request) {
+  auto problem = std::make_shared<ArmPlanProblem>();
+  problem->scene = scene;
+  problem->request = request;
+  const auto& robot = *scene->robot;
+  if (!robot.groups().count(request.group)) {
+    throw PlanRequestError("unknown_group", "unknown group '" + request.group + "'");
+  }
+  problem->variables = robot.group(request.group);
+  const auto& vars = problem->variables;
+  if (!(request.timeout > 0.0 && request.timeout <= kMaxTimeout)) {
+    throw PlanRequestError("out_of_range", "timeout must be in (0, 300] s");
+  }
+  if (!(request.velocity_scale > 0.0 && request.velocity_scale <= 1.0) ||
+      !(request.acceleration_scale > 0.0 && request.acceleration_scale <= 1.0)) {
+    throw PlanRequestError("out_of_range", "velocity and acceleration scales must be in (0, 1]");
+  }
+  {  // the planner and its parameters, on a throw-away space
+    auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(vars.size()));
+    ob::RealVectorBounds bounds(static_cast<unsigned>(vars.size()));
+    bounds.setLow(-1);
+    bounds.setHigh(1);
+    space->setBounds(bounds);
+    try {
+      make_geometric_planner(request.planner, std::make_shared<ob::SpaceInformation>(space),
+                             request.params);
+    } catch (const std::invalid_argument& error) {
+      const bool unknown = std::string(error.what()).starts_with("unknown planner");
+      throw PlanRequestError(unknown ? "unknown_planner" : "invalid_parameter", error.what());
+    }
+  }
+
+  // Start: the current state, nudged into the limits when it sits just past one.
+  problem->start = scene->current;
+  for (int v : vars) {
+    const auto& variable = robot.variables()[v];
+    double& value = problem->start[v];
+    if (value < variable.limits.lower - kLimitSlack || value > variable.limits.upper + kLimitSlack) {
+      throw PlanRequestError("start_out_of_limits", "start: joint '" + variable.name +
+                                                        "' is outside its limits");
+    }
+    value = std::clamp(value, variable.limits.lower, variable.limits.upper);
+  }
+  CollisionChecker checker(scene, collision_options(request, vars));
+  if (!checker.valid(problem->start)) {
+    throw PlanRequestError("start_in_collision",
+                           "the start state is in collision: " + describe(checker.contacts(problem->start)));
+  }
+  const auto& constraint = request.path_constraint;
+  if (constraint &&
+      !satisfies(orientation_deviation(robot, scene->base_pose, problem->start, *constraint),
+                 *constraint)) {
+    throw PlanRequestError("start_violates_constraint",
+                           "the start state's gripper orientation is outside the path constraint");
+  }
+
+  if (const auto* joints = std::get_if<JointGoal>(&request.goal)) {
+    if (joints->positions.size() != vars.size()) {
+      throw PlanRequestError("invalid_goal", "the joint goal needs one value per group joint");
+    }
+    JointVector goal = problem->start;
+    for (std::size_t k = 0; k < vars.size(); ++k) {
+      const auto& variable = robot.variables()[vars[k]];
+      const double value = joints->positions[k];
+      if (!std::isfinite(value) || value < variable.limits.lower || value > variable.limits.upper) {
+        throw PlanRequestError("out_of_range", "goal: joint '" + variable.name +
+                                                   "' is outside its limits");
+      }
+      goal[vars[k]] = value;
+    }
+    if (!checker.valid(goal)) {
+      throw PlanRequestError("goal_in_collision",
+                             "the goal state is in collision: " + describe(checker.contacts(goal)));
+    }
+    if (constraint &&
+        !satisfies(orientation_deviation(robot, scene->base_pose, goal, *constraint), *constraint)) {
+      throw PlanRequestError("goal_violates_constraint",
+                             "the goal's gripper orientation is outside the path constraint");
+    }
+    problem->goals.push_back(goal);
+  } else {
+    const auto& pose = std::get<PoseGoal>(request.goal);
+    IkRequest ik;
+    ik.target = pose.target;
+    ik.position_tolerance = pose.position_tolerance;
+    ik.orientation_tolerance = pose.orientation_tolerance;
+    ik.orientation = pose.orientation;
+    ik.max_solutions = std::max(1, request.goal_samples);
+    ik.timeout = 0.3;
+    ik.seed = request.seed.value_or(1);
+    ik.accept = [&](const JointVector& q) {
+      if (constraint &&
+          !satisfies(orientation_deviation(robot, scene->base_pose, q, *constraint), *constraint)) {
+        return false;
+      }
+      return checker.valid(q);
+    };
+    auto solved = solve_ik(robot, vars, problem->start, ik);
+    if (solved.solutions.empty()) {
+      if (solved.rejected > 0) {
+        throw PlanRequestError("goal_in_collision",
+                               "the goal pose is reachable only in collision" +
+                                   std::string(constraint ? " or outside the path constraint" : ""));
+      }
+      std::ostringstream message;
+      message << "the goal pose is unreachable (closest: " << solved.position_error * 1000
+              << " mm, " << solved.orientation_error << " rad off after " << solved.attempts
+              << " IK attempts)";
+      throw PlanRequestError("goal_unreachable", message.str());
+    }
+    problem->goals = std::move(solved.solutions);
+  }
+  return problem;
+}
+
+ArmPlanResult solve_arm_plan(const ArmPlanProblemPtr& problem,
+                             const std::function<bool()>& cancelled) {
+  const auto& scene = *problem->scene;
+  const auto& robot = *scene.robot;
+  const auto& request = problem->request;
+  const auto& vars = problem->variables;
+  const unsigned dim = static_cast<unsigned>(vars.size());
+
+  ArmPlanResult result;
+  result.planner = request.planner;
+  result.variables = vars;
+  for (int v : vars) result.joint_names.push_back(robot.variables()[v].name);
+
+  OmplRun run(request.seed);
+  auto joint_space = std::make_shared<ob::RealVectorStateSpace>(dim);
+  ob::RealVectorBounds bounds(dim);
+  for (unsigned k = 0; k < dim; ++k) {
+    bounds.setLow(k, robot.variables()[vars[k]].limits.lower);
+    bounds.setHigh(k, robot.variables()[vars[k]].limits.upper);
+  }
+  joint_space->setBounds(bounds);
+
+  std::shared_ptr<ob::ProjectedStateSpace> manifold;
+  ob::SpaceInformationPtr si;
+  if (request.path_constraint) {
+    auto constraint = std::make_shared<OrientationManifold>(*problem, *request.path_constraint);
+    manifold = std::make_shared<ob::ProjectedStateSpace>(joint_space, constraint);
+    si = std::make_shared<ob::ConstrainedSpaceInformation>(manifold);
+  } else {
+    si = std::make_shared<ob::SpaceInformation>(joint_space);
+  }
+  // The joint values of a state of either space.
+  const auto values = [&](const ob::State* state) -> const double* {
+    if (manifold) return state->as<ob::ConstrainedStateSpace::StateType>()->data();
+    return state->as<ob::RealVectorStateSpace::StateType>()->values;
+  };
+  const auto set_values = [&](ob::State* state, const JointVector& q) {
+    for (unsigned k = 0; k < dim; ++k) {
+      if (manifold) {
+        (*state->as<ob::ConstrainedStateSpace::StateType>())[k] = q[vars[k]];
+      } else {
+        state->as<ob::RealVectorStateSpace::StateType>()->values[k] = q[vars[k]];
+      }
+    }
+  };
+
+  auto checker = std::make_shared<CollisionChecker>(problem->scene,
+                                                    collision_options(request, vars));
+  si->setStateValidityChecker([&](const ob::State* state) {
+    return si->satisfiesBounds(state) &&
+           checker->valid(full_vector(problem->start, vars, values(state)));
+  });
+  si->setStateValidityCheckingResolution(request.resolution);
+  og::SimpleSetup setup(si);
+  ob::ScopedState<> start(si->getStateSpace());
+  set_values(start.get(), problem->start);
+  setup.setStartState(start);
+  auto goals = std::make_shared<ob::GoalStates>(si);
+  for (const auto& goal : problem->goals) {
+    ob::ScopedState<> state(si->getStateSpace());
+    set_values(state.get(), goal);
+    goals->addState(state);
+  }
+  setup.setGoal(goals);
+  setup.setPlanner(make_geometric_planner(request.planner, si, request.params));
+
+  const auto stop = ob::plannerOrTerminationCondition(
+      ob::timedPlannerTerminationCondition(request.timeout),
+      ob::PlannerTerminationCondition([&] { return cancelled && cancelled(); }));
+  const ob::PlannerStatus status = setup.solve(stop);
+  result.planning_time = setup.getLastPlanComputationTime();
+  ob::PlannerData data(si);
+  setup.getPlannerData(data);
+  result.states_sampled = data.numVertices();
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    result.validity_checks = checker->checks();
+    result.error = cancelled && cancelled() ? "canceled"
+                   : status == ob::PlannerStatus::APPROXIMATE_SOLUTION
+                       ? "only an approximate solution was found within the timeout"
+                       : "no solution found within the timeout (" + status.asString() + ")";
+    return result;
+  }
+
+  og::PathGeometric& path = setup.getSolutionPath();
+  const auto simplify_start = std::chrono::steady_clock::now();
+  og::PathSimplifier simplifier(si, goals);
+  simplifier.simplify(path, ob::timedPlannerTerminationCondition(request.simplify_timeout));
+  if (manifold) path.interpolate();  // keep the timed path on the constraint manifold
+  result.simplify_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - simplify_start).count();
+
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    const double* x = values(path.getState(i));
+    result.path.emplace_back(x, x + dim);
+  }
+  // The planner's own motion check between two group vectors.
+  ob::ScopedState<> from(si->getStateSpace());
+  ob::ScopedState<> to(si->getStateSpace());
+  const auto valid_motion = [&](const std::vector<double>& a, const std::vector<double>& b) {
+    set_values(from.get(), full_vector(problem->start, vars, a.data()));
+    set_values(to.get(), full_vector(problem->start, vars, b.data()));
+    return si->checkMotion(from.get(), to.get());
+  };
+  // Round the corners (checked like any motion) so the arm need not stop at each waypoint. A
+  // constrained path is already dense along its manifold.
+  if (!manifold) result.path = round_corners(result.path, kBlendRadius, valid_motion);
+  result.path_length = path_length(result.path);
+
+  TimingLimits limits;
+  for (int v : vars) {
+    limits.velocity.push_back(robot.variables()[v].limits.velocity * request.velocity_scale);
+    limits.acceleration.push_back(robot.variables()[v].limits.acceleration *
+                                  request.acceleration_scale);
+  }
+  result.trajectory = time_parameterize(result.path, limits);
+
+  // Re-check the final path with the planner's own motion checks.
+  result.valid = true;
+  for (std::size_t i = 1; i < result.path.size() && result.valid; ++i) {
+    result.valid = valid_motion(result.path[i - 1], result.path[i]);
+  }
+  Eigen::Vector3d previous = Eigen::Vector3d::Zero();
+  const auto timed = result.trajectory.positions;
+  for (std::size_t i = 0; i < timed.size(); ++i) {
+    const JointVector q = full_vector(problem->start, vars, timed[i].data());
+    const Eigen::Vector3d ee = link_pose(robot, q, robot.end_effector()).translation();
+    if (i > 0) result.ee_path_length += (ee - previous).norm();
+    previous = ee;
+    if (request.path_constraint) {
+      const auto deviation =
+          orientation_deviation(robot, scene.base_pose, q, *request.path_constraint);
+      result.max_orientation_deviation =
+          std::max(result.max_orientation_deviation, deviation.cwiseAbs().maxCoeff());
+    }
+  }
+  result.validity_checks = checker->checks();
+  result.success = result.valid;
+  if (!result.valid) result.error = "the post-processed path failed its final collision check";
+  return result;
+}
+
+ArmPlanResult plan_arm(const PlanningScenePtr& scene, const ArmPlanRequest& request,
+                       const std::function<bool()>& cancelled) {
+  return solve_arm_plan(prepare_arm_plan(scene, request), cancelled);
+}
+
+}  // namespace porthos::planning

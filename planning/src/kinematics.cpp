@@ -1,0 +1,80 @@
+#include "porthos/planning/kinematics.hpp"
+
+#include <Eigen/Geometry>
+
+namespace porthos::planning {
+
+namespace {
+
+Isometry joint_motion(const Link& link, double value) {
+  Isometry motion = Isometry::Identity();
+  switch (link.joint_type) {
+    case JointType::revolute:
+    case JointType::continuous:
+      motion.linear() = Eigen::AngleAxisd(value, link.axis).toRotationMatrix();
+      break;
+    case JointType::prismatic:
+      motion.translation() = link.axis * value;
+      break;
+    case JointType::fixed:
+      break;
+  }
+  return motion;
+}
+
+}  // namespace
+
+std::vector<Isometry> forward_kinematics(const RobotModel& model, const JointVector& q) {
+  const auto& links = model.links();
+  std::vector<Isometry> poses(links.size());
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const auto& link = links[i];
+    const Isometry parent = link.parent >= 0 ? poses[link.parent] : Isometry::Identity();
+    poses[i] = parent * link.origin;
+    if (link.variable >= 0) poses[i] = poses[i] * joint_motion(link, q[link.variable]);
+  }
+  return poses;
+}
+
+Isometry link_pose(const RobotModel& model, const JointVector& q, int link) {
+  // Walk from the link up to the root, then compose downwards.
+  std::vector<int> chain;
+  for (int i = link; i >= 0; i = model.links()[i].parent) chain.push_back(i);
+  Isometry pose = Isometry::Identity();
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    const auto& l = model.links()[*it];
+    pose = pose * l.origin;
+    if (l.variable >= 0) pose = pose * joint_motion(l, q[l.variable]);
+  }
+  return pose;
+}
+
+Eigen::MatrixXd jacobian(const RobotModel& model, const JointVector& q, int link,
+                         const std::vector<int>& variables) {
+  const auto poses = forward_kinematics(model, q);
+  const Eigen::Vector3d point = poses[link].translation();
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(6, static_cast<Eigen::Index>(variables.size()));
+  // A variable moves `link` only when its link is on the chain from the root.
+  for (int i = link; i >= 0; i = model.links()[i].parent) {
+    const auto& l = model.links()[i];
+    if (l.variable < 0) continue;
+    const auto column = std::find(variables.begin(), variables.end(), l.variable);
+    if (column == variables.end()) continue;
+    const Eigen::Index c = column - variables.begin();
+    const Eigen::Vector3d axis = poses[i].linear() * l.axis;
+    if (l.joint_type == JointType::prismatic) {
+      j.block<3, 1>(0, c) = axis;
+    } else {
+      j.block<3, 1>(0, c) = axis.cross(point - poses[i].translation());
+      j.block<3, 1>(3, c) = axis;
+    }
+  }
+  return j;
+}
+
+Eigen::Vector3d rotation_error(const Eigen::Matrix3d& actual, const Eigen::Matrix3d& target) {
+  const Eigen::AngleAxisd delta(target * actual.transpose());
+  return delta.angle() * delta.axis();
+}
+
+}  // namespace porthos::planning

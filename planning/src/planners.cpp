@@ -1,0 +1,127 @@
+#include "porthos/planning/planners.hpp"
+
+#include <functional>
+#include <stdexcept>
+
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/est/ProjEST.h>
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/pdst/PDST.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/prm/SPARS.h>
+#include <ompl/geometric/planners/prm/SPARStwo.h>
+#include <ompl/geometric/planners/rlrt/BiRLRT.h>
+#include <ompl/geometric/planners/rlrt/RLRT.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
+
+namespace porthos::planning {
+
+namespace og = ompl::geometric;
+namespace ob = ompl::base;
+
+namespace {
+
+using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
+
+template <class P>
+Factory make() {
+  return [](const ob::SpaceInformationPtr& si) { return std::make_shared<P>(si); };
+}
+
+const std::vector<std::pair<std::string, Factory>>& registry() {
+  static const std::vector<std::pair<std::string, Factory>> planners = {
+      {"RRTConnect", make<og::RRTConnect>()},   {"RRT", make<og::RRT>()},
+      {"PRM", make<og::PRM>()},                 {"KPIECE1", make<og::KPIECE1>()},
+      {"EST", make<og::EST>()},                 {"BiEST", make<og::BiEST>()},
+      {"ProjEST", make<og::ProjEST>()},         {"BKPIECE1", make<og::BKPIECE1>()},
+      {"LBKPIECE1", make<og::LBKPIECE1>()},     {"SBL", make<og::SBL>()},
+      {"STRIDE", make<og::STRIDE>()},           {"LazyRRT", make<og::LazyRRT>()},
+      {"BiTRRT", make<og::BiTRRT>()},           {"TRRT", make<og::TRRT>()},
+      {"LBTRRT", make<og::LBTRRT>()},           {"LazyLBTRRT", make<og::LazyLBTRRT>()},
+      {"RRTstar", make<og::RRTstar>()},         {"InformedRRTstar", make<og::InformedRRTstar>()},
+      {"RRTsharp", make<og::RRTsharp>()},
+      {"RRTXstatic", make<og::RRTXstatic>()},   {"PRMstar", make<og::PRMstar>()},
+      {"LazyPRM", make<og::LazyPRM>()},         {"LazyPRMstar", make<og::LazyPRMstar>()},
+      {"SPARS", make<og::SPARS>()},             {"SPARStwo", make<og::SPARStwo>()},
+      {"FMT", make<og::FMT>()},                 {"BFMT", make<og::BFMT>()},
+      // OMPL 1.5 renames (with a warning) the k-nearest BIT* variants made under these names.
+      {"BITstar", [](const ob::SpaceInformationPtr& si) {
+         return std::make_shared<og::BITstar>(si, "kBITstar");
+       }},
+      {"ABITstar", [](const ob::SpaceInformationPtr& si) {
+         return std::make_shared<og::ABITstar>(si, "kABITstar");
+       }},
+      {"AITstar", make<og::AITstar>()},         {"PDST", make<og::PDST>()},
+      {"RLRT", make<og::RLRT>()},
+      {"BiRLRT", make<og::BiRLRT>()},
+  };
+  return planners;
+}
+
+}  // namespace
+
+const std::vector<std::string>& geometric_planner_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& [name, factory] : registry()) out.push_back(name);
+    return out;
+  }();
+  return names;
+}
+
+ob::PlannerPtr make_geometric_planner(const std::string& name, const ob::SpaceInformationPtr& si,
+                                      const PlannerParams& params) {
+  for (const auto& [known, factory] : registry()) {
+    if (known != name) continue;
+    auto planner = factory(si);
+    for (const auto& [key, value] : params) {
+      if (!planner->params().hasParam(key)) {
+        throw std::invalid_argument("planner " + name + " has no parameter '" + key + "'");
+      }
+      bool accepted = false;
+      try {
+        accepted = planner->params().setParam(key, value);
+      } catch (const std::exception&) {  // OMPL throws on values it cannot parse
+        accepted = false;
+      }
+      if (!accepted) {
+        throw std::invalid_argument("planner " + name + " refused " + key + " = '" + value + "'");
+      }
+    }
+    return planner;
+  }
+  throw std::invalid_argument("unknown planner '" + name + "'");
+}
+
+PlannerParams planner_parameters(const ob::PlannerPtr& planner) {
+  PlannerParams out;
+  std::map<std::string, std::string> values;
+  planner->params().getParams(values);
+  for (const auto& [key, value] : values) out[key] = value;
+  return out;
+}
+
+}  // namespace porthos::planning

@@ -1,0 +1,367 @@
+// The planning library on the real robot model: kinematics against MuJoCo, the ACM, IK,
+// collision checking against primitives and an OctoMap, time parameterisation, every planner.
+
+#include <gtest/gtest.h>
+
+#include <octomap/OcTree.h>
+
+#include <cmath>
+#include <random>
+
+#include "porthos/planning/arm_planner.hpp"
+#include "porthos/planning/ik.hpp"
+#include "porthos/planning/kinematics.hpp"
+#include "porthos/planning/planners.hpp"
+#include "porthos/planning/robot_model_mujoco.hpp"
+#include "porthos/planning/trajectory.hpp"
+#include "test_support.hpp"
+
+using namespace porthos;
+using namespace porthos::planning;
+
+namespace {
+
+std::shared_ptr<const RobotModel> robot_model() {
+  static const auto model = std::make_shared<const RobotModel>(
+      robot_model_from_mujoco(*test::scene()->model));
+  return model;
+}
+
+std::shared_ptr<const AllowedCollisionMatrix> acm() {
+  static const auto matrix =
+      std::make_shared<const AllowedCollisionMatrix>(compute_acm(*robot_model()));
+  return matrix;
+}
+
+Isometry translation(double x, double y, double z) {
+  Isometry t = Isometry::Identity();
+  t.translation() = Eigen::Vector3d(x, y, z);
+  return t;
+}
+
+WorldObject box_object(const std::string& name, Eigen::Vector3d centre, Eigen::Vector3d half) {
+  WorldObject object{name, translation(centre.x(), centre.y(), centre.z()), {}};
+  Shape shape;
+  shape.type = Shape::Type::box;
+  shape.size = half;
+  object.shapes.push_back(shape);
+  return object;
+}
+
+// table_can's table and can as known objects.
+PlanningScenePtr table_scene(JointVector current = {}) {
+  auto scene = std::make_shared<PlanningScene>();
+  scene->robot = robot_model();
+  scene->acm = acm();
+  scene->current = current.empty() ? robot_model()->default_positions() : current;
+  scene->objects.push_back(box_object("table", {0.7, 0, 0.19}, {0.375, 1.0, 0.19}));
+  WorldObject can{"can", translation(0.48, 0, 0.44), {}};
+  Shape cylinder;
+  cylinder.type = Shape::Type::cylinder;
+  cylinder.size = {0.03, 0.06, 0};
+  can.shapes.push_back(cylinder);
+  scene->objects.push_back(can);
+  return scene;
+}
+
+JointVector random_arm(std::mt19937& rng) {
+  const auto& robot = *robot_model();
+  JointVector q = robot.default_positions();
+  for (int v : robot.group("arm")) {
+    const auto& l = robot.variables()[v].limits;
+    q[v] = std::uniform_real_distribution<double>(l.lower, l.upper)(rng);
+  }
+  return q;
+}
+
+// The thesis benchmark's gripper orientation: fingers forward, opening vertically.
+Isometry thesis_pose(double x, double y, double z) {
+  Isometry t = translation(x, y, z);
+  t.linear() = Eigen::Quaterniond(-0.5, -0.5, -0.5, 0.5).toRotationMatrix();  // w x y z
+  return t;
+}
+
+}  // namespace
+
+TEST(Planning, RobotModelFromMujoco) {
+  const auto& robot = *robot_model();
+  EXPECT_EQ(robot.links().front().name, "base_link");
+  EXPECT_EQ(robot.links()[robot.end_effector()].name, "link7");
+  ASSERT_EQ(robot.group("arm").size(), 7u);
+  EXPECT_EQ(robot.variables()[robot.group("arm")[0]].name, "shoulder_base");
+  EXPECT_EQ(robot.group("gripper").size(), 2u);
+  const auto& pitch = robot.variables()[robot.variable_index("shoulder_pitch")].limits;
+  EXPECT_DOUBLE_EQ(pitch.upper, 1.4835);
+  EXPECT_DOUBLE_EQ(pitch.velocity, 6.16);
+  EXPECT_DOUBLE_EQ(pitch.effort, 5.88);
+  EXPECT_FALSE(robot.variables()[robot.variable_index("front_left_wheel")].limits.bounded);
+  EXPECT_EQ(robot.links()[robot.link_index("link1")].shapes.size(), 3u);
+}
+
+TEST(Planning, ForwardKinematicsMatchesMujoco) {
+  const auto scene = test::scene();
+  const mjModel& m = *scene->model;
+  auto data = sim::make_data(m);
+  const auto& robot = *robot_model();
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 50; ++trial) {
+    JointVector q = random_arm(rng);
+    q[robot.variable_index("claw_right")] = 0.01;
+    mj_resetData(&m, data.get());
+    for (std::size_t v = 0; v < q.size(); ++v) {
+      const int joint = mj_name2id(&m, mjOBJ_JOINT, robot.variables()[v].name.c_str());
+      data->qpos[m.jnt_qposadr[joint]] = q[v];
+    }
+    mj_kinematics(&m, data.get());
+    const auto poses = forward_kinematics(robot, q);
+    const int base = mj_name2id(&m, mjOBJ_BODY, "base_link");
+    Isometry world_base = Isometry::Identity();
+    world_base.translation() = Eigen::Vector3d(data->xpos + 3 * base);
+    for (std::size_t l = 0; l < robot.links().size(); ++l) {
+      const int body = mj_name2id(&m, mjOBJ_BODY, robot.links()[l].name.c_str());
+      const Eigen::Vector3d mj(data->xpos + 3 * body);
+      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(data->xmat + 9 * body);
+      const Isometry ours = world_base * poses[l];
+      ASSERT_LT((ours.translation() - mj).norm(), 1e-9) << robot.links()[l].name;
+      ASSERT_LT((ours.linear() - rot).norm(), 1e-9) << robot.links()[l].name;
+    }
+  }
+}
+
+TEST(Planning, JacobianMatchesFiniteDifferences) {
+  const auto& robot = *robot_model();
+  std::mt19937 rng(5);
+  const auto& arm = robot.group("arm");
+  for (int trial = 0; trial < 10; ++trial) {
+    const JointVector q = random_arm(rng);
+    const auto j = jacobian(robot, q, robot.end_effector(), arm);
+    const Isometry p0 = link_pose(robot, q, robot.end_effector());
+    for (std::size_t k = 0; k < arm.size(); ++k) {
+      JointVector dq = q;
+      dq[arm[k]] += 1e-6;
+      const Isometry p1 = link_pose(robot, dq, robot.end_effector());
+      const Eigen::Vector3d linear = (p1.translation() - p0.translation()) / 1e-6;
+      const Eigen::Vector3d angular = rotation_error(p0.linear(), p1.linear()) / 1e-6;
+      EXPECT_LT((linear - j.block<3, 1>(0, k)).norm(), 1e-5);
+      EXPECT_LT((angular - j.block<3, 1>(3, k)).norm(), 1e-5);
+    }
+  }
+}
+
+TEST(Planning, AllowedCollisionMatrixFollowsTheSetupAssistantRules) {
+  const auto& robot = *robot_model();
+  const auto& matrix = *acm();
+  const auto idx = [&](const char* name) { return robot.link_index(name); };
+  using Reason = AllowedCollisionMatrix::Reason;
+  EXPECT_EQ(matrix.reason(idx("link3"), idx("link4")), Reason::adjacent);
+  EXPECT_EQ(matrix.reason(idx("link7"), idx("claw1")), Reason::adjacent);
+  // Parts of the base never move relative to each other.
+  EXPECT_EQ(matrix.reason(idx("suporte"), idx("kinect_link")), Reason::never);
+  // The gripper can reach the tower and the wheels: those pairs stay checked.
+  EXPECT_FALSE(matrix.allowed(idx("link7"), idx("suporte")));
+  EXPECT_FALSE(matrix.allowed(idx("claw1"), idx("front_left_wheel_link")));
+  EXPECT_GT(matrix.count(Reason::never), 50u);
+}
+
+TEST(Planning, CollisionsAgainstPrimitives) {
+  const auto scene = table_scene();
+  CollisionOptions options;
+  options.moving_variables = robot_model()->group("arm");
+  CollisionChecker checker(scene, options);
+  const auto& robot = *robot_model();
+  EXPECT_TRUE(checker.valid(scene->current));  // standing up, clear of the table
+  JointVector down = scene->current;
+  down[robot.variable_index("shoulder_pitch")] = 1.2;  // arm bent forward and down into the table
+  down[robot.variable_index("elbow_pitch")] = 1.2;
+  EXPECT_FALSE(checker.valid(down));
+  const auto contacts = checker.contacts(down);
+  ASSERT_FALSE(contacts.empty());
+  EXPECT_TRUE(std::any_of(contacts.begin(), contacts.end(),
+                          [](const Contact& c) { return c.second == "object:table"; }));
+  const auto clear = checker.clearance(scene->current);
+  EXPECT_GT(clear.distance, 0.0);
+  EXPECT_LT(checker.clearance(down).distance, 1e-9);
+  // Self-collision: the gripper folded back into the tower.
+  JointVector back = scene->current;
+  back[robot.variable_index("shoulder_pitch")] = -1.4;
+  back[robot.variable_index("elbow_pitch")] = -1.2;
+  CollisionOptions self_only = options;
+  self_only.objects = false;
+  CollisionChecker self_checker(scene, self_only);
+  EXPECT_FALSE(self_checker.valid(back));
+}
+
+TEST(Planning, CollisionsAgainstAnOctomap) {
+  auto octree = std::make_shared<octomap::OcTree>(0.03);
+  for (double x = 0.35; x <= 1.0; x += 0.015) {  // a table top of voxels at z = 0.37
+    for (double y = -0.5; y <= 0.5; y += 0.015) octree->updateNode(x, y, 0.37, true);
+  }
+  octree->updateInnerOccupancy();
+  auto scene = std::make_shared<PlanningScene>();
+  scene->robot = robot_model();
+  scene->acm = acm();
+  scene->current = robot_model()->default_positions();
+  scene->octree = octree;
+  CollisionOptions options;
+  options.moving_variables = robot_model()->group("arm");
+  options.self = false;  // the world only
+  CollisionChecker checker(scene, options);
+  EXPECT_TRUE(checker.valid(scene->current));
+  JointVector down = scene->current;
+  down[robot_model()->variable_index("shoulder_pitch")] = 1.2;
+  down[robot_model()->variable_index("elbow_pitch")] = 1.2;
+  EXPECT_FALSE(checker.valid(down));
+  const auto contacts = checker.contacts(down);
+  ASSERT_FALSE(contacts.empty());
+  EXPECT_EQ(contacts.front().second, "octomap");
+  CollisionOptions objects_only = options;
+  objects_only.octomap = false;
+  CollisionChecker blind(scene, objects_only);
+  EXPECT_TRUE(blind.valid(down));  // the source selection really selects
+}
+
+TEST(Planning, IkSolvesRandomReachablePoses) {
+  const auto& robot = *robot_model();
+  std::mt19937 rng(11);
+  int solved = 0;
+  const int trials = 100;
+  for (int trial = 0; trial < trials; ++trial) {
+    const JointVector truth = random_arm(rng);
+    IkRequest request;
+    request.target = link_pose(robot, truth, robot.end_effector());
+    request.seed = trial + 1;
+    const auto result = solve_ik(robot, robot.group("arm"), robot.default_positions(), request);
+    if (result.solutions.empty()) continue;
+    ++solved;
+    const Isometry reached = link_pose(robot, result.solutions.front(), robot.end_effector());
+    EXPECT_LT((reached.translation() - request.target.translation()).norm(), 1e-3);
+    EXPECT_LT(rotation_error(reached.linear(), request.target.linear()).norm(), 0.01);
+    for (int v : robot.group("arm")) {
+      EXPECT_GE(result.solutions.front()[v], robot.variables()[v].limits.lower);
+      EXPECT_LE(result.solutions.front()[v], robot.variables()[v].limits.upper);
+    }
+  }
+  EXPECT_GE(solved, 97);
+}
+
+TEST(Planning, IkReportsUnreachablePoses) {
+  const auto& robot = *robot_model();
+  IkRequest request;
+  request.target = thesis_pose(1.5, 0.0, 0.5);  // 1.3 m from a 0.6 m arm
+  request.timeout = 0.05;
+  const auto result = solve_ik(robot, robot.group("arm"), robot.default_positions(), request);
+  EXPECT_TRUE(result.solutions.empty());
+  EXPECT_GT(result.position_error, 0.5);
+}
+
+TEST(Planning, TimeParameterisationRespectsLimits) {
+  const std::vector<std::vector<double>> path = {{0, 0}, {1.0, 0.5}, {1.2, -0.8}, {0.2, -0.2}};
+  const TimingLimits limits{{2.0, 1.0}, {4.0, 3.0}};
+  const auto trajectory = time_parameterize(path, limits);
+  ASSERT_GT(trajectory.time.size(), 10u);
+  EXPECT_EQ(trajectory.positions.front(), path.front());
+  EXPECT_EQ(trajectory.positions.back(), path.back());
+  for (std::size_t k = 0; k < trajectory.time.size(); ++k) {
+    for (std::size_t j = 0; j < 2; ++j) {
+      EXPECT_LE(std::abs(trajectory.velocities[k][j]), limits.velocity[j] * 1.001);
+      EXPECT_LE(std::abs(trajectory.accelerations[k][j]), limits.acceleration[j] * 1.05);
+    }
+  }
+  EXPECT_EQ(trajectory.velocities.back(), (std::vector<double>{0.0, 0.0}));
+  // Not needlessly slow: joint 1 alone needs >= 2.1 rad at 1 rad/s.
+  EXPECT_LT(trajectory.duration(), 2 * (2.1 / 1.0 + 1.0));
+  std::vector<double> q, qd, qdd;
+  trajectory.sample(trajectory.duration() / 2, q, qd, qdd);
+  EXPECT_EQ(q.size(), 2u);
+}
+
+TEST(Planning, EveryPlannerSolvesAnEasyProblem) {
+  const auto& robot = *robot_model();
+  JointVector start = robot.default_positions();
+  const auto scene = table_scene(start);
+  for (const auto& name : geometric_planner_names()) {
+    ArmPlanRequest request;
+    request.planner = name;
+    request.timeout = 0.5;  // the optimising planners use all of it
+    request.seed = 1;
+    request.goal = JointGoal{{0.6, -0.3, 0.4, 0.5, -0.2, 0.3, 0.1}};
+    const auto result = plan_arm(scene, request);
+    EXPECT_TRUE(result.success) << name << ": " << result.error;
+    if (!result.success) continue;
+    EXPECT_NEAR(result.path.back()[0], 0.6, 1e-9) << name;
+    EXPECT_GT(result.trajectory.duration(), 0.0) << name;
+  }
+}
+
+TEST(Planning, AroundTheCanWithTheOrientationConstraint) {
+  const auto& robot = *robot_model();
+  const auto scene0 = table_scene();
+  IkRequest ik;
+  ik.target = thesis_pose(0.45406, -0.18, 0.4447);
+  const auto start = solve_ik(robot, robot.group("arm"), scene0->current, ik);
+  ASSERT_FALSE(start.solutions.empty());
+  const auto scene = table_scene(start.solutions.front());
+  for (const bool constrained : {false, true}) {
+    ArmPlanRequest request;
+    request.seed = 3;
+    request.goal = PoseGoal{thesis_pose(0.45406, 0.18, 0.4447)};
+    if (constrained) {
+      OrientationConstraint constraint;
+      constraint.orientation = Eigen::Quaterniond(thesis_pose(0, 0, 0).linear());
+      request.path_constraint = constraint;
+    }
+    const auto result = plan_arm(scene, request);
+    ASSERT_TRUE(result.success) << result.error;
+    const Isometry end = link_pose(robot, [&] {
+      JointVector q = scene->current;
+      for (std::size_t k = 0; k < result.variables.size(); ++k) q[result.variables[k]] = result.path.back()[k];
+      return q;
+    }(), robot.end_effector());
+    EXPECT_LT((end.translation() - Eigen::Vector3d(0.45406, 0.18, 0.4447)).norm(), 1e-3);
+    if (constrained) EXPECT_LE(result.max_orientation_deviation, 0.1 + 1e-6);
+    EXPECT_LT(result.ee_path_length, 1.0);
+  }
+}
+
+TEST(Planning, BadRequestsFailBeforePlanning) {
+  const auto& robot = *robot_model();
+  const auto scene = table_scene();
+  const auto code = [&](ArmPlanRequest request) {
+    try {
+      prepare_arm_plan(scene, request);
+    } catch (const PlanRequestError& error) {
+      return error.code();
+    }
+    return std::string("accepted");
+  };
+  ArmPlanRequest ok;
+  ok.goal = JointGoal{{0.2, 0, 0, 0, 0, 0, 0}};
+  EXPECT_EQ(code(ok), "accepted");
+  auto bad = ok;
+  bad.planner = "Dijkstra";
+  EXPECT_EQ(code(bad), "unknown_planner");
+  bad = ok;
+  bad.params = {{"range", "fast"}};
+  EXPECT_EQ(code(bad), "invalid_parameter");
+  bad = ok;
+  bad.timeout = 0;
+  EXPECT_EQ(code(bad), "out_of_range");
+  bad = ok;
+  bad.goal = JointGoal{{0, 2.0, 0, 0, 0, 0, 0}};
+  EXPECT_EQ(code(bad), "out_of_range");
+  bad = ok;
+  bad.goal = JointGoal{{0, 1.2, 0, 1.2, 0, 0, 0}};  // into the table
+  EXPECT_EQ(code(bad), "goal_in_collision");
+  bad = ok;
+  bad.goal = PoseGoal{thesis_pose(2.0, 0, 0.5)};
+  const auto started = std::chrono::steady_clock::now();
+  EXPECT_EQ(code(bad), "goal_unreachable");
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(1));
+  bad = ok;
+  bad.goal = PoseGoal{thesis_pose(0.48, 0.0, 0.44)};  // inside the can
+  EXPECT_EQ(code(bad), "goal_in_collision");
+  JointVector into_table = scene->current;
+  into_table[robot.variable_index("shoulder_pitch")] = 1.2;
+  into_table[robot.variable_index("elbow_pitch")] = 1.2;
+  EXPECT_THROW(prepare_arm_plan(table_scene(into_table), ok), PlanRequestError);
+}
