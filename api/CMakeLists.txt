@@ -3,6 +3,7 @@ add_library(porthos_api
   src/error.cpp
   src/json_input.cpp
   src/perception_requests.cpp
+  src/planning_requests.cpp
   src/query_input.cpp
   src/requests.cpp)
 target_include_directories(porthos_api PUBLIC include)

@@ -10,3 +10,7 @@ target_link_libraries(porthos-bench-http PRIVATE Boost::headers nlohmann_json::n
 add_executable(porthos-bench-perception bench_perception.cpp)
 target_compile_definitions(porthos-bench-perception PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
 target_link_libraries(porthos-bench-perception PRIVATE porthos_server)
+
+add_executable(porthos-bench-arm-planning bench_arm_planning.cpp)
+target_compile_definitions(porthos-bench-arm-planning PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
+target_link_libraries(porthos-bench-arm-planning PRIVATE porthos_server)

@@ -142,7 +142,11 @@
             <joint name="shoulder_pitch" axis="1 0 0" range="-1.4835 1.4835" armature="0.008" damping="0.08"/>
             <inertial pos="-0.0065594 0.081209 -2.1283e-10" mass="0.17025"
                       fullinertia="1.6239e-4 1.2941e-4 2.4238e-4 -2.4141e-5 -1.9315e-12 3.7242e-13"/>
-            <geom name="link2" pos="-0.0090 0.0541 0" size="0.0480 0.0724 0.0310"/>
+            <!-- Servo body above the pitch axis, and the bracket around the axis as a cylinder
+                 along it (a box there would sweep into link0 as the shoulder pitches). -->
+            <geom name="link2" pos="-0.0090 0.0660 0" size="0.0480 0.0605 0.0310"/>
+            <geom name="link2_hub" type="cylinder" pos="-0.0090 0.0060 0" size="0.0250 0.0480"
+                  euler="0 1.5707963 0"/>
 
             <body name="link3" pos="0.008 0.1065 0" euler="0 4.1059e-05 0">
               <joint name="shoulder_yaw" axis="0 -1 0" range="-1.5708 1.5708"/>

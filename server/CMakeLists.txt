@@ -6,6 +6,11 @@ add_library(porthos_server
   control/odometry.cpp
   control/pid.cpp
   http/message.cpp
+  jobs/job.cpp
+  jobs/job_manager.cpp
+  motion/arm_execution.cpp
+  motion/arm_requests.cpp
+  motion/planning_scene_builder.cpp
   perception/octomap_integrator.cpp
   perception/octomap_service.cpp
   perception/png.cpp
@@ -19,9 +24,11 @@ add_library(porthos_server
   http/server.cpp
   routes/command_routes.cpp
   routes/context.cpp
+  routes/execute_routes.cpp
   routes/json_views.cpp
   routes/meta_routes.cpp
   routes/octomap_routes.cpp
+  routes/plan_routes.cpp
   routes/render_routes.cpp
   routes/sim_routes.cpp
   routes/state_routes.cpp

@@ -10,10 +10,13 @@
 #include <CLI/CLI.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
+#include <boost/asio/thread_pool.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "http/server.hpp"
+#include "jobs/job_manager.hpp"
+#include "porthos/planning/ompl_support.hpp"
 #include "perception/kinect_settings.hpp"
 #include "perception/octomap_service.hpp"
 #include "render/render_service.hpp"
@@ -33,6 +36,8 @@ struct Options {
   std::string mjcf_dir = PORTHOS_MJCF_DIR;
   bool paused = false;
   bool no_octomap = false;
+  int planning_workers = 1;
+  int planning_queue = 32;
   double octomap_rate = 3.0;
   int http_threads = 2;
   std::string log_level = "info";
@@ -72,6 +77,13 @@ int main(int argc, char** argv) {
   app.add_option("--octomap-rate", options.octomap_rate, "OctoMap frames per second")
       ->check(CLI::Range(0.1, 30.0))
       ->capture_default_str();
+  app.add_option("--planning-workers", options.planning_workers,
+                 "planning threads (the default leaves the simulation thread its core)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  app.add_option("--planning-queue", options.planning_queue, "plan jobs waiting at most (429 beyond)")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
   app.add_option("--http-threads", options.http_threads, "HTTP I/O threads")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
@@ -84,6 +96,13 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(logger);
   spdlog::set_level(spdlog::level::from_str(options.log_level));
   porthos::sim::install_mujoco_handlers();
+  porthos::planning::set_ompl_log_sink([](bool error, const std::string& message) {
+    if (error) {
+      spdlog::error("ompl: {}", message);
+    } else {
+      spdlog::warn("ompl: {}", message);
+    }
+  });
 
   std::optional<double> rtf;
   porthos::sim::ScenePtr scene;
@@ -103,7 +122,9 @@ int main(int argc, char** argv) {
   octomap_config.enabled = !options.no_octomap;
   octomap_config.rate_hz = options.octomap_rate;
   porthos::perception::OctomapService octomap(sim, render, kinect, octomap_config);
-  porthos::routes::Context context{sim, render, kinect, octomap};
+  porthos::jobs::JobManager jobs(options.planning_workers, options.planning_queue);
+  boost::asio::thread_pool validation(1);
+  porthos::routes::Context context{sim, render, kinect, octomap, jobs, validation};
   porthos::http::Router router;
   porthos::routes::add_meta_routes(router, context);
   porthos::routes::add_state_routes(router, context);
@@ -111,6 +132,8 @@ int main(int argc, char** argv) {
   porthos::routes::add_sim_routes(router, context);
   porthos::routes::add_render_routes(router, context);
   porthos::routes::add_octomap_routes(router, context);
+  porthos::routes::add_plan_routes(router, context);
+  porthos::routes::add_execute_routes(router, context);
 
   boost::asio::io_context io(options.http_threads);
   std::unique_ptr<porthos::http::HttpServer> server;
@@ -129,6 +152,8 @@ int main(int argc, char** argv) {
     if (ec) return;
     spdlog::info("signal {}: shutting down", signal);
     server->stop();
+    validation.stop();
+    jobs.stop();
     octomap.stop();
     render.stop();
     sim.stop();
@@ -142,6 +167,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < options.http_threads; ++i) threads.emplace_back([&io] { io.run(); });
   io.run();
   for (auto& thread : threads) thread.join();
+  validation.join();
+  jobs.stop();
   octomap.stop();
   render.stop();
   sim.stop();

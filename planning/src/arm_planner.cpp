@@ -108,6 +108,9 @@ ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanR
   if (!(request.timeout > 0.0 && request.timeout <= kMaxTimeout)) {
     throw PlanRequestError("out_of_range", "timeout must be in (0, 300] s");
   }
+  if (request.simplify != "full" && request.simplify != "shortcut" && request.simplify != "none") {
+    throw PlanRequestError("invalid_value", "simplify must be 'full', 'shortcut' or 'none'");
+  }
   if (!(request.velocity_scale > 0.0 && request.velocity_scale <= 1.0) ||
       !(request.acceleration_scale > 0.0 && request.acceleration_scale <= 1.0)) {
     throw PlanRequestError("out_of_range", "velocity and acceleration scales must be in (0, 1]");
@@ -210,8 +213,11 @@ ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanR
   return problem;
 }
 
-ArmPlanResult solve_arm_plan(const ArmPlanProblemPtr& problem,
-                             const std::function<bool()>& cancelled) {
+namespace {
+
+// One planning attempt with motion checks every `resolution` of the space's extent.
+ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double resolution, double timeout,
+                         const std::function<bool()>& cancelled) {
   const auto& scene = *problem->scene;
   const auto& robot = *scene.robot;
   const auto& request = problem->request;
@@ -262,7 +268,7 @@ ArmPlanResult solve_arm_plan(const ArmPlanProblemPtr& problem,
     return si->satisfiesBounds(state) &&
            checker->valid(full_vector(problem->start, vars, values(state)));
   });
-  si->setStateValidityCheckingResolution(request.resolution);
+  si->setStateValidityCheckingResolution(resolution);
   og::SimpleSetup setup(si);
   ob::ScopedState<> start(si->getStateSpace());
   set_values(start.get(), problem->start);
@@ -277,7 +283,7 @@ ArmPlanResult solve_arm_plan(const ArmPlanProblemPtr& problem,
   setup.setPlanner(make_geometric_planner(request.planner, si, request.params));
 
   const auto stop = ob::plannerOrTerminationCondition(
-      ob::timedPlannerTerminationCondition(request.timeout),
+      ob::timedPlannerTerminationCondition(timeout),
       ob::PlannerTerminationCondition([&] { return cancelled && cancelled(); }));
   const ob::PlannerStatus status = setup.solve(stop);
   result.planning_time = setup.getLastPlanComputationTime();
@@ -296,26 +302,52 @@ ArmPlanResult solve_arm_plan(const ArmPlanProblemPtr& problem,
   og::PathGeometric& path = setup.getSolutionPath();
   const auto simplify_start = std::chrono::steady_clock::now();
   og::PathSimplifier simplifier(si, goals);
-  simplifier.simplify(path, ob::timedPlannerTerminationCondition(request.simplify_timeout));
+  const auto simplify_stop = ob::timedPlannerTerminationCondition(request.simplify_timeout);
+  if (request.simplify == "full") {
+    simplifier.simplify(path, simplify_stop);
+  } else if (request.simplify == "shortcut") {
+    simplifier.reduceVertices(path);
+    simplifier.shortcutPath(path);
+    simplifier.reduceVertices(path);
+  }
   if (manifold) path.interpolate();  // keep the timed path on the constraint manifold
   result.simplify_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - simplify_start).count();
 
+  std::vector<std::vector<double>> simplified;
   for (std::size_t i = 0; i < path.getStateCount(); ++i) {
     const double* x = values(path.getState(i));
-    result.path.emplace_back(x, x + dim);
+    simplified.emplace_back(x, x + dim);
   }
-  // The planner's own motion check between two group vectors.
-  ob::ScopedState<> from(si->getStateSpace());
-  ob::ScopedState<> to(si->getStateSpace());
-  const auto valid_motion = [&](const std::vector<double>& a, const std::vector<double>& b) {
-    set_values(from.get(), full_vector(problem->start, vars, a.data()));
-    set_values(to.get(), full_vector(problem->start, vars, b.data()));
-    return si->checkMotion(from.get(), to.get());
+  // Post-processing is checked against the real geometry (no padding), finer than the planner
+  // checks: the planner's padding is the margin for what its coarser checks cannot see.
+  CollisionOptions exact_options = collision_options(request, vars);
+  exact_options.padding = 0.0;
+  CollisionChecker exact(problem->scene, exact_options);
+  const double step = request.validation_step;
+  const auto clear_motion = [&](const std::vector<double>& a, const std::vector<double>& b) {
+    const int pieces = std::max(1, static_cast<int>(std::ceil(path_length({a, b}) / step)));
+    std::vector<double> q(dim);
+    for (int k = 1; k <= pieces; ++k) {
+      for (unsigned j = 0; j < dim; ++j) q[j] = a[j] + (b[j] - a[j]) * k / pieces;
+      if (!exact.valid(full_vector(problem->start, vars, q.data()))) return false;
+    }
+    return true;
   };
-  // Round the corners (checked like any motion) so the arm need not stop at each waypoint. A
-  // constrained path is already dense along its manifold.
-  if (!manifold) result.path = round_corners(result.path, kBlendRadius, valid_motion);
+  const auto clear_path = [&](const std::vector<std::vector<double>>& p) {
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      if (!clear_motion(p[i - 1], p[i])) return false;
+    }
+    return true;
+  };
+  // Round the corners so the arm need not stop at each waypoint (a constrained path is already
+  // dense along its manifold); keep the unrounded path if the rounded one does not check out.
+  result.path = manifold ? simplified : round_corners(simplified, kBlendRadius, clear_motion);
+  result.valid = clear_path(result.path);
+  if (!result.valid && !manifold) {
+    result.path = simplified;
+    result.valid = clear_path(result.path);
+  }
   result.path_length = path_length(result.path);
 
   TimingLimits limits;
@@ -326,11 +358,6 @@ ArmPlanResult solve_arm_plan(const ArmPlanProblemPtr& problem,
   }
   result.trajectory = time_parameterize(result.path, limits);
 
-  // Re-check the final path with the planner's own motion checks.
-  result.valid = true;
-  for (std::size_t i = 1; i < result.path.size() && result.valid; ++i) {
-    result.valid = valid_motion(result.path[i - 1], result.path[i]);
-  }
   Eigen::Vector3d previous = Eigen::Vector3d::Zero();
   const auto timed = result.trajectory.positions;
   for (std::size_t i = 0; i < timed.size(); ++i) {
@@ -345,9 +372,29 @@ ArmPlanResult solve_arm_plan(const ArmPlanProblemPtr& problem,
           std::max(result.max_orientation_deviation, deviation.cwiseAbs().maxCoeff());
     }
   }
-  result.validity_checks = checker->checks();
+  result.validity_checks = checker->checks() + exact.checks();
   result.success = result.valid;
-  if (!result.valid) result.error = "the post-processed path failed its final collision check";
+  if (!result.valid) result.error = "the path collides between the planner's checks";
+  return result;
+}
+
+}  // namespace
+
+ArmPlanResult solve_arm_plan(const ArmPlanProblemPtr& problem,
+                             const std::function<bool()>& cancelled) {
+  const auto& request = problem->request;
+  const auto start = std::chrono::steady_clock::now();
+  auto result = solve_once(problem, request.resolution, request.timeout, cancelled);
+  // A path that collides between the planner's checks: plan again with checks twice as fine.
+  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!result.success && !result.trajectory.empty() && !result.valid &&
+      spent < request.timeout && !(cancelled && cancelled())) {
+    auto retry = solve_once(problem, request.resolution / 2, request.timeout - spent, cancelled);
+    retry.planning_time += result.planning_time;
+    retry.simplify_time += result.simplify_time;
+    retry.validity_checks += result.validity_checks;
+    result = std::move(retry);
+  }
   return result;
 }
 

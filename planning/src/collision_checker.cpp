@@ -1,6 +1,8 @@
 #include "porthos/planning/collision_checker.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <map>
 #include <limits>
 #include <stdexcept>
 
@@ -9,7 +11,6 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/halfspace.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
@@ -28,6 +29,9 @@ namespace {
 
 using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
 
+constexpr double kPlaneHalfWidth = 500.0;  // m
+constexpr double kPlaneHalfDepth = 0.5;    // m
+
 Geometry make_geometry(const Shape& shape, double padding) {
   const Eigen::Vector3d& s = shape.size;
   switch (shape.type) {
@@ -41,7 +45,9 @@ Geometry make_geometry(const Shape& shape, double padding) {
     case Shape::Type::sphere:
       return std::make_shared<fcl::Sphered>(s.x() + padding);
     case Shape::Type::plane:
-      return std::make_shared<fcl::Halfspaced>(Eigen::Vector3d::UnitZ(), 0.0);
+      // A half-space's infinite bounding box breaks FCL's dynamic AABB tree: use a wide slab.
+      return std::make_shared<fcl::Boxd>(2 * kPlaneHalfWidth, 2 * kPlaneHalfWidth,
+                                         2 * kPlaneHalfDepth);
   }
   throw std::logic_error("unknown shape type");
 }
@@ -53,13 +59,101 @@ struct Part {
   std::string label;
   Isometry local = Isometry::Identity();  // link frame -> shape frame
   bool moving = true;
-  std::unique_ptr<fcl::CollisionObjectd> object;
+  std::unique_ptr<fcl::CollisionObjectd> object;       // padded: against the world
+  std::unique_ptr<fcl::CollisionObjectd> self_object;  // unpadded: against the robot
 };
 
 // Per-object labels for contacts against the world.
 struct WorldEntry {
   std::string label;
   std::unique_ptr<fcl::CollisionObjectd> object;
+};
+
+// The OctoMap's occupied leaves as a dense bit grid at its finest resolution: a robot part's
+// bounding box indexes straight into it, and only the occupied cells inside get a narrow-phase
+// test (as boxes, like FCL's own OcTree collision). About 4x faster than the tree traversal.
+class VoxelGrid {
+ public:
+  void build(const octomap::OcTree& tree) {
+    resolution_ = tree.getResolution();
+    bool any = false;
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9);
+    Eigen::Vector3d hi = Eigen::Vector3d::Constant(-1e9);
+    for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+      if (!tree.isNodeOccupied(*it)) continue;
+      const Eigen::Vector3d c(it.getX(), it.getY(), it.getZ());
+      const double half = it.getSize() / 2;
+      lo = lo.cwiseMin(c - Eigen::Vector3d::Constant(half));
+      hi = hi.cwiseMax(c + Eigen::Vector3d::Constant(half));
+      any = true;
+    }
+    if (!any) return;
+    origin_ = lo;
+    for (int k = 0; k < 3; ++k) dims_[k] = static_cast<int>(std::lround((hi[k] - lo[k]) / resolution_));
+    bits_.assign((static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2] + 63) / 64, 0);
+    for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+      if (!tree.isNodeOccupied(*it)) continue;
+      const int n = static_cast<int>(std::lround(it.getSize() / resolution_));
+      const Eigen::Vector3d corner = Eigen::Vector3d(it.getX(), it.getY(), it.getZ()) -
+                                     Eigen::Vector3d::Constant(it.getSize() / 2);
+      int base[3];
+      for (int k = 0; k < 3; ++k) base[k] = static_cast<int>(std::lround((corner[k] - origin_[k]) / resolution_));
+      for (int x = 0; x < n; ++x)
+        for (int y = 0; y < n; ++y)
+          for (int z = 0; z < n; ++z) set(base[0] + x, base[1] + y, base[2] + z);
+    }
+    cell_ = std::make_unique<fcl::CollisionObjectd>(
+        std::make_shared<fcl::Boxd>(resolution_, resolution_, resolution_));
+  }
+
+  bool empty() const { return bits_.empty(); }
+
+  // True when `part` collides with an occupied cell.
+  bool collides(const fcl::CollisionObjectd& part) {
+    if (bits_.empty()) return false;
+    const auto& box = part.getAABB();
+    int lo[3];
+    int hi[3];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::max(0, static_cast<int>(std::floor((box.min_[k] - origin_[k]) / resolution_)));
+      hi[k] = std::min(dims_[k] - 1, static_cast<int>(std::floor((box.max_[k] - origin_[k]) / resolution_)));
+      if (lo[k] > hi[k]) return false;
+    }
+    fcl::CollisionRequestd request;
+    for (int x = lo[0]; x <= hi[0]; ++x) {
+      for (int y = lo[1]; y <= hi[1]; ++y) {
+        for (int z = lo[2]; z <= hi[2]; ++z) {
+          if (!get(x, y, z)) continue;
+          Isometry t = Isometry::Identity();
+          t.translation() = origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
+          cell_->setTransform(t);
+          fcl::CollisionResultd result;
+          if (fcl::collide(&part, cell_.get(), request, result) > 0) return true;
+        }
+      }
+    }
+    return false;
+  }
+
+ private:
+  std::size_t index(int x, int y, int z) const {
+    return (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
+  }
+  void set(int x, int y, int z) {
+    if (x < 0 || y < 0 || z < 0 || x >= dims_[0] || y >= dims_[1] || z >= dims_[2]) return;
+    const std::size_t i = index(x, y, z);
+    bits_[i / 64] |= std::uint64_t{1} << (i % 64);
+  }
+  bool get(int x, int y, int z) const {
+    const std::size_t i = index(x, y, z);
+    return (bits_[i / 64] >> (i % 64)) & 1;
+  }
+
+  double resolution_ = 0.0;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  int dims_[3] = {0, 0, 0};
+  std::vector<std::uint64_t> bits_;
+  std::unique_ptr<fcl::CollisionObjectd> cell_;
 };
 
 struct FirstContact {
@@ -123,9 +217,22 @@ struct CollisionChecker::Impl {
   PlanningScenePtr scene;
   CollisionOptions options;
   std::vector<Part> parts;
-  std::vector<std::pair<int, int>> self_pairs;  // indices into parts
-  std::vector<WorldEntry> world;
+  // Self pairs grouped by the links (or held objects) they belong to, so one test of the groups'
+  // bounding boxes can skip all their shape pairs.
+  struct GroupPair {
+    int a = -1;
+    int b = -1;
+    std::vector<std::pair<int, int>> parts;  // indices into parts
+  };
+  std::vector<GroupPair> self_pairs;
+  std::vector<int> part_group;      // a robot part's link, or links + attached index
+  std::vector<fcl::AABBd> group_boxes;
+  std::vector<Isometry> link_poses;  // world; only the moving links change per query
+  std::vector<bool> link_moving;
+  std::vector<WorldEntry> world;  // known objects
   fcl::DynamicAABBTreeCollisionManagerd manager;
+  std::unique_ptr<WorldEntry> octree_entry;
+  VoxelGrid voxels;
   bool has_world = false;
   std::size_t checks = 0;
 
@@ -134,6 +241,7 @@ struct CollisionChecker::Impl {
     const auto moved = options.moving_variables.empty()
                            ? std::vector<bool>(robot.links().size(), true)
                            : robot.links_moved_by(options.moving_variables);
+    link_moving = moved;
     for (std::size_t l = 0; l < robot.links().size(); ++l) {
       for (const auto& shape : robot.links()[l].shapes) {
         Part part;
@@ -143,6 +251,8 @@ struct CollisionChecker::Impl {
         part.moving = moved[l];
         part.object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, options.padding));
         part.object->setUserData(nullptr);
+        // Padding keeps a margin from the world; the robot's own links touch by design.
+        part.self_object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0));
         parts.push_back(std::move(part));
       }
     }
@@ -157,6 +267,7 @@ struct CollisionChecker::Impl {
         part.moving = moved[held.link];
         part.object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0));
         part.object->setUserData(nullptr);
+        part.self_object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0));
         parts.push_back(std::move(part));
       }
     }
@@ -167,17 +278,22 @@ struct CollisionChecker::Impl {
         for (const auto& shape : object.shapes) {
           WorldEntry entry{"object:" + object.name,
                            std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0))};
-          entry.object->setTransform(object.pose * shape.origin);
+          Isometry pose = object.pose * shape.origin;
+          if (shape.type == Shape::Type::plane) pose.translate(Eigen::Vector3d(0, 0, -kPlaneHalfDepth));
+          entry.object->setTransform(pose);
           entry.object->computeAABB();
           world.push_back(std::move(entry));
         }
       }
     }
     if (options.octomap && scene->octree) {
-      WorldEntry entry{"octomap", std::make_unique<fcl::CollisionObjectd>(
-                                      std::make_shared<fcl::OcTreed>(scene->octree))};
-      entry.object->computeAABB();
-      world.push_back(std::move(entry));
+      // The tree itself serves contacts and distances; the hot path uses its occupancy grid.
+      octree_entry = std::make_unique<WorldEntry>(WorldEntry{
+          "octomap",
+          std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(scene->octree))});
+      octree_entry->object->computeAABB();
+      octree_entry->object->setUserData(&octree_entry->label);
+      voxels.build(*scene->octree);
     }
     std::vector<fcl::CollisionObjectd*> registered;
     for (auto& entry : world) {
@@ -193,8 +309,17 @@ struct CollisionChecker::Impl {
     pose(scene->current, /*moving_only=*/false);
   }
 
+  int group_of(const Part& part) const {
+    return part.attached >= 0 ? static_cast<int>(scene->robot->links().size()) + part.attached
+                              : part.link;
+  }
+
   void build_self_pairs() {
     const auto& acm = *scene->acm;
+    const std::size_t links = scene->robot->links().size();
+    group_boxes.resize(links + scene->attached.size());
+    for (const auto& part : parts) part_group.push_back(group_of(part));
+    std::map<std::pair<int, int>, std::size_t> index;
     for (std::size_t i = 0; i < parts.size(); ++i) {
       for (std::size_t j = i + 1; j < parts.size(); ++j) {
         const Part& a = parts[i];
@@ -212,17 +337,67 @@ struct CollisionChecker::Impl {
             continue;
           }
         }
-        self_pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
+        auto key = std::minmax(part_group[i], part_group[j]);
+        auto [it, added] = index.try_emplace({key.first, key.second}, self_pairs.size());
+        if (added) self_pairs.push_back({key.first, key.second, {}});
+        self_pairs[it->second].parts.emplace_back(static_cast<int>(i), static_cast<int>(j));
       }
     }
   }
 
+  // True when some pair of robot parts (not allowed to touch) collides.
+  bool self_collides() {
+    fcl::CollisionRequestd request;
+    for (const auto& group : self_pairs) {
+      if (!group_boxes[group.a].overlap(group_boxes[group.b])) continue;
+      for (const auto& [i, j] : group.parts) {
+        auto* a = parts[i].self_object.get();
+        auto* b = parts[j].self_object.get();
+        if (!a->getAABB().overlap(b->getAABB())) continue;
+        fcl::CollisionResultd result;
+        if (fcl::collide(a, b, request, result) > 0) return true;
+      }
+    }
+    return false;
+  }
+
+  template <class F>
+  void for_each_self_pair(F&& f) {
+    for (const auto& group : self_pairs) {
+      for (const auto& [i, j] : group.parts) f(i, j);
+    }
+  }
+
   void pose(const JointVector& q, bool moving_only) {
-    const auto links = forward_kinematics(*scene->robot, q);
-    for (auto& part : parts) {
+    const auto& links = scene->robot->links();
+    if (link_poses.empty()) link_poses.resize(links.size());
+    for (std::size_t l = 0; l < links.size(); ++l) {
+      if (moving_only && !link_moving[l]) continue;
+      const auto& link = links[l];
+      const Isometry parent = link.parent >= 0 ? link_poses[link.parent] : scene->base_pose;
+      link_poses[l] = parent * link.origin;
+      if (link.variable >= 0) link_poses[l] = link_poses[l] * joint_transform(link, q[link.variable]);
+    }
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      auto& part = parts[p];
       if (moving_only && !part.moving) continue;
-      part.object->setTransform(scene->base_pose * links[part.link] * part.local);
+      const Isometry world = link_poses[part.link] * part.local;
+      part.object->setTransform(world);
       part.object->computeAABB();
+      part.self_object->setTransform(world);
+      part.self_object->computeAABB();
+    }
+    if (group_boxes.empty()) return;
+    for (auto& box : group_boxes) box = fcl::AABBd();
+    std::vector<bool> started(group_boxes.size(), false);
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      const int g = part_group[p];
+      if (!started[g]) {
+        group_boxes[g] = parts[p].self_object->getAABB();
+        started[g] = true;
+      } else {
+        group_boxes[g] += parts[p].self_object->getAABB();
+      }
     }
   }
 
@@ -245,18 +420,12 @@ bool CollisionChecker::valid(const JointVector& q) {
   auto& s = *impl_;
   ++s.checks;
   s.pose(q, true);
-  fcl::CollisionRequestd request;
-  for (const auto& [i, j] : s.self_pairs) {
-    auto* a = s.parts[i].object.get();
-    auto* b = s.parts[j].object.get();
-    if (!a->getAABB().overlap(b->getAABB())) continue;
-    fcl::CollisionResultd result;
-    if (fcl::collide(a, b, request, result) > 0) return false;
-  }
+  if (s.self_collides()) return false;
   for (auto& part : s.parts) {
     if (!part.moving) continue;
     FirstContact state;
     if (s.collides_with_world(part, state)) return false;
+    if (s.voxels.collides(*part.object)) return false;
   }
   return true;
 }
@@ -266,25 +435,27 @@ std::vector<Contact> CollisionChecker::contacts(const JointVector& q, int max_co
   s.pose(q, true);
   std::vector<Contact> out;
   fcl::CollisionRequestd request(1, true);
-  for (const auto& [i, j] : s.self_pairs) {
-    if (static_cast<int>(out.size()) >= max_contacts) return out;
-    auto* a = s.parts[i].object.get();
-    auto* b = s.parts[j].object.get();
-    if (!a->getAABB().overlap(b->getAABB())) continue;
+  s.for_each_self_pair([&](int i, int j) {
+    if (static_cast<int>(out.size()) >= max_contacts) return;
+    auto* a = s.parts[i].self_object.get();
+    auto* b = s.parts[j].self_object.get();
+    if (!a->getAABB().overlap(b->getAABB())) return;
     fcl::CollisionResultd result;
     if (fcl::collide(a, b, request, result) > 0) {
       const auto& c = result.getContact(0);
       out.push_back({s.parts[i].label, s.parts[j].label, c.pos, c.penetration_depth});
     }
-  }
-  if (!s.has_world) return out;
+  });
   for (auto& part : s.parts) {
     if (!part.moving) continue;
     if (static_cast<int>(out.size()) >= max_contacts) break;
     AllContacts state;
     state.request = request;
     state.max = static_cast<std::size_t>(max_contacts) - out.size();
-    s.manager.collide(part.object.get(), &state, collect);
+    if (s.has_world) s.manager.collide(part.object.get(), &state, collect);
+    if (s.octree_entry && state.found.size() < state.max) {
+      collect(part.object.get(), s.octree_entry->object.get(), &state);
+    }
     for (const auto& [other, contact] : state.found) {
       const auto* label = static_cast<const std::string*>(other->getUserData());
       out.push_back({part.label, label != nullptr ? *label : "world", contact.pos,
@@ -299,18 +470,22 @@ Clearance CollisionChecker::clearance(const JointVector& q) {
   s.pose(q, true);
   Clearance best{std::numeric_limits<double>::infinity(), "", ""};
   fcl::DistanceRequestd request;
-  for (const auto& [i, j] : s.self_pairs) {
+  s.for_each_self_pair([&](int i, int j) {
     fcl::DistanceResultd result;
-    fcl::distance(s.parts[i].object.get(), s.parts[j].object.get(), request, result);
+    fcl::distance(s.parts[i].self_object.get(), s.parts[j].self_object.get(), request, result);
     if (result.min_distance < best.distance) {
       best = {result.min_distance, s.parts[i].label, s.parts[j].label};
     }
-  }
-  if (s.has_world) {
+  });
+  if (s.has_world || s.octree_entry) {
     for (auto& part : s.parts) {
       if (!part.moving) continue;
       Nearest state;
-      s.manager.distance(part.object.get(), &state, nearest);
+      if (s.has_world) s.manager.distance(part.object.get(), &state, nearest);
+      if (s.octree_entry) {
+        double unused = 0.0;
+        nearest(part.object.get(), s.octree_entry->object.get(), &state, unused);
+      }
       if (state.other != nullptr && state.distance < best.distance) {
         const auto* label = static_cast<const std::string*>(state.other->getUserData());
         best = {state.distance, part.label, label != nullptr ? *label : "world"};

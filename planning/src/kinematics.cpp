@@ -4,9 +4,7 @@
 
 namespace porthos::planning {
 
-namespace {
-
-Isometry joint_motion(const Link& link, double value) {
+Isometry joint_transform(const Link& link, double value) {
   Isometry motion = Isometry::Identity();
   switch (link.joint_type) {
     case JointType::revolute:
@@ -22,8 +20,6 @@ Isometry joint_motion(const Link& link, double value) {
   return motion;
 }
 
-}  // namespace
-
 std::vector<Isometry> forward_kinematics(const RobotModel& model, const JointVector& q) {
   const auto& links = model.links();
   std::vector<Isometry> poses(links.size());
@@ -31,7 +27,7 @@ std::vector<Isometry> forward_kinematics(const RobotModel& model, const JointVec
     const auto& link = links[i];
     const Isometry parent = link.parent >= 0 ? poses[link.parent] : Isometry::Identity();
     poses[i] = parent * link.origin;
-    if (link.variable >= 0) poses[i] = poses[i] * joint_motion(link, q[link.variable]);
+    if (link.variable >= 0) poses[i] = poses[i] * joint_transform(link, q[link.variable]);
   }
   return poses;
 }
@@ -44,7 +40,7 @@ Isometry link_pose(const RobotModel& model, const JointVector& q, int link) {
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
     const auto& l = model.links()[*it];
     pose = pose * l.origin;
-    if (l.variable >= 0) pose = pose * joint_motion(l, q[l.variable]);
+    if (l.variable >= 0) pose = pose * joint_transform(l, q[l.variable]);
   }
   return pose;
 }

@@ -12,5 +12,7 @@ void add_command_routes(http::Router& router, Context& context);  // base, arm, 
 void add_sim_routes(http::Router& router, Context& context);      // pause, resume, step, ...
 void add_render_routes(http::Router& router, Context& context);   // render, pointcloud, kinect
 void add_octomap_routes(http::Router& router, Context& context);  // octomap and its config
+void add_plan_routes(http::Router& router, Context& context);     // plan, jobs, ik, collision
+void add_execute_routes(http::Router& router, Context& context);  // execute, traces
 
 }  // namespace porthos::routes

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "porthos/planning/robot_model_mujoco.hpp"
+
 namespace porthos::sim {
 
 namespace {
@@ -13,14 +15,6 @@ constexpr std::array<std::string_view, 9> kControlledJoints = {
 
 constexpr std::array<std::string_view, 4> kWheels = {"front_left_wheel", "rear_left_wheel",
                                                      "front_right_wheel", "rear_right_wheel"};
-
-// Setpoint acceleration limits: not in the data sheet; chosen well inside what the servo torques
-// can deliver on the arm's inertia, so references stay trackable.
-double default_acceleration(std::string_view joint) {
-  if (joint.starts_with("claw")) return 0.1;
-  if (joint.starts_with("wrist")) return 8.0;
-  return 4.0;
-}
 
 int require_id(const mjModel& model, mjtObj type, std::string_view name, const char* what) {
   const int id = mj_name2id(&model, type, std::string(name).c_str());
@@ -40,12 +34,6 @@ int actuator_for_joint(const mjModel& model, int joint_id, std::string_view name
 
 }  // namespace
 
-double custom_numeric(const mjModel& model, std::string_view name, double fallback) {
-  const int id = mj_name2id(&model, mjOBJ_NUMERIC, std::string(name).c_str());
-  if (id < 0 || model.numeric_size[id] < 1) return fallback;
-  return model.numeric_data[model.numeric_adr[id]];
-}
-
 RobotLayout RobotLayout::from_model(const mjModel& model) {
   RobotLayout layout;
   for (std::string_view name : kControlledJoints) {
@@ -60,9 +48,9 @@ RobotLayout RobotLayout::from_model(const mjModel& model) {
     joint.lower = model.jnt_range[2 * joint.joint_id];
     joint.upper = model.jnt_range[2 * joint.joint_id + 1];
     joint.effort = model.actuator_ctrlrange[2 * joint.actuator_id + 1];
-    joint.velocity = custom_numeric(model, "velocity_limit/" + joint.name, 1.0);
-    joint.acceleration =
-        custom_numeric(model, "acceleration_limit/" + joint.name, default_acceleration(name));
+    joint.velocity = planning::mujoco_numeric(model, "velocity_limit/" + joint.name, 1.0);
+    joint.acceleration = planning::mujoco_numeric(model, "acceleration_limit/" + joint.name,
+                                        planning::default_acceleration_limit(name));
     joint.damping = model.dof_damping[joint.dof_adr];
     layout.joints_.push_back(std::move(joint));
   }
@@ -76,13 +64,13 @@ RobotLayout RobotLayout::from_model(const mjModel& model) {
     wheel.actuator_id = actuator_for_joint(model, joint_id, kWheels[i]);
     wheel.torque_limit = model.actuator_ctrlrange[2 * wheel.actuator_id + 1];
   }
-  layout.drive_.wheel_radius = custom_numeric(model, "drive/wheel_radius", 0.111);
-  layout.drive_.wheel_separation = custom_numeric(model, "drive/wheel_separation", 0.40);
-  layout.drive_limits_.max_v = custom_numeric(model, "drive/max_linear_velocity", 1.0);
-  layout.drive_limits_.max_omega = custom_numeric(model, "drive/max_angular_velocity", 2.0);
-  layout.drive_limits_.max_accel = custom_numeric(model, "drive/max_linear_acceleration", 1.0);
-  layout.drive_limits_.max_alpha = custom_numeric(model, "drive/max_angular_acceleration", 3.0);
-  layout.drive_limits_.turn_slip_factor = custom_numeric(model, "drive/turn_slip_factor", 1.0);
+  layout.drive_.wheel_radius = planning::mujoco_numeric(model, "drive/wheel_radius", 0.111);
+  layout.drive_.wheel_separation = planning::mujoco_numeric(model, "drive/wheel_separation", 0.40);
+  layout.drive_limits_.max_v = planning::mujoco_numeric(model, "drive/max_linear_velocity", 1.0);
+  layout.drive_limits_.max_omega = planning::mujoco_numeric(model, "drive/max_angular_velocity", 2.0);
+  layout.drive_limits_.max_accel = planning::mujoco_numeric(model, "drive/max_linear_acceleration", 1.0);
+  layout.drive_limits_.max_alpha = planning::mujoco_numeric(model, "drive/max_angular_acceleration", 3.0);
+  layout.drive_limits_.turn_slip_factor = planning::mujoco_numeric(model, "drive/turn_slip_factor", 1.0);
 
   layout.base_body_ = require_id(model, mjOBJ_BODY, "base_link", "body");
   const int base_joint = require_id(model, mjOBJ_JOINT, "base", "free joint");

@@ -93,7 +93,4 @@ class RobotLayout {
   std::vector<int> bodies_;
 };
 
-// The value of <custom><numeric name="..."> or `fallback` when the model does not define it.
-double custom_numeric(const mjModel& model, std::string_view name, double fallback);
-
 }  // namespace porthos::sim

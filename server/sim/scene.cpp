@@ -4,6 +4,8 @@
 #include <array>
 #include <stdexcept>
 
+#include "porthos/planning/robot_model_mujoco.hpp"
+
 namespace porthos::sim {
 
 std::filesystem::path resolve_scene_path(std::string_view name_or_path,
@@ -13,7 +15,8 @@ std::filesystem::path resolve_scene_path(std::string_view name_or_path,
   return mjcf_dir / "scenes" / (text + ".xml");
 }
 
-ScenePtr load_scene(std::string_view name_or_path, const std::filesystem::path& mjcf_dir) {
+ScenePtr load_scene(std::string_view name_or_path, const std::filesystem::path& mjcf_dir,
+                    const Scene* same_robot) {
   const auto path = resolve_scene_path(name_or_path, mjcf_dir);
   if (!std::filesystem::exists(path)) {
     throw std::runtime_error("scene '" + std::string(name_or_path) + "' not found (looked for " +
@@ -30,7 +33,38 @@ ScenePtr load_scene(std::string_view name_or_path, const std::filesystem::path& 
   scene->path = path;
   scene->compiler_warnings = message.data();
   scene->robot = RobotLayout::from_model(*scene->model);
+  attach_planning_model(*scene, same_robot);
   return scene;
+}
+
+void attach_planning_model(Scene& scene, const Scene* same_robot) {
+  const mjModel& model = *scene.model;
+  if (same_robot != nullptr && same_robot->planning_robot) {
+    scene.planning_robot = same_robot->planning_robot;
+    scene.acm = same_robot->acm;
+  } else {
+    scene.planning_robot =
+        std::make_shared<const planning::RobotModel>(planning::robot_model_from_mujoco(model));
+    scene.acm = std::make_shared<const planning::AllowedCollisionMatrix>(
+        planning::compute_acm(*scene.planning_robot));
+  }
+  scene.variable_qpos.clear();
+  for (const auto& variable : scene.planning_robot->variables()) {
+    const int joint = mj_name2id(&model, mjOBJ_JOINT, variable.name.c_str());
+    if (joint < 0) throw std::runtime_error("model lost joint '" + variable.name + "'");
+    scene.variable_qpos.push_back(model.jnt_qposadr[joint]);
+  }
+  scene.world_bodies.clear();
+  const int root = model.body_rootid[scene.robot.base_body()];
+  for (int b = 0; b < model.nbody; ++b) {
+    if (b != 0 && model.body_rootid[b] == root) continue;
+    bool collides = false;
+    for (int g = model.body_geomadr[b]; g >= 0 && g < model.body_geomadr[b] + model.body_geomnum[b];
+         ++g) {
+      collides = collides || model.geom_contype[g] != 0 || model.geom_conaffinity[g] != 0;
+    }
+    if (collides) scene.world_bodies.push_back(b);
+  }
 }
 
 std::vector<std::string> list_scenes(const std::filesystem::path& mjcf_dir) {

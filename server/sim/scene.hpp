@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "porthos/planning/acm.hpp"
+#include "porthos/planning/robot_model.hpp"
 #include "sim/mujoco_ptr.hpp"
 #include "sim/robot_layout.hpp"
 
@@ -19,6 +21,12 @@ struct Scene {
   ModelPtr model;
   RobotLayout robot;
   std::string compiler_warnings;  // MuJoCo's messages for a model that compiled anyway
+
+  // The planners' view of the robot, built from the same model, and its collision matrix.
+  std::shared_ptr<const planning::RobotModel> planning_robot;
+  std::shared_ptr<const planning::AllowedCollisionMatrix> acm;
+  std::vector<int> variable_qpos;  // qpos address of each planning variable
+  std::vector<int> world_bodies;   // bodies outside the robot with collision geoms (world first)
 };
 using ScenePtr = std::shared_ptr<const Scene>;
 
@@ -26,7 +34,13 @@ using ScenePtr = std::shared_ptr<const Scene>;
 // an .xml suffix is a path. Throws std::runtime_error with MuJoCo's message when it fails.
 std::filesystem::path resolve_scene_path(std::string_view name_or_path,
                                          const std::filesystem::path& mjcf_dir);
-ScenePtr load_scene(std::string_view name_or_path, const std::filesystem::path& mjcf_dir);
+// `same_robot`: a scene with the same robot, whose planning model and ACM are reused (computing
+// the ACM takes about half a second).
+ScenePtr load_scene(std::string_view name_or_path, const std::filesystem::path& mjcf_dir,
+                    const Scene* same_robot = nullptr);
+
+// Fills the planning fields of a freshly compiled scene.
+void attach_planning_model(Scene& scene, const Scene* same_robot = nullptr);
 
 // The scene names available under <mjcf_dir>/scenes.
 std::vector<std::string> list_scenes(const std::filesystem::path& mjcf_dir);

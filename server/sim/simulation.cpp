@@ -4,6 +4,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "porthos/api/error.hpp"
+
 namespace porthos::sim {
 
 Simulation::Simulation(ScenePtr scene)
@@ -24,6 +26,10 @@ void Simulation::restart_controllers() {
 }
 
 void Simulation::reset(const std::optional<std::string>& keyframe) {
+  if (arm_execution_) {
+    arm_execution_->abort("the simulation was reset");
+    arm_execution_.reset();
+  }
   const mjModel& model = *scene_->model;
   const int key = find_keyframe(model, keyframe.value_or("home"));
   if (key >= 0) {
@@ -63,6 +69,7 @@ void Simulation::step() {
   const mjModel& model = *scene_->model;
   mjData& data = *data_;
   mj_step1(&model, &data);
+  if (arm_execution_ && !arm_execution_->update(arm_, data, scene_->robot)) arm_execution_.reset();
   arm_.update(model, data);
   base_.update(model, data);
   mj_step2(&model, &data);
@@ -77,11 +84,28 @@ void Simulation::step() {
   }
 }
 
+void Simulation::start_arm_execution(std::unique_ptr<motion::ArmExecution> execution) {
+  if (arm_execution_) {
+    throw api::conflict("the arm is already executing a trajectory; cancel it first", "arm_busy");
+  }
+  arm_execution_ = std::move(execution);
+}
+
+bool Simulation::cancel_arm_execution() {
+  if (!arm_execution_) return false;
+  arm_execution_->cancel();
+  return true;
+}
+
 void Simulation::apply(const api::BaseVelocityRequest& request) {
   base_.command({request.v, request.omega}, request.duration, data_->time);
 }
 
 void Simulation::apply(const api::ArmJointsRequest& request) {
+  if (arm_execution_) {
+    throw api::conflict("the arm is executing a trajectory; cancel it before new targets",
+                        "arm_busy");
+  }
   const double scale = request.velocity_scale.value_or(1.0);
   for (const auto& [name, position] : request.positions) {
     if (const auto index = scene_->robot.joint_index(name)) arm_.set_goal(*index, position, scale);
@@ -153,6 +177,14 @@ void Simulation::fill_snapshot(StateSnapshot& snapshot) {
   snapshot.slip_compensation = base_.slip_compensation();
   snapshot.watchdog_timeout = base_.watchdog_timeout();
   snapshot.instability_resets = instability_resets_;
+  snapshot.world_bodies.clear();
+  for (int body : scene_->world_bodies) {
+    BodyPose pose;
+    pose.body = body;
+    for (int k = 0; k < 3; ++k) pose.position[k] = data.xpos[3 * body + k];
+    for (int k = 0; k < 4; ++k) pose.quaternion[k] = data.xquat[4 * body + k];
+    snapshot.world_bodies.push_back(pose);
+  }
   snapshot.qpos.assign(data.qpos, data.qpos + model.nq);
   snapshot.qvel.assign(data.qvel, data.qvel + model.nv);
 }

@@ -14,6 +14,7 @@
 #include "control/arm_controller.hpp"
 #include "control/base_controller.hpp"
 #include "control/odometry.hpp"
+#include "motion/arm_execution.hpp"
 #include "porthos/api/requests.hpp"
 #include "sim/mujoco_ptr.hpp"
 #include "sim/scene.hpp"
@@ -48,6 +49,11 @@ class Simulation {
   void apply(const api::GripperRequest& request);
   void apply(const api::ControlConfigRequest& request);
 
+  // Trajectory execution on the arm (one at a time; 409 when one is running).
+  void start_arm_execution(std::unique_ptr<motion::ArmExecution> execution);
+  bool cancel_arm_execution();
+  bool arm_executing() const { return arm_execution_ != nullptr; }
+
   control::ArmController& arm() { return arm_; }
   const control::ArmController& arm() const { return arm_; }
   control::BaseController& base() { return base_; }
@@ -63,6 +69,7 @@ class Simulation {
   control::ArmController arm_;
   control::BaseController base_;
   control::WheelOdometry odometry_;
+  std::unique_ptr<motion::ArmExecution> arm_execution_;
   std::uint64_t steps_ = 0;
   int instability_resets_ = 0;
   int seen_bad_qacc_ = 0;

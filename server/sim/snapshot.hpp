@@ -23,6 +23,13 @@ struct JointSnapshot {
   double reference = 0.0;  // setpoint tracked this step (moves toward the goal)
 };
 
+// A body's pose in the world (MuJoCo order: quaternion w x y z).
+struct BodyPose {
+  int body = -1;
+  std::array<double, 3> position{};
+  std::array<double, 4> quaternion{1, 0, 0, 0};
+};
+
 struct StateSnapshot {
   ScenePtr scene;  // the model this state belongs to
   std::uint64_t step = 0;
@@ -49,6 +56,9 @@ struct StateSnapshot {
   bool slip_compensation = true;
   double watchdog_timeout = 0.5;
   int instability_resets = 0;           // MuJoCo's automatic resets after a divergence
+
+  // Poses of the world's bodies with collision geometry (Scene::world_bodies), for planning.
+  std::vector<BodyPose> world_bodies;
 
   // The full physical state, for threads that rebuild their own mjData (rendering, planning).
   std::vector<double> qpos;

@@ -17,9 +17,7 @@ using namespace porthos;
 
 namespace {
 
-sim::ScenePtr depth_box_scene() {
-  return sim::load_scene(PORTHOS_TEST_SCENES "/depth_box.xml", PORTHOS_MJCF_DIR);
-}
+sim::ScenePtr depth_box_scene() { return test::scene(PORTHOS_TEST_SCENES "/depth_box.xml"); }
 
 double& qpos_of(const sim::Scene& scene, sim::StateSnapshot& state, const char* joint) {
   return state.qpos[scene.model->jnt_qposadr[mj_name2id(scene.model.get(), mjOBJ_JOINT, joint)]];

@@ -191,6 +191,29 @@ TEST(Planning, CollisionsAgainstPrimitives) {
   EXPECT_FALSE(self_checker.valid(back));
 }
 
+TEST(Planning, TheFloorPlaneIsAnObstacle) {
+  auto scene = std::make_shared<PlanningScene>();
+  scene->robot = robot_model();
+  scene->acm = acm();
+  scene->current = robot_model()->default_positions();
+  WorldObject floor{"floor", Isometry::Identity(), {}};
+  Shape plane;
+  plane.type = Shape::Type::plane;
+  floor.shapes.push_back(plane);
+  scene->objects.push_back(floor);
+  CollisionOptions options;
+  options.moving_variables = robot_model()->group("arm");
+  options.self = false;
+  CollisionChecker checker(scene, options);
+  EXPECT_TRUE(checker.valid(scene->current));  // the wheels touch it, but they do not move
+  // Lowering the whole robot 0.5 m sinks the arm's base into the floor.
+  auto sunk = std::make_shared<PlanningScene>(*scene);
+  sunk->base_pose = translation(0, 0, -0.5);
+  CollisionChecker sunk_checker(sunk, options);
+  EXPECT_FALSE(sunk_checker.valid(sunk->current));
+  EXPECT_EQ(sunk_checker.contacts(sunk->current).front().second, "object:floor");
+}
+
 TEST(Planning, CollisionsAgainstAnOctomap) {
   auto octree = std::make_shared<octomap::OcTree>(0.03);
   for (double x = 0.35; x <= 1.0; x += 0.015) {  // a table top of voxels at z = 0.37

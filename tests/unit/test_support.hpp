@@ -2,6 +2,8 @@
 // Shared helpers of the unit tests: the real MJCF scenes, the real Simulation.
 
 #include <cmath>
+#include <map>
+#include <string>
 #include <numbers>
 
 #include "sim/scene.hpp"
@@ -9,10 +11,14 @@
 
 namespace porthos::test {
 
-inline sim::ScenePtr scene(const char* name = "empty") {
+// Scenes are immutable: each is loaded once per test run (loading computes the robot's ACM).
+inline sim::ScenePtr scene(const std::string& name = "empty") {
   static bool handlers = (sim::install_mujoco_handlers(), true);
   (void)handlers;
-  return sim::load_scene(name, PORTHOS_MJCF_DIR);
+  static std::map<std::string, sim::ScenePtr> cache;
+  auto& entry = cache[name];
+  if (!entry) entry = sim::load_scene(name, PORTHOS_MJCF_DIR);
+  return entry;
 }
 
 inline void run(sim::Simulation& simulation, double seconds) {

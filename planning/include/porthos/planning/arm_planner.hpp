@@ -47,7 +47,7 @@ struct PoseGoal {
 };
 
 // Keep the end effector's orientation within `tolerance` (rad, about each axis of the target
-// frame) of `orientation` (root frame) along the whole path.
+// frame) of `orientation` (world frame) along the whole path.
 struct OrientationConstraint {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
   Eigen::Vector3d tolerance = Eigen::Vector3d::Constant(0.1);
@@ -64,8 +64,15 @@ struct ArmPlanRequest {
   std::optional<OrientationConstraint> path_constraint;
   double velocity_scale = 1.0;
   double acceleration_scale = 1.0;
+  // "full": OMPL's simplify (vertex reduction, shortcuts, better goals, B-spline smoothing);
+  // "shortcut": vertex reduction and shortcuts only; "none". Corner blending follows any of them.
+  std::string simplify = "full";
   double simplify_timeout = 0.5;           // s
-  double resolution = 0.004;               // motion checking step, fraction of the space extent
+  // The planner checks motions every `resolution` x the joint space's extent (7.6 rad for the
+  // arm), with the robot padded; the final path is then re-checked without padding every
+  // `validation_step` rad, and refused if it collides.
+  double resolution = 0.01;
+  double validation_step = 0.03;
   int goal_samples = 4;                    // IK solutions offered to the planner for a pose goal
 };
 

@@ -21,7 +21,9 @@ struct CollisionOptions {
   bool objects = true;     // check the known objects
   bool octomap = true;     // check the OctoMap
   bool self = true;        // check self-collision
-  double padding = 0.0;    // m added around the robot's shapes (not around attached objects)
+  // m added around the robot's shapes when checked against the world (not between its own links,
+  // which touch by design, nor around attached objects).
+  double padding = 0.0;
   // Only links moved by these variables (and what they hold) are checked against the world and
   // each other; empty: every link.
   std::vector<int> moving_variables;

@@ -12,6 +12,9 @@ namespace porthos::planning {
 
 using JointVector = std::vector<double>;  // one value per RobotModel variable
 
+// The motion of a link's joint at `value` (identity for fixed joints).
+Isometry joint_transform(const Link& link, double value);
+
 // Pose of every link in the root frame.
 std::vector<Isometry> forward_kinematics(const RobotModel& model, const JointVector& q);
 

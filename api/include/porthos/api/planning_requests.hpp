@@ -1,0 +1,102 @@
+#pragma once
+// Requests of the planning endpoints: /v1/plan, /v1/ik, /v1/collision/check, /v1/execute.
+// Structure is checked here (400s); names, limits and reachability by the server (422s).
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "porthos/api/json_input.hpp"
+
+namespace porthos::api {
+
+struct PoseSpec {
+  std::array<double, 3> position{};
+  std::array<double, 4> orientation{0, 0, 0, 1};  // x y z w, normalised by the parser
+  std::string frame = "base";                    // base | world
+  double position_tolerance = 1e-3;
+  double orientation_tolerance = 0.01;
+  bool orientation_given = true;                 // false: position only
+};
+
+struct CollisionSpec {
+  std::string sources = "both";  // objects | octomap | both
+  double padding = 0.01;         // m around the robot's links
+};
+
+struct OrientationConstraintSpec {
+  std::array<double, 4> orientation{0, 0, 0, 1};
+  std::string frame = "base";
+  std::array<double, 3> tolerance{0.1, 0.1, 0.1};  // rad about the target's axes
+};
+
+struct Pose2DSpec {
+  double x = 0.0;
+  double y = 0.0;
+  double theta = 0.0;
+};
+
+// POST /v1/plan
+struct PlanRequest {
+  std::string group = "arm";
+  std::optional<std::map<std::string, double>> joints;  // arm goal: joint targets
+  std::optional<PoseSpec> pose;                          // arm goal: gripper pose
+  std::optional<Pose2DSpec> pose2d;                      // base goal (issue 5)
+  std::string planner;                                   // default depends on the group
+  std::map<std::string, std::string> params;
+  double timeout = 5.0;
+  std::optional<std::uint64_t> seed;
+  bool wait = false;
+  CollisionSpec collision;
+  std::optional<OrientationConstraintSpec> path_constraint;
+  double velocity_scale = 1.0;
+  double acceleration_scale = 1.0;
+  double simplify_timeout = 0.5;
+  Json base_options = Json::object();  // base planning options, parsed by the base planner
+};
+PlanRequest parse_plan(const Json& body);
+
+// POST /v1/ik
+struct IkRequestSpec {
+  std::string group = "arm";
+  PoseSpec pose;
+  std::optional<CollisionSpec> collision;  // default: both sources; {"check": false} disables
+  bool check_collisions = true;
+  int max_solutions = 1;
+  double timeout = 0.2;
+  std::optional<std::uint64_t> seed;
+};
+IkRequestSpec parse_ik(const Json& body);
+
+// POST /v1/collision/check
+struct CollisionCheckRequest {
+  std::map<std::string, double> joints;  // others at their current values
+  CollisionSpec collision;
+  int max_contacts = 16;
+};
+CollisionCheckRequest parse_collision_check(const Json& body);
+
+// POST /v1/execute
+struct TrajectorySpec {
+  std::vector<std::string> joint_names;
+  std::vector<double> time;
+  std::vector<std::vector<double>> positions;
+  std::vector<std::vector<double>> velocities;  // empty: estimated
+};
+struct ExecuteRequest {
+  std::optional<std::string> plan;             // a plan job id
+  std::optional<TrajectorySpec> trajectory;    // or an explicit arm trajectory
+  std::string controller;                      // base executions (issue 5)
+  bool wait = false;
+  Json base_options = Json::object();
+};
+ExecuteRequest parse_execute(const Json& body);
+
+// Shared pieces.
+PoseSpec parse_pose(const Json& value, const std::string& field);
+CollisionSpec parse_collision(const Json& value, const std::string& field);
+
+}  // namespace porthos::api

@@ -1,0 +1,128 @@
+#include "jobs/job_manager.hpp"
+
+#include <algorithm>
+
+#include <spdlog/spdlog.h>
+
+namespace porthos::jobs {
+
+JobManager::JobManager(std::size_t workers, std::size_t queue, std::size_t keep)
+    : queue_capacity_(queue), keep_(keep) {
+  for (std::size_t i = 0; i < std::max<std::size_t>(workers, 1); ++i) {
+    threads_.emplace_back([this] { worker(); });
+  }
+}
+
+JobManager::~JobManager() { stop(); }
+
+void JobManager::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_) return;
+    stopping_ = true;
+  }
+  for (auto& job : list()) {
+    if (!finished(job->state())) job->request_cancel();
+  }
+  cv_.notify_all();
+  for (auto& thread : threads_) {
+    if (thread.joinable()) thread.join();
+  }
+  std::deque<Task> left;
+  {
+    std::lock_guard lock(mutex_);
+    left.swap(queue_);
+  }
+  for (auto& task : left) task.job->cancelled("server is stopping");
+}
+
+JobPtr JobManager::create(const std::string& kind, const std::string& group,
+                          nlohmann::json request) {
+  std::lock_guard lock(mutex_);
+  auto job = std::make_shared<Job>("job-" + std::to_string(next_id_++), kind, group,
+                                   std::move(request));
+  jobs_[job->id()] = job;
+  order_.push_back(job->id());
+  prune();
+  return job;
+}
+
+bool JobManager::run(const JobPtr& job, std::function<void(Job&)> work) {
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_ || queue_.size() >= queue_capacity_) {
+      jobs_.erase(job->id());
+      order_.erase(std::remove(order_.begin(), order_.end(), job->id()), order_.end());
+      return false;
+    }
+    queue_.push_back({job, std::move(work)});
+  }
+  cv_.notify_one();
+  return true;
+}
+
+void JobManager::discard(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  jobs_.erase(id);
+  order_.erase(std::remove(order_.begin(), order_.end(), id), order_.end());
+}
+
+JobPtr JobManager::find(const std::string& id) const {
+  std::lock_guard lock(mutex_);
+  const auto it = jobs_.find(id);
+  return it == jobs_.end() ? nullptr : it->second;
+}
+
+std::vector<JobPtr> JobManager::list() const {
+  std::lock_guard lock(mutex_);
+  std::vector<JobPtr> out;
+  for (const auto& id : order_) out.push_back(jobs_.at(id));
+  return out;
+}
+
+std::size_t JobManager::queued() const {
+  std::lock_guard lock(mutex_);
+  return queue_.size();
+}
+
+void JobManager::prune() {
+  // Keep at most keep_ finished jobs; the oldest go first. Unfinished jobs always stay.
+  std::size_t finished_count = 0;
+  for (const auto& id : order_) finished_count += finished(jobs_.at(id)->state());
+  for (auto it = order_.begin(); it != order_.end() && finished_count > keep_;) {
+    if (finished(jobs_.at(*it)->state())) {
+      jobs_.erase(*it);
+      it = order_.erase(it);
+      --finished_count;
+    } else {
+      ++it;
+    }
+  }
+}
+
+void JobManager::worker() {
+  while (true) {
+    Task task;
+    {
+      std::unique_lock lock(mutex_);
+      cv_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+      if (stopping_) return;
+      task = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    if (task.job->cancel_requested()) {
+      task.job->cancelled("canceled before it started");
+      continue;
+    }
+    task.job->start();
+    try {
+      task.work(*task.job);
+    } catch (const std::exception& error) {
+      spdlog::error("job {} failed: {}", task.job->id(), error.what());
+      task.job->fail(error.what());
+    }
+    if (!finished(task.job->state())) task.job->fail("the job ended without a result");
+  }
+}
+
+}  // namespace porthos::jobs

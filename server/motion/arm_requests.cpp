@@ -1,0 +1,121 @@
+#include "motion/arm_requests.hpp"
+
+#include <algorithm>
+
+#include "porthos/api/error.hpp"
+
+namespace porthos::motion {
+
+namespace {
+
+Eigen::Quaterniond quaternion(const std::array<double, 4>& xyzw) {
+  return Eigen::Quaterniond(xyzw[3], xyzw[0], xyzw[1], xyzw[2]).normalized();
+}
+
+}  // namespace
+
+planning::CollisionOptions collision_options(const api::CollisionSpec& spec) {
+  planning::CollisionOptions options;
+  options.objects = spec.sources != "octomap";
+  options.octomap = spec.sources != "objects";
+  options.padding = spec.padding;
+  return options;
+}
+
+planning::Isometry pose_in_root(const api::PoseSpec& pose, const planning::PlanningScene& scene) {
+  planning::Isometry target = planning::Isometry::Identity();
+  target.translation() = Eigen::Vector3d(pose.position[0], pose.position[1], pose.position[2]);
+  target.linear() = quaternion(pose.orientation).toRotationMatrix();
+  return pose.frame == "world" ? scene.base_pose.inverse() * target : target;
+}
+
+planning::JointVector with_joints(const planning::PlanningScene& scene,
+                                  const std::map<std::string, double>& joints,
+                                  const std::vector<int>& allowed) {
+  planning::JointVector q = scene.current;
+  for (const auto& [name, value] : joints) {
+    const int v = scene.robot->variable_index(name);
+    if (v < 0 || std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+      throw api::unprocessable("unknown joint '" + name + "' for this group", "unknown_joint");
+    }
+    q[v] = value;
+  }
+  return q;
+}
+
+planning::ArmPlanRequest arm_plan_request(const api::PlanRequest& request,
+                                          const planning::PlanningScene& scene) {
+  planning::ArmPlanRequest out;
+  out.group = request.group;
+  if (!scene.robot->groups().count(request.group)) {
+    throw api::unprocessable("unknown group '" + request.group + "'", "unknown_group");
+  }
+  const auto& vars = scene.robot->group(request.group);
+  if (request.joints) {
+    const auto q = with_joints(scene, *request.joints, vars);
+    planning::JointGoal goal;
+    for (int v : vars) goal.positions.push_back(q[v]);
+    out.goal = goal;
+  } else if (request.pose) {
+    planning::PoseGoal goal;
+    goal.target = pose_in_root(*request.pose, scene);
+    goal.position_tolerance = request.pose->position_tolerance;
+    goal.orientation_tolerance = request.pose->orientation_tolerance;
+    goal.orientation = request.pose->orientation_given;
+    out.goal = goal;
+  } else {
+    throw api::unprocessable("the arm takes a 'joints' or 'pose' goal", "invalid_goal");
+  }
+  out.planner = request.planner.empty() ? "RRTConnect" : request.planner;
+  out.params = request.params;
+  out.timeout = request.timeout;
+  out.seed = request.seed;
+  out.collision = collision_options(request.collision);
+  if (request.path_constraint) {
+    planning::OrientationConstraint constraint;
+    // The planner measures the gripper's orientation in the world: express the constraint there.
+    Eigen::Matrix3d rotation = quaternion(request.path_constraint->orientation).toRotationMatrix();
+    if (request.path_constraint->frame == "base") rotation = scene.base_pose.linear() * rotation;
+    constraint.orientation = Eigen::Quaterniond(rotation);
+    const auto& t = request.path_constraint->tolerance;
+    constraint.tolerance = Eigen::Vector3d(t[0], t[1], t[2]);
+    out.path_constraint = constraint;
+  }
+  out.velocity_scale = request.velocity_scale;
+  out.acceleration_scale = request.acceleration_scale;
+  out.simplify_timeout = request.simplify_timeout;
+  return out;
+}
+
+nlohmann::json trajectory_json(const planning::Trajectory& trajectory,
+                               const std::vector<std::string>& joint_names) {
+  nlohmann::json points = nlohmann::json::array();
+  for (std::size_t k = 0; k < trajectory.time.size(); ++k) {
+    points.push_back({{"t", trajectory.time[k]},
+                      {"positions", trajectory.positions[k]},
+                      {"velocities", trajectory.velocities[k]}});
+  }
+  return {{"joint_names", joint_names}, {"duration", trajectory.duration()}, {"points", points}};
+}
+
+nlohmann::json plan_result_json(const planning::ArmPlanResult& r) {
+  nlohmann::json path = nlohmann::json::array();
+  for (const auto& q : r.path) path.push_back(q);
+  nlohmann::json out = {{"planner", r.planner},
+                        {"planning_time", r.planning_time},
+                        {"simplify_time", r.simplify_time},
+                        {"states_sampled", r.states_sampled},
+                        {"validity_checks", r.validity_checks},
+                        {"joint_names", r.joint_names},
+                        {"path", path},
+                        {"path_length", r.path_length},
+                        {"ee_path_length", r.ee_path_length},
+                        {"valid", r.valid},
+                        {"trajectory", trajectory_json(r.trajectory, r.joint_names)}};
+  if (r.max_orientation_deviation > 0.0) {
+    out["max_orientation_deviation"] = r.max_orientation_deviation;
+  }
+  return out;
+}
+
+}  // namespace porthos::motion

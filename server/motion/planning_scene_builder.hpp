@@ -1,0 +1,33 @@
+#pragma once
+// Builds the planners' immutable PlanningScene from what the server knows at one moment: the
+// simulation snapshot (robot joints, base pose, the world's bodies), the MuJoCo model's geometry
+// (the known objects) and the latest OctoMap snapshot.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "porthos/planning/planning_scene.hpp"
+#include "sim/snapshot.hpp"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace porthos::motion {
+
+// The robot's joint vector (planning variables) in a snapshot.
+planning::JointVector joint_vector(const sim::Scene& scene, const sim::StateSnapshot& state);
+
+// The robot's root (base_link) pose in the world.
+planning::Isometry base_pose(const sim::Scene& scene, const sim::StateSnapshot& state);
+
+planning::PlanningScenePtr build_planning_scene(
+    const sim::StateSnapshot& state, std::shared_ptr<const octomap::OcTree> octree,
+    std::vector<planning::AttachedObject> attached = {});
+
+// The known objects only (names: body name, or geom name for the world body's geoms).
+std::vector<planning::WorldObject> world_objects(const sim::Scene& scene,
+                                                 const sim::StateSnapshot& state);
+
+}  // namespace porthos::motion
