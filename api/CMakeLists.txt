@@ -5,7 +5,8 @@ add_library(porthos_api
   src/perception_requests.cpp
   src/planning_requests.cpp
   src/query_input.cpp
-  src/requests.cpp)
+  src/requests.cpp
+  src/scene_requests.cpp)
 target_include_directories(porthos_api PUBLIC include)
 target_link_libraries(porthos_api PUBLIC nlohmann_json::nlohmann_json)
 porthos_embed(porthos_api ${CMAKE_CURRENT_SOURCE_DIR}/openapi.yaml openapi_yaml)

@@ -26,6 +26,8 @@ tags:
   - name: commands
   - name: simulation
   - name: perception
+  - name: planning
+  - name: scene
 
 paths:
   /openapi.yaml:
@@ -472,6 +474,341 @@ paths:
         '400': {$ref: '#/components/responses/BadRequest'}
         '422': {$ref: '#/components/responses/Unprocessable'}
         '503': {$ref: '#/components/responses/Unavailable'}
+
+  /v1/robot/urdf:
+    get:
+      tags: [meta]
+      summary: The robot as URDF (generated from the MJCF model), for ROS tools.
+      operationId: getRobotUrdf
+      responses:
+        '200':
+          description: URDF text.
+          content:
+            application/xml:
+              schema: {type: string}
+
+  /v1/planners:
+    get:
+      tags: [planning]
+      summary: Planner names per group.
+      operationId: getPlanners
+      responses:
+        '200':
+          description: Planner names.
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties:
+                  type: array
+                  items: {type: string}
+
+  /v1/plan:
+    post:
+      tags: [planning]
+      summary: Plan a motion (a job run by the planning workers).
+      description: |
+        The goal is validated before any planning starts (limits, IK reachability, start and goal
+        collisions) and refused at once with 422 and the reason. Otherwise a job is created:
+        202 with the job, or, with `"wait": true`, 200 with the finished job (its `status` may be
+        `failed` with an `error`; the job id is always returned). 429 when the planning queue is
+        full.
+      operationId: postPlan
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/PlanRequest'}
+            examples:
+              joints: {value: {group: arm, goal: {joints: {shoulder_pitch: 0.5, elbow_pitch: 0.6}}, wait: true}}
+              pose:
+                value:
+                  goal: {pose: {position: [0.45406, 0.18, 0.4447], orientation: [-0.5, -0.5, 0.5, -0.5], frame: base}}
+                  planner: RRTConnect
+                  collision: {sources: octomap}
+      responses:
+        '200':
+          description: The finished job (wait).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '202':
+          description: The job, queued.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '429': {$ref: '#/components/responses/Busy'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+
+  /v1/jobs:
+    get:
+      tags: [planning]
+      summary: Jobs (plans and executions), oldest first, without requests and results.
+      operationId: getJobs
+      responses:
+        '200':
+          description: Job summaries.
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties: false
+                required: [jobs, workers, queued, queue_capacity]
+                properties:
+                  jobs:
+                    type: array
+                    items: {$ref: '#/components/schemas/JobSummary'}
+                  workers: {type: integer}
+                  queued: {type: integer}
+                  queue_capacity: {type: integer}
+
+  /v1/jobs/{id}:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string}}
+    get:
+      tags: [planning]
+      summary: One job, with its request and result.
+      operationId: getJob
+      responses:
+        '200':
+          description: The job.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '404': {$ref: '#/components/responses/NotFound'}
+    delete:
+      tags: [planning]
+      summary: Cancel a job (a plan stops planning; an execution brakes to a stop).
+      operationId: cancelJob
+      responses:
+        '202':
+          description: Cancellation requested; poll the job for its final state.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/Conflict'}
+
+  /v1/jobs/{id}/trace:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string}}
+    get:
+      tags: [planning]
+      summary: Desired and actual joint positions over an execution (50 Hz).
+      operationId: getJobTrace
+      responses:
+        '200':
+          description: The trace.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Trace'}
+        '404': {$ref: '#/components/responses/NotFound'}
+
+  /v1/execute:
+    post:
+      tags: [planning]
+      summary: Execute a plan (by job id) or an explicit arm trajectory, in the simulation.
+      description: |
+        The arm follows the trajectory with its PIDs (with feedforward); the job reports progress
+        and, when done, the goal and tracking errors. 404 for an unknown plan, 409 when the plan is
+        still running, the arm is busy or not at the trajectory's start, 422 for a failed plan or a
+        trajectory outside the limits.
+      operationId: postExecute
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/ExecuteRequest'}
+      responses:
+        '200':
+          description: The finished job (wait).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '202':
+          description: The execution job, started.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/Conflict'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+
+  /v1/ik:
+    post:
+      tags: [planning]
+      summary: Inverse kinematics of the gripper (link7) pose.
+      operationId: postIk
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/IkRequest'}
+      responses:
+        '200':
+          description: Solutions, nearest to the current configuration first.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/IkResponse'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+  /v1/collision/check:
+    post:
+      tags: [planning]
+      summary: Validity and clearance of an arm configuration (others at their current values).
+      operationId: postCollisionCheck
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/CollisionCheckRequest'}
+      responses:
+        '200':
+          description: The check.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/CollisionCheckResponse'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+  /v1/scene:
+    get:
+      tags: [scene]
+      summary: The planning scene (known objects, held objects); format=scene gives the added objects as MoveIt .scene text.
+      operationId: getScene
+      parameters:
+        - {name: format, in: query, schema: {type: string, enum: [json, scene], default: json}}
+      responses:
+        '200':
+          description: The scene.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/SceneDescription'}
+            text/plain:
+              schema: {type: string}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+  /v1/scene/objects:
+    post:
+      tags: [scene]
+      summary: Add an object, for the planners and physically in the simulation (the Kinect sees it).
+      operationId: postSceneObject
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/ObjectRequest'}
+            example: {name: box1, shape: {type: box, size: [0.1, 0.1, 0.2]}, pose: {position: [0.6, 0.3, 0.48]}, dynamic: true}
+      responses:
+        '201':
+          description: The scene with the object.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/SceneDescription'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '409': {$ref: '#/components/responses/Conflict'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+  /v1/scene/objects/{name}:
+    parameters:
+      - {name: name, in: path, required: true, schema: {type: string}}
+    delete:
+      tags: [scene]
+      summary: Remove an added object.
+      operationId: deleteSceneObject
+      responses:
+        '200':
+          description: The scene without it.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/SceneDescription'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/Conflict'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+  /v1/scene/attach:
+    post:
+      tags: [scene]
+      summary: The gripper (or a link) holds an object; it moves with the link and is part of the robot for planning.
+      operationId: postSceneAttach
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              required: [object]
+              properties:
+                object: {type: string}
+                link: {type: string, default: link7}
+                touch_links:
+                  type: array
+                  items: {type: string}
+      responses:
+        '200':
+          description: The scene after it.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/SceneDescription'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/Conflict'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+
+  /v1/scene/detach:
+    post:
+      tags: [scene]
+      summary: Let go of a held object where it is.
+      operationId: postSceneDetach
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              required: [object]
+              properties:
+                object: {type: string}
+      responses:
+        '200':
+          description: The scene after it.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/SceneDescription'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '409': {$ref: '#/components/responses/Conflict'}
+
+  /v1/scene/import:
+    post:
+      tags: [scene]
+      summary: Add (or replace) objects from MoveIt's text .scene format.
+      description: The body is the .scene text (up to 8 MiB); a malformed one is a 400 naming the line.
+      operationId: postSceneImport
+      requestBody:
+        required: true
+        content:
+          text/plain:
+            schema: {type: string}
+      responses:
+        '200':
+          description: The scene with the objects.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/SceneDescription'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '409': {$ref: '#/components/responses/Conflict'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
 
 components:
   responses:
@@ -929,3 +1266,360 @@ components:
             occupied_cells: {type: integer}
             free_cells: {type: integer}
         config: {$ref: '#/components/schemas/OctomapConfig'}
+
+    Pose:
+      type: object
+      additionalProperties: false
+      required: [position, orientation]
+      properties:
+        position: {$ref: '#/components/schemas/Vector3'}
+        orientation: {$ref: '#/components/schemas/Quaternion'}
+    PoseGoal:
+      type: object
+      additionalProperties: false
+      required: [position]
+      properties:
+        position: {$ref: '#/components/schemas/Vector3'}
+        orientation: {$ref: '#/components/schemas/Quaternion'}
+        frame: {type: string, enum: [base, world], default: base}
+        position_tolerance: {type: number, default: 0.001}
+        orientation_tolerance: {type: number, default: 0.01}
+    CollisionSpec:
+      type: object
+      additionalProperties: false
+      properties:
+        sources: {type: string, enum: [objects, octomap, both], default: both}
+        padding: {type: number, minimum: 0, maximum: 0.1, default: 0.01}
+    PlanRequest:
+      type: object
+      additionalProperties: false
+      required: [goal]
+      properties:
+        group: {type: string, enum: [arm, base], default: arm}
+        goal:
+          type: object
+          additionalProperties: false
+          description: Exactly one of joints, pose (arm) or pose2d (base).
+          properties:
+            joints:
+              type: object
+              additionalProperties: {type: number}
+            pose: {$ref: '#/components/schemas/PoseGoal'}
+            pose2d: {$ref: '#/components/schemas/Pose2D'}
+        planner: {type: string, description: 'arm default RRTConnect; GET /v1/planners'}
+        params:
+          type: object
+          description: Planner parameters, passed through to OMPL.
+          additionalProperties:
+            oneOf: [{type: string}, {type: number}, {type: boolean}]
+        timeout: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 300, default: 5}
+        seed: {type: integer, minimum: 0}
+        wait: {type: boolean, default: false}
+        collision: {$ref: '#/components/schemas/CollisionSpec'}
+        path_constraint:
+          type: object
+          additionalProperties: false
+          required: [orientation]
+          properties:
+            orientation: {$ref: '#/components/schemas/Quaternion'}
+            frame: {type: string, enum: [base, world], default: base}
+            tolerance:
+              oneOf:
+                - {type: number}
+                - {type: array, items: {type: number}, minItems: 3, maxItems: 3}
+        velocity_scale: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 1, default: 1}
+        acceleration_scale: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 1, default: 1}
+        simplify_timeout: {type: number, minimum: 0, maximum: 60, default: 0.5}
+        base:
+          type: object
+          description: Base planning options (group base).
+    TrajectoryPoints:
+      type: object
+      additionalProperties: false
+      required: [joint_names, points]
+      properties:
+        joint_names:
+          type: array
+          items: {type: string}
+        duration: {type: number}
+        points:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [t, positions]
+            properties:
+              t: {type: number}
+              positions:
+                type: array
+                items: {type: number}
+              velocities:
+                type: array
+                items: {type: number}
+    ArmPlanResult:
+      type: object
+      additionalProperties: false
+      required: [planner, planning_time, simplify_time, states_sampled, validity_checks, joint_names,
+                 path, path_length, ee_path_length, valid, trajectory]
+      properties:
+        planner: {type: string}
+        planning_time: {type: number, description: s}
+        simplify_time: {type: number, description: s}
+        states_sampled: {type: integer, description: states in the planner's graph}
+        validity_checks: {type: integer}
+        joint_names:
+          type: array
+          items: {type: string}
+        path:
+          type: array
+          items:
+            type: array
+            items: {type: number}
+        path_length: {type: number, description: joint space (rad)}
+        ee_path_length: {type: number, description: the gripper's origin (m)}
+        valid: {type: boolean}
+        max_orientation_deviation: {type: number}
+        trajectory: {$ref: '#/components/schemas/TrajectoryPoints'}
+    ArmExecutionResult:
+      type: object
+      additionalProperties: false
+      required: [duration, trajectory_duration, goal_error, max_tracking_error, rms_tracking_error,
+                 contacts, started_at_sim_time]
+      properties:
+        duration: {type: number}
+        trajectory_duration: {type: number}
+        goal_error: {type: number, description: largest joint error at the end (rad)}
+        max_tracking_error: {type: number}
+        rms_tracking_error: {type: number}
+        contacts:
+          type: array
+          description: arm body / other body pairs that touched during the execution
+          items: {type: string}
+        started_at_sim_time: {type: number}
+    JobSummary:
+      type: object
+      additionalProperties: false
+      required: [id, kind, group, status, created_at]
+      properties:
+        id: {type: string}
+        kind: {type: string, enum: [plan, execute]}
+        group: {type: string, enum: [arm, base]}
+        status: {type: string, enum: [queued, running, succeeded, failed, canceled]}
+        created_at: {type: number, description: unix time (s)}
+        started_at: {type: number}
+        finished_at: {type: number}
+        error: {type: string}
+        progress:
+          type: object
+          additionalProperties: false
+          properties:
+            fraction: {type: number}
+            tracking_error: {type: number}
+            cross_track_error: {type: number}
+    Job:
+      type: object
+      additionalProperties: false
+      required: [id, kind, group, status, created_at, request]
+      properties:
+        id: {type: string}
+        kind: {type: string, enum: [plan, execute]}
+        group: {type: string, enum: [arm, base]}
+        status: {type: string, enum: [queued, running, succeeded, failed, canceled]}
+        created_at: {type: number, description: unix time (s)}
+        started_at: {type: number}
+        finished_at: {type: number}
+        error: {type: string}
+        progress:
+          type: object
+          additionalProperties: false
+          properties:
+            fraction: {type: number}
+            tracking_error: {type: number}
+            cross_track_error: {type: number}
+        request: {type: object}
+        result:
+          anyOf:
+            - {$ref: '#/components/schemas/ArmPlanResult'}
+            - {$ref: '#/components/schemas/ArmExecutionResult'}
+    Trace:
+      type: object
+      additionalProperties: false
+      required: [id, joints, time, desired, actual]
+      properties:
+        id: {type: string}
+        joints:
+          type: array
+          items: {type: string}
+        time:
+          type: array
+          items: {type: number}
+        desired:
+          type: array
+          items:
+            type: array
+            items: {type: number}
+        actual:
+          type: array
+          items:
+            type: array
+            items: {type: number}
+    ExecuteRequest:
+      type: object
+      additionalProperties: false
+      description: Exactly one of plan and trajectory.
+      properties:
+        plan: {type: string, description: a plan job id}
+        trajectory: {$ref: '#/components/schemas/TrajectoryPoints'}
+        controller: {type: string, description: base executions}
+        wait: {type: boolean, default: false}
+        base: {type: object}
+    IkRequest:
+      type: object
+      additionalProperties: false
+      required: [pose]
+      properties:
+        group: {type: string, default: arm}
+        pose: {$ref: '#/components/schemas/PoseGoal'}
+        collision: {$ref: '#/components/schemas/CollisionSpec'}
+        check_collisions: {type: boolean, default: true}
+        max_solutions: {type: integer, minimum: 1, maximum: 32, default: 1}
+        timeout: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 10, default: 0.2}
+        seed: {type: integer, minimum: 0}
+    IkResponse:
+      type: object
+      additionalProperties: false
+      required: [solutions, position_error, orientation_error, attempts]
+      properties:
+        solutions:
+          type: array
+          items:
+            type: object
+            additionalProperties: {type: number}
+        position_error: {type: number}
+        orientation_error: {type: number}
+        attempts: {type: integer}
+    CollisionCheckRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        joints:
+          type: object
+          additionalProperties: {type: number}
+        collision: {$ref: '#/components/schemas/CollisionSpec'}
+        max_contacts: {type: integer, minimum: 0, maximum: 256, default: 16}
+    CollisionCheckResponse:
+      type: object
+      additionalProperties: false
+      required: [valid, min_distance, contacts]
+      properties:
+        valid: {type: boolean}
+        min_distance: {type: number}
+        closest:
+          type: object
+          additionalProperties: false
+          required: [a, b]
+          properties:
+            a: {type: string}
+            b: {type: string}
+        contacts:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [a, b, position, depth]
+            properties:
+              a: {type: string}
+              b: {type: string}
+              position: {$ref: '#/components/schemas/Vector3'}
+              depth: {type: number}
+    ShapeSpec:
+      type: object
+      additionalProperties: false
+      required: [type]
+      properties:
+        type: {type: string, enum: [box, cylinder, sphere]}
+        size: {$ref: '#/components/schemas/Vector3'}
+        radius: {type: number}
+        length: {type: number}
+        pose:
+          type: object
+          additionalProperties: false
+          required: [position]
+          properties:
+            position: {$ref: '#/components/schemas/Vector3'}
+            orientation: {$ref: '#/components/schemas/Quaternion'}
+        rgba:
+          type: array
+          items: {type: number}
+          minItems: 4
+          maxItems: 4
+    ObjectRequest:
+      type: object
+      additionalProperties: false
+      required: [name, pose]
+      description: Exactly one of shape and shapes.
+      properties:
+        name: {type: string, pattern: '^[A-Za-z0-9_-]{1,64}$'}
+        shape: {$ref: '#/components/schemas/ShapeSpec'}
+        shapes:
+          type: array
+          items: {$ref: '#/components/schemas/ShapeSpec'}
+        pose:
+          type: object
+          additionalProperties: false
+          required: [position]
+          properties:
+            position: {$ref: '#/components/schemas/Vector3'}
+            orientation: {$ref: '#/components/schemas/Quaternion'}
+        frame: {type: string, enum: [world, base], default: world}
+        dynamic: {type: boolean, default: false}
+        mass: {type: number, default: 0.1}
+        rgba:
+          type: array
+          items: {type: number}
+          minItems: 4
+          maxItems: 4
+    SceneShape:
+      type: object
+      additionalProperties: false
+      required: [type, position, orientation]
+      properties:
+        type: {type: string, enum: [box, cylinder, capsule, sphere, plane]}
+        size: {$ref: '#/components/schemas/Vector3'}
+        radius: {type: number}
+        length: {type: number}
+        position: {$ref: '#/components/schemas/Vector3'}
+        orientation: {$ref: '#/components/schemas/Quaternion'}
+    SceneDescription:
+      type: object
+      additionalProperties: false
+      required: [scene, objects, attached]
+      properties:
+        scene: {type: string}
+        objects:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, source, dynamic, pose, shapes]
+            properties:
+              name: {type: string}
+              source: {type: string, enum: [scene, added]}
+              dynamic: {type: boolean}
+              pose: {$ref: '#/components/schemas/Pose'}
+              shapes:
+                type: array
+                items: {$ref: '#/components/schemas/SceneShape'}
+        attached:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [object, link, pose_in_link, touch_links]
+            properties:
+              object: {type: string}
+              link: {type: string}
+              pose_in_link: {$ref: '#/components/schemas/Pose'}
+              touch_links:
+                type: array
+                items: {type: string}

@@ -106,6 +106,7 @@ void write_log(const std::string& path, const std::string& experiment, double ti
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they come
   const int runs = argc > 1 ? std::atoi(argv[1]) : 20;
   const std::string prefix = argc > 2 ? argv[2] : "arm_benchmark";
   sim::install_mujoco_handlers();

@@ -8,7 +8,7 @@ PACKAGES=(
   libeigen3-dev nlohmann-json3-dev libboost-dev libosmesa6-dev libpng-dev
   libspdlog-dev libcli11-dev libgtest-dev
   python3-pytest python3-jsonschema python3-yaml python3-numpy
-  octomap-tools ompl-demos curl
+  octomap-tools ompl-demos liburdfdom-tools curl
 )
 
 missing=()

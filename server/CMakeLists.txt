@@ -6,6 +6,9 @@ add_library(porthos_server
   control/odometry.cpp
   control/pid.cpp
   http/message.cpp
+  world/model_composer.cpp
+  world/scene_text.cpp
+  world/world_manager.cpp
   jobs/job.cpp
   jobs/job_manager.cpp
   motion/arm_execution.cpp
@@ -30,6 +33,7 @@ add_library(porthos_server
   routes/octomap_routes.cpp
   routes/plan_routes.cpp
   routes/render_routes.cpp
+  routes/scene_routes.cpp
   routes/sim_routes.cpp
   routes/state_routes.cpp
   sim/command_checks.cpp
@@ -43,7 +47,7 @@ target_compile_definitions(porthos_server PUBLIC PORTHOS_VERSION="${PROJECT_VERS
 target_link_libraries(porthos_server PUBLIC
   porthos_api porthos_planning
   mujoco::mujoco Boost::headers spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads
-  PkgConfig::OSMESA PNG::PNG octomap octomath)
+  PkgConfig::OSMESA PNG::PNG octomap octomath tinyxml2::tinyxml2)
 
 add_executable(porthos-server main.cpp)
 target_compile_definitions(porthos-server PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")

@@ -25,6 +25,7 @@
 #include "sim/mujoco_ptr.hpp"
 #include "sim/scene.hpp"
 #include "sim/sim_loop.hpp"
+#include "world/world_manager.hpp"
 
 namespace {
 
@@ -124,7 +125,8 @@ int main(int argc, char** argv) {
   porthos::perception::OctomapService octomap(sim, render, kinect, octomap_config);
   porthos::jobs::JobManager jobs(options.planning_workers, options.planning_queue);
   boost::asio::thread_pool validation(1);
-  porthos::routes::Context context{sim, render, kinect, octomap, jobs, validation};
+  porthos::world::WorldManager world(sim, options.mjcf_dir);
+  porthos::routes::Context context{sim, render, kinect, octomap, jobs, validation, world};
   porthos::http::Router router;
   porthos::routes::add_meta_routes(router, context);
   porthos::routes::add_state_routes(router, context);
@@ -134,6 +136,7 @@ int main(int argc, char** argv) {
   porthos::routes::add_octomap_routes(router, context);
   porthos::routes::add_plan_routes(router, context);
   porthos::routes::add_execute_routes(router, context);
+  porthos::routes::add_scene_routes(router, context);
 
   boost::asio::io_context io(options.http_threads);
   std::unique_ptr<porthos::http::HttpServer> server;

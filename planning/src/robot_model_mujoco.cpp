@@ -49,15 +49,20 @@ double default_acceleration_limit(std::string_view joint) {
   return 4.0;
 }
 
-RobotModel robot_model_from_mujoco(const mjModel& model, std::string_view root_body) {
+RobotModel robot_model_from_mujoco(const mjModel& model, std::string_view root_body,
+                                   const std::set<std::string>& skip) {
   const int root = mj_name2id(&model, mjOBJ_BODY, std::string(root_body).c_str());
   if (root < 0) throw std::runtime_error("model has no body '" + std::string(root_body) + "'");
 
   std::vector<Link> links;
   std::vector<Variable> variables;
   std::vector<int> link_of_body(model.nbody, -1);
+  std::vector<bool> skipped(model.nbody, false);
   for (int b = root; b < model.nbody; ++b) {  // MuJoCo orders bodies parents first
     if (!in_subtree(model, b, root)) continue;
+    skipped[b] = skip.count(mj_id2name(&model, mjOBJ_BODY, b)) != 0 ||
+                 (b != root && skipped[model.body_parentid[b]]);
+    if (skipped[b]) continue;
     Link link;
     link.name = mj_id2name(&model, mjOBJ_BODY, b);
     link.parent = b == root ? -1 : link_of_body[model.body_parentid[b]];

@@ -25,6 +25,7 @@ void ArmExecution::finish(ExecutionOutcome::Status status, const std::string& er
   outcome.max_tracking_error = max_error_;
   outcome.rms_tracking_error =
       error_samples_ > 0 ? std::sqrt(sum_squared_error_ / error_samples_) : 0.0;
+  outcome.contacts = contacts_;
   if (listener_) listener_->finished(outcome);
 }
 
@@ -32,9 +33,36 @@ void ArmExecution::abort(const std::string& reason) {
   if (phase_ != Phase::done) finish(ExecutionOutcome::Status::failed, reason);
 }
 
-bool ArmExecution::update(control::ArmController& arm, const mjData& data,
+void ArmExecution::record_contacts(const mjModel& model, const mjData& data,
+                                   const sim::RobotLayout& layout) {
+  const int root = model.body_rootid[layout.base_body()];
+  const int arm_root = model.jnt_bodyid[layout.joints().front().joint_id];  // link1
+  const auto moves_with_arm = [&](int body) {
+    for (int b = body; b > 0; b = model.body_parentid[b]) {
+      if (b == arm_root) return true;
+    }
+    return false;
+  };
+  for (int i = 0; i < data.ncon; ++i) {
+    const int a = model.geom_bodyid[data.contact[i].geom1];
+    const int b = model.geom_bodyid[data.contact[i].geom2];
+    const bool a_arm = moves_with_arm(a);
+    const bool b_arm = moves_with_arm(b);
+    if (a_arm == b_arm) continue;
+    const int other = a_arm ? b : a;
+    if (model.body_rootid[other] == root && other != 0) continue;  // the robot itself
+    const std::string pair = std::string(mj_id2name(&model, mjOBJ_BODY, a_arm ? a : b)) + "/" +
+                             (other == 0 ? "world" : mj_id2name(&model, mjOBJ_BODY, other));
+    if (std::find(contacts_.begin(), contacts_.end(), pair) == contacts_.end()) {
+      contacts_.push_back(pair);
+    }
+  }
+}
+
+bool ArmExecution::update(const mjModel& model, control::ArmController& arm, const mjData& data,
                           const sim::RobotLayout& layout) {
   if (phase_ == Phase::done) return false;
+  record_contacts(model, data, layout);
   now_ = data.time;
   if (start_time_ < 0.0) {
     start_time_ = data.time;

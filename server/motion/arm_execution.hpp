@@ -28,6 +28,8 @@ struct ExecutionOutcome {
   double goal_error = 0.0;          // rad, largest joint error at the end
   double max_tracking_error = 0.0;  // rad, largest joint error while following
   double rms_tracking_error = 0.0;  // rad
+  // What the moving arm touched outside the robot (MuJoCo contacts), as "arm body/other body".
+  std::vector<std::string> contacts;
 };
 
 class ExecutionListener {
@@ -51,7 +53,8 @@ class ArmExecution {
                std::shared_ptr<ExecutionListener> listener);
 
   // Called by the simulation before the arm controller; false once finished (listener told).
-  bool update(control::ArmController& arm, const mjData& data, const sim::RobotLayout& layout);
+  bool update(const mjModel& model, control::ArmController& arm, const mjData& data,
+              const sim::RobotLayout& layout);
   void cancel() { cancel_requested_ = true; }
   // Ends it at once (e.g. a reset), as failed with `reason`.
   void abort(const std::string& reason);
@@ -61,6 +64,7 @@ class ArmExecution {
  private:
   enum class Phase { following, settling, stopping, done };
   void finish(ExecutionOutcome::Status status, const std::string& error);
+  void record_contacts(const mjModel& model, const mjData& data, const sim::RobotLayout& layout);
 
   planning::Trajectory trajectory_;
   std::vector<std::size_t> joints_;
@@ -76,6 +80,7 @@ class ArmExecution {
   double now_ = 0.0;
   int steps_ = 0;
   std::vector<double> q_, qd_, qdd_;
+  std::vector<std::string> contacts_;
 };
 
 }  // namespace porthos::motion

@@ -73,6 +73,28 @@ std::vector<planning::WorldObject> world_objects(const sim::Scene& scene,
   return objects;
 }
 
+std::vector<planning::AttachedObject> attached_objects(const sim::Scene& scene) {
+  const mjModel& m = *scene.model;
+  const auto& robot = *scene.planning_robot;
+  std::vector<planning::AttachedObject> out;
+  for (const auto& held : scene.attached) {
+    const int body = mj_name2id(&m, mjOBJ_BODY, held.name.c_str());
+    if (body < 0) continue;
+    planning::AttachedObject object;
+    object.name = held.name;
+    object.link = robot.link_index(held.link);
+    object.link_to_object = pose_of(m.body_pos + 3 * body, m.body_quat + 4 * body);
+    for (int g = m.body_geomadr[body]; g < m.body_geomadr[body] + m.body_geomnum[body]; ++g) {
+      if (auto shape = shape_of(m, g)) object.shapes.push_back(*shape);
+    }
+    for (const auto& touch : held.touch_links) {
+      if (const int link = robot.link_index(touch); link >= 0) object.touch_links.push_back(link);
+    }
+    if (object.link >= 0) out.push_back(std::move(object));
+  }
+  return out;
+}
+
 planning::PlanningScenePtr build_planning_scene(const sim::StateSnapshot& state,
                                                 std::shared_ptr<const octomap::OcTree> octree,
                                                 std::vector<planning::AttachedObject> attached) {
@@ -85,7 +107,8 @@ planning::PlanningScenePtr build_planning_scene(const sim::StateSnapshot& state,
   out->base_pose = base_pose(scene, state);
   out->objects = world_objects(scene, state);
   out->octree = std::move(octree);
-  out->attached = std::move(attached);
+  out->attached = attached_objects(scene);
+  out->attached.insert(out->attached.end(), attached.begin(), attached.end());
   return out;
 }
 

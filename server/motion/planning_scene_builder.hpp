@@ -26,6 +26,9 @@ planning::PlanningScenePtr build_planning_scene(
     const sim::StateSnapshot& state, std::shared_ptr<const octomap::OcTree> octree,
     std::vector<planning::AttachedObject> attached = {});
 
+// The objects the robot holds (Scene::attached) as the planners see them.
+std::vector<planning::AttachedObject> attached_objects(const sim::Scene& scene);
+
 // The known objects only (names: body name, or geom name for the world body's geoms).
 std::vector<planning::WorldObject> world_objects(const sim::Scene& scene,
                                                  const sim::StateSnapshot& state);

@@ -13,6 +13,7 @@
 #include "perception/octomap_service.hpp"
 #include "render/render_service.hpp"
 #include "sim/sim_loop.hpp"
+#include "world/world_manager.hpp"
 
 namespace porthos::routes {
 
@@ -25,6 +26,7 @@ struct Context {
   // Goals are validated here: off the I/O threads, but ahead of the planning queue, so a bad
   // goal is refused at once even while every worker is busy.
   boost::asio::thread_pool& validation;
+  world::WorldManager& world;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 };
 

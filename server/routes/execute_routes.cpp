@@ -40,6 +40,7 @@ class JobListener : public motion::ExecutionListener {
                              {"goal_error", outcome.goal_error},
                              {"max_tracking_error", outcome.max_tracking_error},
                              {"rms_tracking_error", outcome.rms_tracking_error},
+                             {"contacts", outcome.contacts},
                              {"started_at_sim_time", start_time_}};
     switch (outcome.status) {
       case motion::ExecutionOutcome::Status::succeeded: job_->succeed(result); break;

@@ -1,6 +1,7 @@
 #include <chrono>
 #include <string_view>
 
+#include "porthos/planning/urdf.hpp"
 #include "routes/json_views.hpp"
 #include "routes/routes.hpp"
 
@@ -30,6 +31,11 @@ void add_meta_routes(http::Router& router, Context& context) {
 
   router.add(Method::get, "/v1/robot", [&context](const Request&, Responder respond) {
     respond(Response::json(robot_json(*context.sim.scene())));
+  });
+
+  router.add(Method::get, "/v1/robot/urdf", [&context](const Request&, Responder respond) {
+    respond(Response::bytes(planning::to_urdf(*context.sim.scene()->planning_robot),
+                            "application/xml"));
   });
 
   router.add(Method::get, "/openapi.yaml", [](const Request&, Responder respond) {

@@ -14,5 +14,6 @@ void add_render_routes(http::Router& router, Context& context);   // render, poi
 void add_octomap_routes(http::Router& router, Context& context);  // octomap and its config
 void add_plan_routes(http::Router& router, Context& context);     // plan, jobs, ik, collision
 void add_execute_routes(http::Router& router, Context& context);  // execute, traces
+void add_scene_routes(http::Router& router, Context& context);    // planning scene objects
 
 }  // namespace porthos::routes

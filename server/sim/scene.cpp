@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <set>
 #include <stdexcept>
 
 #include "porthos/planning/robot_model_mujoco.hpp"
@@ -43,8 +44,10 @@ void attach_planning_model(Scene& scene, const Scene* same_robot) {
     scene.planning_robot = same_robot->planning_robot;
     scene.acm = same_robot->acm;
   } else {
-    scene.planning_robot =
-        std::make_shared<const planning::RobotModel>(planning::robot_model_from_mujoco(model));
+    std::set<std::string> held;
+    for (const auto& body : scene.attached) held.insert(body.name);
+    scene.planning_robot = std::make_shared<const planning::RobotModel>(
+        planning::robot_model_from_mujoco(model, "base_link", held));
     scene.acm = std::make_shared<const planning::AllowedCollisionMatrix>(
         planning::compute_acm(*scene.planning_robot));
   }

@@ -15,6 +15,13 @@
 
 namespace porthos::sim {
 
+// A body held by a robot link (see world/model_composer.hpp).
+struct AttachedBody {
+  std::string name;
+  std::string link;
+  std::vector<std::string> touch_links;
+};
+
 struct Scene {
   std::string name;             // "empty", or the file's stem for a path
   std::filesystem::path path;   // the scene's MJCF file
@@ -27,6 +34,7 @@ struct Scene {
   std::shared_ptr<const planning::AllowedCollisionMatrix> acm;
   std::vector<int> variable_qpos;  // qpos address of each planning variable
   std::vector<int> world_bodies;   // bodies outside the robot with collision geoms (world first)
+  std::vector<AttachedBody> attached;  // bodies under robot links that are not the robot
 };
 using ScenePtr = std::shared_ptr<const Scene>;
 

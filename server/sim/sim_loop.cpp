@@ -29,7 +29,8 @@ void reply_error(const ReplyFn& done, api::ApiError error) {
 }  // namespace
 
 SimLoop::SimLoop(ScenePtr scene, LoopOptions options)
-    : scene_(scene), simulation_(std::move(scene)), paused_(options.start_paused),
+    : scene_(scene), simulation_(std::make_unique<Simulation>(std::move(scene))),
+      paused_(options.start_paused),
       rtf_(options.rtf) {
   reanchor();
   publish();
@@ -80,6 +81,15 @@ void SimLoop::step(std::int64_t steps, ReplyFn done) { post({Step{steps}, std::m
 void SimLoop::set_rate(std::optional<double> rtf, ReplyFn done) {
   post({SetRate{rtf}, std::move(done)});
 }
+void SimLoop::replace_scene(ScenePtr scene, std::map<std::string, std::vector<double>> placed,
+                            ReplyFn done) {
+  post({Replace{std::move(scene), std::move(placed)}, std::move(done)});
+}
+
+ScenePtr SimLoop::scene() const {
+  std::lock_guard lock(scene_mutex_);
+  return scene_;
+}
 
 SnapshotPtr SimLoop::latest() const {
   std::lock_guard lock(snapshot_mutex_);
@@ -88,7 +98,7 @@ SnapshotPtr SimLoop::latest() const {
 
 void SimLoop::reanchor() {
   wall_anchor_ = Clock::now();
-  sim_anchor_ = simulation_.time();
+  sim_anchor_ = simulation_->time();
   rtf_samples_.clear();
 }
 
@@ -97,18 +107,18 @@ double SimLoop::measured_rtf(Clock::time_point now) {
     rtf_samples_.clear();
     return 0.0;
   }
-  rtf_samples_.emplace_back(now, simulation_.time());
+  rtf_samples_.emplace_back(now, simulation_->time());
   while (rtf_samples_.size() > 2 && now - rtf_samples_.front().first > kRtfWindow) {
     rtf_samples_.pop_front();
   }
   const auto& [wall0, sim0] = rtf_samples_.front();
   const double wall = std::chrono::duration<double>(now - wall0).count();
-  return wall > 0.0 ? (simulation_.time() - sim0) / wall : 0.0;
+  return wall > 0.0 ? (simulation_->time() - sim0) / wall : 0.0;
 }
 
 void SimLoop::publish() {
   auto snapshot = std::make_shared<StateSnapshot>();
-  simulation_.fill_snapshot(*snapshot);
+  simulation_->fill_snapshot(*snapshot);
   const auto now = Clock::now();
   snapshot->real_time_factor = measured_rtf(now);
   snapshot->requested_rtf = rtf_;
@@ -124,7 +134,7 @@ std::optional<std::pair<ReplyFn, CommandReply>> SimLoop::execute(Command& comman
       Overloaded{
           [&](Apply& apply) {
             try {
-              reply.body = apply.work(simulation_);
+              reply.body = apply.work(*simulation_);
             } catch (const api::ApiError& error) {
               reply.error = error;
             } catch (const std::exception& error) {
@@ -155,6 +165,17 @@ std::optional<std::pair<ReplyFn, CommandReply>> SimLoop::execute(Command& comman
             reanchor();
             reply.body = {{"rtf", rtf_ ? nlohmann::json(*rtf_) : nlohmann::json("max")}};
           },
+          [&](Replace& replace) {
+            if (simulation_->arm_executing()) {
+              reply.error = api::conflict(
+                  "the arm is executing a trajectory; the world changes when it is done",
+                  "arm_busy");
+              return;
+            }
+            simulation_ = Simulation::continuing(replace.scene, *simulation_, replace.placed);
+            std::lock_guard lock(scene_mutex_);
+            scene_ = replace.scene;
+          },
       },
       command.action);
   if (!command.done) return std::nullopt;
@@ -164,7 +185,7 @@ std::optional<std::pair<ReplyFn, CommandReply>> SimLoop::execute(Command& comman
 void SimLoop::run_pending_steps() {
   auto& [left, done] = pending_steps_.front();
   const std::int64_t chunk = std::min(left, kStepChunk);
-  for (std::int64_t i = 0; i < chunk; ++i) simulation_.step();
+  for (std::int64_t i = 0; i < chunk; ++i) simulation_->step();
   left -= chunk;
   if (left == 0) {
     ReplyFn reply = std::move(done);
@@ -172,33 +193,33 @@ void SimLoop::run_pending_steps() {
     publish();
     if (reply) {
       reply(CommandReply{std::nullopt,
-                         {{"sim_time", simulation_.time()}, {"step", simulation_.step_count()}}});
+                         {{"sim_time", simulation_->time()}, {"step", simulation_->step_count()}}});
     }
   }
 }
 
 void SimLoop::run_paced() {
-  const double dt = simulation_.timestep();
+  const double dt = simulation_->timestep();
   const auto now = Clock::now();
   if (!rtf_) {
     const auto until = now + kBurst;
     do {
-      for (int i = 0; i < 16; ++i) simulation_.step();
+      for (int i = 0; i < 16; ++i) simulation_->step();
     } while (Clock::now() < until);
     publish();
     return;
   }
   const double elapsed = std::chrono::duration<double>(now - wall_anchor_).count();
   const double target = sim_anchor_ + *rtf_ * elapsed;
-  if (target - simulation_.time() > kMaxCatchUp) {
+  if (target - simulation_->time() > kMaxCatchUp) {
     spdlog::warn("simulation fell {:.3f} s behind wall time; re-anchoring",
-                 target - simulation_.time());
+                 target - simulation_->time());
     reanchor();
     return;
   }
   bool stepped = false;
-  while (simulation_.time() + 0.5 * dt <= target) {
-    simulation_.step();
+  while (simulation_->time() + 0.5 * dt <= target) {
+    simulation_->step();
     stepped = true;
   }
   if (stepped && Clock::now() - last_publish_ >= kPublishInterval) publish();
@@ -214,8 +235,8 @@ void SimLoop::run() {
         if (idle) {
           queue_cv_.wait(lock, [&] { return !queue_.empty() || stopping_; });
         } else if (rtf_ && pending_steps_.empty()) {
-          const double dt = simulation_.timestep();
-          const double next = (simulation_.time() + dt - sim_anchor_) / *rtf_;
+          const double dt = simulation_->timestep();
+          const double next = (simulation_->time() + dt - sim_anchor_) / *rtf_;
           const auto due = wall_anchor_ + std::chrono::duration_cast<Clock::duration>(
                                               std::chrono::duration<double>(next));
           queue_cv_.wait_until(lock, due, [&] { return !queue_.empty() || stopping_; });
@@ -225,13 +246,13 @@ void SimLoop::run() {
       batch.swap(queue_);
     }
     if (!batch.empty()) {
-      const double time_before = simulation_.time();
+      const double time_before = simulation_->time();
       std::vector<std::pair<ReplyFn, CommandReply>> replies;
       for (auto& command : batch) {
         if (auto reply = execute(command)) replies.push_back(std::move(*reply));
       }
       batch.clear();
-      if (simulation_.time() != time_before) reanchor();  // a reset moved the clock
+      if (simulation_->time() != time_before) reanchor();  // a reset moved the clock
       // Publish first: a client that got its reply must see the state it produced.
       publish();
       for (auto& [done, reply] : replies) done(std::move(reply));

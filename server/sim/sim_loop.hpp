@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -54,9 +56,14 @@ class SimLoop {
   // Only while paused (409 otherwise); answers after the steps have run.
   void step(std::int64_t steps, ReplyFn done);
   void set_rate(std::optional<double> rtf, ReplyFn done);
+  // Continues the simulation on a rebuilt model of the world (objects added, attached, ...):
+  // same-named joints keep their state; `placed` sets joints that are new (joint -> qpos).
+  // 409 while the arm executes a trajectory.
+  void replace_scene(ScenePtr scene, std::map<std::string, std::vector<double>> placed,
+                     ReplyFn done);
 
   SnapshotPtr latest() const;
-  const ScenePtr& scene() const { return scene_; }
+  ScenePtr scene() const;
 
  private:
   struct Apply { SimulationFn work; };
@@ -64,8 +71,12 @@ class SimLoop {
   struct Resume {};
   struct Step { std::int64_t steps; };
   struct SetRate { std::optional<double> rtf; };
+  struct Replace {
+    ScenePtr scene;
+    std::map<std::string, std::vector<double>> placed;
+  };
   struct Command {
-    std::variant<Apply, Pause, Resume, Step, SetRate> action;
+    std::variant<Apply, Pause, Resume, Step, SetRate, Replace> action;
     ReplyFn done;
   };
   using Clock = std::chrono::steady_clock;
@@ -80,8 +91,9 @@ class SimLoop {
   void publish();
   double measured_rtf(Clock::time_point now);
 
+  mutable std::mutex scene_mutex_;
   ScenePtr scene_;
-  Simulation simulation_;  // touched only by the simulation thread once started
+  std::unique_ptr<Simulation> simulation_;  // touched only by the simulation thread once started
 
   mutable std::mutex queue_mutex_;
   std::condition_variable queue_cv_;

@@ -17,6 +17,45 @@ Simulation::Simulation(ScenePtr scene)
   reset();
 }
 
+std::unique_ptr<Simulation> Simulation::continuing(
+    ScenePtr scene, const Simulation& previous,
+    const std::map<std::string, std::vector<double>>& placed) {
+  auto next = std::make_unique<Simulation>(std::move(scene));
+  const mjModel& from = *previous.scene_->model;
+  const mjModel& to = *next->scene_->model;
+  const mjData& old = *previous.data_;
+  mjData& data = *next->data_;
+  for (int j = 0; j < to.njnt; ++j) {
+    const char* name = mj_id2name(&to, mjOBJ_JOINT, j);
+    if (name == nullptr) continue;
+    const int qpos_size = to.jnt_type[j] == mjJNT_FREE ? 7 : to.jnt_type[j] == mjJNT_BALL ? 4 : 1;
+    const int dof_size = to.jnt_type[j] == mjJNT_FREE ? 6 : to.jnt_type[j] == mjJNT_BALL ? 3 : 1;
+    const int k = mj_name2id(&from, mjOBJ_JOINT, name);
+    if (k >= 0 && from.jnt_type[k] == to.jnt_type[j]) {
+      std::copy_n(old.qpos + from.jnt_qposadr[k], qpos_size, data.qpos + to.jnt_qposadr[j]);
+      std::copy_n(old.qvel + from.jnt_dofadr[k], dof_size, data.qvel + to.jnt_dofadr[j]);
+    } else if (auto it = placed.find(name);
+               it != placed.end() && static_cast<int>(it->second.size()) == qpos_size) {
+      std::copy(it->second.begin(), it->second.end(), data.qpos + to.jnt_qposadr[j]);
+    }
+  }
+  data.time = old.time;
+  next->steps_ = previous.steps_;
+  next->instability_resets_ = previous.instability_resets_;
+  mj_forward(&to, &data);
+  next->seen_bad_qacc_ = data.warning[mjWARN_BADQACC].number;
+  next->restart_controllers();
+  next->odometry_.reset(data, previous.odometry_.pose());
+  next->arm_.set_mode(previous.arm_.mode());
+  for (std::size_t i = 0; i < previous.arm_.size(); ++i) {
+    next->arm_.set_goal(i, previous.arm_.goal(i));
+  }
+  next->base_.set_slip_compensation(previous.base_.slip_compensation());
+  next->base_.set_watchdog_timeout(previous.base_.watchdog_timeout());
+  next->odometry_.set_heading_source(previous.odometry_.heading_source());
+  return next;
+}
+
 void Simulation::restart_controllers() {
   arm_.reset(*data_);
   base_.reset();
@@ -69,7 +108,9 @@ void Simulation::step() {
   const mjModel& model = *scene_->model;
   mjData& data = *data_;
   mj_step1(&model, &data);
-  if (arm_execution_ && !arm_execution_->update(arm_, data, scene_->robot)) arm_execution_.reset();
+  if (arm_execution_ && !arm_execution_->update(model, arm_, data, scene_->robot)) {
+    arm_execution_.reset();
+  }
   arm_.update(model, data);
   base_.update(model, data);
   mj_step2(&model, &data);

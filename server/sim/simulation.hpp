@@ -8,6 +8,8 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
+#include <vector>
 #include <optional>
 #include <string>
 
@@ -25,6 +27,12 @@ namespace porthos::sim {
 class Simulation {
  public:
   explicit Simulation(ScenePtr scene);
+  // A simulation of `scene` (a rebuilt model of the same world) continuing `previous`: joints
+  // with the same name keep their positions and velocities, `placed` gives new ones theirs;
+  // time, step count, odometry and the arm's goals carry over.
+  static std::unique_ptr<Simulation> continuing(
+      ScenePtr scene, const Simulation& previous,
+      const std::map<std::string, std::vector<double>>& placed);
 
   const Scene& scene() const { return *scene_; }
   const ScenePtr& scene_ptr() const { return scene_; }

@@ -62,12 +62,12 @@ class Spec:
         if "$ref" in response:
             response = self.resolver.resolve(response["$ref"])[1]
         content = response.get("content", {})
-        if "application/json" in content:
-            assert content_type.startswith("application/json"), content_type
-            self.validate(json.loads(body), content["application/json"]["schema"])
-        elif content:
-            media = next(iter(content))
-            assert content_type.startswith(media), (content_type, media)
+        if not content:
+            return
+        media = next((m for m in content if content_type.startswith(m)), None)
+        assert media is not None, f"{method} {template}: {content_type} is not documented ({list(content)})"
+        if media == "application/json":
+            self.validate(json.loads(body), content[media]["schema"])
 
 
 class Response:

@@ -14,6 +14,7 @@
 #include "porthos/planning/planners.hpp"
 #include "porthos/planning/robot_model_mujoco.hpp"
 #include "porthos/planning/trajectory.hpp"
+#include "porthos/planning/urdf.hpp"
 #include "test_support.hpp"
 
 using namespace porthos;
@@ -387,4 +388,36 @@ TEST(Planning, BadRequestsFailBeforePlanning) {
   into_table[robot.variable_index("shoulder_pitch")] = 1.2;
   into_table[robot.variable_index("elbow_pitch")] = 1.2;
   EXPECT_THROW(prepare_arm_plan(table_scene(into_table), ok), PlanRequestError);
+}
+
+TEST(Planning, ExportedUrdfReloadsWithTheSameKinematics) {
+  const auto& robot = *robot_model();
+  const std::string urdf = to_urdf(robot);
+  std::map<std::string, std::vector<std::string>> groups;
+  for (const auto& [name, vars] : robot.groups()) {
+    for (int v : vars) groups[name].push_back(robot.variables()[v].name);
+  }
+  const RobotModel reloaded = robot_model_from_urdf(urdf, groups, "link7");
+  ASSERT_EQ(reloaded.links().size(), robot.links().size());
+  ASSERT_EQ(reloaded.variables().size(), robot.variables().size());
+  std::mt19937 rng(9);
+  for (int trial = 0; trial < 100; ++trial) {
+    const JointVector q = random_arm(rng);
+    // Variables may come in another order: map by name.
+    JointVector r(q.size());
+    for (std::size_t v = 0; v < q.size(); ++v) r[reloaded.variable_index(robot.variables()[v].name)] = q[v];
+    for (std::size_t l = 0; l < robot.links().size(); ++l) {
+      const int m = reloaded.link_index(robot.links()[l].name);
+      ASSERT_GE(m, 0);
+      const Isometry a = link_pose(robot, q, static_cast<int>(l));
+      const Isometry b = link_pose(reloaded, r, m);
+      ASSERT_LT((a.translation() - b.translation()).norm(), 1e-6) << robot.links()[l].name;
+      ASSERT_LT((a.linear() - b.linear()).norm(), 1e-6) << robot.links()[l].name;
+    }
+  }
+  // Limits and shapes survive too.
+  const auto& pitch = reloaded.variables()[reloaded.variable_index("shoulder_pitch")].limits;
+  EXPECT_DOUBLE_EQ(pitch.upper, 1.4835);
+  EXPECT_DOUBLE_EQ(pitch.velocity, 6.16);
+  EXPECT_EQ(reloaded.links()[reloaded.link_index("link1")].shapes.size(), 3u);
 }

@@ -5,6 +5,8 @@
 // and acceleration limits from its custom numerics "velocity_limit/<joint>" and
 // "acceleration_limit/<joint>".
 
+#include <set>
+#include <string>
 #include <string_view>
 
 #include <mujoco/mujoco.h>
@@ -13,7 +15,9 @@
 
 namespace porthos::planning {
 
-RobotModel robot_model_from_mujoco(const mjModel& model, std::string_view root_body = "base_link");
+// `skip`: bodies (with their subtrees) that are not the robot, such as an object it holds.
+RobotModel robot_model_from_mujoco(const mjModel& model, std::string_view root_body = "base_link",
+                                   const std::set<std::string>& skip = {});
 
 // <custom><numeric name=...> value, or `fallback` when the model does not define it.
 double mujoco_numeric(const mjModel& model, std::string_view name, double fallback);
