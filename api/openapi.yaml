@@ -700,6 +700,10 @@ paths:
     post:
       tags: [scene]
       summary: Add an object, for the planners and physically in the simulation (the Kinect sees it).
+      description: >-
+        An object that would overlap the robot where it stands now is refused (409 overlaps_robot):
+        the physics would shove the arm out of it. Replacing an added object of the same name is
+        a 409 name_taken; use the .scene import to replace objects.
       operationId: postSceneObject
       requestBody:
         required: true

@@ -68,6 +68,7 @@ struct Run {
   double ee = 0.0;
   std::size_t states = 0;
   std::size_t checks = 0;
+  double wall = 0.0;  // the whole call: goal IK, checker set-up, planning, post-processing
 };
 
 // OMPL's benchmark log format (read by ompl_benchmark_statistics / Planner Arena).
@@ -167,9 +168,9 @@ int main(int argc, char** argv) {
     if (getenv("PORTHOS_FREE_ONLY") && constrained) break;
     std::printf("\n%s, %d runs per planner, timeout 10 s\n",
                 constrained ? "WITH the orientation path constraint (0.1 rad)" : "free", runs);
-    std::printf("%-11s %7s %9s %9s %9s %9s %9s %8s %7s | %-14s\n", "planner", "success",
-                "plan mean", "plan med", "simp mean", "simp med", "total med", "ee path", "checks",
-                "thesis path/s");
+    std::printf("%-11s %7s %9s %9s %9s %9s %9s %9s %8s %7s | %-14s\n", "planner", "success",
+                "plan mean", "plan med", "simp mean", "simp med", "total med", "call med",
+                "ee path", "checks", "thesis path/s");
     std::vector<std::pair<std::string, std::vector<Run>>> data;
     const auto begin = std::chrono::steady_clock::now();
     for (const auto& name : planners) {
@@ -191,16 +192,19 @@ int main(int argc, char** argv) {
         }
         Run run;
         try {
+          const auto call = std::chrono::steady_clock::now();
           const auto result = plan_arm(scene_at_start, request);
+          const double wall =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - call).count();
           if (!result.success) std::printf("  %s run %d failed: %s\n", name.c_str(), r + 1, result.error.c_str());
           run = {result.success, result.planning_time, result.simplify_time, result.path_length,
-                 result.ee_path_length, result.states_sampled, result.validity_checks};
+                 result.ee_path_length, result.states_sampled, result.validity_checks, wall};
         } catch (const PlanRequestError& error) {
           std::printf("  %s: %s\n", name.c_str(), error.what());
         }
         list.push_back(run);
       }
-      std::vector<double> plan, simplify, total, ee;
+      std::vector<double> plan, simplify, total, ee, wall;
       int solved = 0;
       double checks = 0;
       for (const auto& r : list) {
@@ -209,6 +213,7 @@ int main(int argc, char** argv) {
         plan.push_back(r.time);
         simplify.push_back(r.simplify);
         total.push_back(r.time + r.simplify);
+        wall.push_back(r.wall);
         ee.push_back(r.ee);
         checks += r.checks;
       }
@@ -218,9 +223,10 @@ int main(int argc, char** argv) {
         std::snprintf(thesis_text, sizeof(thesis_text), "%.4f m %.2f s", thesis->second.path,
                       thesis->second.time);
       }
-      std::printf("%-11s %4d/%-2d %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.4fm %7.0f | %s\n",
+      std::printf("%-11s %4d/%-2d %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.4fm %7.0f | %s\n",
                   name.c_str(), solved, runs, mean(plan) * 1e3, median(plan) * 1e3,
-                  mean(simplify) * 1e3, median(simplify) * 1e3, median(total) * 1e3, mean(ee),
+                  mean(simplify) * 1e3, median(simplify) * 1e3, median(total) * 1e3,
+                  median(wall) * 1e3, mean(ee),
                   solved ? checks / solved : 0.0, thesis_text);
       data.emplace_back(name, list);
     }

@@ -12,7 +12,8 @@ add_library(porthos_planning
   src/robot_model.cpp
   src/robot_model_mujoco.cpp
   src/trajectory.cpp
-  src/urdf.cpp)
+  src/urdf.cpp
+  src/voxel_grid.cpp)
 target_include_directories(porthos_planning PUBLIC include)
 target_link_libraries(porthos_planning PUBLIC Eigen3::Eigen mujoco::mujoco fcl octomap octomath
                       porthos_ompl urdfdom::urdfdom_model)

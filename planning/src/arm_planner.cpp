@@ -81,12 +81,6 @@ class OrientationManifold : public ob::Constraint {
   OrientationConstraint constraint_;
 };
 
-std::vector<double> group_values(const JointVector& q, const std::vector<int>& vars) {
-  std::vector<double> out;
-  for (int v : vars) out.push_back(q[v]);
-  return out;
-}
-
 JointVector full_vector(const JointVector& base, const std::vector<int>& vars, const double* x) {
   JointVector q = base;
   for (std::size_t k = 0; k < vars.size(); ++k) q[vars[k]] = x[k];
@@ -215,14 +209,16 @@ ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanR
 
 namespace {
 
-// One planning attempt with motion checks every `resolution` of the space's extent.
-ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double resolution, double timeout,
+// One planning attempt with motion checks `refinement` times finer than the request's
+// resolution (and, on the constraint manifold, than OMPL's default step along it).
+ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double refinement, double timeout,
                          const std::function<bool()>& cancelled) {
   const auto& scene = *problem->scene;
   const auto& robot = *scene.robot;
   const auto& request = problem->request;
   const auto& vars = problem->variables;
   const unsigned dim = static_cast<unsigned>(vars.size());
+  const double resolution = request.resolution / refinement;
 
   ArmPlanResult result;
   result.planner = request.planner;
@@ -243,6 +239,7 @@ ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double resolution, do
   if (request.path_constraint) {
     auto constraint = std::make_shared<OrientationManifold>(*problem, *request.path_constraint);
     manifold = std::make_shared<ob::ProjectedStateSpace>(joint_space, constraint);
+    manifold->setDelta(ompl::magic::CONSTRAINED_STATE_SPACE_DELTA / refinement);
     si = std::make_shared<ob::ConstrainedSpaceInformation>(manifold);
   } else {
     si = std::make_shared<ob::SpaceInformation>(joint_space);
@@ -264,9 +261,12 @@ ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double resolution, do
 
   auto checker = std::make_shared<CollisionChecker>(problem->scene,
                                                     collision_options(request, vars));
+  JointVector scratch = problem->start;  // the full vector checked, reused (this thread only)
   si->setStateValidityChecker([&](const ob::State* state) {
-    return si->satisfiesBounds(state) &&
-           checker->valid(full_vector(problem->start, vars, values(state)));
+    if (!si->satisfiesBounds(state)) return false;
+    const double* x = values(state);
+    for (unsigned k = 0; k < dim; ++k) scratch[vars[k]] = x[k];
+    return checker->valid(scratch);
   });
   si->setStateValidityCheckingResolution(resolution);
   og::SimpleSetup setup(si);
@@ -299,26 +299,7 @@ ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double resolution, do
     return result;
   }
 
-  og::PathGeometric& path = setup.getSolutionPath();
-  const auto simplify_start = std::chrono::steady_clock::now();
-  og::PathSimplifier simplifier(si, goals);
-  const auto simplify_stop = ob::timedPlannerTerminationCondition(request.simplify_timeout);
-  if (request.simplify == "full") {
-    simplifier.simplify(path, simplify_stop);
-  } else if (request.simplify == "shortcut") {
-    simplifier.reduceVertices(path);
-    simplifier.shortcutPath(path);
-    simplifier.reduceVertices(path);
-  }
-  if (manifold) path.interpolate();  // keep the timed path on the constraint manifold
-  result.simplify_time =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - simplify_start).count();
-
-  std::vector<std::vector<double>> simplified;
-  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
-    const double* x = values(path.getState(i));
-    simplified.emplace_back(x, x + dim);
-  }
+  const og::PathGeometric& planned = setup.getSolutionPath();
   // Post-processing is checked against the real geometry (no padding), finer than the planner
   // checks: the planner's padding is the margin for what its coarser checks cannot see.
   CollisionOptions exact_options = collision_options(request, vars);
@@ -340,6 +321,41 @@ ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double resolution, do
     }
     return true;
   };
+
+  const auto simplify_start = std::chrono::steady_clock::now();
+  og::PathSimplifier simplifier(si, goals);
+  const auto simplify_stop = ob::timedPlannerTerminationCondition(request.simplify_timeout);
+  // Simplifies the planned path with motion checks every `fraction` of the space's extent (the
+  // space computes its segment length in setup()).
+  const auto simplified_path = [&](double fraction) {
+    og::PathGeometric path = planned;
+    if (!manifold) {
+      si->setStateValidityCheckingResolution(fraction);
+      si->getStateSpace()->setup();
+    }
+    if (request.simplify == "full") {
+      simplifier.simplify(path, simplify_stop);
+    } else if (request.simplify == "shortcut") {
+      simplifier.reduceVertices(path);
+      simplifier.shortcutPath(path);
+      simplifier.reduceVertices(path);
+    }
+    if (manifold) path.interpolate();  // keep the timed path on the constraint manifold
+    std::vector<std::vector<double>> points;
+    for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+      const double* x = values(path.getState(i));
+      points.emplace_back(x, x + dim);
+    }
+    return points;
+  };
+  // Shortcut candidates are first checked twice as coarsely as the planner's motions, which is
+  // cheap and almost always right: the exact check catches the rare miss, and only then is the
+  // path simplified again at the planner's resolution.
+  std::vector<std::vector<double>> simplified = simplified_path(manifold ? resolution : 2 * resolution);
+  if (!manifold && !clear_path(simplified)) simplified = simplified_path(resolution);
+  result.simplify_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - simplify_start).count();
+
   // Round the corners so the arm need not stop at each waypoint (a constrained path is already
   // dense along its manifold); keep the unrounded path if the rounded one does not check out.
   result.path = manifold ? simplified : round_corners(simplified, kBlendRadius, clear_motion);
@@ -384,12 +400,12 @@ ArmPlanResult solve_arm_plan(const ArmPlanProblemPtr& problem,
                              const std::function<bool()>& cancelled) {
   const auto& request = problem->request;
   const auto start = std::chrono::steady_clock::now();
-  auto result = solve_once(problem, request.resolution, request.timeout, cancelled);
+  auto result = solve_once(problem, 1.0, request.timeout, cancelled);
   // A path that collides between the planner's checks: plan again with checks twice as fine.
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!result.success && !result.trajectory.empty() && !result.valid &&
       spent < request.timeout && !(cancelled && cancelled())) {
-    auto retry = solve_once(problem, request.resolution / 2, request.timeout - spent, cancelled);
+    auto retry = solve_once(problem, 2.0, request.timeout - spent, cancelled);
     retry.planning_time += result.planning_time;
     retry.simplify_time += result.simplify_time;
     retry.validity_checks += result.validity_checks;

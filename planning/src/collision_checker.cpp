@@ -16,6 +16,8 @@
 #include <fcl/narrowphase/distance.h>
 #include <octomap/OcTree.h>
 
+#include "voxel_grid.hpp"
+
 namespace porthos::planning {
 
 const WorldObject* PlanningScene::find_object(const std::string& name) const {
@@ -67,93 +69,6 @@ struct Part {
 struct WorldEntry {
   std::string label;
   std::unique_ptr<fcl::CollisionObjectd> object;
-};
-
-// The OctoMap's occupied leaves as a dense bit grid at its finest resolution: a robot part's
-// bounding box indexes straight into it, and only the occupied cells inside get a narrow-phase
-// test (as boxes, like FCL's own OcTree collision). About 4x faster than the tree traversal.
-class VoxelGrid {
- public:
-  void build(const octomap::OcTree& tree) {
-    resolution_ = tree.getResolution();
-    bool any = false;
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9);
-    Eigen::Vector3d hi = Eigen::Vector3d::Constant(-1e9);
-    for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
-      if (!tree.isNodeOccupied(*it)) continue;
-      const Eigen::Vector3d c(it.getX(), it.getY(), it.getZ());
-      const double half = it.getSize() / 2;
-      lo = lo.cwiseMin(c - Eigen::Vector3d::Constant(half));
-      hi = hi.cwiseMax(c + Eigen::Vector3d::Constant(half));
-      any = true;
-    }
-    if (!any) return;
-    origin_ = lo;
-    for (int k = 0; k < 3; ++k) dims_[k] = static_cast<int>(std::lround((hi[k] - lo[k]) / resolution_));
-    bits_.assign((static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2] + 63) / 64, 0);
-    for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
-      if (!tree.isNodeOccupied(*it)) continue;
-      const int n = static_cast<int>(std::lround(it.getSize() / resolution_));
-      const Eigen::Vector3d corner = Eigen::Vector3d(it.getX(), it.getY(), it.getZ()) -
-                                     Eigen::Vector3d::Constant(it.getSize() / 2);
-      int base[3];
-      for (int k = 0; k < 3; ++k) base[k] = static_cast<int>(std::lround((corner[k] - origin_[k]) / resolution_));
-      for (int x = 0; x < n; ++x)
-        for (int y = 0; y < n; ++y)
-          for (int z = 0; z < n; ++z) set(base[0] + x, base[1] + y, base[2] + z);
-    }
-    cell_ = std::make_unique<fcl::CollisionObjectd>(
-        std::make_shared<fcl::Boxd>(resolution_, resolution_, resolution_));
-  }
-
-  bool empty() const { return bits_.empty(); }
-
-  // True when `part` collides with an occupied cell.
-  bool collides(const fcl::CollisionObjectd& part) {
-    if (bits_.empty()) return false;
-    const auto& box = part.getAABB();
-    int lo[3];
-    int hi[3];
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::max(0, static_cast<int>(std::floor((box.min_[k] - origin_[k]) / resolution_)));
-      hi[k] = std::min(dims_[k] - 1, static_cast<int>(std::floor((box.max_[k] - origin_[k]) / resolution_)));
-      if (lo[k] > hi[k]) return false;
-    }
-    fcl::CollisionRequestd request;
-    for (int x = lo[0]; x <= hi[0]; ++x) {
-      for (int y = lo[1]; y <= hi[1]; ++y) {
-        for (int z = lo[2]; z <= hi[2]; ++z) {
-          if (!get(x, y, z)) continue;
-          Isometry t = Isometry::Identity();
-          t.translation() = origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
-          cell_->setTransform(t);
-          fcl::CollisionResultd result;
-          if (fcl::collide(&part, cell_.get(), request, result) > 0) return true;
-        }
-      }
-    }
-    return false;
-  }
-
- private:
-  std::size_t index(int x, int y, int z) const {
-    return (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
-  }
-  void set(int x, int y, int z) {
-    if (x < 0 || y < 0 || z < 0 || x >= dims_[0] || y >= dims_[1] || z >= dims_[2]) return;
-    const std::size_t i = index(x, y, z);
-    bits_[i / 64] |= std::uint64_t{1} << (i % 64);
-  }
-  bool get(int x, int y, int z) const {
-    const std::size_t i = index(x, y, z);
-    return (bits_[i / 64] >> (i % 64)) & 1;
-  }
-
-  double resolution_ = 0.0;
-  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
-  int dims_[3] = {0, 0, 0};
-  std::vector<std::uint64_t> bits_;
-  std::unique_ptr<fcl::CollisionObjectd> cell_;
 };
 
 struct FirstContact {
@@ -232,7 +147,8 @@ struct CollisionChecker::Impl {
   std::vector<WorldEntry> world;  // known objects
   fcl::DynamicAABBTreeCollisionManagerd manager;
   std::unique_ptr<WorldEntry> octree_entry;
-  VoxelGrid voxels;
+  std::shared_ptr<const VoxelGrid> voxels;  // null without an OctoMap
+  std::unique_ptr<fcl::CollisionObjectd> voxel_cell;
   bool has_world = false;
   std::size_t checks = 0;
 
@@ -293,7 +209,8 @@ struct CollisionChecker::Impl {
           std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(scene->octree))});
       octree_entry->object->computeAABB();
       octree_entry->object->setUserData(&octree_entry->label);
-      voxels.build(*scene->octree);
+      voxels = VoxelGrid::of(scene->octree);
+      voxel_cell = voxels->make_cell();
     }
     std::vector<fcl::CollisionObjectd*> registered;
     for (auto& entry : world) {
@@ -425,7 +342,7 @@ bool CollisionChecker::valid(const JointVector& q) {
     if (!part.moving) continue;
     FirstContact state;
     if (s.collides_with_world(part, state)) return false;
-    if (s.voxels.collides(*part.object)) return false;
+    if (s.voxels && s.voxels->collides(*part.object, *s.voxel_cell)) return false;
   }
   return true;
 }

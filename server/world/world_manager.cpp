@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "motion/planning_scene_builder.hpp"
+#include "porthos/planning/collision_checker.hpp"
 #include "porthos/planning/kinematics.hpp"
 
 namespace porthos::world {
@@ -81,6 +82,51 @@ nlohmann::json shape_json(const planning::Shape& s) {
   return out;
 }
 
+planning::WorldObject planning_object(const SceneObject& object) {
+  planning::WorldObject out;
+  out.name = object.name;
+  out.pose = isometry(object.position, object.quaternion);
+  for (const auto& s : object.shapes) {
+    planning::Shape shape;
+    shape.origin = isometry(s.position, s.quaternion);
+    switch (s.type) {
+      case ObjectShape::Type::box:
+        shape.type = planning::Shape::Type::box;
+        shape.size = {s.size[0], s.size[1], s.size[2]};
+        break;
+      case ObjectShape::Type::cylinder:
+        shape.type = planning::Shape::Type::cylinder;
+        shape.size = {s.size[0], s.size[1], 0};
+        break;
+      case ObjectShape::Type::sphere:
+        shape.type = planning::Shape::Type::sphere;
+        shape.size = {s.size[0], 0, 0};
+        break;
+    }
+    out.shapes.push_back(shape);
+  }
+  return out;
+}
+
+// Refuses an object that would appear inside the robot: MuJoCo would shove the arm (or the
+// object) out of it at once, which is a corrupted simulation, not a scene.
+void refuse_overlap_with_robot(const sim::StateSnapshot& state, const SceneObject& object) {
+  auto scene = std::make_shared<planning::PlanningScene>(
+      *motion::build_planning_scene(state, nullptr, motion::attached_objects(*state.scene)));
+  scene->objects = {planning_object(object)};
+  planning::CollisionOptions options;
+  options.octomap = false;
+  options.self = false;
+  planning::CollisionChecker checker(scene, options);
+  const auto contacts = checker.contacts(scene->current, 1);
+  if (contacts.empty()) return;
+  const auto& c = contacts.front();
+  const std::string robot_part = c.first.starts_with("object:") ? c.second : c.first;
+  throw api::conflict("'" + object.name + "' would overlap the robot (" + robot_part +
+                          ") where it stands now; place it clear of the robot",
+                      "overlaps_robot");
+}
+
 nlohmann::json pose_json(const Isometry& t) {
   const Eigen::Quaterniond q(t.linear());
   return {{"position", {t.translation().x(), t.translation().y(), t.translation().z()}},
@@ -141,6 +187,7 @@ void WorldManager::add_objects(std::vector<SceneObject> objects, bool replace_ex
         throw api::conflict("'" + object.name + "' is held; detach it first", "attached");
       }
     }
+    refuse_overlap_with_robot(*state, object);
     std::erase_if(next.objects, [&](const SceneObject& o) { return o.name == object.name; });
     next.objects.push_back(std::move(object));
   }

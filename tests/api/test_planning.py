@@ -199,17 +199,36 @@ def test_bad_plan_requests_are_refused_at_once(table):
     assert raw.status == 400
 
 
-def test_start_in_collision_is_refused(table):
-    # An object where the gripper is: the start state collides with it.
+def test_objects_inside_the_robot_are_refused_and_padding_makes_a_start_collide(table):
+    joints = {name: j["position"] for name, j in table.state()["joints"].items()}
     here = table.state()["end_effector"]["pose"]["position"]
-    added = table.post("/v1/scene/objects", {"name": "intruder", "shape": {"type": "sphere", "radius": 0.03},
-                                              "pose": {"position": here}})
-    assert added.status == 201
-    response = table.post("/v1/plan", {"goal": {"joints": {"wrist_roll": 0.1}},
-                                       "collision": {"sources": "objects"}})
-    assert response.status == 422
-    assert response.json()["error"]["code"] == "start_in_collision"
-    assert table.delete("/v1/scene/objects/intruder").status == 200
+    sphere = {"type": "sphere", "radius": 0.03}
+    inside = table.post("/v1/scene/objects", {"name": "intruder", "shape": sphere, "pose": {"position": here}})
+    assert inside.status == 409 and inside.json()["error"]["code"] == "overlaps_robot"
+    assert "intruder" not in [o["name"] for o in table.get("/v1/scene").json()["objects"]]
+    after = {name: j["position"] for name, j in table.state()["joints"].items()}
+    assert max(abs(after[n] - joints[n]) for n in joints) < 1e-3  # nothing shoved the arm
+    # A place near the gripper but clear of it: closer than the padding of 10 cm.
+    def near_places():
+        for offset in (0.05, 0.07, 0.09):
+            for axis in range(3):
+                for sign in (1, -1):
+                    p = list(here)
+                    p[axis] += sign * offset
+                    yield p
+    for place in near_places():
+        body = {"name": "intruder", "shape": sphere, "pose": {"position": place}}
+        if table.post("/v1/scene/objects", body).status == 201:
+            break
+    else:
+        pytest.fail("no clear place near the gripper")
+    try:
+        response = table.post("/v1/plan", {"goal": {"joints": {"wrist_roll": 0.1}},
+                                           "collision": {"sources": "objects", "padding": 0.1}})
+        assert response.status == 422
+        assert response.json()["error"]["code"] == "start_in_collision"
+    finally:
+        assert table.delete("/v1/scene/objects/intruder").status == 200
 
 
 def test_bad_executions(table):

@@ -335,14 +335,16 @@ TEST(Planning, AroundTheCanWithTheOrientationConstraint) {
       request.path_constraint = constraint;
     }
     const auto result = plan_arm(scene, request);
-    ASSERT_TRUE(result.success) << result.error;
+    ASSERT_TRUE(result.success) << (constrained ? "constrained: " : "free: ") << result.error;
     const Isometry end = link_pose(robot, [&] {
       JointVector q = scene->current;
       for (std::size_t k = 0; k < result.variables.size(); ++k) q[result.variables[k]] = result.path.back()[k];
       return q;
     }(), robot.end_effector());
     EXPECT_LT((end.translation() - Eigen::Vector3d(0.45406, 0.18, 0.4447)).norm(), 1e-3);
-    if (constrained) EXPECT_LE(result.max_orientation_deviation, 0.1 + 1e-6);
+    if (constrained) {
+      EXPECT_LE(result.max_orientation_deviation, 0.1 + 1e-6);
+    }
     EXPECT_LT(result.ee_path_length, 1.0);
   }
 }

@@ -1,0 +1,94 @@
+#include "voxel_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <utility>
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/collision.h>
+#include <octomap/OcTree.h>
+
+namespace porthos::planning {
+
+VoxelGrid::VoxelGrid(const octomap::OcTree& tree) : resolution_(tree.getResolution()) {
+  bool any = false;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9);
+  Eigen::Vector3d hi = Eigen::Vector3d::Constant(-1e9);
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const Eigen::Vector3d c(it.getX(), it.getY(), it.getZ());
+    const double half = it.getSize() / 2;
+    lo = lo.cwiseMin(c - Eigen::Vector3d::Constant(half));
+    hi = hi.cwiseMax(c + Eigen::Vector3d::Constant(half));
+    any = true;
+  }
+  if (!any) return;
+  origin_ = lo;
+  for (int k = 0; k < 3; ++k) dims_[k] = static_cast<int>(std::lround((hi[k] - lo[k]) / resolution_));
+  bits_.assign((static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2] + 63) / 64, 0);
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const int n = static_cast<int>(std::lround(it.getSize() / resolution_));
+    const Eigen::Vector3d corner = Eigen::Vector3d(it.getX(), it.getY(), it.getZ()) -
+                                   Eigen::Vector3d::Constant(it.getSize() / 2);
+    int base[3];
+    for (int k = 0; k < 3; ++k) base[k] = static_cast<int>(std::lround((corner[k] - origin_[k]) / resolution_));
+    for (int x = 0; x < n; ++x)
+      for (int y = 0; y < n; ++y)
+        for (int z = 0; z < n; ++z) set(base[0] + x, base[1] + y, base[2] + z);
+  }
+}
+
+std::shared_ptr<const VoxelGrid> VoxelGrid::of(const std::shared_ptr<const octomap::OcTree>& tree) {
+  static std::mutex mutex;
+  static std::vector<std::pair<std::weak_ptr<const octomap::OcTree>, std::shared_ptr<const VoxelGrid>>>
+      built;
+  std::lock_guard lock(mutex);
+  std::erase_if(built, [](const auto& entry) { return entry.first.expired(); });
+  for (const auto& [weak, grid] : built) {
+    if (weak.lock() == tree) return grid;
+  }
+  auto grid = std::make_shared<const VoxelGrid>(*tree);
+  built.emplace_back(tree, grid);
+  return grid;
+}
+
+std::unique_ptr<fcl::CollisionObjectd> VoxelGrid::make_cell() const {
+  return std::make_unique<fcl::CollisionObjectd>(
+      std::make_shared<fcl::Boxd>(resolution_, resolution_, resolution_));
+}
+
+void VoxelGrid::set(int x, int y, int z) {
+  if (x < 0 || y < 0 || z < 0 || x >= dims_[0] || y >= dims_[1] || z >= dims_[2]) return;
+  const std::size_t i = index(x, y, z);
+  bits_[i / 64] |= std::uint64_t{1} << (i % 64);
+}
+
+bool VoxelGrid::collides(const fcl::CollisionObjectd& part, fcl::CollisionObjectd& cell) const {
+  if (bits_.empty()) return false;
+  const auto& box = part.getAABB();
+  int lo[3];
+  int hi[3];
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = std::max(0, static_cast<int>(std::floor((box.min_[k] - origin_[k]) / resolution_)));
+    hi[k] = std::min(dims_[k] - 1, static_cast<int>(std::floor((box.max_[k] - origin_[k]) / resolution_)));
+    if (lo[k] > hi[k]) return false;
+  }
+  fcl::CollisionRequestd request;
+  for (int x = lo[0]; x <= hi[0]; ++x) {
+    for (int y = lo[1]; y <= hi[1]; ++y) {
+      for (int z = lo[2]; z <= hi[2]; ++z) {
+        if (!get(x, y, z)) continue;
+        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+        t.translation() = origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
+        cell.setTransform(t);
+        fcl::CollisionResultd result;
+        if (fcl::collide(&part, &cell, request, result) > 0) return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace porthos::planning
