@@ -30,3 +30,28 @@ c -X POST "$BASE/v1/sim/reset" -d '{"keyframe": "home"}'
 
 # Errors are JSON with a status: this one is a 422 (beyond the speed limit).
 curl -sS -X POST "$BASE/v1/base/velocity" -d '{"v": 9, "omega": 0}' -w ' -> HTTP %{http_code}\n'
+
+# Perception: a Kinect depth image (16-bit PNG, mm), the point cloud, the OctoMap's figures.
+c "$BASE/v1/render?camera=kinect&kind=depth&width=320&height=240" -o /dev/null
+c "$BASE/v1/pointcloud?frame=world&stride=4" -o /dev/null
+c "$BASE/v1/octomap/stats"
+
+# Plan the arm to joint targets, waiting for the result, then execute the plan.
+job=$(c -X POST "$BASE/v1/plan" -d '{"goal": {"joints": {"elbow_pitch": 0.6, "wrist_pitch": 0.3}},
+                                     "planner": "RRTConnect", "seed": 1, "wait": true}')
+id=$(printf '%s' "$job" | grep -o '"id":"job-[0-9]*"' | head -1 | cut -d'"' -f4)
+c -X POST "$BASE/v1/execute" -d "{\"plan\": \"$id\", \"wait\": true}" -o /dev/null
+c "$BASE/v1/jobs/$id" -o /dev/null
+# A gripper pose goal (base frame, quaternion x y z w), solved by IK first.
+c -X POST "$BASE/v1/ik" -d '{"pose": {"position": [0.45406, 0.18, 0.4447], "orientation": [-0.5, -0.5, 0.5, -0.5]}}'
+c -X POST "$BASE/v1/collision/check" -d '{"joints": {"elbow_pitch": 1.0}}'
+
+# The planning scene: add a box (for the planners and physically), list, export, remove.
+c -X POST "$BASE/v1/scene/objects" -d '{"name": "crate", "shape": {"type": "box", "size": [0.2, 0.2, 0.2]},
+                                       "pose": {"position": [1.5, 0.8, 0.1]}}' -o /dev/null
+c "$BASE/v1/scene?format=scene"
+c -X DELETE "$BASE/v1/scene/objects/crate" -o /dev/null
+# MoveIt .scene text: name line, "* object", shape count, shape, sizes, position, quaternion, rgba.
+c -X POST "$BASE/v1/scene/import" -H 'Content-Type: text/plain' --data-binary $'demo\n* post\n1\ncylinder\n0.05 0.6\n1.2 -0.8 0.3\n0 0 0 1\n0.5 0.5 0.5 1\n.\n' -o /dev/null
+c -X DELETE "$BASE/v1/scene/objects/post" -o /dev/null
+c "$BASE/v1/robot/urdf" -o /dev/null

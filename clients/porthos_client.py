@@ -7,12 +7,20 @@ As a library:
     robot.drive(0.3, 0.0, duration=2.0)
     print(robot.state()["base"]["pose"])
 
+    job = robot.plan(joints={"elbow_pitch": 0.5}, wait=True)
+    robot.execute(plan=job["id"], wait=True)
+
 As a command:
     porthos_client.py state
     porthos_client.py drive 0.3 0.2 --duration 2
     porthos_client.py arm elbow_pitch=0.5 shoulder_pitch=0.3
     porthos_client.py gripper open
     porthos_client.py pause; porthos_client.py step 500; porthos_client.py reset
+    porthos_client.py render --kind depth --out depth.png
+    porthos_client.py plan elbow_pitch=0.5 --execute
+    porthos_client.py plan --position 0.45,0.18,0.44 --orientation -0.5,-0.5,0.5,-0.5 --execute
+    porthos_client.py jobs; porthos_client.py cancel job-3
+    porthos_client.py import-scene shelf.scene; porthos_client.py scene
 """
 
 import argparse
@@ -130,6 +138,106 @@ class Porthos:
     def rate(self, rtf):
         return self.request("PUT", "/v1/sim/rate", {"rtf": rtf})
 
+    # -- perception -------------------------------------------------------------------------
+    def render(self, camera="kinect", kind="rgb", **query):
+        """A PNG (bytes): rgb, or depth as 16-bit millimetres."""
+        return self.request("GET", "/v1/render", query={"camera": camera, "kind": kind, **query})
+
+    def pointcloud(self, **query):
+        """The Kinect's point cloud as binary PCD (bytes)."""
+        return self.request("GET", "/v1/pointcloud", query=query or None)
+
+    def octomap(self):
+        """The live OctoMap as OctoMap binary (.bt) bytes."""
+        return self.request("GET", "/v1/octomap")
+
+    def octomap_stats(self):
+        return self.request("GET", "/v1/octomap/stats")
+
+    # -- planning and execution -------------------------------------------------------------
+    def plan(self, joints=None, pose=None, wait=False, **options):
+        """Plans the arm to joint targets or a gripper pose ({"position": [...], "orientation":
+        [x, y, z, w], "frame": "base"}); options as in the API (planner, timeout, seed, ...).
+        Returns the job (with its result when wait=True)."""
+        goal = {"joints": dict(joints)} if joints is not None else {"pose": pose}
+        return self.request("POST", "/v1/plan", {"goal": goal, "wait": wait, **options})
+
+    def execute(self, plan=None, trajectory=None, wait=False):
+        """Executes a succeeded plan job (its id) or an explicit trajectory; returns the job."""
+        body = {"plan": plan} if plan is not None else {"trajectory": trajectory}
+        body["wait"] = wait
+        return self.request("POST", "/v1/execute", body)
+
+    def job(self, job_id):
+        return self.request("GET", f"/v1/jobs/{job_id}")
+
+    def jobs(self):
+        return self.request("GET", "/v1/jobs")
+
+    def cancel(self, job_id):
+        return self.request("DELETE", f"/v1/jobs/{job_id}")
+
+    def trace(self, job_id):
+        """Desired and actual joint histories of an execution."""
+        return self.request("GET", f"/v1/jobs/{job_id}/trace")
+
+    def wait_job(self, job_id, timeout=120.0, interval=0.05):
+        """Polls a job until it has finished; returns it."""
+        deadline = time.monotonic() + timeout
+        while True:
+            job = self.job(job_id)
+            if job["status"] in ("succeeded", "failed", "canceled"):
+                return job
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"job {job_id} still {job['status']} after {timeout:.0f} s")
+            time.sleep(interval)
+
+    def ik(self, pose, **options):
+        return self.request("POST", "/v1/ik", {"pose": pose, **options})
+
+    def collision_check(self, joints=None, **options):
+        body = dict(options)
+        if joints is not None:
+            body["joints"] = dict(joints)
+        return self.request("POST", "/v1/collision/check", body)
+
+    def planners(self):
+        return self.request("GET", "/v1/planners")
+
+    def urdf(self):
+        """The robot as URDF text."""
+        return self.request("GET", "/v1/robot/urdf").decode()
+
+    # -- planning scene ---------------------------------------------------------------------
+    def scene(self):
+        return self.request("GET", "/v1/scene")
+
+    def scene_text(self):
+        """The added objects as MoveIt .scene text."""
+        return self.request("GET", "/v1/scene", query={"format": "scene"}).decode()
+
+    def add_object(self, name, shape, position, orientation=None, dynamic=False, **extra):
+        """shape: {"type": "box", "size": [x, y, z]} | cylinder (radius, length) | sphere (radius)."""
+        pose = {"position": list(position)}
+        if orientation is not None:
+            pose["orientation"] = list(orientation)
+        return self.request("POST", "/v1/scene/objects",
+                            {"name": name, "shape": shape, "pose": pose, "dynamic": dynamic, **extra})
+
+    def remove_object(self, name):
+        return self.request("DELETE", f"/v1/scene/objects/{name}")
+
+    def attach(self, name, **options):
+        return self.request("POST", "/v1/scene/attach", {"object": name, **options})
+
+    def detach(self, name):
+        return self.request("POST", "/v1/scene/detach", {"object": name})
+
+    def import_scene(self, text):
+        """Loads MoveIt .scene text (its objects replace added objects of the same names)."""
+        return self.request("POST", "/v1/scene/import", raw=text.encode(),
+                            content_type="text/plain")
+
     # -- helpers ----------------------------------------------------------------------------
     def wait_until(self, predicate, timeout=30.0, interval=0.05):
         """Polls the state until predicate(state) is true; returns that state."""
@@ -145,6 +253,18 @@ class Porthos:
 
 def _number_or_max(text):
     return text if text == "max" else float(text)
+
+
+def _numbers(text):
+    return [float(x) for x in text.split(",")]
+
+
+def _joint_targets(items):
+    targets = {}
+    for item in items:
+        name, _, value = item.partition("=")
+        targets[name] = float(value)
+    return targets
 
 
 def main(argv=None):
@@ -168,6 +288,30 @@ def main(argv=None):
     reset.add_argument("keyframe", nargs="?")
     rate = commands.add_parser("rate", help="real-time factor or 'max'")
     rate.add_argument("rtf", type=_number_or_max)
+    render = commands.add_parser("render", help="save a PNG")
+    render.add_argument("--camera", default="kinect")
+    render.add_argument("--kind", choices=("rgb", "depth"), default="rgb")
+    render.add_argument("--width", type=int)
+    render.add_argument("--height", type=int)
+    render.add_argument("--out", required=True)
+    plan = commands.add_parser("plan", help="plan the arm: joint=value ... or --position/--orientation")
+    plan.add_argument("targets", nargs="*")
+    plan.add_argument("--position", type=_numbers, help="x,y,z (m)")
+    plan.add_argument("--orientation", type=_numbers, help="x,y,z,w")
+    plan.add_argument("--frame", choices=("base", "world"), default="base")
+    plan.add_argument("--planner")
+    plan.add_argument("--timeout", type=float)
+    plan.add_argument("--seed", type=int)
+    plan.add_argument("--sources", choices=("objects", "octomap", "both"))
+    plan.add_argument("--execute", action="store_true", help="then execute it and wait")
+    execute = commands.add_parser("execute", help="execute a plan job and wait")
+    execute.add_argument("plan")
+    for name in ("job", "cancel", "trace"):
+        commands.add_parser(name).add_argument("id")
+    for name in ("jobs", "scene", "planners", "urdf"):
+        commands.add_parser(name)
+    scene_import = commands.add_parser("import-scene", help="load a MoveIt .scene file")
+    scene_import.add_argument("file")
     args = parser.parse_args(argv)
 
     client = Porthos(args.url)
@@ -175,11 +319,7 @@ def main(argv=None):
         if args.command == "drive":
             result = client.drive(args.v, args.omega, args.duration)
         elif args.command == "arm":
-            positions = {}
-            for item in args.targets:
-                name, _, value = item.partition("=")
-                positions[name] = float(value)
-            result = client.arm(positions, args.velocity_scale)
+            result = client.arm(_joint_targets(args.targets), args.velocity_scale)
         elif args.command == "gripper":
             result = (client.gripper(command=args.what) if args.what in ("open", "close")
                       else client.gripper(opening=float(args.what)))
@@ -189,6 +329,41 @@ def main(argv=None):
             result = client.reset(args.keyframe)
         elif args.command == "rate":
             result = client.rate(args.rtf)
+        elif args.command == "render":
+            size = {k: getattr(args, k) for k in ("width", "height") if getattr(args, k)}
+            with open(args.out, "wb") as out:
+                out.write(client.render(args.camera, args.kind, **size))
+            result = {"saved": args.out}
+        elif args.command == "plan":
+            options = {k: getattr(args, k) for k in ("planner", "timeout", "seed")
+                       if getattr(args, k) is not None}
+            if args.sources:
+                options["collision"] = {"sources": args.sources}
+            if args.position:
+                pose = {"position": args.position, "frame": args.frame}
+                if args.orientation:
+                    pose["orientation"] = args.orientation
+                result = client.plan(pose=pose, wait=True, **options)
+            else:
+                result = client.plan(joints=_joint_targets(args.targets), wait=True, **options)
+            if args.execute:
+                if result["status"] != "succeeded":
+                    print(f"error: planning {result['status']}: {result.get('error')}", file=sys.stderr)
+                    return 1
+                result = client.execute(plan=result["id"], wait=True)
+            if result["status"] != "succeeded":
+                print(json.dumps(result, indent=2))
+                return 1
+        elif args.command == "execute":
+            result = client.execute(plan=args.plan, wait=True)
+        elif args.command in ("job", "cancel", "trace"):
+            result = getattr(client, args.command)(args.id)
+        elif args.command == "urdf":
+            print(client.urdf())
+            return 0
+        elif args.command == "import-scene":
+            with open(args.file) as scene_file:
+                result = client.import_scene(scene_file.read())
         else:
             result = getattr(client, args.command)()
     except PorthosError as error:

@@ -46,3 +46,34 @@ def test_curl_examples_run_clean(server):
                          capture_output=True, text=True, timeout=60)
     assert out.returncode == 0, out.stdout + out.stderr
     assert "-> HTTP 422" in out.stdout
+
+
+def test_python_client_plans_executes_and_edits_the_scene(server, tmp_path):
+    robot = Porthos(f"http://127.0.0.1:{server.port}")
+    job = robot.plan(joints={"elbow_pitch": 0.5, "wrist_pitch": -0.3}, seed=2, wait=True)
+    assert job["status"] == "succeeded", job
+    done = robot.execute(plan=job["id"], wait=True)
+    assert done["status"] == "succeeded" and done["result"]["goal_error"] < 0.01
+    assert len(robot.trace(done["id"])["time"]) > 2
+    robot.add_object("crate", {"type": "box", "size": [0.2, 0.2, 0.2]}, [1.5, 0.8, 0.1])
+    assert "* crate" in robot.scene_text()
+    robot.remove_object("crate")
+    robot.import_scene(robot.scene_text().replace("empty", "again"))
+    assert robot.render(kind="depth", width=160, height=120)[:8] == b"\x89PNG\r\n\x1a\n"
+    robot.close()
+
+
+def test_python_client_command_line_plans_and_renders(server, tmp_path):
+    url = f"http://127.0.0.1:{server.port}"
+    script = str(REPO / "clients" / "porthos_client.py")
+    run = lambda *args: subprocess.run([sys.executable, script, "--url", url, *args],  # noqa: E731
+                                       capture_output=True, text=True, timeout=60)
+    out = run("plan", "shoulder_pitch=0.2", "--seed", "1", "--execute")
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert '"kind": "execute"' in out.stdout
+    image = tmp_path / "rgb.png"
+    out = run("render", "--width", "160", "--height", "120", "--out", str(image))
+    assert out.returncode == 0, out.stderr
+    assert image.read_bytes()[:4] == b"\x89PNG"
+    out = run("plan", "elbow_pitch=9")
+    assert out.returncode == 1 and "422 out_of_range" in out.stderr
