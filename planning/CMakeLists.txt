@@ -3,8 +3,12 @@
 add_library(porthos_planning
   src/acm.cpp
   src/arm_planner.cpp
+  src/base_collision.cpp
+  src/base_planner.cpp
+  src/base_trajectory.cpp
   src/collision_checker.cpp
   src/diff_drive.cpp
+  src/fcl_geometry.cpp
   src/ik.cpp
   src/kinematics.cpp
   src/ompl_support.cpp

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(porthos_unit_tests
   unit/test_api_requests.cpp
+  unit/test_base_planning.cpp
   unit/test_controllers.cpp
   unit/test_diff_drive.cpp
   unit/test_joint_setpoint.cpp

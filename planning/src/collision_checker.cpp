@@ -16,6 +16,7 @@
 #include <fcl/narrowphase/distance.h>
 #include <octomap/OcTree.h>
 
+#include "fcl_geometry.hpp"
 #include "voxel_grid.hpp"
 
 namespace porthos::planning {
@@ -28,31 +29,6 @@ const WorldObject* PlanningScene::find_object(const std::string& name) const {
 }
 
 namespace {
-
-using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
-
-constexpr double kPlaneHalfWidth = 500.0;  // m
-constexpr double kPlaneHalfDepth = 0.5;    // m
-
-Geometry make_geometry(const Shape& shape, double padding) {
-  const Eigen::Vector3d& s = shape.size;
-  switch (shape.type) {
-    case Shape::Type::box:
-      return std::make_shared<fcl::Boxd>(2 * (s.x() + padding), 2 * (s.y() + padding),
-                                         2 * (s.z() + padding));
-    case Shape::Type::cylinder:
-      return std::make_shared<fcl::Cylinderd>(s.x() + padding, 2 * (s.y() + padding));
-    case Shape::Type::capsule:
-      return std::make_shared<fcl::Capsuled>(s.x() + padding, 2 * s.y());
-    case Shape::Type::sphere:
-      return std::make_shared<fcl::Sphered>(s.x() + padding);
-    case Shape::Type::plane:
-      // A half-space's infinite bounding box breaks FCL's dynamic AABB tree: use a wide slab.
-      return std::make_shared<fcl::Boxd>(2 * kPlaneHalfWidth, 2 * kPlaneHalfWidth,
-                                         2 * kPlaneHalfDepth);
-  }
-  throw std::logic_error("unknown shape type");
-}
 
 // A robot part: one shape of a link, or of an object the robot holds.
 struct Part {

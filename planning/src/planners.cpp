@@ -3,6 +3,11 @@
 #include <functional>
 #include <stdexcept>
 
+#include <ompl/control/planners/est/EST.h>
+#include <ompl/control/planners/kpiece/KPIECE1.h>
+#include <ompl/control/planners/pdst/PDST.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/planners/sst/SST.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/est/ProjEST.h>
@@ -39,6 +44,7 @@
 
 namespace porthos::planning {
 
+namespace oc = ompl::control;
 namespace og = ompl::geometric;
 namespace ob = ompl::base;
 
@@ -92,28 +98,73 @@ const std::vector<std::string>& geometric_planner_names() {
   return names;
 }
 
+namespace {
+
+void apply_params(const ob::PlannerPtr& planner, const std::string& name,
+                  const PlannerParams& params) {
+  for (const auto& [key, value] : params) {
+    if (!planner->params().hasParam(key)) {
+      throw std::invalid_argument("planner " + name + " has no parameter '" + key + "'");
+    }
+    bool accepted = false;
+    try {
+      accepted = planner->params().setParam(key, value);
+    } catch (const std::exception&) {  // OMPL throws on values it cannot parse
+      accepted = false;
+    }
+    if (!accepted) {
+      throw std::invalid_argument("planner " + name + " refused " + key + " = '" + value + "'");
+    }
+  }
+}
+
+using ControlFactory = std::function<ob::PlannerPtr(const oc::SpaceInformationPtr&)>;
+
+template <class P>
+ControlFactory make_control() {
+  return [](const oc::SpaceInformationPtr& si) { return std::make_shared<P>(si); };
+}
+
+const std::vector<std::pair<std::string, ControlFactory>>& control_registry() {
+  static const std::vector<std::pair<std::string, ControlFactory>> planners = {
+      {"RRT", make_control<oc::RRT>()},         {"EST", make_control<oc::EST>()},
+      {"KPIECE1", make_control<oc::KPIECE1>()}, {"SST", make_control<oc::SST>()},
+      {"PDST", make_control<oc::PDST>()},
+  };
+  return planners;
+}
+
+}  // namespace
+
 ob::PlannerPtr make_geometric_planner(const std::string& name, const ob::SpaceInformationPtr& si,
                                       const PlannerParams& params) {
   for (const auto& [known, factory] : registry()) {
     if (known != name) continue;
     auto planner = factory(si);
-    for (const auto& [key, value] : params) {
-      if (!planner->params().hasParam(key)) {
-        throw std::invalid_argument("planner " + name + " has no parameter '" + key + "'");
-      }
-      bool accepted = false;
-      try {
-        accepted = planner->params().setParam(key, value);
-      } catch (const std::exception&) {  // OMPL throws on values it cannot parse
-        accepted = false;
-      }
-      if (!accepted) {
-        throw std::invalid_argument("planner " + name + " refused " + key + " = '" + value + "'");
-      }
-    }
+    apply_params(planner, name, params);
     return planner;
   }
   throw std::invalid_argument("unknown planner '" + name + "'");
+}
+
+const std::vector<std::string>& kinodynamic_planner_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& [name, factory] : control_registry()) out.push_back(name);
+    return out;
+  }();
+  return names;
+}
+
+ob::PlannerPtr make_control_planner(const std::string& name, const oc::SpaceInformationPtr& si,
+                                    const PlannerParams& params) {
+  for (const auto& [known, factory] : control_registry()) {
+    if (known != name) continue;
+    auto planner = factory(si);
+    apply_params(planner, name, params);
+    return planner;
+  }
+  throw std::invalid_argument("unknown control planner '" + name + "'");
 }
 
 PlannerParams planner_parameters(const ob::PlannerPtr& planner) {

@@ -1,5 +1,5 @@
 #pragma once
-// OMPL's geometric planners by name, with their parameters passed through as strings.
+// OMPL's geometric and control (kinodynamic) planners by name, with their parameters passed through as strings.
 
 #include <map>
 #include <string>
@@ -7,6 +7,7 @@
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/control/SpaceInformation.h>
 
 namespace porthos::planning {
 
@@ -19,6 +20,12 @@ const std::vector<std::string>& geometric_planner_names();
 ompl::base::PlannerPtr make_geometric_planner(const std::string& name,
                                               const ompl::base::SpaceInformationPtr& si,
                                               const PlannerParams& params = {});
+
+// The control planners for the differential drive: RRT, EST, KPIECE1, SST, PDST.
+const std::vector<std::string>& kinodynamic_planner_names();
+ompl::base::PlannerPtr make_control_planner(const std::string& name,
+                                            const ompl::control::SpaceInformationPtr& si,
+                                            const PlannerParams& params = {});
 
 // The parameters a planner accepts, with their current (default) values.
 PlannerParams planner_parameters(const ompl::base::PlannerPtr& planner);

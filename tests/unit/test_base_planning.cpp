@@ -1,0 +1,197 @@
+// Base planning on the real model and scenes: the footprint checker, every control planner and
+// the geometric (Dubins, Reeds-Shepp) modes on the thesis's cylinder problem, bad requests, and
+// the timing of base paths.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "motion/planning_scene_builder.hpp"
+#include "porthos/planning/base_planner.hpp"
+#include "test_support.hpp"
+
+using namespace porthos;
+using namespace porthos::planning;
+
+namespace {
+
+PlanningScenePtr planning_scene(const std::string& name,
+                                const std::map<std::string, double>& joints = {}) {
+  sim::Simulation simulation(test::scene(name));
+  if (!joints.empty()) simulation.teleport(std::nullopt, joints);
+  return motion::build_planning_scene(test::snapshot(simulation), nullptr);
+}
+
+BasePlanRequest cylinder_request(const std::string& planner) {
+  BasePlanRequest r;
+  r.goal = {1.8, 0.55, std::numbers::pi / 2};
+  r.planner = planner;
+  r.seed = 7;
+  return r;
+}
+
+// Every pose of the dense path is valid, the controls stay in their bounds and the path ends
+// within the goal tolerance.
+void expect_good_path(const PlanningScenePtr& scene, const BasePlanRequest& r,
+                      const BasePlanResult& result) {
+  ASSERT_TRUE(result.success) << result.error;
+  EXPECT_EQ(result.path.size(), result.controls.size() + 1);
+  EXPECT_EQ(result.path_states, result.path.size());
+  EXPECT_GT(result.states_sampled, 0u);
+  EXPECT_LE(result.goal_position_error, r.position_tolerance + 1e-9);
+  EXPECT_LE(result.goal_yaw_error, r.yaw_tolerance + 1e-9);
+  BaseCollisionChecker checker(scene, r.collision);
+  for (const auto& pose : result.dense) EXPECT_TRUE(checker.valid(pose)) << pose.x << " " << pose.y;
+  for (const auto& c : result.controls) {
+    EXPECT_GE(c.twist.v, r.reverse ? -r.max_v - 1e-9 : -1e-9);
+    EXPECT_LE(c.twist.v, r.max_v + 1e-9);
+    EXPECT_LE(std::abs(c.twist.omega), r.max_omega + 1e-9);
+    EXPECT_GT(c.duration, 0.0);
+  }
+  EXPECT_GT(result.path_length, 2.0);  // the chord is 1.88 m and the cylinder is in the way
+  EXPECT_GT(result.trajectory.duration(), result.path_length / r.max_v);
+}
+
+}  // namespace
+
+TEST(BaseCollision, TheWholeRobotIsCheckedNotAPoint) {
+  const auto scene = planning_scene("cylinder");
+  BaseCollisionChecker checker(scene, {});
+  EXPECT_TRUE(checker.valid({0, 0, 0}));
+  EXPECT_FALSE(checker.valid({1.0, 0, 0}));
+  const auto contacts = checker.contacts({1.0, 0, 0});
+  ASSERT_FALSE(contacts.empty());
+  EXPECT_NE(contacts.front().find("object:"), std::string::npos);
+  // The cylinder's surface is at x = 0.8: the chassis's front (about 0.26 m ahead of base_link)
+  // reaches it from x = 0.5 on, its back only from much closer when turned round.
+  EXPECT_FALSE(checker.valid({0.56, 0, 0}));
+  EXPECT_TRUE(checker.valid({0.40, 0, 0}));
+  EXPECT_GT(checker.footprint_radius(), 0.25);
+}
+
+TEST(BaseCollision, TheArmPostureChangesTheFootprint) {
+  const auto folded = planning_scene("cylinder");
+  // The arm stretched out to the robot's left (+y), level with the cylinder.
+  const auto stretched =
+      planning_scene("cylinder", {{"shoulder_base", 1.5708}, {"shoulder_pitch", 1.5}});
+  BaseCollisionChecker a(folded, {});
+  BaseCollisionChecker b(stretched, {});
+  EXPECT_GT(b.footprint_radius(), a.footprint_radius() + 0.1);
+  // Beside the cylinder, facing -x so the robot's left points at it.
+  const Pose2D beside{1.0, -0.62, std::numbers::pi};
+  EXPECT_TRUE(a.valid(beside));
+  EXPECT_FALSE(b.valid(beside));
+}
+
+class ControlPlanners : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ControlPlanners, SolveTheThesisCylinderProblem) {
+  const auto scene = planning_scene("cylinder");
+  const auto r = cylinder_request(GetParam());
+  const auto result = plan_base(scene, r);
+  expect_good_path(scene, r, result);
+  EXPECT_EQ(result.mode, "control");
+}
+
+INSTANTIATE_TEST_SUITE_P(All, ControlPlanners,
+                         ::testing::ValuesIn(kinodynamic_planner_names()));
+
+TEST(BasePlanner, DubinsAndReedsSheppPathsEndExactlyAtTheGoal) {
+  const auto scene = planning_scene("cylinder");
+  for (auto mode : {BasePlanRequest::Mode::dubins, BasePlanRequest::Mode::reeds_shepp}) {
+    auto r = cylinder_request("RRTConnect");
+    r.mode = mode;
+    r.reverse = mode == BasePlanRequest::Mode::reeds_shepp;
+    const auto result = plan_base(scene, r);
+    expect_good_path(scene, r, result);
+    // The curves are integrated exactly: the end is the goal.
+    EXPECT_LT(result.goal_position_error, 1e-6);
+    EXPECT_LT(result.goal_yaw_error, 1e-6);
+    // Arcs never turn tighter than the turning radius.
+    for (const auto& c : result.controls) {
+      if (c.twist.omega != 0.0) EXPECT_NEAR(std::abs(c.twist.v / c.twist.omega), r.turning_radius, 1e-9);
+    }
+  }
+}
+
+TEST(BasePlanner, TheSameSeedGivesTheSamePath) {
+  const auto scene = planning_scene("cylinder");
+  const auto a = plan_base(scene, cylinder_request("RRT"));
+  const auto b = plan_base(scene, cylinder_request("RRT"));
+  ASSERT_TRUE(a.success && b.success);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t k = 0; k < a.path.size(); ++k) EXPECT_EQ(a.path[k].x, b.path[k].x);
+}
+
+TEST(BasePlanner, BadRequestsAreRefusedBeforePlanning) {
+  const auto scene = planning_scene("cylinder");
+  auto code_of = [&](const BasePlanRequest& r) {
+    try {
+      prepare_base_plan(scene, r);
+    } catch (const PlanRequestError& error) {
+      return error.code();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(code_of(cylinder_request("RRT")), "accepted");
+  EXPECT_EQ(code_of(cylinder_request("NoSuchPlanner")), "unknown_planner");
+  auto r = cylinder_request("RRT");
+  r.goal = {1.0, 0.0, 0.0};
+  EXPECT_EQ(code_of(r), "goal_in_collision");
+  r = cylinder_request("RRT");
+  r.start = Pose2D{1.0, 0.1, 0.0};
+  EXPECT_EQ(code_of(r), "start_in_collision");
+  r = cylinder_request("RRT");
+  r.bounds = Bounds2D{-1, 1, -1, 1};
+  EXPECT_EQ(code_of(r), "goal_out_of_bounds");
+  r.bounds = Bounds2D{1, -1, -1, 1};
+  EXPECT_EQ(code_of(r), "invalid_bounds");
+  r = cylinder_request("RRT");
+  r.params = {{"no_such_parameter", "2"}};
+  EXPECT_EQ(code_of(r), "invalid_parameter");
+  r = cylinder_request("RRT");
+  r.timeout = 0;
+  EXPECT_EQ(code_of(r), "invalid_value");
+}
+
+TEST(BasePlanner, WallsAroundTheSceneBoundThePlane) {
+  const auto scene = planning_scene("narrow_passage");
+  BasePlanRequest r;
+  r.goal = {17, 17, -std::numbers::pi};
+  r.planner = "RRT";
+  r.timeout = 0.05;  // only the bounds matter here
+  const auto result = plan_base(scene, r);
+  EXPECT_NEAR(result.bounds.x_low, -0.3, 0.35);
+  EXPECT_NEAR(result.bounds.x_high, 20.3, 0.35);
+  EXPECT_NEAR(result.bounds.y_low, -0.3, 0.35);
+  EXPECT_NEAR(result.bounds.y_high, 20.3, 0.35);
+}
+
+TEST(BaseTrajectory, TimingStaysWithinTheLimitsAndIsContinuous) {
+  // A line, an arc and a turn in place.
+  const std::vector<Pose2D> states = {{0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  std::vector<Pose2D> s = {{0, 0, 0}};
+  std::vector<BaseControl> controls = {{{1.0, 0.0}, 1.0}, {{0.5, 0.5}, 2.0}, {{0.0, 0.7}, 1.0}};
+  for (const auto& c : controls) s.push_back(integrate_twist(s.back(), c.twist, c.duration));
+  const auto dense = dense_path(s, controls, 0.05);
+  BaseMotionLimits limits;
+  const auto t = time_parameterize(dense, limits);
+  ASSERT_EQ(t.poses.size(), dense.size());
+  EXPECT_EQ(t.twists.front().v, 0.0);
+  EXPECT_EQ(t.twists.back().v, 0.0);
+  for (std::size_t k = 0; k < t.twists.size(); ++k) {
+    EXPECT_LE(t.twists[k].v, limits.max_v + 1e-9);
+    EXPECT_LE(std::abs(t.twists[k].omega), limits.max_omega + 1e-9);
+    if (k > 0) {
+      const double dt = t.time[k] - t.time[k - 1];
+      ASSERT_GT(dt, 0.0);
+      // Within the acceleration limit, allowing the kinks' blend.
+      EXPECT_LE(std::abs(t.twists[k].v - t.twists[k - 1].v),
+                limits.max_accel * std::max(dt, limits.blend_time) * 1.5 + 1e-9);
+    }
+  }
+  // Slower than full speed everywhere: 1 m + 1 m of arc + 0.7 rad in place.
+  EXPECT_GT(t.duration(), 1.0 + 1.0 / 0.785 + 0.7 / 0.785);
+  EXPECT_NEAR(t.pose_at(t.duration()).x, s.back().x, 1e-9);
+}
