@@ -1,5 +1,6 @@
 # porthos_api: request types, their strict JSON parsing and the error model of api/openapi.yaml.
 add_library(porthos_api
+  src/base_requests.cpp
   src/error.cpp
   src/json_input.cpp
   src/perception_requests.cpp

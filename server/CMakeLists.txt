@@ -2,6 +2,7 @@
 add_library(porthos_server
   control/arm_controller.cpp
   control/base_controller.cpp
+  control/base_tracking.cpp
   control/joint_setpoint.cpp
   control/odometry.cpp
   control/pid.cpp
@@ -13,6 +14,9 @@ add_library(porthos_server
   jobs/job_manager.cpp
   motion/arm_execution.cpp
   motion/arm_requests.cpp
+  motion/base_execution.cpp
+  motion/base_path_monitor.cpp
+  motion/base_requests.cpp
   motion/planning_scene_builder.cpp
   perception/octomap_integrator.cpp
   perception/octomap_service.cpp

@@ -197,6 +197,10 @@ ExecuteRequest parse_execute(const Json& body) {
   ObjectReader in(body);
   ExecuteRequest r;
   r.plan = in.optional_string("plan");
+  r.group = in.optional_string("group");
+  if (r.group && *r.group != "arm" && *r.group != "base") {
+    throw unprocessable("group must be 'arm' or 'base'", "unknown_group");
+  }
   if (const Json* t = in.optional_object("trajectory")) {
     ObjectReader traj(*t, "trajectory");
     TrajectorySpec spec;

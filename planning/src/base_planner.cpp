@@ -431,6 +431,7 @@ BasePlanResult solve_base_plan(const BasePlanProblemPtr& problem,
                                                           : "reeds_shepp";
   result.goal = r.goal;
   result.bounds = *r.bounds;
+  result.collision = r.collision;
   OmplRun run(r.seed);
   const auto checks_before = problem->checker->checks();
   const auto stop = ob::plannerOrTerminationCondition(

@@ -129,6 +129,16 @@ std::shared_ptr<const planning::ArmPlanResult> Job::arm_plan() const {
   return arm_plan_;
 }
 
+void Job::set_base_plan(std::shared_ptr<const planning::BasePlanResult> plan) {
+  std::lock_guard lock(mutex_);
+  base_plan_ = std::move(plan);
+}
+
+std::shared_ptr<const planning::BasePlanResult> Job::base_plan() const {
+  std::lock_guard lock(mutex_);
+  return base_plan_;
+}
+
 void Job::set_trace_joints(std::vector<std::string> joints) {
   std::lock_guard lock(mutex_);
   trace_.joints = std::move(joints);

@@ -15,6 +15,7 @@
 
 namespace porthos::planning {
 struct ArmPlanResult;
+struct BasePlanResult;
 }
 
 namespace porthos::jobs {
@@ -60,6 +61,8 @@ class Job {
   // Typed outputs for later jobs (an execution of this plan).
   void set_arm_plan(std::shared_ptr<const planning::ArmPlanResult> plan);
   std::shared_ptr<const planning::ArmPlanResult> arm_plan() const;
+  void set_base_plan(std::shared_ptr<const planning::BasePlanResult> plan);
+  std::shared_ptr<const planning::BasePlanResult> base_plan() const;
 
   void set_trace_joints(std::vector<std::string> joints);
   void add_trace(double t, std::vector<double> desired, std::vector<double> actual);
@@ -84,6 +87,7 @@ class Job {
   std::function<void()> on_cancel_;
   std::vector<std::function<void(const Job&)>> on_finished_;
   std::shared_ptr<const planning::ArmPlanResult> arm_plan_;
+  std::shared_ptr<const planning::BasePlanResult> base_plan_;
   Trace trace_;
   std::atomic<bool> cancel_{false};
 };

@@ -2,6 +2,9 @@
 #include <cmath>
 
 #include "motion/arm_execution.hpp"
+#include "motion/base_execution.hpp"
+#include "motion/base_path_monitor.hpp"
+#include "motion/base_requests.hpp"
 #include "motion/planning_scene_builder.hpp"
 #include "porthos/api/planning_requests.hpp"
 #include "porthos/planning/arm_planner.hpp"
@@ -110,6 +113,116 @@ void check_trajectory(const sim::Scene& scene, const api::TrajectorySpec& spec) 
   }
 }
 
+// Reports a base execution into its job (called on the simulation thread).
+class BaseJobListener : public motion::BaseExecutionListener {
+ public:
+  explicit BaseJobListener(jobs::JobPtr job) : job_(std::move(job)) {}
+
+  void started(double sim_time) override {
+    job_->start();
+    start_time_ = sim_time;
+  }
+  void progress(double fraction, double cross_track_error, const std::string& phase) override {
+    job_->set_progress(
+        {{"fraction", fraction}, {"cross_track_error", cross_track_error}, {"phase", phase}});
+  }
+  void sample(double t, const planning::Pose2D& desired, const planning::Pose2D& actual) override {
+    job_->add_trace(t, {desired.x, desired.y, desired.theta}, {actual.x, actual.y, actual.theta});
+  }
+  void finished(const motion::BaseExecutionOutcome& outcome) override {
+    nlohmann::json result = {{"duration", outcome.duration},
+                             {"trajectory_duration", outcome.trajectory_duration},
+                             {"final_pose", motion::pose_json(outcome.final_pose)},
+                             {"position_error", outcome.position_error},
+                             {"yaw_error", outcome.yaw_error},
+                             {"max_cross_track_error", outcome.max_cross_track_error},
+                             {"rms_cross_track_error", outcome.rms_cross_track_error},
+                             {"contacts", outcome.contacts},
+                             {"started_at_sim_time", start_time_}};
+    switch (outcome.status) {
+      case motion::BaseExecutionOutcome::Status::succeeded: job_->succeed(result); break;
+      case motion::BaseExecutionOutcome::Status::canceled:
+        job_->cancelled("canceled", result);
+        break;
+      case motion::BaseExecutionOutcome::Status::failed: job_->fail(outcome.error, result); break;
+    }
+  }
+
+ private:
+  jobs::JobPtr job_;
+  double start_time_ = 0.0;
+};
+
+constexpr double kBaseStartTolerance = 0.10;  // m: the base must be where the plan starts
+
+void execute_base(Context& context, const api::Json& body, const api::ExecuteRequest& spec,
+                  const std::shared_ptr<const planning::BasePlanResult>& plan,
+                  const Responder& respond) {
+  const auto state = context.sim.latest();
+  const auto request =
+      motion::base_execution_request(spec, *plan, state->scene->robot.drive_limits());
+  const auto& start = plan->path.front();
+  const double offset = std::hypot(state->base_pose.x - start.x, state->base_pose.y - start.y);
+  if (offset > kBaseStartTolerance) {
+    throw api::conflict("the base is " + std::to_string(offset) +
+                            " m away from the plan's start; plan again from here",
+                        "start_mismatch");
+  }
+  auto job = context.jobs.create("execute", "base", body);
+  job->set_trace_joints({"x", "y", "theta"});
+  auto execution = std::make_shared<std::unique_ptr<motion::BaseExecution>>(
+      std::make_unique<motion::BaseExecution>(plan, request.settings,
+                                              std::make_shared<BaseJobListener>(job)));
+  const auto path_index = (*execution)->path_index();
+  job->set_on_cancel([&context] {
+    context.sim.submit(
+        [](sim::Simulation& simulation) {
+          simulation.cancel_base_execution();
+          return nlohmann::json::object();
+        },
+        nullptr);
+  });
+  const bool wait = spec.wait;
+  const bool monitor = request.monitor;
+  context.sim.submit(
+      [execution](sim::Simulation& simulation) {
+        simulation.start_base_execution(std::move(*execution));
+        return nlohmann::json::object();
+      },
+      [&context, job, plan, path_index, wait, monitor, respond](sim::CommandReply reply) {
+        if (reply.error) {
+          context.jobs.discard(job->id());
+          respond(Response::error(*reply.error));
+          return;
+        }
+        if (monitor) {
+          std::weak_ptr<jobs::Job> weak = job;
+          motion::start_base_path_monitor(
+              context.validation.get_executor(),
+              {[&context] { return current_planning_scene(context); }, plan, path_index,
+               [weak] {
+                 const auto j = weak.lock();
+                 return !j || jobs::finished(j->state());
+               },
+               [&context](const std::string& reason) {
+                 context.sim.submit(
+                     [reason](sim::Simulation& simulation) {
+                       simulation.abort_base_execution(reason);
+                       return nlohmann::json::object();
+                     },
+                     nullptr);
+               }});
+        }
+        if (!wait) {
+          respond(Response::json(job->to_json(), 202));
+          return;
+        }
+        job->on_finished([respond](const jobs::Job& done) {
+          respond(Response::json(done.to_json()));
+        });
+      });
+}
+
 }  // namespace
 
 void add_execute_routes(http::Router& router, Context& context) {
@@ -130,6 +243,27 @@ void add_execute_routes(http::Router& router, Context& context) {
         throw api::conflict("plan " + plan->id() + " is still " + jobs::to_string(plan->state()),
                             "plan_not_ready");
       }
+      if (plan->state() != jobs::JobState::succeeded) {
+        throw api::unprocessable("plan " + plan->id() + " " + jobs::to_string(plan->state()) +
+                                     ": nothing to execute",
+                                 "plan_failed");
+      }
+      if (plan->group() == "base") {
+        if (spec.group == "arm") {
+          throw api::unprocessable("plan " + plan->id() + " is a base plan, not an arm plan",
+                                   "wrong_group");
+        }
+        execute_base(context, body, spec, plan->base_plan(), respond);
+        return;
+      }
+      if (spec.group == "base") {
+        throw api::unprocessable("plan " + plan->id() + " is not a base plan", "wrong_group");
+      }
+      if (!spec.controller.empty()) {
+        throw api::unprocessable("'controller' applies to base plans; plan " + plan->id() +
+                                     " is an arm plan",
+                                 "wrong_group");
+      }
       const auto result = plan->arm_plan();
       if (plan->state() != jobs::JobState::succeeded || !result) {
         throw api::unprocessable("plan " + plan->id() + " " + jobs::to_string(plan->state()) +
@@ -139,6 +273,10 @@ void add_execute_routes(http::Router& router, Context& context) {
       trajectory = result->trajectory;
       names = result->joint_names;
     } else {
+      if (spec.group == "base" || !spec.controller.empty()) {
+        throw api::unprocessable("explicit trajectories are for the arm; the base executes plans",
+                                 "wrong_group");
+      }
       check_trajectory(scene, *spec.trajectory);
       trajectory = trajectory_of(*spec.trajectory);
       names = spec.trajectory->joint_names;

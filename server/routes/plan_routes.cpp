@@ -1,8 +1,10 @@
 #include <boost/asio/post.hpp>
 
 #include "motion/arm_requests.hpp"
+#include "motion/base_requests.hpp"
 #include "motion/planning_scene_builder.hpp"
 #include "porthos/api/planning_requests.hpp"
+#include "porthos/planning/base_planner.hpp"
 #include "porthos/planning/ik.hpp"
 #include "porthos/planning/planners.hpp"
 #include "routes/routes.hpp"
@@ -27,52 +29,111 @@ api::ApiError plan_error(const planning::PlanRequestError& error) {
   return api::unprocessable(error.what(), error.code());
 }
 
+// What a planning worker ends with: the job's result JSON, and why it failed.
+struct PlanOutcome {
+  bool success = false;
+  std::string error;
+  nlohmann::json json;
+};
+
+// Queues a validated plan: `solve` runs in a planning worker (and keeps its typed result on the
+// job); the job then succeeds, fails or is canceled. Answers 202 at once, or with the finished
+// job when `wait`, or 429 when the queue is full.
+void queue_plan(Context& context, const jobs::JobPtr& job, bool wait, const Responder& respond,
+                std::function<PlanOutcome(jobs::Job&)> solve) {
+  const bool queued = context.jobs.run(job, [solve, wait, respond](jobs::Job& running) {
+    auto outcome = solve(running);
+    if (outcome.success) {
+      running.succeed(std::move(outcome.json));
+    } else if (running.cancel_requested()) {
+      running.cancelled("canceled while planning", std::move(outcome.json));
+    } else {
+      running.fail(outcome.error, std::move(outcome.json));
+    }
+    if (wait) respond(Response::json(running.to_json()));
+  });
+  if (!queued) {
+    respond(Response::error(api::too_many_requests(
+        "the planning queue is full (" + std::to_string(context.jobs.queue_capacity()) +
+            " jobs); retry later",
+        "queue_full")));
+    return;
+  }
+  if (!wait) respond(Response::json(job->to_json(), 202));
+}
+
+void plan_arm(Context& context, const api::Json& body, const api::PlanRequest& spec,
+              const Responder& respond) {
+  const auto scene = current_planning_scene(context);
+  const auto plan_request = motion::arm_plan_request(spec, *scene);
+  auto job = context.jobs.create("plan", spec.group, body);
+  boost::asio::post(context.validation, [&context, job, scene, plan_request, wait = spec.wait,
+                                        respond]() {
+    planning::ArmPlanProblemPtr problem;
+    try {
+      problem = planning::prepare_arm_plan(scene, plan_request);
+    } catch (const planning::PlanRequestError& error) {
+      context.jobs.discard(job->id());
+      respond(Response::error(plan_error(error)));
+      return;
+    }
+    queue_plan(context, job, wait, respond, [problem](jobs::Job& running) {
+      const auto result = std::make_shared<const planning::ArmPlanResult>(
+          planning::solve_arm_plan(problem, [&running] { return running.cancel_requested(); }));
+      if (result->success) running.set_arm_plan(result);
+      return PlanOutcome{result->success, result->error, motion::plan_result_json(*result)};
+    });
+  });
+}
+
+void plan_base(Context& context, const api::Json& body, const api::PlanRequest& spec,
+               const Responder& respond) {
+  const auto state = context.sim.latest();
+  const auto plan_request =
+      motion::base_plan_request(spec, body, state->scene->robot.drive_limits());
+  const auto scene = current_planning_scene(context);
+  auto job = context.jobs.create("plan", "base", body);
+  boost::asio::post(context.validation, [&context, job, scene, plan_request, wait = spec.wait,
+                                        respond]() {
+    planning::BasePlanProblemPtr problem;
+    try {
+      problem = planning::prepare_base_plan(scene, plan_request);
+    } catch (const planning::PlanRequestError& error) {
+      context.jobs.discard(job->id());
+      respond(Response::error(plan_error(error)));
+      return;
+    }
+    queue_plan(context, job, wait, respond, [problem](jobs::Job& running) {
+      const auto result = std::make_shared<const planning::BasePlanResult>(
+          planning::solve_base_plan(problem, [&running] { return running.cancel_requested(); }));
+      if (result->success) running.set_base_plan(result);
+      return PlanOutcome{result->success, result->error,
+                         result->success ? motion::base_plan_result_json(*result)
+                                         : nlohmann::json{{"planner", result->planner},
+                                                          {"mode", result->mode},
+                                                          {"planning_time", result->planning_time},
+                                                          {"states_sampled", result->states_sampled}}};
+    });
+  });
+}
+
 }  // namespace
 
 void add_plan_routes(http::Router& router, Context& context) {
   router.add(Method::post, "/v1/plan", [&context](const Request& request, Responder respond) {
     const auto body = json_body(request);
     const auto spec = api::parse_plan(body);
-    if (spec.group != "arm") {
-      throw api::unprocessable("group '" + spec.group + "' cannot be planned (use 'arm')",
+    if (spec.group == "base") {
+      plan_base(context, body, spec, respond);
+    } else if (spec.group == "arm") {
+      if (spec.pose2d) {
+        throw api::unprocessable("'pose2d' goals are for the base (group 'base')", "invalid_goal");
+      }
+      plan_arm(context, body, spec, respond);
+    } else {
+      throw api::unprocessable("group '" + spec.group + "' cannot be planned (use 'arm' or 'base')",
                                "unknown_group");
     }
-    const auto scene = current_planning_scene(context);
-    const auto plan_request = motion::arm_plan_request(spec, *scene);
-    auto job = context.jobs.create("plan", spec.group, body);
-    boost::asio::post(context.validation, [&context, job, scene, plan_request, wait = spec.wait,
-                                          respond]() {
-      planning::ArmPlanProblemPtr problem;
-      try {
-        problem = planning::prepare_arm_plan(scene, plan_request);
-      } catch (const planning::PlanRequestError& error) {
-        context.jobs.discard(job->id());
-        respond(Response::error(plan_error(error)));
-        return;
-      }
-      const bool queued = context.jobs.run(job, [problem, wait, respond](jobs::Job& running) {
-        const auto result = std::make_shared<const planning::ArmPlanResult>(
-            planning::solve_arm_plan(problem, [&running] { return running.cancel_requested(); }));
-        auto json = motion::plan_result_json(*result);
-        if (result->success) {
-          running.set_arm_plan(result);
-          running.succeed(std::move(json));
-        } else if (running.cancel_requested()) {
-          running.cancelled("canceled while planning", std::move(json));
-        } else {
-          running.fail(result->error, std::move(json));
-        }
-        if (wait) respond(Response::json(running.to_json()));
-      });
-      if (!queued) {
-        respond(Response::error(api::too_many_requests(
-            "the planning queue is full (" + std::to_string(context.jobs.queue_capacity()) +
-                " jobs); retry later",
-            "queue_full")));
-        return;
-      }
-      if (!wait) respond(Response::json(job->to_json(), 202));
-    });
   });
 
   router.add(Method::get, "/v1/jobs", [&context](const Request&, Responder respond) {
@@ -102,7 +163,11 @@ void add_plan_routes(http::Router& router, Context& context) {
   });
 
   router.add(Method::get, "/v1/planners", [](const Request&, Responder respond) {
-    respond(Response::json({{"arm", planning::geometric_planner_names()}}));
+    respond(Response::json({{"arm", planning::geometric_planner_names()},
+                            {"base", planning::kinodynamic_planner_names()},
+                            {"base_geometric", planning::geometric_planner_names()},
+                            {"base_modes", {"control", "dubins", "reeds_shepp"}},
+                            {"base_controllers", {"smooth", "waypoint"}}}));
   });
 
   router.add(Method::post, "/v1/ik", [&context](const Request& request, Responder respond) {

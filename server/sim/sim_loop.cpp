@@ -172,7 +172,9 @@ std::optional<std::pair<ReplyFn, CommandReply>> SimLoop::execute(Command& comman
                   "arm_busy");
               return;
             }
+            auto base_execution = simulation_->release_base_execution();
             simulation_ = Simulation::continuing(replace.scene, *simulation_, replace.placed);
+            if (base_execution) simulation_->start_base_execution(std::move(base_execution));
             std::lock_guard lock(scene_mutex_);
             scene_ = replace.scene;
           },

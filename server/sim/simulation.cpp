@@ -65,6 +65,10 @@ void Simulation::restart_controllers() {
 }
 
 void Simulation::reset(const std::optional<std::string>& keyframe) {
+  if (base_execution_) {
+    base_execution_->abort_now("the simulation was reset");
+    base_execution_.reset();
+  }
   if (arm_execution_) {
     arm_execution_->abort("the simulation was reset");
     arm_execution_.reset();
@@ -87,6 +91,10 @@ void Simulation::teleport(const std::optional<planning::Pose2D>& base,
   const mjModel& model = *scene_->model;
   mjData& data = *data_;
   const auto& robot = scene_->robot;
+  if (base && base_execution_) {
+    base_execution_->abort_now("the base was teleported");
+    base_execution_.reset();
+  }
   if (base) {
     mjtNum* q = data.qpos + robot.base_qpos_adr();
     q[0] = base->x;
@@ -112,6 +120,9 @@ void Simulation::step() {
     arm_execution_.reset();
   }
   arm_.update(model, data);
+  if (base_execution_ && !base_execution_->update(model, data, scene_->robot, base_)) {
+    base_execution_.reset();
+  }
   base_.update(model, data);
   mj_step2(&model, &data);
   odometry_.update(data, model.opt.timestep);
@@ -138,7 +149,30 @@ bool Simulation::cancel_arm_execution() {
   return true;
 }
 
+void Simulation::start_base_execution(std::unique_ptr<motion::BaseExecution> execution) {
+  if (base_execution_) {
+    throw api::conflict("the base is already executing a plan; cancel it first", "base_busy");
+  }
+  base_execution_ = std::move(execution);
+}
+
+bool Simulation::cancel_base_execution() {
+  if (!base_execution_) return false;
+  base_execution_->cancel();
+  return true;
+}
+
+bool Simulation::abort_base_execution(const std::string& reason) {
+  if (!base_execution_) return false;
+  base_execution_->abort(reason);
+  return true;
+}
+
 void Simulation::apply(const api::BaseVelocityRequest& request) {
+  if (base_execution_) {
+    throw api::conflict("the base is executing a plan; cancel it before driving it by hand",
+                        "base_busy");
+  }
   base_.command({request.v, request.omega}, request.duration, data_->time);
 }
 

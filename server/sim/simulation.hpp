@@ -17,6 +17,7 @@
 #include "control/base_controller.hpp"
 #include "control/odometry.hpp"
 #include "motion/arm_execution.hpp"
+#include "motion/base_execution.hpp"
 #include "porthos/api/requests.hpp"
 #include "sim/mujoco_ptr.hpp"
 #include "sim/scene.hpp"
@@ -62,6 +63,16 @@ class Simulation {
   bool cancel_arm_execution();
   bool arm_executing() const { return arm_execution_ != nullptr; }
 
+  // Base plan execution (one at a time; 409 when one is running). A base execution survives a
+  // rebuilt world: the SimLoop moves it into the continuing Simulation.
+  void start_base_execution(std::unique_ptr<motion::BaseExecution> execution);
+  bool cancel_base_execution();
+  bool abort_base_execution(const std::string& reason);
+  bool base_executing() const { return base_execution_ != nullptr; }
+  std::unique_ptr<motion::BaseExecution> release_base_execution() {
+    return std::move(base_execution_);
+  }
+
   control::ArmController& arm() { return arm_; }
   const control::ArmController& arm() const { return arm_; }
   control::BaseController& base() { return base_; }
@@ -78,6 +89,7 @@ class Simulation {
   control::BaseController base_;
   control::WheelOdometry odometry_;
   std::unique_ptr<motion::ArmExecution> arm_execution_;
+  std::unique_ptr<motion::BaseExecution> base_execution_;
   std::uint64_t steps_ = 0;
   int instability_resets_ = 0;
   int seen_bad_qacc_ = 0;

@@ -55,7 +55,7 @@ struct PlanRequest {
   double velocity_scale = 1.0;
   double acceleration_scale = 1.0;
   double simplify_timeout = 0.5;
-  Json base_options = Json::object();  // base planning options, parsed by the base planner
+  Json base_options = Json::object();  // base planning options (base_requests.hpp)
 };
 PlanRequest parse_plan(const Json& body);
 
@@ -89,7 +89,8 @@ struct TrajectorySpec {
 struct ExecuteRequest {
   std::optional<std::string> plan;             // a plan job id
   std::optional<TrajectorySpec> trajectory;    // or an explicit arm trajectory
-  std::string controller;                      // base executions (issue 5)
+  std::optional<std::string> group;            // when given, the plan must be of this group
+  std::string controller;                      // base executions: smooth | waypoint
   bool wait = false;
   Json base_options = Json::object();
 };

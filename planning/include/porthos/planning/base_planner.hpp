@@ -72,6 +72,7 @@ struct BasePlanResult {
   double goal_position_error = 0.0;   // m, the path's end from the goal
   double goal_yaw_error = 0.0;        // rad
   Bounds2D bounds;
+  BaseCollisionOptions collision;     // what the path was checked against
   BaseTrajectory trajectory;          // the path timed within the limits (for execution)
   std::vector<Pose2D> dense;          // the path every 0.05 s of its controls
 };

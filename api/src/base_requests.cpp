@@ -1,0 +1,55 @@
+#include "porthos/api/base_requests.hpp"
+
+#include "porthos/api/error.hpp"
+
+namespace porthos::api {
+
+BasePlanOptions parse_base_plan_options(const Json& base) {
+  ObjectReader in(base, "base");
+  BasePlanOptions o;
+  o.mode = in.optional_string("mode");
+  if (o.mode && *o.mode != "control" && *o.mode != "dubins" && *o.mode != "reeds_shepp") {
+    throw unprocessable("base.mode must be 'control', 'dubins' or 'reeds_shepp'", "invalid_value");
+  }
+  if (const Json* start = in.optional_object("start")) {
+    ObjectReader p(*start, "base.start");
+    o.start = Pose2DSpec{p.number("x"), p.number("y"), p.number("theta")};
+    p.finish();
+  }
+  if (const Json* bounds = in.optional_object("bounds")) {
+    ObjectReader b(*bounds, "base.bounds");
+    o.bounds = Bounds2DSpec{b.number("x_low"), b.number("x_high"), b.number("y_low"),
+                            b.number("y_high")};
+    b.finish();
+  }
+  o.margin = in.optional_number("margin");
+  o.max_v = in.optional_number("max_v");
+  o.max_omega = in.optional_number("max_omega");
+  o.reverse = in.optional_boolean("reverse");
+  o.integrator = in.optional_string("integrator");
+  if (o.integrator && *o.integrator != "euler" && *o.integrator != "rk4") {
+    throw unprocessable("base.integrator must be 'euler' or 'rk4'", "invalid_value");
+  }
+  o.integration_step = in.optional_number("integration_step");
+  o.propagation_step = in.optional_number("propagation_step");
+  o.min_control_steps = in.optional_integer("min_control_steps");
+  o.max_control_steps = in.optional_integer("max_control_steps");
+  o.turning_radius = in.optional_number("turning_radius");
+  o.position_tolerance = in.optional_number("position_tolerance");
+  o.yaw_tolerance = in.optional_number("yaw_tolerance");
+  in.finish();
+  return o;
+}
+
+BaseExecuteOptions parse_base_execute_options(const Json& base) {
+  ObjectReader in(base, "base");
+  BaseExecuteOptions o;
+  o.position_tolerance = in.optional_number("position_tolerance");
+  o.yaw_tolerance = in.optional_number("yaw_tolerance");
+  o.monitor = in.optional_boolean("monitor");
+  o.timeout = in.optional_number("timeout");
+  in.finish();
+  return o;
+}
+
+}  // namespace porthos::api

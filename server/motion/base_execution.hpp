@@ -1,0 +1,112 @@
+#pragma once
+// Driving the base along a base plan, inside the simulation thread. Two controllers:
+//   smooth (default): Kanayama tracking of the plan timed within the drive's limits, so the
+//     base only stops at the goal; then a short turn-drive-turn correction onto the goal pose;
+//   waypoint: the thesis's executor, stopping at every path state (control::WaypointFollower).
+// Cancel or abort brakes to a stop first. The pose comes from the simulation (ground truth).
+//
+// Thread ownership: created anywhere, then owned and updated by the simulation thread only. It
+// reports through a BaseExecutionListener, called on the simulation thread; `path_index` (the
+// dense-path pose it has reached) is read by the path monitor in another thread.
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "control/base_controller.hpp"
+#include "control/base_tracking.hpp"
+#include "porthos/planning/base_planner.hpp"
+#include "sim/robot_layout.hpp"
+
+namespace porthos::motion {
+
+struct BaseExecutionOutcome {
+  enum class Status { succeeded, canceled, failed };
+  Status status = Status::succeeded;
+  std::string error;
+  double duration = 0.0;             // s of simulated time, start to stopped at the goal
+  double trajectory_duration = 0.0;  // s, the timed plan (smooth)
+  planning::Pose2D final_pose;
+  double position_error = 0.0;       // m from the goal
+  double yaw_error = 0.0;            // rad
+  double max_cross_track_error = 0.0;  // m from the planned path
+  double rms_cross_track_error = 0.0;
+  std::vector<std::string> contacts;   // "robot body/other geom" the base touched
+};
+
+class BaseExecutionListener {
+ public:
+  virtual ~BaseExecutionListener() = default;
+  virtual void started(double sim_time) = 0;
+  virtual void progress(double fraction, double cross_track_error, const std::string& phase) = 0;
+  virtual void sample(double t, const planning::Pose2D& desired, const planning::Pose2D& actual) = 0;
+  virtual void finished(const BaseExecutionOutcome& outcome) = 0;
+};
+
+struct BaseExecutionSettings {
+  enum class Controller { smooth, waypoint };
+  Controller controller = Controller::smooth;
+  planning::Pose2D goal;
+  double position_tolerance = 0.01;  // m, the final correction's (smooth)
+  double yaw_tolerance = 0.005;      // rad
+  double timeout = 120.0;            // s of simulated time
+  double max_v = 1.0;                // the drive's limits
+  double max_omega = 1.0;
+  control::TrackingGains tracking;
+  control::WaypointGains waypoint;
+};
+
+class BaseExecution {
+ public:
+  BaseExecution(std::shared_ptr<const planning::BasePlanResult> plan, BaseExecutionSettings settings,
+                std::shared_ptr<BaseExecutionListener> listener);
+
+  // Called by the simulation before the base controller; false once finished (listener told).
+  bool update(const mjModel& model, const mjData& data, const sim::RobotLayout& layout,
+              control::BaseController& base);
+  void cancel() { cancel_requested_ = true; }
+  // Brakes to a stop, then fails with `reason` (e.g. the path became blocked).
+  void abort(const std::string& reason);
+  // Ends it at once (a reset), as failed with `reason`.
+  void abort_now(const std::string& reason);
+
+  const std::shared_ptr<std::atomic<std::size_t>>& path_index() const { return path_index_; }
+
+ private:
+  enum class Phase { following, correcting, stopping, done };
+  planning::Twist2D follow(const planning::Pose2D& pose, double t, planning::Pose2D& desired);
+  void start_correction(const planning::Pose2D& pose);
+  void learn_pivot(const mjData& data, const sim::RobotLayout& layout, double heading);
+  void record_contacts(const mjModel& model, const mjData& data, const sim::RobotLayout& layout);
+  void finish(BaseExecutionOutcome::Status status, const std::string& error,
+              const planning::Pose2D& pose);
+
+  std::shared_ptr<const planning::BasePlanResult> plan_;
+  BaseExecutionSettings settings_;
+  std::shared_ptr<BaseExecutionListener> listener_;
+  std::shared_ptr<std::atomic<std::size_t>> path_index_ =
+      std::make_shared<std::atomic<std::size_t>>(0);
+  Phase phase_ = Phase::following;
+  std::optional<control::WaypointFollower> follower_;  // the waypoint controller
+  std::optional<control::PoseStabilizer> parking_;     // the smooth controller's final correction
+  bool cancel_requested_ = false;
+  std::string abort_reason_;
+  BaseExecutionOutcome::Status stop_status_ = BaseExecutionOutcome::Status::canceled;
+  double start_time_ = -1.0;
+  double now_ = 0.0;
+  planning::Pose2D last_pose_;
+  double last_sample_ = -1.0;
+  int corrections_ = 0;
+  double pivot_ = 0.0;  // m ahead of base_link the base turns about, learnt while it turns
+  std::size_t hint_ = 0;
+  double max_cross_track_ = 0.0;
+  double sum_squared_cross_track_ = 0.0;
+  std::size_t cross_track_samples_ = 0;
+  std::vector<std::string> contacts_;
+};
+
+}  // namespace porthos::motion

@@ -1,0 +1,53 @@
+#include "motion/base_path_monitor.hpp"
+
+#include <sstream>
+
+#include <boost/asio/steady_timer.hpp>
+
+namespace porthos::motion {
+
+namespace {
+
+class Monitor : public std::enable_shared_from_this<Monitor> {
+ public:
+  Monitor(boost::asio::any_io_executor executor, BasePathMonitorSetup setup)
+      : timer_(std::move(executor)), setup_(std::move(setup)) {}
+
+  void schedule() {
+    timer_.expires_after(setup_.period);
+    timer_.async_wait([self = shared_from_this()](const boost::system::error_code& error) {
+      if (!error) self->check();
+    });
+  }
+
+ private:
+  void check() {
+    if (setup_.finished()) return;
+    const auto scene = setup_.scene_now();
+    auto options = setup_.plan->collision;
+    options.padding = 0.0;  // the plan kept its margin; stop only for a real collision
+    planning::BaseCollisionChecker checker(scene, options);
+    const auto& dense = setup_.plan->dense;
+    if (auto bad = planning::first_invalid_pose(checker, dense, setup_.path_index->load())) {
+      const auto& p = dense[*bad];
+      std::ostringstream why;
+      why << "the path became blocked at (" << p.x << ", " << p.y << ")";
+      const auto contacts = checker.contacts(p);
+      for (std::size_t k = 0; k < contacts.size(); ++k) why << (k ? ", " : " by ") << contacts[k];
+      setup_.blocked(why.str());
+      return;
+    }
+    schedule();
+  }
+
+  boost::asio::steady_timer timer_;
+  BasePathMonitorSetup setup_;
+};
+
+}  // namespace
+
+void start_base_path_monitor(boost::asio::any_io_executor executor, BasePathMonitorSetup setup) {
+  std::make_shared<Monitor>(std::move(executor), std::move(setup))->schedule();
+}
+
+}  // namespace porthos::motion
