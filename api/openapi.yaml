@@ -125,7 +125,8 @@ paths:
         The command is ramped within the acceleration limits and held until `duration` seconds of
         simulated time have passed; without `duration` the watchdog stops the base when no new
         command arrives within `watchdog_timeout` (default 0.5 s). Commands beyond the speed limits
-        of `GET /v1/robot` (`base.limits`) are refused with 422.
+        of `GET /v1/robot` (`base.limits`) are refused with 422; 409 base_busy while a base plan
+        executes (cancel its job first).
       operationId: postBaseVelocity
       requestBody:
         required: true
@@ -142,6 +143,7 @@ paths:
         '400': {$ref: '#/components/responses/BadRequest'}
         '405': {$ref: '#/components/responses/MethodNotAllowed'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '409': {$ref: '#/components/responses/Conflict'}
         '422': {$ref: '#/components/responses/Unprocessable'}
 
   /v1/arm/joints:
@@ -490,7 +492,11 @@ paths:
   /v1/planners:
     get:
       tags: [planning]
-      summary: Planner names per group.
+      summary: Planner names per group, base modes and base controllers.
+      description: >
+        `arm` and `base_geometric` - OMPL geometric planners; `base` - OMPL control planners
+        (mode control); `base_modes`, `base_controllers` - the choices of POST /v1/plan's
+        `base.mode` and POST /v1/execute's `controller`.
       operationId: getPlanners
       responses:
         '200':
@@ -499,6 +505,7 @@ paths:
             application/json:
               schema:
                 type: object
+                required: [arm, base, base_geometric, base_modes, base_controllers]
                 additionalProperties:
                   type: array
                   items: {type: string}
@@ -526,6 +533,11 @@ paths:
                   goal: {pose: {position: [0.45406, 0.18, 0.4447], orientation: [-0.5, -0.5, 0.5, -0.5], frame: base}}
                   planner: RRTConnect
                   collision: {sources: octomap}
+              base:
+                summary: thesis experiment 2 (cylinder scene)
+                value: {group: base, goal: {pose2d: {x: 1.8, y: 0.55, theta: 1.5708}}, planner: RRT, seed: 3, wait: true}
+              base_dubins:
+                value: {group: base, goal: {pose2d: {x: 1.8, y: 0.55, theta: 1.5708}}, base: {mode: dubins, turning_radius: 0.5}, wait: true}
       responses:
         '200':
           description: The finished job (wait).
@@ -616,6 +628,15 @@ paths:
         and, when done, the goal and tracking errors. 404 for an unknown plan, 409 when the plan is
         still running, the arm is busy or not at the trajectory's start, 422 for a failed plan or a
         trajectory outside the limits.
+
+        A base plan is driven by the base `controller` (smooth or waypoint) in the simulation
+        thread; its job reports progress (fraction, cross-track error, phase), and when done the
+        final pose error, execution time and cross-track errors; the trace holds desired and
+        actual (x, y, theta). While it runs a monitor re-checks the rest of the path against the
+        world a few times a second and stops the base (job failed, the reason naming what blocks
+        it) when something appears in it. 409 base_busy when a base execution runs, 409
+        start_mismatch when the base is more than 0.1 m from the plan's start; 422 wrong_group for an arm plan with `controller`
+        or `group: base`, and the reverse. Manual base commands are refused (409) meanwhile.
       operationId: postExecute
       requestBody:
         required: true
@@ -1052,7 +1073,7 @@ components:
                 expires_at: {type: number}
                 last_stop:
                   type: string
-                  enum: ['', watchdog, duration, stop, reset]
+                  enum: ['', watchdog, duration, stop, reset, execution]
             slip_factor:
               $ref: '#/components/schemas/Twist2D'
         joints:
@@ -1310,7 +1331,7 @@ components:
               additionalProperties: {type: number}
             pose: {$ref: '#/components/schemas/PoseGoal'}
             pose2d: {$ref: '#/components/schemas/Pose2D'}
-        planner: {type: string, description: 'arm default RRTConnect; GET /v1/planners'}
+        planner: {type: string, description: 'arm default RRTConnect, base RRT (control) or RRTConnect (dubins, reeds_shepp); GET /v1/planners'}
         params:
           type: object
           description: Planner parameters, passed through to OMPL.
@@ -1334,9 +1355,136 @@ components:
         velocity_scale: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 1, default: 1}
         acceleration_scale: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 1, default: 1}
         simplify_timeout: {type: number, minimum: 0, maximum: 60, default: 0.5}
-        base:
+        base: {$ref: '#/components/schemas/BasePlanOptions'}
+    BasePlanOptions:
+      type: object
+      additionalProperties: false
+      description: >
+        Base planning options (group base). For the base `timeout` defaults to 30 s and
+        `collision` to the known objects only (`{"sources": "objects", "padding": 0.02}`); with
+        sources octomap or both the OctoMap is projected to the floor (occupied voxels above 5 cm
+        block their column). The whole robot, arm in its current posture, is checked.
+      properties:
+        mode:
+          type: string
+          enum: [control, dubins, reeds_shepp]
+          default: control
+          description: >
+            control: OMPL control planners (RRT, EST, KPIECE1, SST, PDST) over SE(2) with (v, omega)
+            controls. dubins / reeds_shepp: a geometric planner (default RRTConnect) in OMPL's
+            Dubins or Reeds-Shepp space, shortcut, read back as arcs and lines.
+        start: {$ref: '#/components/schemas/Pose2D'}
+        bounds:
           type: object
-          description: Base planning options (group base).
+          additionalProperties: false
+          required: [x_low, x_high, y_low, y_high]
+          description: default - the scene's walls when they enclose start and goal, else start and goal with `margin`
+          properties:
+            x_low: {type: number}
+            x_high: {type: number}
+            y_low: {type: number}
+            y_high: {type: number}
+        margin: {type: number, minimum: 0, default: 2.0}
+        max_v: {type: number, description: 'm/s; default and maximum the drive limit (GET /v1/robot)'}
+        max_omega: {type: number, default: 0.785398, description: rad/s (the thesis's pi/4)}
+        reverse: {type: boolean, default: false, description: allow v < 0 (implied by reeds_shepp)}
+        integrator: {type: string, enum: [euler, rk4], default: euler}
+        integration_step: {type: number, default: 0.01}
+        propagation_step: {type: number, default: 0.05}
+        min_control_steps: {type: integer, default: 1}
+        max_control_steps: {type: integer, default: 30, maximum: 10000}
+        turning_radius: {type: number, default: 0.5, description: m (dubins, reeds_shepp)}
+        position_tolerance: {type: number, default: 0.05, description: m, the path's end from the goal}
+        yaw_tolerance: {type: number, default: 0.1, description: rad}
+    BasePlanResult:
+      type: object
+      additionalProperties: false
+      required: [planner, mode, planning_time, simplify_time, states_sampled, validity_checks, path,
+                 controls, path_states, path_length, path_duration, goal, goal_position_error,
+                 goal_yaw_error, bounds, trajectory]
+      properties:
+        planner: {type: string}
+        mode: {type: string, enum: [control, dubins, reeds_shepp]}
+        planning_time: {type: number, description: s}
+        simplify_time: {type: number, description: s (geometric modes)}
+        states_sampled: {type: integer, description: valid states in the planner's tree or graph (the thesis's metric)}
+        validity_checks: {type: integer}
+        path:
+          type: array
+          description: states; controls[i] is held from path[i] to path[i + 1]
+          items: {$ref: '#/components/schemas/Pose2D'}
+        controls:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [v, omega, duration]
+            properties:
+              v: {type: number}
+              omega: {type: number}
+              duration: {type: number}
+        path_states: {type: integer}
+        path_length: {type: number, description: m in the plane}
+        path_duration: {type: number, description: s, the controls' durations summed}
+        goal: {$ref: '#/components/schemas/Pose2D'}
+        goal_position_error: {type: number}
+        goal_yaw_error: {type: number}
+        bounds:
+          type: object
+          additionalProperties: false
+          required: [x_low, x_high, y_low, y_high]
+          properties:
+            x_low: {type: number}
+            x_high: {type: number}
+            y_low: {type: number}
+            y_high: {type: number}
+        trajectory:
+          type: object
+          additionalProperties: false
+          required: [duration, points]
+          description: the path timed within the drive's limits (what the smooth controller tracks)
+          properties:
+            duration: {type: number}
+            points:
+              type: array
+              items:
+                type: object
+                additionalProperties: false
+                required: [t, x, y, theta, v, omega]
+                properties:
+                  t: {type: number}
+                  x: {type: number}
+                  y: {type: number}
+                  theta: {type: number}
+                  v: {type: number}
+                  omega: {type: number}
+    BasePlanFailure:
+      type: object
+      additionalProperties: false
+      required: [planner, mode, planning_time, states_sampled]
+      properties:
+        planner: {type: string}
+        mode: {type: string}
+        planning_time: {type: number}
+        states_sampled: {type: integer}
+    BaseExecutionResult:
+      type: object
+      additionalProperties: false
+      required: [duration, trajectory_duration, final_pose, position_error, yaw_error,
+                 max_cross_track_error, rms_cross_track_error, contacts, started_at_sim_time]
+      properties:
+        duration: {type: number, description: s of simulated time until stopped at the goal}
+        trajectory_duration: {type: number}
+        final_pose: {$ref: '#/components/schemas/Pose2D'}
+        position_error: {type: number, description: m from the requested goal}
+        yaw_error: {type: number, description: rad}
+        max_cross_track_error: {type: number, description: m from the planned path while following it}
+        rms_cross_track_error: {type: number}
+        contacts:
+          type: array
+          description: robot body / other geom pairs that touched (the floor excepted)
+          items: {type: string}
+        started_at_sim_time: {type: number}
     TrajectoryPoints:
       type: object
       additionalProperties: false
@@ -1420,6 +1568,7 @@ components:
             fraction: {type: number}
             tracking_error: {type: number}
             cross_track_error: {type: number}
+            phase: {type: string, enum: [following, correcting, stopping, done]}
     Job:
       type: object
       additionalProperties: false
@@ -1440,11 +1589,15 @@ components:
             fraction: {type: number}
             tracking_error: {type: number}
             cross_track_error: {type: number}
+            phase: {type: string, enum: [following, correcting, stopping, done]}
         request: {type: object}
         result:
           anyOf:
             - {$ref: '#/components/schemas/ArmPlanResult'}
             - {$ref: '#/components/schemas/ArmExecutionResult'}
+            - {$ref: '#/components/schemas/BasePlanResult'}
+            - {$ref: '#/components/schemas/BasePlanFailure'}
+            - {$ref: '#/components/schemas/BaseExecutionResult'}
     Trace:
       type: object
       additionalProperties: false
@@ -1474,9 +1627,25 @@ components:
       properties:
         plan: {type: string, description: a plan job id}
         trajectory: {$ref: '#/components/schemas/TrajectoryPoints'}
-        controller: {type: string, description: base executions}
+        group: {type: string, enum: [arm, base], description: when given, the plan must be of this group (422 wrong_group)}
+        controller:
+          type: string
+          enum: [smooth, waypoint]
+          default: smooth
+          description: >
+            Base plans only. smooth - Kanayama tracking of the timed path, stopping only at the goal,
+            then a short correction onto the goal pose. waypoint - the thesis's executor (turn to
+            each path state, drive to it, final yaw; K_alpha 5, K_rho 1).
         wait: {type: boolean, default: false}
-        base: {type: object}
+        base:
+          type: object
+          additionalProperties: false
+          description: Base execution options.
+          properties:
+            position_tolerance: {type: number, default: 0.01, description: m (smooth's final correction)}
+            yaw_tolerance: {type: number, default: 0.005, description: rad}
+            monitor: {type: boolean, default: true, description: stop and fail when the rest of the path becomes blocked}
+            timeout: {type: number, description: s of simulated time}
     IkRequest:
       type: object
       additionalProperties: false
