@@ -1393,14 +1393,24 @@ components:
         propagation_step: {type: number, default: 0.05}
         min_control_steps: {type: integer, default: 1}
         max_control_steps: {type: integer, default: 30, maximum: 10000}
-        turning_radius: {type: number, default: 0.5, description: m (dubins, reeds_shepp)}
+        control_samples: {type: integer, default: 10, minimum: 1, maximum: 1000, description: 'random controls tried when steering towards a sample (OMPL default 1)'}
+        turning_radius: {type: number, default: 0.5, description: m (dubins, reeds_shepp, and the goal connection)}
+        connect_radius:
+          type: number
+          default: 1.0
+          minimum: 0
+          maximum: 10
+          description: >
+            control mode - a state this close (m) to the goal ends the search when a Dubins curve
+            (Reeds-Shepp with reverse) from it to the goal is collision-free; the path then ends
+            exactly at the goal. 0 - only states within the tolerances end it.
         position_tolerance: {type: number, default: 0.05, description: m, the path's end from the goal}
         yaw_tolerance: {type: number, default: 0.1, description: rad}
     BasePlanResult:
       type: object
       additionalProperties: false
       required: [planner, mode, planning_time, simplify_time, states_sampled, validity_checks, path,
-                 controls, path_states, path_length, path_duration, goal, goal_position_error,
+                 controls, path_states, connected, path_length, path_duration, goal, goal_position_error,
                  goal_yaw_error, bounds, trajectory]
       properties:
         planner: {type: string}
@@ -1424,6 +1434,7 @@ components:
               omega: {type: number}
               duration: {type: number}
         path_states: {type: integer}
+        connected: {type: boolean, description: the last controls are the Dubins / Reeds-Shepp goal connection}
         path_length: {type: number, description: m in the plane}
         path_duration: {type: number, description: s, the controls' durations summed}
         goal: {$ref: '#/components/schemas/Pose2D'}

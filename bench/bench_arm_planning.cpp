@@ -19,6 +19,7 @@
 
 #include <octomap/OcTree.h>
 
+#include "bench_support.hpp"
 #include "motion/planning_scene_builder.hpp"
 #include "perception/octomap_integrator.hpp"
 #include "perception/self_filter.hpp"
@@ -31,6 +32,8 @@
 
 using namespace porthos;
 using namespace porthos::planning;
+using porthos::bench::mean;
+using porthos::bench::median;
 
 namespace {
 
@@ -51,15 +54,6 @@ Isometry pose(double x, double y, double z, Eigen::Quaterniond q) {
 
 const Eigen::Quaterniond kGripper(-0.5, -0.5, -0.5, 0.5);  // (x, y, z, w) = (-0.5, -0.5, 0.5, -0.5)
 
-double mean(const std::vector<double>& v) {
-  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
-}
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 struct Run {
   bool solved = false;
   double time = 0.0;
@@ -71,37 +65,24 @@ struct Run {
   double wall = 0.0;  // the whole call: goal IK, checker set-up, planning, post-processing
 };
 
-// OMPL's benchmark log format (read by ompl_benchmark_statistics / Planner Arena).
 void write_log(const std::string& path, const std::string& experiment, double time_limit,
                int runs, double total, const std::vector<std::pair<std::string, std::vector<Run>>>& data) {
-  std::ofstream out(path);
-  char host[256] = "localhost";
-  gethostname(host, sizeof(host));
-  out << "OMPL version 1.5.2\n"
-      << "Experiment " << experiment << "\n"
-      << "Running on " << host << "\n"
-      << "Starting at " << std::time(nullptr) << "\n"
-      << "<<<|\nPorthos table_can, 7-DOF Cyton arm, OctoMap 3 cm only, start (0.45406, -0.18, "
-         "0.4447) goal (0.45406, 0.18, 0.4447)\n|>>>\n"
-      << "<<<|\n|>>>\n"
-      << "1 is the random seed\n"
-      << time_limit << " seconds per run\n"
-      << "0 MB per run\n"
-      << runs << " runs per planner\n"
-      << total << " seconds spent to collect the data\n"
-      << data.size() << " planners\n";
+  bench::OmplLog log{experiment,
+                     "Porthos table_can, 7-DOF Cyton arm, OctoMap 3 cm only, start (0.45406, -0.18, "
+                     "0.4447) goal (0.45406, 0.18, 0.4447)",
+                     time_limit, runs, total, "geometric_",
+                     {"time REAL", "solved BOOLEAN", "simplification time REAL", "solution length REAL",
+                      "gripper path length REAL", "graph states INTEGER", "validity checks INTEGER"},
+                     {}};
   for (const auto& [name, list] : data) {
-    out << "geometric_" << name << "\n0 common properties\n"
-        << "7 properties for each run\n"
-        << "time REAL\nsolved BOOLEAN\nsimplification time REAL\nsolution length REAL\n"
-        << "gripper path length REAL\ngraph states INTEGER\nvalidity checks INTEGER\n"
-        << list.size() << " runs\n";
+    std::vector<std::vector<double>> values;
     for (const auto& r : list) {
-      out << r.time << "; " << (r.solved ? 1 : 0) << "; " << r.simplify << "; " << r.length
-          << "; " << r.ee << "; " << r.states << "; " << r.checks << "; \n";
+      values.push_back({r.time, r.solved ? 1.0 : 0.0, r.simplify, r.length, r.ee,
+                        static_cast<double>(r.states), static_cast<double>(r.checks)});
     }
-    out << ".\n";
+    log.planners.emplace_back(name, std::move(values));
   }
+  bench::write_ompl_log(path, log);
 }
 
 }  // namespace

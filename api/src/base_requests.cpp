@@ -34,7 +34,9 @@ BasePlanOptions parse_base_plan_options(const Json& base) {
   o.propagation_step = in.optional_number("propagation_step");
   o.min_control_steps = in.optional_integer("min_control_steps");
   o.max_control_steps = in.optional_integer("max_control_steps");
+  o.control_samples = in.optional_integer("control_samples");
   o.turning_radius = in.optional_number("turning_radius");
+  o.connect_radius = in.optional_number("connect_radius");
   o.position_tolerance = in.optional_number("position_tolerance");
   o.yaw_tolerance = in.optional_number("yaw_tolerance");
   in.finish();

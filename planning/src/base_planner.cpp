@@ -7,12 +7,14 @@
 #include <sstream>
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/control/PathControl.h>
+#include <ompl/control/SimpleDirectedControlSampler.h>
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -103,13 +105,59 @@ class UnicyclePropagator : public oc::StatePropagator {
   double step_;
 };
 
+// The controls that drive one Dubins or Reeds-Shepp curve from `from`: arcs at the speed the
+// yaw-rate limit allows on the turning radius, lines at full speed.
+void append_curve_controls(const ob::SE2StateSpace& space, const BasePlanRequest& r,
+                           bool reeds_shepp, const ob::State* from, const ob::State* to,
+                           std::vector<BaseControl>& out) {
+  const double rho = r.turning_radius;
+  const double arc_speed = std::min(r.max_v, r.max_omega * rho);
+  auto add = [&](int turn, double length) {  // turn: +1 left, -1 right, 0 straight; length / rho
+    if (std::abs(length) < 1e-9) return;
+    const double distance = std::abs(length) * rho;
+    const double direction = length < 0 ? -1.0 : 1.0;
+    const double v = turn == 0 ? r.max_v : arc_speed;
+    // Reversing along a left arc turns the heading clockwise: omega follows v's sign.
+    out.push_back({{direction * v, turn * direction * v / rho}, distance / v});
+  };
+  if (!reeds_shepp) {
+    const auto& dubins = static_cast<const ob::DubinsStateSpace&>(space);
+    const auto curve = dubins.dubins(from, to);
+    for (int k = 0; k < 3; ++k) {
+      const int turn = curve.type_[k] == ob::DubinsStateSpace::DUBINS_LEFT    ? 1
+                       : curve.type_[k] == ob::DubinsStateSpace::DUBINS_RIGHT ? -1
+                                                                              : 0;
+      add(turn, curve.length_[k]);
+    }
+  } else {
+    const auto& rs = static_cast<const ob::ReedsSheppStateSpace&>(space);
+    const auto curve = rs.reedsShepp(from, to);
+    for (int k = 0; k < 5; ++k) {
+      if (curve.type_[k] == ob::ReedsSheppStateSpace::RS_NOP) break;
+      const int turn = curve.type_[k] == ob::ReedsSheppStateSpace::RS_LEFT    ? 1
+                       : curve.type_[k] == ob::ReedsSheppStateSpace::RS_RIGHT ? -1
+                                                                              : 0;
+      add(turn, curve.length_[k]);
+    }
+  }
+}
+
 // Within `position` m and `yaw` rad of the goal; distances are scaled so the threshold is
-// `position` (planners use them to rank approximate solutions).
+// `position` (planners use them to rank approximate solutions). With a `connector` space (Dubins,
+// or Reeds-Shepp when reversing is allowed) a state within `connect_radius` also satisfies the
+// goal when the connector's curve from it to the goal is collision-free: the path then ends
+// exactly at the goal along that curve, instead of hoping random controls land in a small region.
 class PoseGoalRegion : public ob::GoalSampleableRegion {
  public:
   PoseGoalRegion(const ob::SpaceInformationPtr& si, Pose2D goal, double position, double yaw)
       : ob::GoalSampleableRegion(si), goal_(goal), position_(position), yaw_(yaw) {
     setThreshold(position);
+  }
+  void connect_with(std::shared_ptr<ob::SE2StateSpace> connector, double radius) {
+    connector_ = std::move(connector);
+    radius_ = radius;
+    goal_state_ = std::make_unique<ob::ScopedState<>>(si_->getStateSpace());
+    set_pose(goal_state_->get(), goal_);
   }
   double distanceGoal(const ob::State* state) const override {
     const Pose2D p = pose_of(state);
@@ -117,13 +165,42 @@ class PoseGoalRegion : public ob::GoalSampleableRegion {
     const double a = std::abs(wrap_angle(p.theta - goal_.theta));
     return position_ * std::max(d / position_, a / yaw_);
   }
+  bool isSatisfied(const ob::State* state, double* distance) const override {
+    const double d = distanceGoal(state);
+    if (distance != nullptr) *distance = d;
+    return d <= threshold_ || connects(state);
+  }
+  // True when `state` is reached by the connector rather than inside the tolerance region.
+  bool needs_connection(const ob::State* state) const { return distanceGoal(state) > threshold_; }
+  const ob::State* goal_state() const { return goal_state_->get(); }
+  const ob::SE2StateSpace* connector() const { return connector_.get(); }
   void sampleGoal(ob::State* state) const override { set_pose(state, goal_); }
   unsigned int maxSampleCount() const override { return 1; }
 
  private:
+  bool connects(const ob::State* state) const {
+    if (!connector_) return false;
+    const Pose2D p = pose_of(state);
+    if (std::hypot(p.x - goal_.x, p.y - goal_.y) > radius_) return false;
+    const double length = connector_->distance(state, goal_state());
+    // A curve much longer than the gap loops round: let the planner come closer instead.
+    if (length > 2.5 * radius_) return false;
+    const int n = std::max(1, static_cast<int>(std::ceil(length / kConnectStep)));
+    ob::ScopedState<> scratch(si_->getStateSpace());
+    for (int k = 1; k <= n; ++k) {
+      connector_->interpolate(state, goal_state(), static_cast<double>(k) / n, scratch.get());
+      if (!si_->isValid(scratch.get())) return false;
+    }
+    return true;
+  }
+
+  static constexpr double kConnectStep = 0.02;  // m between checks along the curve
   Pose2D goal_;
   double position_;
   double yaw_;
+  std::shared_ptr<ob::SE2StateSpace> connector_;
+  double radius_ = 0.0;
+  std::unique_ptr<ob::ScopedState<>> goal_state_;
 };
 
 class FootprintValidity : public ob::StateValidityChecker {
@@ -175,6 +252,12 @@ oc::SpaceInformationPtr control_space_information(const BasePlanProblem& problem
   si->setStatePropagator(std::make_shared<UnicyclePropagator>(si, r.rk4, r.integration_step));
   si->setStateValidityChecker(
       std::make_shared<FootprintValidity>(si, problem.checker, *r.bounds));
+  // Steering towards a sample picks the best of `control_samples` random controls (OMPL's
+  // default of one makes reaching a small goal region a matter of luck).
+  const unsigned k = r.control_samples;
+  si->setDirectedControlSamplerAllocator([k](const oc::SpaceInformation* info) {
+    return std::make_shared<oc::SimpleDirectedControlSampler>(info, k);
+  });
   si->setPropagationStepSize(r.propagation_step);
   si->setMinMaxControlDuration(r.min_control_steps, r.max_control_steps);
   si->setup();
@@ -194,53 +277,19 @@ ob::SpaceInformationPtr geometric_space_information(const BasePlanProblem& probl
 }
 
 // First solution wins (SST, RRTstar and friends otherwise refine until the timeout).
-void add_goal(const ob::ProblemDefinitionPtr& pdef, const ob::SpaceInformationPtr& si,
-              const BasePlanProblem& problem) {
+std::shared_ptr<PoseGoalRegion> add_goal(const ob::ProblemDefinitionPtr& pdef,
+                                         const ob::SpaceInformationPtr& si,
+                                         const BasePlanProblem& problem) {
   const auto& r = problem.request;
   ob::ScopedState<> start(si->getStateSpace());
   set_pose(start.get(), problem.start);
   pdef->addStartState(start);
-  pdef->setGoal(std::make_shared<PoseGoalRegion>(si, r.goal, r.position_tolerance, r.yaw_tolerance));
+  auto goal = std::make_shared<PoseGoalRegion>(si, r.goal, r.position_tolerance, r.yaw_tolerance);
+  pdef->setGoal(goal);
   auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
   objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   pdef->setOptimizationObjective(objective);
-}
-
-// The controls that drive one Dubins or Reeds-Shepp curve from `from`: arcs at the speed the
-// yaw-rate limit allows on the turning radius, lines at full speed.
-void append_curve_controls(const ob::SE2StateSpace& space, const BasePlanRequest& r,
-                           const ob::State* from, const ob::State* to,
-                           std::vector<BaseControl>& out) {
-  const double rho = r.turning_radius;
-  const double arc_speed = std::min(r.max_v, r.max_omega * rho);
-  auto add = [&](int turn, double length) {  // turn: +1 left, -1 right, 0 straight; length / rho
-    if (std::abs(length) < 1e-9) return;
-    const double distance = std::abs(length) * rho;
-    const double direction = length < 0 ? -1.0 : 1.0;
-    const double v = turn == 0 ? r.max_v : arc_speed;
-    // Reversing along a left arc turns the heading clockwise: omega follows v's sign.
-    out.push_back({{direction * v, turn * direction * v / rho}, distance / v});
-  };
-  if (r.mode == BasePlanRequest::Mode::dubins) {
-    const auto& dubins = static_cast<const ob::DubinsStateSpace&>(space);
-    const auto curve = dubins.dubins(from, to);
-    for (int k = 0; k < 3; ++k) {
-      const int turn = curve.type_[k] == ob::DubinsStateSpace::DUBINS_LEFT    ? 1
-                       : curve.type_[k] == ob::DubinsStateSpace::DUBINS_RIGHT ? -1
-                                                                              : 0;
-      add(turn, curve.length_[k]);
-    }
-  } else {
-    const auto& rs = static_cast<const ob::ReedsSheppStateSpace&>(space);
-    const auto curve = rs.reedsShepp(from, to);
-    for (int k = 0; k < 5; ++k) {
-      if (curve.type_[k] == ob::ReedsSheppStateSpace::RS_NOP) break;
-      const int turn = curve.type_[k] == ob::ReedsSheppStateSpace::RS_LEFT    ? 1
-                       : curve.type_[k] == ob::ReedsSheppStateSpace::RS_RIGHT ? -1
-                                                                              : 0;
-      add(turn, curve.length_[k]);
-    }
-  }
+  return goal;
 }
 
 std::size_t graph_states(const ob::PlannerPtr& planner) {
@@ -269,7 +318,13 @@ void solve_control(const BasePlanProblem& problem, const ob::PlannerTerminationC
   const auto& r = problem.request;
   const auto si = control_space_information(problem);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  add_goal(pdef, si, problem);
+  const auto goal = add_goal(pdef, si, problem);
+  if (r.connect_radius > 0.0) {
+    std::shared_ptr<ob::SE2StateSpace> connector;
+    if (r.reverse) connector = std::make_shared<ob::ReedsSheppStateSpace>(r.turning_radius);
+    else connector = std::make_shared<ob::DubinsStateSpace>(r.turning_radius);
+    goal->connect_with(connector, r.connect_radius);
+  }
   const auto planner = make_control_planner(r.planner, si, r.params);
   planner->setProblemDefinition(pdef);
   planner->setup();
@@ -291,6 +346,16 @@ void solve_control(const BasePlanProblem& problem, const ob::PlannerTerminationC
   for (std::size_t k = 0; k < path.getControlCount(); ++k) {
     const double* u = path.getControl(k)->as<oc::RealVectorControlSpace::ControlType>()->values;
     result.controls.push_back({{u[0], u[1]}, path.getControlDuration(k)});
+  }
+  const ob::State* end = path.getState(path.getStateCount() - 1);
+  if (goal->connector() != nullptr && goal->needs_connection(end)) {
+    std::vector<BaseControl> curve;
+    append_curve_controls(*goal->connector(), r, r.reverse, end, goal->goal_state(), curve);
+    for (const auto& c : curve) {
+      result.controls.push_back(c);
+      result.path.push_back(integrate_twist(result.path.back(), c.twist, c.duration));
+    }
+    result.connected = true;
   }
   result.success = true;
 }
@@ -327,7 +392,8 @@ void solve_geometric(const BasePlanProblem& problem, const ob::PlannerTerminatio
   }
   const auto& space = static_cast<const ob::SE2StateSpace&>(*si->getStateSpace());
   for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k) {
-    append_curve_controls(space, r, path.getState(k), path.getState(k + 1), result.controls);
+    append_curve_controls(space, r, r.mode == BasePlanRequest::Mode::reeds_shepp, path.getState(k),
+                          path.getState(k + 1), result.controls);
   }
   // Path states at each control's start, the curves integrated exactly from the start.
   result.path.push_back(problem.start);
@@ -365,8 +431,10 @@ BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene, const BasePl
   require(r.min_control_steps >= 1 && r.min_control_steps <= r.max_control_steps,
           "control steps need 1 <= min_control_steps <= max_control_steps");
   require(r.turning_radius > 0.0, "turning_radius must be > 0");
+  require(r.control_samples >= 1 && r.control_samples <= 1000, "control_samples must be in [1, 1000]");
   require(r.position_tolerance > 0.0 && r.yaw_tolerance > 0.0, "goal tolerances must be > 0");
   require(r.margin >= 0.0, "margin must be >= 0");
+  require(r.connect_radius >= 0.0 && r.connect_radius <= 10.0, "connect_radius must be in [0, 10] m");
   require(r.limits.max_accel > 0.0 && r.limits.max_alpha > 0.0, "acceleration limits must be > 0");
   if (!control && r.mode == BasePlanRequest::Mode::dubins && r.reverse) {
     throw PlanRequestError("invalid_value", "dubins paths drive forward only: use reeds_shepp");

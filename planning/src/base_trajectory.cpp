@@ -142,8 +142,10 @@ BaseTrajectory time_parameterize(const std::vector<Pose2D>& dense, const BaseMot
 double distance_to_path(const std::vector<Pose2D>& path, double x, double y, std::size_t& hint) {
   if (path.empty()) return 0.0;
   if (path.size() == 1) return std::hypot(path[0].x - x, path[0].y - y);
+  // A short window: moving on continuously the hint cannot jump to a later pass of a path that
+  // comes back near itself.
   constexpr std::size_t kBack = 5;
-  constexpr std::size_t kAhead = 200;
+  constexpr std::size_t kAhead = 20;
   const std::size_t first = hint > kBack ? hint - kBack : 0;
   const std::size_t last = std::min(path.size() - 1, hint + kAhead);
   double best = std::numeric_limits<double>::infinity();

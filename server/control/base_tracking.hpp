@@ -15,8 +15,8 @@ namespace porthos::control {
 // k_theta = 2 sqrt(k_y) damps the lateral error critically.
 struct TrackingGains {
   double k_x = 2.0;       // 1/s
-  double k_y = 16.0;      // 1/m^2
-  double k_theta = 8.0;   // 1/m
+  double k_y = 36.0;      // 1/m^2
+  double k_theta = 12.0;  // 1/m
 };
 planning::Twist2D kanayama(const planning::Pose2D& actual, const planning::Pose2D& reference,
                            const planning::Twist2D& reference_twist, const TrackingGains& gains);

@@ -1,5 +1,6 @@
 #include "motion/base_requests.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "motion/arm_requests.hpp"
@@ -66,7 +67,11 @@ planning::BasePlanRequest base_plan_request(const api::PlanRequest& request, con
     }
     r.max_control_steps = static_cast<unsigned>(std::max<std::int64_t>(0, *o.max_control_steps));
   }
+  if (o.control_samples) {
+    r.control_samples = static_cast<unsigned>(std::clamp<std::int64_t>(*o.control_samples, 0, 100000));
+  }
   r.turning_radius = o.turning_radius.value_or(r.turning_radius);
+  r.connect_radius = o.connect_radius.value_or(r.connect_radius);
   r.position_tolerance = o.position_tolerance.value_or(r.position_tolerance);
   r.yaw_tolerance = o.yaw_tolerance.value_or(r.yaw_tolerance);
   const auto collision = body.contains("collision") ? request.collision : api::CollisionSpec{"objects", 0.02};
@@ -110,6 +115,7 @@ nlohmann::json base_plan_result_json(const planning::BasePlanResult& r) {
           {"path", path},
           {"controls", controls},
           {"path_states", r.path_states},
+          {"connected", r.connected},
           {"path_length", r.path_length},
           {"path_duration", r.path_duration},
           {"goal", pose_json(r.goal)},

@@ -27,7 +27,9 @@ struct BasePlanOptions {
   std::optional<double> propagation_step;
   std::optional<std::int64_t> min_control_steps;
   std::optional<std::int64_t> max_control_steps;
+  std::optional<std::int64_t> control_samples;
   std::optional<double> turning_radius;
+  std::optional<double> connect_radius;
   std::optional<double> position_tolerance;
   std::optional<double> yaw_tolerance;
 };

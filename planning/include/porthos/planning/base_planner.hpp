@@ -47,7 +47,12 @@ struct BasePlanRequest {
   double propagation_step = 0.05; // s
   unsigned min_control_steps = 1;
   unsigned max_control_steps = 30;
-  double turning_radius = 0.5;    // m, dubins / reeds_shepp
+  unsigned control_samples = 10;  // controls tried when steering towards a sample
+  double turning_radius = 0.5;    // m, dubins / reeds_shepp, and the goal connection
+  // Control mode: a state this close to the goal ends the search when a Dubins curve (Reeds-Shepp
+  // with reverse) from it to the goal is collision-free; the path then ends exactly at the goal.
+  // 0 disables it (the path ends anywhere within the tolerances).
+  double connect_radius = 1.0;    // m
   double position_tolerance = 0.05;  // m
   double yaw_tolerance = 0.1;        // rad
   BaseCollisionOptions collision;
@@ -66,6 +71,7 @@ struct BasePlanResult {
   std::vector<Pose2D> path;           // states; controls[i] leads from path[i] to path[i + 1]
   std::vector<BaseControl> controls;
   std::size_t path_states = 0;
+  bool connected = false;             // the path's last controls are the goal connection
   double path_length = 0.0;           // m in the plane
   double path_duration = 0.0;         // s, the controls' durations summed
   Pose2D goal;                        // as requested

@@ -51,8 +51,8 @@ double path_length(const std::vector<Pose2D>& path);
 
 BaseTrajectory time_parameterize(const std::vector<Pose2D>& dense, const BaseMotionLimits& limits);
 
-// The distance from `p` to the polyline through `path`'s positions, searching segments from
-// `hint` onwards (and a little before); `hint` moves to the nearest segment.
+// The distance from (x, y) to the polyline through `path`'s positions, searching the few
+// segments around `hint` (call it as the robot moves); `hint` moves to the nearest segment.
 double distance_to_path(const std::vector<Pose2D>& path, double x, double y, std::size_t& hint);
 
 }  // namespace porthos::planning
