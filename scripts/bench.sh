@@ -36,3 +36,21 @@ curl -s "localhost:$port/v1/octomap/stats"; echo
 build/bin/porthos-bench-http "$port" 1 10 "/v1/render?kind=depth&width=320&height=240"
 build/bin/porthos-bench-http "$port" 4 10 "/v1/render?kind=depth&width=320&height=240"
 build/bin/porthos-bench-http "$port" 4 10 "/v1/render?kind=rgb&width=640&height=480"
+
+echo "== arm planning, thesis table 4.2 (issue 4)"
+build/bin/porthos-bench-arm-planning 20 build/arm_benchmark
+
+echo "== real-time factor while the planning worker is busy: table_can at rtf 1 (issue 4)"
+start_server --scene table_can
+( for _ in $(seq 12); do
+    curl -s -X POST "localhost:$port/v1/plan" -d '{"goal":{"joints":{"elbow_pitch":0.8}},
+      "planner":"PRMstar","timeout":2,"wait":true}' >/dev/null
+  done ) &
+planning=$!
+sleep 1
+build/bin/porthos-bench-http "$port" 0 20
+wait $planning || true
+kill $server; wait $server 2>/dev/null || true
+
+echo "== base planning, thesis table 4.1 in narrow_passage (issue 5)"
+build/bin/porthos-bench-base-planning 20 build/base_benchmark
