@@ -55,3 +55,10 @@ c -X DELETE "$BASE/v1/scene/objects/crate" -o /dev/null
 c -X POST "$BASE/v1/scene/import" -H 'Content-Type: text/plain' --data-binary $'demo\n* post\n1\ncylinder\n0.05 0.6\n1.2 -0.8 0.3\n0 0 0 1\n0.5 0.5 0.5 1\n.\n' -o /dev/null
 c -X DELETE "$BASE/v1/scene/objects/post" -o /dev/null
 c "$BASE/v1/robot/urdf" -o /dev/null
+
+# Plan the base (a Dubins path: arcs and lines), drive it with the smooth controller, come back.
+job=$(c -X POST "$BASE/v1/plan" -d '{"group": "base", "goal": {"pose2d": {"x": 0.5, "y": 0.2, "theta": 0.4}},
+                                     "base": {"mode": "dubins"}, "wait": true}')
+id=$(printf '%s' "$job" | grep -o '"id":"job-[0-9]*"' | head -1 | cut -d'"' -f4)
+c -X POST "$BASE/v1/execute" -d "{\"plan\": \"$id\", \"controller\": \"smooth\", \"wait\": true}" -o /dev/null
+c -X POST "$BASE/v1/sim/reset" -o /dev/null

@@ -162,10 +162,19 @@ class Porthos:
         goal = {"joints": dict(joints)} if joints is not None else {"pose": pose}
         return self.request("POST", "/v1/plan", {"goal": goal, "wait": wait, **options})
 
-    def execute(self, plan=None, trajectory=None, wait=False):
-        """Executes a succeeded plan job (its id) or an explicit trajectory; returns the job."""
+    def plan_base(self, x, y, theta, wait=False, **options):
+        """Plans the base to (x, y, theta); options as in the API (planner, timeout, seed, and
+        `base`: mode, bounds, max_v, ...). Returns the job."""
+        goal = {"pose2d": {"x": x, "y": y, "theta": theta}}
+        return self.request("POST", "/v1/plan", {"group": "base", "goal": goal, "wait": wait, **options})
+
+    def execute(self, plan=None, trajectory=None, wait=False, controller=None):
+        """Executes a succeeded plan job (its id) or an explicit arm trajectory; base plans take a
+        `controller` (smooth or waypoint). Returns the job."""
         body = {"plan": plan} if plan is not None else {"trajectory": trajectory}
         body["wait"] = wait
+        if controller is not None:
+            body["controller"] = controller
         return self.request("POST", "/v1/execute", body)
 
     def job(self, job_id):
@@ -304,8 +313,17 @@ def main(argv=None):
     plan.add_argument("--seed", type=int)
     plan.add_argument("--sources", choices=("objects", "octomap", "both"))
     plan.add_argument("--execute", action="store_true", help="then execute it and wait")
+    plan_base = commands.add_parser("plan-base", help="plan the base to x y theta")
+    plan_base.add_argument("pose", type=float, nargs=3, metavar=("X", "Y", "THETA"))
+    plan_base.add_argument("--planner")
+    plan_base.add_argument("--timeout", type=float)
+    plan_base.add_argument("--seed", type=int)
+    plan_base.add_argument("--mode", choices=("control", "dubins", "reeds_shepp"))
+    plan_base.add_argument("--execute", choices=("smooth", "waypoint"),
+                           help="then execute it with this controller and wait")
     execute = commands.add_parser("execute", help="execute a plan job and wait")
     execute.add_argument("plan")
+    execute.add_argument("--controller", choices=("smooth", "waypoint"), help="base plans")
     for name in ("job", "cancel", "trace"):
         commands.add_parser(name).add_argument("id")
     for name in ("jobs", "scene", "planners", "urdf"):
@@ -354,8 +372,19 @@ def main(argv=None):
             if result["status"] != "succeeded":
                 print(json.dumps(result, indent=2))
                 return 1
+        elif args.command == "plan-base":
+            options = {k: getattr(args, k) for k in ("planner", "timeout", "seed")
+                       if getattr(args, k) is not None}
+            if args.mode:
+                options["base"] = {"mode": args.mode, "reverse": args.mode == "reeds_shepp"}
+            result = client.plan_base(*args.pose, wait=True, **options)
+            if args.execute and result["status"] == "succeeded":
+                result = client.execute(plan=result["id"], wait=True, controller=args.execute)
+            if result["status"] != "succeeded":
+                print(json.dumps(result, indent=2))
+                return 1
         elif args.command == "execute":
-            result = client.execute(plan=args.plan, wait=True)
+            result = client.execute(plan=args.plan, wait=True, controller=args.controller)
         elif args.command in ("job", "cancel", "trace"):
             result = getattr(client, args.command)(args.id)
         elif args.command == "urdf":

@@ -77,3 +77,18 @@ def test_python_client_command_line_plans_and_renders(server, tmp_path):
     assert image.read_bytes()[:4] == b"\x89PNG"
     out = run("plan", "elbow_pitch=9")
     assert out.returncode == 1 and "422 out_of_range" in out.stderr
+
+
+def test_python_client_plans_and_drives_the_base(server):
+    url = f"http://127.0.0.1:{server.port}"
+    script = str(REPO / "clients" / "porthos_client.py")
+    out = subprocess.run([sys.executable, script, "--url", url, "plan-base", "0.6", "0.3", "0.5",
+                          "--mode", "dubins", "--execute", "smooth"],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert '"group": "base"' in out.stdout and '"kind": "execute"' in out.stdout
+    robot = Porthos(url)
+    pose = robot.state()["base"]["pose"]
+    assert abs(pose["x"] - 0.6) < 0.02 and abs(pose["y"] - 0.3) < 0.02
+    robot.reset()
+    robot.close()

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <octomap/OcTree.h>
+
 #include <cmath>
 #include <numbers>
 
@@ -194,4 +196,29 @@ TEST(BaseTrajectory, TimingStaysWithinTheLimitsAndIsContinuous) {
   // Slower than full speed everywhere: 1 m + 1 m of arc + 0.7 rad in place.
   EXPECT_GT(t.duration(), 1.0 + 1.0 / 0.785 + 0.7 / 0.785);
   EXPECT_NEAR(t.pose_at(t.duration()).x, s.back().x, 1e-9);
+}
+
+TEST(BaseCollision, TheOctoMapIsProjectedToTheFloor) {
+  // Something seen only at 0.35-0.45 m (and floor readings below it) at (1, 0): projected, it
+  // blocks its whole column; floor readings block nothing; without the option it is ignored.
+  auto tree = std::make_shared<octomap::OcTree>(0.03);
+  for (double x = 0.9; x < 1.1; x += 0.03) {
+    for (double y = -0.1; y < 0.1; y += 0.03) {
+      for (double z = 0.35; z < 0.45; z += 0.03) tree->updateNode(octomap::point3d(x, y, z), true);
+      tree->updateNode(octomap::point3d(x, y, 0.01), true);  // floor readings are ignored
+    }
+  }
+  auto scene = std::make_shared<PlanningScene>(*planning_scene("empty"));
+  scene->octree = tree;
+  BaseCollisionOptions without;
+  BaseCollisionOptions with;
+  with.octomap = true;
+  BaseCollisionChecker blind(scene, without);
+  BaseCollisionChecker seeing(scene, with);
+  const Pose2D over{1.0, 0.0, 0.0};
+  EXPECT_TRUE(blind.valid(over));
+  EXPECT_FALSE(seeing.valid(over));
+  EXPECT_EQ(seeing.contacts(over), std::vector<std::string>{"octomap"});
+  EXPECT_TRUE(seeing.valid({0.0, 0.0, 0.0}));
+  EXPECT_TRUE(seeing.valid({1.0, 1.0, 0.0}));
 }
