@@ -174,10 +174,11 @@ void execute_base(Context& context, const api::Json& body, const api::ExecuteReq
       std::make_unique<motion::BaseExecution>(plan, request.settings,
                                               std::make_shared<BaseJobListener>(job)));
   const auto path_index = (*execution)->path_index();
-  job->set_on_cancel([&context] {
+  const void* which = path_index.get();  // names this execution in the simulation thread
+  job->set_on_cancel([&context, which] {
     context.sim.submit(
-        [](sim::Simulation& simulation) {
-          simulation.cancel_base_execution();
+        [which](sim::Simulation& simulation) {
+          simulation.cancel_base_execution(which);
           return nlohmann::json::object();
         },
         nullptr);
@@ -189,7 +190,7 @@ void execute_base(Context& context, const api::Json& body, const api::ExecuteReq
         simulation.start_base_execution(std::move(*execution));
         return nlohmann::json::object();
       },
-      [&context, job, plan, path_index, wait, monitor, respond](sim::CommandReply reply) {
+      [&context, job, plan, path_index, which, wait, monitor, respond](sim::CommandReply reply) {
         if (reply.error) {
           context.jobs.discard(job->id());
           respond(Response::error(*reply.error));
@@ -204,10 +205,10 @@ void execute_base(Context& context, const api::Json& body, const api::ExecuteReq
                  const auto j = weak.lock();
                  return !j || jobs::finished(j->state());
                },
-               [&context](const std::string& reason) {
+               [&context, which](const std::string& reason) {
                  context.sim.submit(
-                     [reason](sim::Simulation& simulation) {
-                       simulation.abort_base_execution(reason);
+                     [reason, which](sim::Simulation& simulation) {
+                       simulation.abort_base_execution(reason, which);
                        return nlohmann::json::object();
                      },
                      nullptr);

@@ -156,14 +156,14 @@ void Simulation::start_base_execution(std::unique_ptr<motion::BaseExecution> exe
   base_execution_ = std::move(execution);
 }
 
-bool Simulation::cancel_base_execution() {
-  if (!base_execution_) return false;
+bool Simulation::cancel_base_execution(const void* which) {
+  if (!base_execution_ || (which && base_execution_->path_index().get() != which)) return false;
   base_execution_->cancel();
   return true;
 }
 
-bool Simulation::abort_base_execution(const std::string& reason) {
-  if (!base_execution_) return false;
+bool Simulation::abort_base_execution(const std::string& reason, const void* which) {
+  if (!base_execution_ || (which && base_execution_->path_index().get() != which)) return false;
   base_execution_->abort(reason);
   return true;
 }

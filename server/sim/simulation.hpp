@@ -66,8 +66,10 @@ class Simulation {
   // Base plan execution (one at a time; 409 when one is running). A base execution survives a
   // rebuilt world: the SimLoop moves it into the continuing Simulation.
   void start_base_execution(std::unique_ptr<motion::BaseExecution> execution);
-  bool cancel_base_execution();
-  bool abort_base_execution(const std::string& reason);
+  // Only the execution `which` names (its path_index()), so a late request cannot stop the
+  // next one; null: whichever runs.
+  bool cancel_base_execution(const void* which = nullptr);
+  bool abort_base_execution(const std::string& reason, const void* which = nullptr);
   bool base_executing() const { return base_execution_ != nullptr; }
   std::unique_ptr<motion::BaseExecution> release_base_execution() {
     return std::move(base_execution_);
