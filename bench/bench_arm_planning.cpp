@@ -155,6 +155,11 @@ int main(int argc, char** argv) {
     std::vector<std::pair<std::string, std::vector<Run>>> data;
     const auto begin = std::chrono::steady_clock::now();
     for (const auto& name : planners) {
+      if (constrained && name == "BiTRRT") {
+        std::printf("%-11s refused with a path constraint (it can loop past its timeout)\n",
+                    name.c_str());
+        continue;
+      }
       std::vector<Run> list;
       for (int r = 0; r < runs; ++r) {
         ArmPlanRequest request;

@@ -124,6 +124,15 @@ ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanR
     }
   }
 
+  // OMPL 1.5's BiTRRT can loop forever in connectTrees on a constrained (projected) space: its
+  // extension keeps "advancing" without getting closer and never polls the termination
+  // condition, so neither the timeout nor a cancel would free the worker (seen in table_can).
+  if (request.path_constraint && request.planner == "BiTRRT") {
+    throw PlanRequestError("unsupported_planner",
+                           "BiTRRT cannot be stopped reliably on a path-constrained problem; use "
+                           "RRTConnect, RRT, PRM, KPIECE1 or EST");
+  }
+
   // Start: the current state, nudged into the limits when it sits just past one.
   problem->start = scene->current;
   for (int v : vars) {

@@ -183,6 +183,8 @@ def test_bad_plan_requests_are_refused_at_once(table):
     pose = {"position": START, "orientation": GRIPPER}
     refuse({"goal": {"pose": pose}, "planner": "Dijkstra"}, 422, "unknown_planner")
     refuse({"goal": {"pose": pose}, "params": {"range": "fast"}}, 422, "invalid_parameter")
+    refuse({"goal": {"pose": pose}, "planner": "BiTRRT",
+            "path_constraint": {"orientation": GRIPPER, "tolerance": 0.1}}, 422, "unsupported_planner")
     refuse({"goal": {"pose": {"position": [1.5, 0, 0.4], "orientation": GRIPPER}}, "timeout": 60},
            422, "goal_unreachable")
     refuse({"goal": {"pose": {"position": [0.48, 0.0, 0.44], "orientation": GRIPPER}},
