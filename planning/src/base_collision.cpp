@@ -84,6 +84,7 @@ struct BaseCollisionChecker::Impl {
   double root_height = 0.0;
   std::vector<Part> parts;
   Part hull;  // the box around every part: one query clears most free poses
+  double hull_top = 0.0;  // its top, in the root frame
   double radius = 0.0;
   std::vector<std::string> labels;  // user data of the world's objects
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> world;
@@ -151,8 +152,6 @@ struct BaseCollisionChecker::Impl {
       cell = columns->make_cell();
     }
   }
-
-  double hull_top = 0.0;
 
   void add_part(const Isometry& pose, std::shared_ptr<fcl::CollisionGeometryd> geometry) {
     Part part{pose, std::make_unique<fcl::CollisionObjectd>(std::move(geometry))};

@@ -313,6 +313,18 @@ void finish_result(const BasePlanProblem& problem, BasePlanResult& result) {
   result.trajectory = time_parameterize(result.dense, r.limits);
 }
 
+// Runs `planner` on `pdef`, recording its time and graph size into `result`.
+ob::PlannerStatus run_planner(const ob::PlannerPtr& planner, const ob::ProblemDefinitionPtr& pdef,
+                              const ob::PlannerTerminationCondition& stop, BasePlanResult& result) {
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  const auto started = Clock::now();
+  const auto status = planner->solve(stop);
+  result.planning_time = seconds_since(started);
+  result.states_sampled = graph_states(planner);
+  return status;
+}
+
 void solve_control(const BasePlanProblem& problem, const ob::PlannerTerminationCondition& stop,
                    BasePlanResult& result) {
   const auto& r = problem.request;
@@ -325,13 +337,8 @@ void solve_control(const BasePlanProblem& problem, const ob::PlannerTerminationC
     else connector = std::make_shared<ob::DubinsStateSpace>(r.turning_radius);
     goal->connect_with(connector, r.connect_radius);
   }
-  const auto planner = make_control_planner(r.planner, si, r.params);
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  const auto started = Clock::now();
-  const auto status = planner->solve(stop);
-  result.planning_time = seconds_since(started);
-  result.states_sampled = graph_states(planner);
+  const auto status =
+      run_planner(make_control_planner(r.planner, si, r.params), pdef, stop, result);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     std::ostringstream why;
     why << "no path within the goal tolerance found in " << result.planning_time << " s";
@@ -366,13 +373,8 @@ void solve_geometric(const BasePlanProblem& problem, const ob::PlannerTerminatio
   const auto si = geometric_space_information(problem);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   add_goal(pdef, si, problem);
-  const auto planner = make_geometric_planner(r.planner, si, r.params);
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  const auto started = Clock::now();
-  const auto status = planner->solve(stop);
-  result.planning_time = seconds_since(started);
-  result.states_sampled = graph_states(planner);
+  const auto status =
+      run_planner(make_geometric_planner(r.planner, si, r.params), pdef, stop, result);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     std::ostringstream why;
     why << "no path found in " << result.planning_time << " s";

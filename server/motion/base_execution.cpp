@@ -70,8 +70,7 @@ void BaseExecution::record_contacts(const mjModel& model, const mjData& data,
   }
 }
 
-void BaseExecution::start_correction(const Pose2D& pose) {
-  (void)pose;
+void BaseExecution::start_correction() {
   control::StabilizerGains gains;
   gains.position_tolerance = 0.6 * settings_.position_tolerance;
   gains.yaw_tolerance = 0.5 * settings_.yaw_tolerance;
@@ -107,7 +106,7 @@ Twist2D BaseExecution::follow(const Pose2D& pose, double t, Pose2D& desired) {
   }
   const auto& trajectory = plan_->trajectory;
   if (t >= trajectory.duration()) {
-    start_correction(pose);
+    start_correction();
     desired = settings_.goal;
     return parking_->update(pose, pivot_);
   }
@@ -178,7 +177,7 @@ bool BaseExecution::update(const mjModel& model, const mjData& data, const sim::
       if (stop_status_ == BaseExecutionOutcome::Status::succeeded && smooth &&
           (position_error > settings_.position_tolerance || yaw_error > settings_.yaw_tolerance) &&
           corrections_ < kMaxCorrections) {
-        start_correction(pose);  // braking drifted it off: once more
+        start_correction();  // braking drifted it off: once more
       } else {
         finish(stop_status_, abort_reason_.empty() && stop_status_ ==
                                                          BaseExecutionOutcome::Status::canceled

@@ -79,7 +79,7 @@ class BaseExecution {
  private:
   enum class Phase { following, correcting, stopping, done };
   planning::Twist2D follow(const planning::Pose2D& pose, double t, planning::Pose2D& desired);
-  void start_correction(const planning::Pose2D& pose);
+  void start_correction();
   void learn_pivot(const mjData& data, const sim::RobotLayout& layout, double heading);
   void record_contacts(const mjModel& model, const mjData& data, const sim::RobotLayout& layout);
   void finish(BaseExecutionOutcome::Status status, const std::string& error,

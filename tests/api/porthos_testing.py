@@ -206,6 +206,16 @@ def wait_until(predicate, timeout=10.0, interval=0.02):
     return predicate()
 
 
+def wait_job(client, job_id, timeout=60):
+    """Polls a job until it has finished; returns it (fails the test when it does not)."""
+    def done():
+        job = client.get(f"/v1/jobs/{job_id}").json()
+        return job if job["status"] in ("succeeded", "failed", "canceled") else None
+    job = wait_until(done, timeout=timeout, interval=0.05)
+    assert job, f"job {job_id} did not finish"
+    return job
+
+
 def server_binary(config):
     path = config.getoption("--server") or os.environ.get("PORTHOS_SERVER") or str(
         REPO / "build" / "bin" / "porthos-server")

@@ -6,18 +6,9 @@ import time
 
 import pytest
 
-from porthos_testing import Server, wait_until
+from porthos_testing import Server, wait_job, wait_until
 
 GOAL = {"x": 1.8, "y": 0.55, "theta": math.pi / 2}  # thesis experiment 2
-
-
-def wait_job(client, job_id, timeout=120):
-    def done():
-        job = client.get(f"/v1/jobs/{job_id}").json()
-        return job if job["status"] in ("succeeded", "failed", "canceled") else None
-    job = wait_until(done, timeout=timeout, interval=0.05)
-    assert job, f"job {job_id} did not finish"
-    return job
 
 
 def plan(client, **extra):
@@ -111,7 +102,7 @@ def test_cancel_brakes_the_base_to_a_stop(cylinder):
         manual = cylinder.post("/v1/base/velocity", {"v": 0.1, "omega": 0})
         assert manual.status == 409 and manual.json()["error"]["code"] == "base_busy"
         assert cylinder.delete(f"/v1/jobs/{run_id}").status == 202
-        done = wait_job(cylinder, run_id)
+        done = wait_job(cylinder, run_id, timeout=120)
     finally:
         cylinder.put("/v1/sim/rate", {"rtf": "max"})
     assert done["status"] == "canceled"
@@ -135,7 +126,7 @@ def test_an_object_on_the_path_stops_the_base(cylinder):
             "name": "crate", "shape": {"type": "box", "size": [0.3, 0.3, 0.4]},
             "pose": {"position": [ahead["x"], ahead["y"], 0.2]}})
         assert added.status == 201, added.body
-        done = wait_job(cylinder, run_id)
+        done = wait_job(cylinder, run_id, timeout=120)
     finally:
         cylinder.put("/v1/sim/rate", {"rtf": "max"})
     try:

@@ -8,22 +8,13 @@ import time
 
 import pytest
 
-from porthos_testing import Server, wait_until
+from porthos_testing import Server, wait_job, wait_until
 
 GRIPPER = [-0.5, -0.5, 0.5, -0.5]  # link7 fingers forward, opening vertically (x y z w)
 START = [0.45406, -0.18, 0.4447]
 GOAL = [0.45406, 0.18, 0.4447]
 CAMERA_CLEAR = {"position": [0.28454, -0.15722, 0.70554],
                 "orientation": [0.7071, -0.000503, -0.00041502, 0.70712]}
-
-
-def wait_job(client, job_id, timeout=60):
-    def done():
-        job = client.get(f"/v1/jobs/{job_id}").json()
-        return job if job["status"] in ("succeeded", "failed", "canceled") else None
-    job = wait_until(done, timeout=timeout, interval=0.05)
-    assert job, f"job {job_id} did not finish"
-    return job
 
 
 def plan_and_execute(client, joints):

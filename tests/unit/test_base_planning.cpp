@@ -112,7 +112,9 @@ TEST(BasePlanner, DubinsAndReedsSheppPathsEndExactlyAtTheGoal) {
     EXPECT_LT(result.goal_yaw_error, 1e-6);
     // Arcs never turn tighter than the turning radius.
     for (const auto& c : result.controls) {
-      if (c.twist.omega != 0.0) EXPECT_NEAR(std::abs(c.twist.v / c.twist.omega), r.turning_radius, 1e-9);
+      if (c.twist.omega != 0.0) {
+        EXPECT_NEAR(std::abs(c.twist.v / c.twist.omega), r.turning_radius, 1e-9);
+      }
     }
   }
 }
