@@ -18,6 +18,7 @@ include(cmake/Embed.cmake)
 # Where the server finds its MJCF scenes unless --mjcf-dir says otherwise.
 set(PORTHOS_MJCF_DIR "${CMAKE_SOURCE_DIR}/mjcf" CACHE PATH "Directory holding porthos.xml and scenes/")
 
+add_subdirectory(common)
 add_subdirectory(api)
 add_subdirectory(planning)
 add_subdirectory(server)

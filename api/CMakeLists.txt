@@ -9,5 +9,5 @@ add_library(porthos_api
   src/requests.cpp
   src/scene_requests.cpp)
 target_include_directories(porthos_api PUBLIC include)
-target_link_libraries(porthos_api PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(porthos_api PUBLIC porthos_common nlohmann_json::nlohmann_json)
 porthos_embed(porthos_api ${CMAKE_CURRENT_SOURCE_DIR}/openapi.yaml openapi_yaml)

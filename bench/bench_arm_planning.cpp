@@ -20,7 +20,7 @@
 #include <octomap/OcTree.h>
 
 #include "bench_support.hpp"
-#include "motion/planning_scene_builder.hpp"
+#include "world/planning_scene_builder.hpp"
 #include "perception/octomap_integrator.hpp"
 #include "perception/self_filter.hpp"
 #include "porthos/planning/arm_planner.hpp"
@@ -91,9 +91,9 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they come
   const int runs = argc > 1 ? std::atoi(argv[1]) : 20;
   const std::string prefix = argc > 2 ? argv[2] : "arm_benchmark";
-  sim::install_mujoco_handlers();
+  model::install_mujoco_handlers();
   set_ompl_log_sink([](bool, const std::string&) {});
-  const auto scene = sim::load_scene("table_can", PORTHOS_MJCF_DIR);
+  const auto scene = model::load_scene("table_can", PORTHOS_MJCF_DIR);
   sim::Simulation simulation(scene);
   const auto& robot = *scene->planning_robot;
   const auto& arm = robot.group("arm");
@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
   std::printf("OctoMap: %zu leaves, %zu occupied (3 cm, 10 Kinect frames)\n", octree->getNumLeafNodes(), occupied);
 
   // 3. The start: the as-coded start pose, reached by IK (collision-free against the OctoMap).
-  auto world = motion::build_planning_scene(state, octree);
+  auto world = world::build_planning_scene(state, octree);
   CollisionOptions octomap_only;
   octomap_only.objects = false;
   octomap_only.padding = 0.01;

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "bench_support.hpp"
-#include "motion/planning_scene_builder.hpp"
+#include "world/planning_scene_builder.hpp"
 #include "porthos/planning/base_planner.hpp"
 #include "porthos/planning/ompl_support.hpp"
 #include "sim/simulation.hpp"
@@ -49,12 +49,12 @@ int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::atoi(argv[1]) : 20;
   const std::string prefix = argc > 2 ? argv[2] : "base_benchmark";
   set_ompl_log_sink([](bool, const std::string&) {});
-  sim::install_mujoco_handlers();
-  const auto scene = sim::load_scene("narrow_passage", PORTHOS_MJCF_DIR);
+  model::install_mujoco_handlers();
+  const auto scene = model::load_scene("narrow_passage", PORTHOS_MJCF_DIR);
   sim::Simulation simulation(scene);
   sim::StateSnapshot state;
   simulation.fill_snapshot(state);
-  const auto planning_scene = motion::build_planning_scene(state, nullptr);
+  const auto planning_scene = world::build_planning_scene(state, nullptr);
   const Pose2D start = base_pose_2d(*planning_scene);
   std::printf("narrow_passage: start (%.3f, %.3f, %.3f), goal (17, 17, -pi), %d runs per planner, "
               "30 s limit\n", start.x, start.y, start.theta, runs);

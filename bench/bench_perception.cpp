@@ -31,8 +31,8 @@ double time_ms(int n, const std::function<void()>& fn) {
 }  // namespace
 
 int main() {
-  sim::install_mujoco_handlers();
-  const auto scene = sim::load_scene("table_can", PORTHOS_MJCF_DIR);
+  model::install_mujoco_handlers();
+  const auto scene = model::load_scene("table_can", PORTHOS_MJCF_DIR);
   sim::Simulation simulation(scene);
   // The thesis's set-up: the arm out of the Kinect's view of the can.
   simulation.teleport(std::nullopt,

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <thread>
 
-#include "sim/scene.hpp"
+#include "model/scene.hpp"
 #include "sim/sim_loop.hpp"
 #include "sim/simulation.hpp"
 
@@ -22,7 +22,7 @@ double seconds_since(Clock::time_point start) {
 }
 
 // The controllers' torques for `steps` steps of the default scenario (standing, holding home).
-std::vector<mjtNum> record_controls(const sim::ScenePtr& scene, long steps) {
+std::vector<mjtNum> record_controls(const model::ScenePtr& scene, long steps) {
   sim::Simulation simulation(scene);
   const int nu = scene->model->nu;
   std::vector<mjtNum> controls(static_cast<std::size_t>(steps) * nu);
@@ -35,9 +35,9 @@ std::vector<mjtNum> record_controls(const sim::ScenePtr& scene, long steps) {
 
 // Baseline: mj_step replaying the recorded torques, so it simulates the same motion as the
 // controlled run without computing any control.
-double bare_mj_step(const sim::Scene& scene, const std::vector<mjtNum>& controls, long steps) {
-  auto data = sim::make_data(*scene.model);
-  mj_resetDataKeyframe(scene.model.get(), data.get(), sim::find_keyframe(*scene.model, "home"));
+double bare_mj_step(const model::Scene& scene, const std::vector<mjtNum>& controls, long steps) {
+  auto data = model::make_data(*scene.model);
+  mj_resetDataKeyframe(scene.model.get(), data.get(), model::find_keyframe(*scene.model, "home"));
   mj_forward(scene.model.get(), data.get());
   const int nu = scene.model->nu;
   const auto start = Clock::now();
@@ -48,14 +48,14 @@ double bare_mj_step(const sim::Scene& scene, const std::vector<mjtNum>& controls
   return steps / seconds_since(start);
 }
 
-double simulation_steps(const sim::ScenePtr& scene, long steps) {
+double simulation_steps(const model::ScenePtr& scene, long steps) {
   sim::Simulation simulation(scene);
   const auto start = Clock::now();
   for (long i = 0; i < steps; ++i) simulation.step();
   return steps / seconds_since(start);
 }
 
-double loop_steps(const sim::ScenePtr& scene, double seconds) {
+double loop_steps(const model::ScenePtr& scene, double seconds) {
   sim::SimLoop loop(scene, {std::nullopt, false});
   loop.start();
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -68,7 +68,7 @@ double loop_steps(const sim::ScenePtr& scene, double seconds) {
   return (last->step - first->step) / wall;
 }
 
-double loop_rtf(const sim::ScenePtr& scene, double seconds) {
+double loop_rtf(const model::ScenePtr& scene, double seconds) {
   sim::SimLoop loop(scene, {1.0, false});
   loop.start();
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -84,10 +84,10 @@ double loop_rtf(const sim::ScenePtr& scene, double seconds) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  sim::install_mujoco_handlers();
+  model::install_mujoco_handlers();
   const char* scene_name = argc > 1 ? argv[1] : "empty";
   const double seconds = argc > 2 ? std::atof(argv[2]) : 3.0;
-  const auto scene = sim::load_scene(scene_name, PORTHOS_MJCF_DIR);
+  const auto scene = model::load_scene(scene_name, PORTHOS_MJCF_DIR);
   const double dt = scene->model->opt.timestep;
   std::printf("scene %s, timestep %.4f s, nq %d, nv %d, ngeom %d\n", scene_name, dt,
               scene->model->nq, scene->model->nv, scene->model->ngeom);

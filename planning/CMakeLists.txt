@@ -19,5 +19,5 @@ add_library(porthos_planning
   src/urdf.cpp
   src/voxel_grid.cpp)
 target_include_directories(porthos_planning PUBLIC include)
-target_link_libraries(porthos_planning PUBLIC Eigen3::Eigen mujoco::mujoco fcl octomap octomath
+target_link_libraries(porthos_planning PUBLIC porthos_common Eigen3::Eigen mujoco::mujoco fcl octomap octomath
                       porthos_ompl urdfdom::urdfdom_model)

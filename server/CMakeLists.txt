@@ -1,57 +1,74 @@
-# porthos_server: simulation loop, controllers, HTTP layer and routes; porthos-server: the binary.
-add_library(porthos_server
-  control/arm_controller.cpp
-  control/base_controller.cpp
-  control/base_tracking.cpp
-  control/joint_setpoint.cpp
-  control/odometry.cpp
-  control/pid.cpp
-  http/message.cpp
-  world/model_composer.cpp
-  world/scene_text.cpp
-  world/world_manager.cpp
-  jobs/job.cpp
-  jobs/job_manager.cpp
-  motion/arm_execution.cpp
-  motion/arm_requests.cpp
-  motion/base_execution.cpp
-  motion/base_path_monitor.cpp
-  motion/base_requests.cpp
-  motion/planning_scene_builder.cpp
-  perception/octomap_integrator.cpp
-  perception/octomap_service.cpp
-  perception/png.cpp
-  perception/self_filter.cpp
-  perception/point_cloud.cpp
-  render/kinect_model.cpp
-  render/osmesa_context.cpp
-  render/render_service.cpp
-  render/renderer.cpp
-  http/router.cpp
-  http/server.cpp
-  routes/command_routes.cpp
-  routes/context.cpp
-  routes/execute_routes.cpp
-  routes/json_views.cpp
-  routes/meta_routes.cpp
-  routes/octomap_routes.cpp
-  routes/plan_routes.cpp
-  routes/render_routes.cpp
-  routes/scene_routes.cpp
-  routes/sim_routes.cpp
-  routes/state_routes.cpp
-  sim/command_checks.cpp
-  sim/mujoco_ptr.cpp
-  sim/robot_layout.cpp
-  sim/scene.cpp
-  sim/sim_loop.cpp
-  sim/simulation.cpp)
-target_include_directories(porthos_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(porthos_server PUBLIC PORTHOS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(porthos_server PUBLIC
-  porthos_api porthos_planning
-  mujoco::mujoco Boost::headers spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads
-  PkgConfig::OSMESA PNG::PNG octomap octomath tinyxml2::tinyxml2)
+# The server, one library per folder. Each links only the layers below it, so an include that
+# points the wrong way fails to build (see docs/DESIGN.md for the picture):
+#
+#   model <- control <- execution <- sim <- render <- perception
+#                                    sim <- world
+#                   execution, planning <- jobs
+#              sim, world, perception, jobs <- motion
+#                                      api <- http
+#                                 everything <- routes <- porthos-server
+#
+# porthos_common, porthos_api and porthos_planning (the folders beside server/) are below them all.
+
+function(porthos_layer name)
+  cmake_parse_arguments(LAYER "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(porthos_${name} ${LAYER_SOURCES})
+  # Each layer's headers are reachable only through an include root of its own that holds just
+  # its folder ("model/scene.hpp"), and only targets that link the layer get that root: an
+  # include of a layer above is "file not found".
+  set(root "${CMAKE_CURRENT_BINARY_DIR}/include_roots/${name}")
+  file(MAKE_DIRECTORY "${root}")
+  file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/${name}" "${root}/${name}" SYMBOLIC)
+  target_include_directories(porthos_${name} PUBLIC "${root}")
+  target_link_libraries(porthos_${name} PUBLIC ${LAYER_DEPENDS})
+endfunction()
+
+porthos_layer(model
+  SOURCES model/mujoco_ptr.cpp model/robot_layout.cpp model/scene.cpp
+  DEPENDS porthos_common porthos_planning mujoco::mujoco spdlog::spdlog)
+porthos_layer(control
+  SOURCES control/arm_controller.cpp control/base_controller.cpp control/base_tracking.cpp
+          control/joint_setpoint.cpp control/odometry.cpp control/pid.cpp
+  DEPENDS porthos_model)
+porthos_layer(execution
+  SOURCES execution/arm_execution.cpp execution/base_execution.cpp execution/contacts.cpp
+  DEPENDS porthos_control)
+porthos_layer(sim
+  SOURCES sim/command_checks.cpp sim/sim_loop.cpp sim/simulation.cpp
+  DEPENDS porthos_execution Threads::Threads)
+porthos_layer(render
+  SOURCES render/kinect_model.cpp render/osmesa_context.cpp render/render_service.cpp
+          render/renderer.cpp
+  DEPENDS porthos_sim PkgConfig::OSMESA)
+porthos_layer(perception
+  SOURCES perception/octomap_integrator.cpp perception/octomap_service.cpp perception/png.cpp
+          perception/point_cloud.cpp perception/self_filter.cpp
+  DEPENDS porthos_render PNG::PNG octomap octomath)
+porthos_layer(world
+  SOURCES world/model_composer.cpp world/planning_scene_builder.cpp world/scene_text.cpp
+          world/world_manager.cpp
+  DEPENDS porthos_sim porthos_api tinyxml2::tinyxml2)
+porthos_layer(jobs
+  SOURCES jobs/job.cpp jobs/job_manager.cpp
+  DEPENDS porthos_execution nlohmann_json::nlohmann_json)
+porthos_layer(motion
+  SOURCES motion/base_path_monitor.cpp motion/motion_service.cpp
+  DEPENDS porthos_jobs porthos_world porthos_perception Boost::headers)
+porthos_layer(http
+  SOURCES http/message.cpp http/router.cpp http/server.cpp
+  DEPENDS porthos_api Boost::headers spdlog::spdlog Threads::Threads)
+porthos_layer(routes
+  SOURCES routes/arm_requests.cpp routes/base_requests.cpp routes/command_routes.cpp
+          routes/context.cpp routes/execute_routes.cpp routes/job_views.cpp routes/json_views.cpp
+          routes/meta_routes.cpp routes/octomap_routes.cpp routes/plan_routes.cpp
+          routes/render_routes.cpp routes/scene_routes.cpp routes/sim_routes.cpp
+          routes/state_routes.cpp
+  DEPENDS porthos_http porthos_motion)
+target_compile_definitions(porthos_routes PUBLIC PORTHOS_VERSION="${PROJECT_VERSION}")
+
+# Everything the binaries, tests and benchmarks link.
+add_library(porthos_server INTERFACE)
+target_link_libraries(porthos_server INTERFACE porthos_routes)
 
 add_executable(porthos-server main.cpp)
 target_compile_definitions(porthos-server PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
@@ -59,4 +76,4 @@ target_link_libraries(porthos-server PRIVATE porthos_server CLI11::CLI11)
 
 add_executable(porthos-snapshot snapshot_main.cpp)
 target_compile_definitions(porthos-snapshot PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
-target_link_libraries(porthos-snapshot PRIVATE porthos_server CLI11::CLI11)
+target_link_libraries(porthos-snapshot PRIVATE porthos_render porthos_perception CLI11::CLI11)

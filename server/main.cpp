@@ -16,14 +16,13 @@
 
 #include "http/server.hpp"
 #include "jobs/job_manager.hpp"
+#include "motion/motion_service.hpp"
 #include "porthos/planning/ompl_support.hpp"
 #include "perception/kinect_settings.hpp"
 #include "perception/octomap_service.hpp"
 #include "render/render_service.hpp"
 #include "routes/routes.hpp"
 #include "sim/command_checks.hpp"
-#include "sim/mujoco_ptr.hpp"
-#include "sim/scene.hpp"
 #include "sim/sim_loop.hpp"
 #include "world/world_manager.hpp"
 
@@ -96,7 +95,7 @@ int main(int argc, char** argv) {
   auto logger = spdlog::stderr_color_mt("porthos");
   spdlog::set_default_logger(logger);
   spdlog::set_level(spdlog::level::from_str(options.log_level));
-  porthos::sim::install_mujoco_handlers();
+  porthos::model::install_mujoco_handlers();
   porthos::planning::set_ompl_log_sink([](bool error, const std::string& message) {
     if (error) {
       spdlog::error("ompl: {}", message);
@@ -106,10 +105,10 @@ int main(int argc, char** argv) {
   });
 
   std::optional<double> rtf;
-  porthos::sim::ScenePtr scene;
+  porthos::model::ScenePtr scene;
   try {
     rtf = parse_rtf(options.rtf);
-    scene = porthos::sim::load_scene(options.scene, options.mjcf_dir);
+    scene = porthos::model::load_scene(options.scene, options.mjcf_dir);
   } catch (const std::exception& error) {
     spdlog::error("{}", error.what());
     return 2;
@@ -125,8 +124,9 @@ int main(int argc, char** argv) {
   porthos::perception::OctomapService octomap(sim, render, kinect, octomap_config);
   porthos::jobs::JobManager jobs(options.planning_workers, options.planning_queue);
   boost::asio::thread_pool validation(1);
+  porthos::motion::MotionService motion(sim, octomap, jobs, validation);
   porthos::world::WorldManager world(sim, options.mjcf_dir);
-  porthos::routes::Context context{sim, render, kinect, octomap, jobs, validation, world};
+  porthos::routes::Context context{sim, render, kinect, octomap, jobs, motion, validation, world};
   porthos::http::Router router;
   porthos::routes::add_meta_routes(router, context);
   porthos::routes::add_state_routes(router, context);

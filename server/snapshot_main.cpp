@@ -17,8 +17,8 @@
 #include "perception/png.hpp"
 #include "render/kinect_model.hpp"
 #include "render/renderer.hpp"
-#include "sim/mujoco_ptr.hpp"
-#include "sim/scene.hpp"
+#include "model/mujoco_ptr.hpp"
+#include "model/scene.hpp"
 #include "sim/simulation.hpp"
 
 namespace {
@@ -75,8 +75,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    porthos::sim::install_mujoco_handlers();
-    const auto scene = porthos::sim::load_scene(scene_name, mjcf_dir);
+    porthos::model::install_mujoco_handlers();
+    const auto scene = porthos::model::load_scene(scene_name, mjcf_dir);
     porthos::sim::Simulation simulation(scene);
     simulation.reset(keyframe);
     std::map<std::string, double> targets;

@@ -7,10 +7,7 @@ namespace porthos::api {
 BasePlanOptions parse_base_plan_options(const Json& base) {
   ObjectReader in(base, "base");
   BasePlanOptions o;
-  o.mode = in.optional_string("mode");
-  if (o.mode && *o.mode != "control" && *o.mode != "dubins" && *o.mode != "reeds_shepp") {
-    throw unprocessable("base.mode must be 'control', 'dubins' or 'reeds_shepp'", "invalid_value");
-  }
+  o.mode = in.optional_enum<BasePlanMode>("mode");
   if (const Json* start = in.optional_object("start")) {
     ObjectReader p(*start, "base.start");
     o.start = Pose2DSpec{p.number("x"), p.number("y"), p.number("theta")};
@@ -28,7 +25,7 @@ BasePlanOptions parse_base_plan_options(const Json& base) {
   o.reverse = in.optional_boolean("reverse");
   o.integrator = in.optional_string("integrator");
   if (o.integrator && *o.integrator != "euler" && *o.integrator != "rk4") {
-    throw unprocessable("base.integrator must be 'euler' or 'rk4'", "invalid_value");
+    throw Error(ErrorCode::invalid_value, "base.integrator must be 'euler' or 'rk4'");
   }
   o.integration_step = in.optional_number("integration_step");
   o.propagation_step = in.optional_number("propagation_step");

@@ -10,9 +10,8 @@ namespace {
 
 const char* type_name(const Json& value) { return value.type_name(); }
 
-ApiError wrong_type(const std::string& field, const char* expected, const Json& value) {
-  return bad_request("field '" + field + "' must be " + expected + ", got " + type_name(value),
-                     "invalid_type");
+Error wrong_type(const std::string& field, const char* expected, const Json& value) {
+  return Error(ErrorCode::invalid_type, "field '" + field + "' must be " + expected + ", got " + type_name(value));
 }
 
 }  // namespace
@@ -23,14 +22,13 @@ Json parse_object(std::string_view body) {
   try {
     parsed = Json::parse(body);
   } catch (const Json::parse_error& e) {
-    throw bad_request(std::string("malformed JSON: ") + e.what(), "malformed_json");
+    throw Error(ErrorCode::malformed_json, std::string("malformed JSON: ") + e.what());
   } catch (const Json::out_of_range& e) {
     // nlohmann refuses numbers beyond double range (1e999) while parsing.
-    throw bad_request(std::string("number out of range: ") + e.what(), "invalid_number");
+    throw Error(ErrorCode::invalid_number, std::string("number out of range: ") + e.what());
   }
   if (!parsed.is_object()) {
-    throw bad_request(std::string("request body must be a JSON object, got ") + type_name(parsed),
-                      "invalid_type");
+    throw Error(ErrorCode::invalid_type, std::string("request body must be a JSON object, got ") + type_name(parsed));
   }
   return parsed;
 }
@@ -39,7 +37,7 @@ double finite_number(const Json& value, const std::string& field) {
   if (!value.is_number()) throw wrong_type(field, "a number", value);
   const double x = value.get<double>();
   if (!std::isfinite(x)) {
-    throw bad_request("field '" + field + "' must be a finite number", "invalid_number");
+    throw Error(ErrorCode::invalid_number, "field '" + field + "' must be a finite number");
   }
   return x;
 }
@@ -69,7 +67,7 @@ const Json* ObjectReader::find(std::string_view key) {
 const Json& ObjectReader::require(std::string_view key) {
   const Json* value = find(key);
   if (value == nullptr) {
-    throw bad_request("missing required field '" + field(key) + "'", "missing_field");
+    throw Error(ErrorCode::missing_field, "missing required field '" + field(key) + "'");
   }
   return *value;
 }
@@ -87,7 +85,7 @@ std::int64_t ObjectReader::integer(std::string_view key) {
   const double x = finite_number(value, field(key));
   if (value.is_number_integer()) return value.get<std::int64_t>();
   if (std::floor(x) != x || std::abs(x) > 9.0e15) {
-    throw bad_request("field '" + field(key) + "' must be an integer", "invalid_type");
+    throw Error(ErrorCode::invalid_type, "field '" + field(key) + "' must be an integer");
   }
   return static_cast<std::int64_t>(x);
 }
@@ -146,7 +144,7 @@ const Json* ObjectReader::optional_value(std::string_view key) { return find(key
 void ObjectReader::finish() const {
   for (const auto& [key, value] : object_.items()) {
     if (read_.find(key) == read_.end()) {
-      throw bad_request("unknown field '" + field(key) + "'", "unknown_field");
+      throw Error(ErrorCode::unknown_field, "unknown field '" + field(key) + "'");
     }
   }
 }

@@ -13,8 +13,7 @@ std::array<double, 3> parse_vector3(const std::string& text, const std::string& 
   for (int i = 0; i < 3; ++i) {
     const std::size_t comma = text.find(',', begin);
     if ((i < 2) == (comma == std::string::npos)) {
-      throw bad_request("query parameter '" + name + "' must be three numbers x,y,z",
-                        "invalid_type");
+      throw Error(ErrorCode::invalid_type, "query parameter '" + name + "' must be three numbers x,y,z");
     }
     out[i] = parse_query_number(text.substr(begin, comma - begin), name);
     begin = comma + 1;
@@ -23,12 +22,12 @@ std::array<double, 3> parse_vector3(const std::string& text, const std::string& 
 }
 
 void require_positive(double value, const char* name) {
-  if (!(value > 0.0)) throw unprocessable(std::string(name) + " must be > 0", "out_of_range");
+  if (!(value > 0.0)) throw Error(ErrorCode::out_of_range, std::string(name) + " must be > 0");
 }
 
 void require_probability(double value, const char* name) {
   if (!(value > 0.0 && value < 1.0)) {
-    throw unprocessable(std::string(name) + " must be in (0, 1)", "out_of_range");
+    throw Error(ErrorCode::out_of_range, std::string(name) + " must be in (0, 1)");
   }
 }
 
@@ -48,7 +47,7 @@ RenderQuery parse_render_query(const std::map<std::string, std::string>& query) 
   q.realism = in.boolean("realism");
   in.finish();
   if (q.kind != "rgb" && q.kind != "depth") {
-    throw unprocessable("kind must be 'rgb' or 'depth', got '" + q.kind + "'", "invalid_value");
+    throw Error(ErrorCode::invalid_value, "kind must be 'rgb' or 'depth', got '" + q.kind + "'");
   }
   if (q.distance) require_positive(*q.distance, "distance");
   return q;
@@ -66,11 +65,10 @@ PointCloudQuery parse_pointcloud_query(const std::map<std::string, std::string>&
   q.realism = in.boolean("realism");
   in.finish();
   if (q.frame != "world" && q.frame != "camera") {
-    throw unprocessable("frame must be 'world' or 'camera', got '" + q.frame + "'",
-                        "invalid_value");
+    throw Error(ErrorCode::invalid_value, "frame must be 'world' or 'camera', got '" + q.frame + "'");
   }
   if (q.stride < 1 || q.stride > 64) {
-    throw unprocessable("stride must be in [1, 64]", "out_of_range");
+    throw Error(ErrorCode::out_of_range, "stride must be in [1, 64]");
   }
   return q;
 }
@@ -85,10 +83,10 @@ KinectConfigRequest parse_kinect_config(const Json& body) {
   r.seed = in.optional_integer("seed");
   in.finish();
   if (r.min_range && *r.min_range < 0.0) {
-    throw unprocessable("min_range must be >= 0", "out_of_range");
+    throw Error(ErrorCode::out_of_range, "min_range must be >= 0");
   }
   if (r.max_range) require_positive(*r.max_range, "max_range");
-  if (r.seed && *r.seed < 0) throw unprocessable("seed must be >= 0", "out_of_range");
+  if (r.seed && *r.seed < 0) throw Error(ErrorCode::out_of_range, "seed must be >= 0");
   return r;
 }
 
@@ -106,20 +104,20 @@ OctomapConfigRequest parse_octomap_config(const Json& body) {
   r.self_filter_padding = in.optional_number("self_filter_padding");
   in.finish();
   if (r.rate_hz && !(*r.rate_hz > 0.0 && *r.rate_hz <= 30.0)) {
-    throw unprocessable("rate_hz must be in (0, 30]", "out_of_range");
+    throw Error(ErrorCode::out_of_range, "rate_hz must be in (0, 30]");
   }
   if (r.resolution && !(*r.resolution >= 0.005 && *r.resolution <= 1.0)) {
-    throw unprocessable("resolution must be in [0.005, 1] m", "out_of_range");
+    throw Error(ErrorCode::out_of_range, "resolution must be in [0.005, 1] m");
   }
   if (r.prob_hit) require_probability(*r.prob_hit, "prob_hit");
   if (r.prob_miss) require_probability(*r.prob_miss, "prob_miss");
   if (r.clamping_min) require_probability(*r.clamping_min, "clamping_min");
   if (r.clamping_max) require_probability(*r.clamping_max, "clamping_max");
   if (r.max_range && !(*r.max_range > 0.0 && *r.max_range <= 20.0)) {
-    throw unprocessable("max_range must be in (0, 20] m", "out_of_range");
+    throw Error(ErrorCode::out_of_range, "max_range must be in (0, 20] m");
   }
   if (r.self_filter_padding && !(*r.self_filter_padding >= 0.0 && *r.self_filter_padding <= 0.2)) {
-    throw unprocessable("self_filter_padding must be in [0, 0.2] m", "out_of_range");
+    throw Error(ErrorCode::out_of_range, "self_filter_padding must be in [0, 0.2] m");
   }
   return r;
 }

@@ -11,8 +11,7 @@ namespace {
 template <std::size_t N>
 std::array<double, N> numbers(const Json& value, const std::string& field) {
   if (!value.is_array() || value.size() != N) {
-    throw bad_request("field '" + field + "' must be an array of " + std::to_string(N) + " numbers",
-                      "invalid_type");
+    throw Error(ErrorCode::invalid_type, "field '" + field + "' must be an array of " + std::to_string(N) + " numbers");
   }
   std::array<double, N> out{};
   for (std::size_t i = 0; i < N; ++i) out[i] = finite_number(value[i], field);
@@ -22,28 +21,24 @@ std::array<double, N> numbers(const Json& value, const std::string& field) {
 std::array<double, 4> unit_quaternion(const Json& value, const std::string& field) {
   auto q = numbers<4>(value, field);
   const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  if (norm < 1e-6) throw unprocessable(field + " must be a non-zero quaternion", "invalid_value");
+  if (norm < 1e-6) throw Error(ErrorCode::invalid_value, field + " must be a non-zero quaternion");
   for (double& x : q) x /= norm;
   return q;
 }
 
-std::string frame(ObjectReader& in, const std::string& fallback) {
-  const std::string f = in.optional_string("frame").value_or(fallback);
-  if (f != "base" && f != "world") {
-    throw unprocessable(in.field("frame") + " must be 'base' or 'world'", "invalid_value");
-  }
-  return f;
+Frame frame(ObjectReader& in, Frame fallback) {
+  return in.optional_enum<Frame>("frame").value_or(fallback);
 }
 
 void positive(double value, const std::string& field, double max) {
   if (!(value > 0.0 && value <= max)) {
-    throw unprocessable(field + " must be in (0, " + std::to_string(max) + "]", "out_of_range");
+    throw Error(ErrorCode::out_of_range, field + " must be in (0, " + std::to_string(max) + "]");
   }
 }
 
 std::map<std::string, double> joint_map(const Json& value, const std::string& field) {
-  if (!value.is_object()) throw bad_request("field '" + field + "' must be an object", "invalid_type");
-  if (value.empty()) throw unprocessable(field + " must name at least one joint", "empty");
+  if (!value.is_object()) throw Error(ErrorCode::invalid_type, "field '" + field + "' must be an object");
+  if (value.empty()) throw Error(ErrorCode::empty, field + " must name at least one joint");
   std::map<std::string, double> out;
   for (const auto& [name, v] : value.items()) out[name] = finite_number(v, field + "." + name);
   return out;
@@ -52,7 +47,7 @@ std::map<std::string, double> joint_map(const Json& value, const std::string& fi
 std::optional<std::uint64_t> seed(ObjectReader& in) {
   const auto value = in.optional_integer("seed");
   if (!value) return std::nullopt;
-  if (*value < 0) throw unprocessable("seed must be >= 0", "out_of_range");
+  if (*value < 0) throw Error(ErrorCode::out_of_range, "seed must be >= 0");
   return static_cast<std::uint64_t>(*value);
 }
 
@@ -67,7 +62,7 @@ PoseSpec parse_pose(const Json& value, const std::string& field) {
   } else {
     pose.orientation_given = false;
   }
-  pose.frame = frame(in, "base");
+  pose.frame = frame(in, Frame::base);
   pose.position_tolerance = in.optional_number("position_tolerance").value_or(pose.position_tolerance);
   pose.orientation_tolerance =
       in.optional_number("orientation_tolerance").value_or(pose.orientation_tolerance);
@@ -80,14 +75,11 @@ PoseSpec parse_pose(const Json& value, const std::string& field) {
 CollisionSpec parse_collision(const Json& value, const std::string& field) {
   ObjectReader in(value, field);
   CollisionSpec spec;
-  spec.sources = in.optional_string("sources").value_or(spec.sources);
+  spec.sources = in.optional_enum<CollisionSources>("sources").value_or(spec.sources);
   spec.padding = in.optional_number("padding").value_or(spec.padding);
   in.finish();
-  if (spec.sources != "objects" && spec.sources != "octomap" && spec.sources != "both") {
-    throw unprocessable(field + ".sources must be 'objects', 'octomap' or 'both'", "invalid_value");
-  }
   if (!(spec.padding >= 0.0 && spec.padding <= 0.1)) {
-    throw unprocessable(field + ".padding must be in [0, 0.1] m", "out_of_range");
+    throw Error(ErrorCode::out_of_range, field + ".padding must be in [0, 0.1] m");
   }
   return spec;
 }
@@ -95,7 +87,7 @@ CollisionSpec parse_collision(const Json& value, const std::string& field) {
 PlanRequest parse_plan(const Json& body) {
   ObjectReader in(body);
   PlanRequest r;
-  r.group = in.optional_string("group").value_or("arm");
+  r.group = in.optional_enum<MotionGroup>("group", ErrorCode::unknown_group).value_or(MotionGroup::arm);
   const Json& goal_json = in.object("goal");
   ObjectReader goal(goal_json, "goal");
   if (const Json* joints = goal.optional_value("joints")) r.joints = joint_map(*joints, "goal.joints");
@@ -108,8 +100,7 @@ PlanRequest parse_plan(const Json& body) {
   goal.finish();
   const int goals = r.joints.has_value() + r.pose.has_value() + r.pose2d.has_value();
   if (goals != 1) {
-    throw bad_request("goal needs exactly one of 'joints', 'pose' (arm) or 'pose2d' (base)",
-                      "invalid_request");
+    throw Error(ErrorCode::invalid_request, "goal needs exactly one of 'joints', 'pose' (arm) or 'pose2d' (base)");
   }
   r.planner = in.optional_string("planner").value_or("");
   if (const Json* params = in.optional_object("params")) {
@@ -120,7 +111,7 @@ PlanRequest parse_plan(const Json& body) {
         if (value.is_number()) finite_number(value, "params." + key);
         r.params[key] = value.is_boolean() ? (value.get<bool>() ? "1" : "0") : value.dump();
       } else {
-        throw bad_request("params." + key + " must be a string, number or boolean", "invalid_type");
+        throw Error(ErrorCode::invalid_type, "params." + key + " must be a string, number or boolean");
       }
     }
   }
@@ -132,7 +123,7 @@ PlanRequest parse_plan(const Json& body) {
     ObjectReader pc(*c, "path_constraint");
     OrientationConstraintSpec spec;
     spec.orientation = unit_quaternion(pc.array("orientation"), "path_constraint.orientation");
-    spec.frame = frame(pc, "base");
+    spec.frame = frame(pc, Frame::base);
     if (const Json* tolerance = pc.optional_value("tolerance")) {
       if (tolerance->is_array()) {
         spec.tolerance = numbers<3>(*tolerance, "path_constraint.tolerance");
@@ -154,7 +145,7 @@ PlanRequest parse_plan(const Json& body) {
   positive(r.velocity_scale, "velocity_scale", 1.0);
   positive(r.acceleration_scale, "acceleration_scale", 1.0);
   if (!(r.simplify_timeout >= 0.0 && r.simplify_timeout <= 60.0)) {
-    throw unprocessable("simplify_timeout must be in [0, 60] s", "out_of_range");
+    throw Error(ErrorCode::out_of_range, "simplify_timeout must be in [0, 60] s");
   }
   return r;
 }
@@ -171,7 +162,7 @@ IkRequestSpec parse_ik(const Json& body) {
   r.seed = seed(in);
   in.finish();
   if (r.max_solutions < 1 || r.max_solutions > 32) {
-    throw unprocessable("max_solutions must be in [1, 32]", "out_of_range");
+    throw Error(ErrorCode::out_of_range, "max_solutions must be in [1, 32]");
   }
   positive(r.timeout, "timeout", 10.0);
   return r;
@@ -181,14 +172,14 @@ CollisionCheckRequest parse_collision_check(const Json& body) {
   ObjectReader in(body);
   CollisionCheckRequest r;
   if (const Json* joints = in.optional_value("joints")) {
-    if (!joints->is_object()) throw bad_request("field 'joints' must be an object", "invalid_type");
+    if (!joints->is_object()) throw Error(ErrorCode::invalid_type, "field 'joints' must be an object");
     for (const auto& [name, v] : joints->items()) r.joints[name] = finite_number(v, "joints." + name);
   }
   if (const Json* c = in.optional_object("collision")) r.collision = parse_collision(*c, "collision");
   r.max_contacts = static_cast<int>(in.optional_integer("max_contacts").value_or(16));
   in.finish();
   if (r.max_contacts < 0 || r.max_contacts > 256) {
-    throw unprocessable("max_contacts must be in [0, 256]", "out_of_range");
+    throw Error(ErrorCode::out_of_range, "max_contacts must be in [0, 256]");
   }
   return r;
 }
@@ -197,23 +188,20 @@ ExecuteRequest parse_execute(const Json& body) {
   ObjectReader in(body);
   ExecuteRequest r;
   r.plan = in.optional_string("plan");
-  r.group = in.optional_string("group");
-  if (r.group && *r.group != "arm" && *r.group != "base") {
-    throw unprocessable("group must be 'arm' or 'base'", "unknown_group");
-  }
+  r.group = in.optional_enum<MotionGroup>("group", ErrorCode::unknown_group);
   if (const Json* t = in.optional_object("trajectory")) {
     ObjectReader traj(*t, "trajectory");
     TrajectorySpec spec;
     const Json& names = traj.array("joint_names");
     for (const auto& name : names) {
-      if (!name.is_string()) throw bad_request("joint_names must be strings", "invalid_type");
+      if (!name.is_string()) throw Error(ErrorCode::invalid_type, "joint_names must be strings");
       spec.joint_names.push_back(name.get<std::string>());
     }
     const Json& points = traj.array("points");
     traj.finish();
-    if (spec.joint_names.empty()) throw unprocessable("joint_names is empty", "empty");
-    if (points.size() < 2) throw unprocessable("a trajectory needs at least 2 points", "empty");
-    if (points.size() > 100000) throw unprocessable("at most 100000 points", "out_of_range");
+    if (spec.joint_names.empty()) throw Error(ErrorCode::empty, "joint_names is empty");
+    if (points.size() < 2) throw Error(ErrorCode::empty, "a trajectory needs at least 2 points");
+    if (points.size() > 100000) throw Error(ErrorCode::out_of_range, "at most 100000 points");
     bool with_velocities = true;
     for (std::size_t i = 0; i < points.size(); ++i) {
       const std::string field = "trajectory.points[" + std::to_string(i) + "]";
@@ -223,11 +211,11 @@ ExecuteRequest parse_execute(const Json& body) {
       const Json* velocities = p.optional_array("velocities");
       p.finish();
       if (positions.size() != spec.joint_names.size()) {
-        throw unprocessable(field + ".positions needs one value per joint", "invalid_value");
+        throw Error(ErrorCode::invalid_value, field + ".positions needs one value per joint");
       }
-      if (i == 0 && t != 0.0) throw unprocessable("the first point must have t = 0", "invalid_value");
+      if (i == 0 && t != 0.0) throw Error(ErrorCode::invalid_value, "the first point must have t = 0");
       if (i > 0 && !(t > spec.time.back())) {
-        throw unprocessable(field + ".t must increase", "invalid_value");
+        throw Error(ErrorCode::invalid_value, field + ".t must increase");
       }
       spec.time.push_back(t);
       std::vector<double> q;
@@ -236,7 +224,7 @@ ExecuteRequest parse_execute(const Json& body) {
       with_velocities = with_velocities && velocities != nullptr;
       if (velocities != nullptr) {
         if (velocities->size() != spec.joint_names.size()) {
-          throw unprocessable(field + ".velocities needs one value per joint", "invalid_value");
+          throw Error(ErrorCode::invalid_value, field + ".velocities needs one value per joint");
         }
         std::vector<double> qd;
         for (const auto& v : *velocities) qd.push_back(finite_number(v, field + ".velocities"));
@@ -244,16 +232,15 @@ ExecuteRequest parse_execute(const Json& body) {
       }
     }
     if (!with_velocities) spec.velocities.clear();
-    if (spec.time.back() > 3600.0) throw unprocessable("trajectories last at most 3600 s", "out_of_range");
+    if (spec.time.back() > 3600.0) throw Error(ErrorCode::out_of_range, "trajectories last at most 3600 s");
     r.trajectory = std::move(spec);
   }
-  r.controller = in.optional_string("controller").value_or("");
+  r.controller = in.optional_enum<BaseController>("controller", ErrorCode::unknown_controller);
   r.wait = in.optional_boolean("wait").value_or(false);
   if (const Json* base = in.optional_object("base")) r.base_options = *base;
   in.finish();
   if (r.plan.has_value() == r.trajectory.has_value()) {
-    throw bad_request("give exactly one of 'plan' (a plan job id) and 'trajectory'",
-                      "invalid_request");
+    throw Error(ErrorCode::invalid_request, "give exactly one of 'plan' (a plan job id) and 'trajectory'");
   }
   return r;
 }

@@ -26,8 +26,7 @@ std::optional<std::int64_t> QueryReader::integer(const std::string& key) {
   errno = 0;
   const long long parsed = std::strtoll(value->c_str(), &end, 10);
   if (value->empty() || *end != '\0' || errno == ERANGE) {
-    throw bad_request("query parameter '" + key + "' must be an integer, got '" + *value + "'",
-                      "invalid_type");
+    throw Error(ErrorCode::invalid_type, "query parameter '" + key + "' must be an integer, got '" + *value + "'");
   }
   return parsed;
 }
@@ -36,11 +35,10 @@ double parse_query_number(const std::string& text, const std::string& name) {
   char* end = nullptr;
   const double parsed = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0') {
-    throw bad_request("query parameter '" + name + "' must be a number, got '" + text + "'",
-                      "invalid_type");
+    throw Error(ErrorCode::invalid_type, "query parameter '" + name + "' must be a number, got '" + text + "'");
   }
   if (!std::isfinite(parsed)) {
-    throw bad_request("query parameter '" + name + "' must be finite", "invalid_number");
+    throw Error(ErrorCode::invalid_number, "query parameter '" + name + "' must be finite");
   }
   return parsed;
 }
@@ -56,14 +54,13 @@ std::optional<bool> QueryReader::boolean(const std::string& key) {
   if (value == nullptr) return std::nullopt;
   if (*value == "true" || *value == "1") return true;
   if (*value == "false" || *value == "0") return false;
-  throw bad_request("query parameter '" + key + "' must be true or false, got '" + *value + "'",
-                    "invalid_type");
+  throw Error(ErrorCode::invalid_type, "query parameter '" + key + "' must be true or false, got '" + *value + "'");
 }
 
 void QueryReader::finish() const {
   for (const auto& [key, value] : query_) {
     if (read_.count(key) == 0) {
-      throw bad_request("unknown query parameter '" + key + "'", "unknown_parameter");
+      throw Error(ErrorCode::unknown_parameter, "unknown query parameter '" + key + "'");
     }
   }
 }

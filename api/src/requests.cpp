@@ -12,7 +12,7 @@ BaseVelocityRequest parse_base_velocity(const Json& body) {
   request.duration = in.optional_number("duration");
   in.finish();
   if (request.duration && *request.duration <= 0.0) {
-    throw unprocessable("duration must be > 0 s", "out_of_range");
+    throw Error(ErrorCode::out_of_range, "duration must be > 0 s");
   }
   return request;
 }
@@ -21,14 +21,14 @@ ArmJointsRequest parse_arm_joints(const Json& body) {
   ObjectReader in(body);
   ArmJointsRequest request;
   const Json& positions = in.object("positions");
-  if (positions.empty()) throw unprocessable("positions must name at least one joint", "empty");
+  if (positions.empty()) throw Error(ErrorCode::empty, "positions must name at least one joint");
   for (const auto& [name, value] : positions.items()) {
     request.positions[name] = finite_number(value, "positions." + name);
   }
   request.velocity_scale = in.optional_number("velocity_scale");
   in.finish();
   if (request.velocity_scale && (*request.velocity_scale <= 0.0 || *request.velocity_scale > 1.0)) {
-    throw unprocessable("velocity_scale must be in (0, 1]", "out_of_range");
+    throw Error(ErrorCode::out_of_range, "velocity_scale must be in (0, 1]");
   }
   return request;
 }
@@ -40,8 +40,7 @@ GripperRequest parse_gripper(const Json& body) {
   const auto opening = in.optional_number("opening");
   in.finish();
   if (command.has_value() == opening.has_value()) {
-    throw bad_request("give exactly one of 'command' (open|close) and 'opening' (m)",
-                      "invalid_request");
+    throw Error(ErrorCode::invalid_request, "give exactly one of 'command' (open|close) and 'opening' (m)");
   }
   if (command) {
     if (*command == "open") {
@@ -49,8 +48,7 @@ GripperRequest parse_gripper(const Json& body) {
     } else if (*command == "close") {
       request.kind = GripperRequest::Kind::close;
     } else {
-      throw unprocessable("command must be 'open' or 'close', got '" + *command + "'",
-                          "invalid_value");
+      throw Error(ErrorCode::invalid_value, "command must be 'open' or 'close', got '" + *command + "'");
     }
   } else {
     request.kind = GripperRequest::Kind::opening;
@@ -79,11 +77,11 @@ RateRequest parse_rate(const Json& body) {
   ObjectReader in(body);
   const Json* rtf = in.optional_value("rtf");
   in.finish();
-  if (rtf == nullptr) throw bad_request("missing required field 'rtf'", "missing_field");
+  if (rtf == nullptr) throw Error(ErrorCode::missing_field, "missing required field 'rtf'");
   RateRequest request;
   if (rtf->is_string()) {
     if (rtf->get<std::string>() != "max") {
-      throw unprocessable("rtf must be a positive number or \"max\"", "invalid_value");
+      throw Error(ErrorCode::invalid_value, "rtf must be a positive number or \"max\"");
     }
     return request;
   }
@@ -94,20 +92,13 @@ RateRequest parse_rate(const Json& body) {
 ControlConfigRequest parse_control_config(const Json& body) {
   ObjectReader in(body);
   ControlConfigRequest request;
-  request.arm_mode = in.optional_string("arm_mode");
+  request.arm_mode = in.optional_enum<ArmMode>("arm_mode");
   request.slip_compensation = in.optional_boolean("slip_compensation");
   request.watchdog_timeout = in.optional_number("watchdog_timeout");
-  request.odometry_heading = in.optional_string("odometry_heading");
+  request.odometry_heading = in.optional_enum<HeadingSource>("odometry_heading");
   in.finish();
-  if (request.arm_mode && *request.arm_mode != "feedforward" && *request.arm_mode != "thesis") {
-    throw unprocessable("arm_mode must be 'feedforward' or 'thesis'", "invalid_value");
-  }
-  if (request.odometry_heading && *request.odometry_heading != "gyro" &&
-      *request.odometry_heading != "wheels") {
-    throw unprocessable("odometry_heading must be 'gyro' or 'wheels'", "invalid_value");
-  }
   if (request.watchdog_timeout && *request.watchdog_timeout <= 0.0) {
-    throw unprocessable("watchdog_timeout must be > 0 s", "out_of_range");
+    throw Error(ErrorCode::out_of_range, "watchdog_timeout must be > 0 s");
   }
   return request;
 }

@@ -13,8 +13,7 @@ namespace {
 template <std::size_t N>
 std::array<double, N> numbers(const Json& value, const std::string& field) {
   if (!value.is_array() || value.size() != N) {
-    throw bad_request("field '" + field + "' must be an array of " + std::to_string(N) + " numbers",
-                      "invalid_type");
+    throw Error(ErrorCode::invalid_type, "field '" + field + "' must be an array of " + std::to_string(N) + " numbers");
   }
   std::array<double, N> out{};
   for (std::size_t i = 0; i < N; ++i) out[i] = finite_number(value[i], field);
@@ -24,7 +23,7 @@ std::array<double, N> numbers(const Json& value, const std::string& field) {
 std::array<double, 4> unit_quaternion(const Json& value, const std::string& field) {
   auto q = numbers<4>(value, field);
   const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  if (norm < 1e-6) throw unprocessable(field + " must be a non-zero quaternion", "invalid_value");
+  if (norm < 1e-6) throw Error(ErrorCode::invalid_value, field + " must be a non-zero quaternion");
   for (double& x : q) x /= norm;
   return q;
 }
@@ -32,14 +31,14 @@ std::array<double, 4> unit_quaternion(const Json& value, const std::string& fiel
 std::array<double, 4> colour(const Json& value, const std::string& field) {
   auto c = numbers<4>(value, field);
   for (double x : c) {
-    if (x < 0.0 || x > 1.0) throw unprocessable(field + " values must be in [0, 1]", "out_of_range");
+    if (x < 0.0 || x > 1.0) throw Error(ErrorCode::out_of_range, field + " values must be in [0, 1]");
   }
   return c;
 }
 
 void positive(double value, const std::string& field) {
   if (!(value > 0.0 && value <= 50.0)) {
-    throw unprocessable(field + " must be in (0, 50] m", "out_of_range");
+    throw Error(ErrorCode::out_of_range, field + " must be in (0, 50] m");
   }
 }
 
@@ -59,7 +58,7 @@ ShapeSpec parse_shape(const Json& value, const std::string& field) {
     shape.radius = in.number("radius");
     positive(shape.radius, in.field("radius"));
   } else {
-    throw unprocessable(in.field("type") + " must be box, cylinder or sphere", "invalid_value");
+    throw Error(ErrorCode::invalid_value, in.field("type") + " must be box, cylinder or sphere");
   }
   if (const Json* pose = in.optional_object("pose")) {
     ObjectReader p(*pose, in.field("pose"));
@@ -80,8 +79,7 @@ void check_object_name(const std::string& name) {
                     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
                   });
   if (!ok) {
-    throw unprocessable("object names are 1-64 letters, digits, '_' or '-', got '" + name + "'",
-                        "invalid_name");
+    throw Error(ErrorCode::invalid_name, "object names are 1-64 letters, digits, '_' or '-', got '" + name + "'");
   }
 }
 
@@ -92,12 +90,12 @@ ObjectRequest parse_object_request(const Json& body) {
   const Json* shape = in.optional_object("shape");
   const Json* shapes = in.optional_array("shapes");
   if ((shape != nullptr) == (shapes != nullptr)) {
-    throw bad_request("give exactly one of 'shape' and 'shapes'", "invalid_request");
+    throw Error(ErrorCode::invalid_request, "give exactly one of 'shape' and 'shapes'");
   }
   if (shape != nullptr) r.shapes.push_back(parse_shape(*shape, "shape"));
   if (shapes != nullptr) {
     if (shapes->empty() || shapes->size() > 64) {
-      throw unprocessable("shapes must hold 1 to 64 shapes", "out_of_range");
+      throw Error(ErrorCode::out_of_range, "shapes must hold 1 to 64 shapes");
     }
     for (std::size_t i = 0; i < shapes->size(); ++i) {
       r.shapes.push_back(parse_shape((*shapes)[i], "shapes[" + std::to_string(i) + "]"));
@@ -108,16 +106,13 @@ ObjectRequest parse_object_request(const Json& body) {
   r.position = numbers<3>(p.array("position"), "pose.position");
   if (const Json* q = p.optional_array("orientation")) r.orientation = unit_quaternion(*q, "pose.orientation");
   p.finish();
-  r.frame = in.optional_string("frame").value_or("world");
+  r.frame = in.optional_enum<Frame>("frame").value_or(Frame::world);
   r.dynamic = in.optional_boolean("dynamic").value_or(false);
   r.mass = in.optional_number("mass").value_or(r.mass);
   if (const Json* rgba = in.optional_array("rgba")) r.rgba = colour(*rgba, "rgba");
   in.finish();
   check_object_name(r.name);
-  if (r.frame != "world" && r.frame != "base") {
-    throw unprocessable("frame must be 'world' or 'base'", "invalid_value");
-  }
-  if (!(r.mass > 0.0 && r.mass <= 100.0)) throw unprocessable("mass must be in (0, 100] kg", "out_of_range");
+  if (!(r.mass > 0.0 && r.mass <= 100.0)) throw Error(ErrorCode::out_of_range, "mass must be in (0, 100] kg");
   return r;
 }
 
@@ -129,7 +124,7 @@ AttachRequest parse_attach(const Json& body) {
   if (const Json* touch = in.optional_array("touch_links")) {
     std::vector<std::string> links;
     for (const auto& t : *touch) {
-      if (!t.is_string()) throw bad_request("touch_links must be strings", "invalid_type");
+      if (!t.is_string()) throw Error(ErrorCode::invalid_type, "touch_links must be strings");
       links.push_back(t.get<std::string>());
     }
     r.touch_links = links;

@@ -95,19 +95,19 @@ ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanR
   problem->request = request;
   const auto& robot = *scene->robot;
   if (!robot.groups().count(request.group)) {
-    throw PlanRequestError("unknown_group", "unknown group '" + request.group + "'");
+    throw PlanRequestError(ErrorCode::unknown_group, "unknown group '" + request.group + "'");
   }
   problem->variables = robot.group(request.group);
   const auto& vars = problem->variables;
   if (!(request.timeout > 0.0 && request.timeout <= kMaxTimeout)) {
-    throw PlanRequestError("out_of_range", "timeout must be in (0, 300] s");
+    throw PlanRequestError(ErrorCode::out_of_range, "timeout must be in (0, 300] s");
   }
   if (request.simplify != "full" && request.simplify != "shortcut" && request.simplify != "none") {
-    throw PlanRequestError("invalid_value", "simplify must be 'full', 'shortcut' or 'none'");
+    throw PlanRequestError(ErrorCode::invalid_value, "simplify must be 'full', 'shortcut' or 'none'");
   }
   if (!(request.velocity_scale > 0.0 && request.velocity_scale <= 1.0) ||
       !(request.acceleration_scale > 0.0 && request.acceleration_scale <= 1.0)) {
-    throw PlanRequestError("out_of_range", "velocity and acceleration scales must be in (0, 1]");
+    throw PlanRequestError(ErrorCode::out_of_range, "velocity and acceleration scales must be in (0, 1]");
   }
   {  // the planner and its parameters, on a throw-away space
     auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(vars.size()));
@@ -120,7 +120,7 @@ ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanR
                              request.params);
     } catch (const std::invalid_argument& error) {
       const bool unknown = std::string(error.what()).starts_with("unknown planner");
-      throw PlanRequestError(unknown ? "unknown_planner" : "invalid_parameter", error.what());
+      throw PlanRequestError(unknown ? ErrorCode::unknown_planner : ErrorCode::invalid_parameter, error.what());
     }
   }
 
@@ -128,7 +128,7 @@ ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanR
   // extension keeps "advancing" without getting closer and never polls the termination
   // condition, so neither the timeout nor a cancel would free the worker (seen in table_can).
   if (request.path_constraint && request.planner == "BiTRRT") {
-    throw PlanRequestError("unsupported_planner",
+    throw PlanRequestError(ErrorCode::unsupported_planner,
                            "BiTRRT cannot be stopped reliably on a path-constrained problem; use "
                            "RRTConnect, RRT, PRM, KPIECE1 or EST");
   }
@@ -139,45 +139,45 @@ ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanR
     const auto& variable = robot.variables()[v];
     double& value = problem->start[v];
     if (value < variable.limits.lower - kLimitSlack || value > variable.limits.upper + kLimitSlack) {
-      throw PlanRequestError("start_out_of_limits", "start: joint '" + variable.name +
+      throw PlanRequestError(ErrorCode::start_out_of_limits, "start: joint '" + variable.name +
                                                         "' is outside its limits");
     }
     value = std::clamp(value, variable.limits.lower, variable.limits.upper);
   }
   CollisionChecker checker(scene, collision_options(request, vars));
   if (!checker.valid(problem->start)) {
-    throw PlanRequestError("start_in_collision",
+    throw PlanRequestError(ErrorCode::start_in_collision,
                            "the start state is in collision: " + describe(checker.contacts(problem->start)));
   }
   const auto& constraint = request.path_constraint;
   if (constraint &&
       !satisfies(orientation_deviation(robot, scene->base_pose, problem->start, *constraint),
                  *constraint)) {
-    throw PlanRequestError("start_violates_constraint",
+    throw PlanRequestError(ErrorCode::start_violates_constraint,
                            "the start state's gripper orientation is outside the path constraint");
   }
 
   if (const auto* joints = std::get_if<JointGoal>(&request.goal)) {
     if (joints->positions.size() != vars.size()) {
-      throw PlanRequestError("invalid_goal", "the joint goal needs one value per group joint");
+      throw PlanRequestError(ErrorCode::invalid_goal, "the joint goal needs one value per group joint");
     }
     JointVector goal = problem->start;
     for (std::size_t k = 0; k < vars.size(); ++k) {
       const auto& variable = robot.variables()[vars[k]];
       const double value = joints->positions[k];
       if (!std::isfinite(value) || value < variable.limits.lower || value > variable.limits.upper) {
-        throw PlanRequestError("out_of_range", "goal: joint '" + variable.name +
+        throw PlanRequestError(ErrorCode::out_of_range, "goal: joint '" + variable.name +
                                                    "' is outside its limits");
       }
       goal[vars[k]] = value;
     }
     if (!checker.valid(goal)) {
-      throw PlanRequestError("goal_in_collision",
+      throw PlanRequestError(ErrorCode::goal_in_collision,
                              "the goal state is in collision: " + describe(checker.contacts(goal)));
     }
     if (constraint &&
         !satisfies(orientation_deviation(robot, scene->base_pose, goal, *constraint), *constraint)) {
-      throw PlanRequestError("goal_violates_constraint",
+      throw PlanRequestError(ErrorCode::goal_violates_constraint,
                              "the goal's gripper orientation is outside the path constraint");
     }
     problem->goals.push_back(goal);
@@ -201,7 +201,7 @@ ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanR
     auto solved = solve_ik(robot, vars, problem->start, ik);
     if (solved.solutions.empty()) {
       if (solved.rejected > 0) {
-        throw PlanRequestError("goal_in_collision",
+        throw PlanRequestError(ErrorCode::goal_in_collision,
                                "the goal pose is reachable only in collision" +
                                    std::string(constraint ? " or outside the path constraint" : ""));
       }
@@ -209,7 +209,7 @@ ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanR
       message << "the goal pose is unreachable (closest: " << solved.position_error * 1000
               << " mm, " << solved.orientation_error << " rad off after " << solved.attempts
               << " IK attempts)";
-      throw PlanRequestError("goal_unreachable", message.str());
+      throw PlanRequestError(ErrorCode::goal_unreachable, message.str());
     }
     problem->goals = std::move(solved.solutions);
   }

@@ -406,7 +406,7 @@ void solve_geometric(const BasePlanProblem& problem, const ob::PlannerTerminatio
 }
 
 void require(bool ok, const std::string& what) {
-  if (!ok) throw PlanRequestError("invalid_value", what);
+  if (!ok) throw PlanRequestError(ErrorCode::invalid_value, what);
 }
 
 }  // namespace
@@ -420,7 +420,7 @@ BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene, const BasePl
   if (r.planner.empty()) r.planner = control ? "RRT" : "RRTConnect";
   const auto& names = control ? kinodynamic_planner_names() : geometric_planner_names();
   if (std::find(names.begin(), names.end(), r.planner) == names.end()) {
-    throw PlanRequestError("unknown_planner",
+    throw PlanRequestError(ErrorCode::unknown_planner,
                            "unknown " + std::string(control ? "control" : "geometric") +
                                " planner '" + r.planner + "' (" + joined(names) + ")");
   }
@@ -439,17 +439,17 @@ BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene, const BasePl
   require(r.connect_radius >= 0.0 && r.connect_radius <= 10.0, "connect_radius must be in [0, 10] m");
   require(r.limits.max_accel > 0.0 && r.limits.max_alpha > 0.0, "acceleration limits must be > 0");
   if (!control && r.mode == BasePlanRequest::Mode::dubins && r.reverse) {
-    throw PlanRequestError("invalid_value", "dubins paths drive forward only: use reeds_shepp");
+    throw PlanRequestError(ErrorCode::invalid_value, "dubins paths drive forward only: use reeds_shepp");
   }
   if (!control && r.mode == BasePlanRequest::Mode::reeds_shepp && !r.reverse) {
-    throw PlanRequestError("invalid_value", "reeds_shepp paths reverse: set reverse true");
+    throw PlanRequestError(ErrorCode::invalid_value, "reeds_shepp paths reverse: set reverse true");
   }
   problem->start = r.start.value_or(base_pose_2d(*scene));
   problem->checker = std::make_shared<BaseCollisionChecker>(scene, r.collision);
   const auto walls = problem->checker->world_extent();
   if (r.bounds) {
     if (!(r.bounds->x_low < r.bounds->x_high) || !(r.bounds->y_low < r.bounds->y_high)) {
-      throw PlanRequestError("invalid_bounds", "bounds need low < high in x and y");
+      throw PlanRequestError(ErrorCode::invalid_bounds, "bounds need low < high in x and y");
     }
   } else if (walls && inside(*walls, problem->start) && inside(*walls, r.goal)) {
     r.bounds = walls;  // the scene's walls enclose start and goal
@@ -460,11 +460,11 @@ BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene, const BasePl
                         std::max(problem->start.y, r.goal.y) + r.margin};
   }
   if (!inside(*r.bounds, problem->start)) {
-    throw PlanRequestError("start_out_of_bounds", "the start " + describe(problem->start) +
+    throw PlanRequestError(ErrorCode::start_out_of_bounds, "the start " + describe(problem->start) +
                                                       " is outside the bounds");
   }
   if (!inside(*r.bounds, r.goal)) {
-    throw PlanRequestError("goal_out_of_bounds",
+    throw PlanRequestError(ErrorCode::goal_out_of_bounds,
                            "the goal " + describe(r.goal) + " is outside the bounds");
   }
   // Parameters are checked on a throwaway planner, so a typo fails now.
@@ -476,15 +476,15 @@ BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene, const BasePl
                              r.params);
     }
   } catch (const std::invalid_argument& error) {
-    throw PlanRequestError("invalid_parameter", error.what());
+    throw PlanRequestError(ErrorCode::invalid_parameter, error.what());
   }
   if (!problem->checker->valid(problem->start)) {
-    throw PlanRequestError("start_in_collision",
+    throw PlanRequestError(ErrorCode::start_in_collision,
                            "the base collides where it starts " + describe(problem->start) +
                                " with " + joined(problem->checker->contacts(problem->start)));
   }
   if (!problem->checker->valid(r.goal)) {
-    throw PlanRequestError("goal_in_collision", "the base would collide at the goal " +
+    throw PlanRequestError(ErrorCode::goal_in_collision, "the base would collide at the goal " +
                                                     describe(r.goal) + " with " +
                                                     joined(problem->checker->contacts(r.goal)));
   }

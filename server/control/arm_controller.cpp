@@ -7,10 +7,6 @@
 
 namespace porthos::control {
 
-std::string_view to_string(ArmMode mode) {
-  return mode == ArmMode::thesis ? "thesis" : "feedforward";
-}
-
 PidGains thesis_gains(std::string_view joint) {
   static const std::map<std::string, PidGains, std::less<>> table = {
       {"shoulder_base", {1.0, 0.6, 0.3, std::numeric_limits<double>::infinity()}},
@@ -27,7 +23,7 @@ PidGains thesis_gains(std::string_view joint) {
   return it == table.end() ? PidGains{} : it->second;
 }
 
-ArmController::ArmController(const sim::RobotLayout& layout, ArmMode mode)
+ArmController::ArmController(const model::RobotLayout& layout, ArmMode mode)
     : layout_(layout), mode_(mode) {
   for (const auto& info : layout_.joints()) {
     Joint joint;

@@ -11,20 +11,20 @@
 #include <mujoco/mujoco.h>
 
 #include "control/joint_setpoint.hpp"
+#include "porthos/common/names.hpp"
 #include "control/pid.hpp"
-#include "sim/robot_layout.hpp"
+#include "model/robot_layout.hpp"
 
 namespace porthos::control {
 
-enum class ArmMode { feedforward, thesis };
-std::string_view to_string(ArmMode mode);
+using porthos::ArmMode;
 
 // Thesis table 3.2 (ROBOT.md 2.7), by joint name.
 PidGains thesis_gains(std::string_view joint);
 
 class ArmController {
  public:
-  explicit ArmController(const sim::RobotLayout& layout, ArmMode mode = ArmMode::feedforward);
+  explicit ArmController(const model::RobotLayout& layout, ArmMode mode = ArmMode::feedforward);
 
   ArmMode mode() const { return mode_; }
   // Switching modes resets the integrators (their meaning changes with the feedforward).
@@ -48,14 +48,14 @@ class ArmController {
 
  private:
   struct Joint {
-    const sim::ControlledJoint* info = nullptr;
+    const model::ControlledJoint* info = nullptr;
     JointSetpoint setpoint;
     Pid pid;
     double effort = 0.0;
   };
   void configure_pids();
 
-  const sim::RobotLayout& layout_;
+  const model::RobotLayout& layout_;
   ArmMode mode_;
   std::vector<Joint> joints_;
   std::vector<mjtNum> reference_acceleration_;  // nv, scratch for the feedforward

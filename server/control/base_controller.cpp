@@ -24,12 +24,12 @@ double ramp(double current, double target, double max_step) {
 
 }  // namespace
 
-double base_heading(const mjData& data, const sim::RobotLayout& layout) {
+double base_heading(const mjData& data, const model::RobotLayout& layout) {
   const mjtNum* q = data.qpos + layout.base_qpos_adr() + 3;  // w x y z
   return std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
 }
 
-planning::Twist2D base_twist(const mjData& data, const sim::RobotLayout& layout) {
+planning::Twist2D base_twist(const mjData& data, const model::RobotLayout& layout) {
   const double theta = base_heading(data, layout);
   const mjtNum* qvel = data.qvel + layout.base_dof_adr();
   // Free joint: linear velocity in the world frame, angular velocity in the body frame.
@@ -39,7 +39,7 @@ planning::Twist2D base_twist(const mjData& data, const sim::RobotLayout& layout)
   return {qvel[0] * std::cos(theta) + qvel[1] * std::sin(theta), world_angular[2]};
 }
 
-BaseController::BaseController(const sim::RobotLayout& layout) : layout_(layout) {
+BaseController::BaseController(const model::RobotLayout& layout) : layout_(layout) {
   for (std::size_t i = 0; i < wheel_pids_.size(); ++i) {
     const double limit = layout_.wheels()[i].torque_limit;
     wheel_pids_[i] = Pid({kWheelP, kWheelI, 0.0, limit}, limit, Pid::AntiWindup::clamp_conditional);

@@ -14,7 +14,7 @@
 
 #include "control/pid.hpp"
 #include "porthos/planning/diff_drive.hpp"
-#include "sim/robot_layout.hpp"
+#include "model/robot_layout.hpp"
 
 namespace porthos::control {
 
@@ -29,7 +29,7 @@ struct BaseCommandState {
 
 class BaseController {
  public:
-  explicit BaseController(const sim::RobotLayout& layout);
+  explicit BaseController(const model::RobotLayout& layout);
 
   void reset();
   // The caller validates the command against the limits. now = sim time.
@@ -53,7 +53,7 @@ class BaseController {
  private:
   void adapt_slip(double dt);
 
-  const sim::RobotLayout& layout_;
+  const model::RobotLayout& layout_;
   BaseCommandState state_;
   planning::Twist2D measured_;
   std::array<Pid, 4> wheel_pids_;
@@ -64,7 +64,7 @@ class BaseController {
 };
 
 // The base's heading (yaw) and its forward speed / yaw rate, from the free joint.
-double base_heading(const mjData& data, const sim::RobotLayout& layout);
-planning::Twist2D base_twist(const mjData& data, const sim::RobotLayout& layout);
+double base_heading(const mjData& data, const model::RobotLayout& layout);
+planning::Twist2D base_twist(const mjData& data, const model::RobotLayout& layout);
 
 }  // namespace porthos::control

@@ -1,6 +1,6 @@
 #pragma once
 // Feedback laws that drive the base along a planned path (pure functions and small state
-// machines; the simulation thread runs them through motion::BaseExecution).
+// machines; the simulation thread runs them through execution::BaseExecution).
 
 #include <cstddef>
 #include <vector>

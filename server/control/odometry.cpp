@@ -2,10 +2,6 @@
 
 namespace porthos::control {
 
-std::string_view to_string(HeadingSource source) {
-  return source == HeadingSource::gyro ? "gyro" : "wheels";
-}
-
 planning::WheelSpeeds WheelOdometry::wheel_angles(const mjData& data) const {
   planning::WheelSpeeds sum;
   for (const auto& wheel : layout_.wheels()) {

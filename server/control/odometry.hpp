@@ -7,17 +7,17 @@
 
 #include <mujoco/mujoco.h>
 
+#include "porthos/common/names.hpp"
 #include "porthos/planning/diff_drive.hpp"
-#include "sim/robot_layout.hpp"
+#include "model/robot_layout.hpp"
 
 namespace porthos::control {
 
-enum class HeadingSource { gyro, wheels };
-std::string_view to_string(HeadingSource source);
+using porthos::HeadingSource;
 
 class WheelOdometry {
  public:
-  explicit WheelOdometry(const sim::RobotLayout& layout) : layout_(layout) {}
+  explicit WheelOdometry(const model::RobotLayout& layout) : layout_(layout) {}
 
   void reset(const mjData& data, const planning::Pose2D& start);
   // Call once per step, after the step (uses the wheel angles and the gyro reading).
@@ -30,7 +30,7 @@ class WheelOdometry {
  private:
   planning::WheelSpeeds wheel_angles(const mjData& data) const;
 
-  const sim::RobotLayout& layout_;
+  const model::RobotLayout& layout_;
   planning::Pose2D pose_;
   planning::WheelSpeeds last_angles_;  // mean wheel angle per side (rad)
   HeadingSource heading_source_ = HeadingSource::gyro;

@@ -21,12 +21,15 @@ const std::string* Request::query_value(const std::string& key) const {
 Response Response::json(const nlohmann::json& body, unsigned status) {
   Response response;
   response.status = status;
-  response.body = body.dump();
+  response.body = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   return response;
 }
 
-Response Response::error(const api::ApiError& error) {
-  return json(error.to_json(), static_cast<unsigned>(error.status()));
+Response Response::error(const Error& error) {
+  Response response;
+  response.status = static_cast<unsigned>(api::http_status(error));
+  response.body = api::error_body(error);
+  return response;
 }
 
 Response Response::bytes(std::string body, std::string content_type) {

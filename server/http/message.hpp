@@ -36,7 +36,7 @@ struct Response {
   std::vector<std::pair<std::string, std::string>> headers;
 
   static Response json(const nlohmann::json& body, unsigned status = 200);
-  static Response error(const api::ApiError& error);
+  static Response error(const Error& error);
   static Response bytes(std::string body, std::string content_type);
 };
 

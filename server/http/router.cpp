@@ -58,24 +58,23 @@ void Router::dispatch(Request request, Responder respond) const {
     request.params = std::move(params);
     try {
       route.handler(request, respond);
-    } catch (const api::ApiError& error) {
+    } catch (const Error& error) {
       respond(Response::error(error));
     } catch (const std::exception& error) {
       spdlog::error("{} {} failed: {}", to_string(request.method), request.path, error.what());
-      respond(Response::error(api::internal_error(error.what())));
+      respond(Response::error(Error(ErrorCode::internal, error.what())));
     }
     return;
   }
   if (!allowed.empty()) {
-    Response response = Response::error(api::ApiError(
-        405, "method_not_allowed",
+    Response response = Response::error(Error(ErrorCode::method_not_allowed,
         std::string(to_string(request.method)) + " is not allowed on " + request.path +
             " (allowed: " + allowed + ")"));
     response.headers.emplace_back("Allow", allowed);
     respond(std::move(response));
     return;
   }
-  respond(Response::error(api::not_found("no route for " + request.path, "unknown_route")));
+  respond(Response::error(Error(ErrorCode::unknown_route, "no route for " + request.path)));
 }
 
 }  // namespace porthos::http

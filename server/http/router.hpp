@@ -1,7 +1,7 @@
 #pragma once
 // Maps (method, path) to handlers. Paths are patterns like "/v1/jobs/{id}"; an unknown path is a
 // 404, a known path with another method a 405 naming the allowed ones. Handler exceptions become
-// JSON errors (api::ApiError keeps its status; anything else is a 500), never a dropped request.
+// JSON errors (Error keeps its status; anything else is a 500), never a dropped request.
 
 #include <cstddef>
 #include <string>

@@ -98,14 +98,13 @@ class Session : public std::enable_shared_from_this<Session> {
     }
     if (ec == bhttp::error::body_limit) {
       return send_and_close(Response::error(
-          api::ApiError(413, "payload_too_large", "request body exceeds the limit for this route")));
+          Error(ErrorCode::payload_too_large, "request body exceeds the limit for this route")));
     }
     if (ec == bhttp::error::header_limit) {
       return send_and_close(Response::error(
-          api::ApiError(431, "headers_too_large", "request headers exceed 16 KiB")));
+          Error(ErrorCode::headers_too_large, "request headers exceed 16 KiB")));
     }
-    send_and_close(Response::error(api::bad_request("malformed HTTP request: " + ec.message(),
-                                                    "malformed_http")));
+    send_and_close(Response::error(Error(ErrorCode::malformed_http, "malformed HTTP request: " + ec.message())));
   }
 
   void on_request(beast::error_code ec) {
@@ -117,8 +116,7 @@ class Session : public std::enable_shared_from_this<Session> {
     Request converted;
     converted.method = to_method(request.method());
     if (!parse_target(to_std(request.target()), converted.path, converted.query)) {
-      return send(Response::error(api::bad_request("bad percent-encoding in the request target",
-                                                   "malformed_http")));
+      return send(Response::error(Error(ErrorCode::malformed_http, "bad percent-encoding in the request target")));
     }
     converted.content_type = std::string(request[bhttp::field::content_type]);
     converted.body = std::move(request.body());

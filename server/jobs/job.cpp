@@ -2,15 +2,16 @@
 
 namespace porthos::jobs {
 
-namespace {
-
-double unix_seconds(std::chrono::system_clock::time_point t) {
-  return std::chrono::duration<double>(t.time_since_epoch()).count();
+std::string_view to_string(JobKind kind) {
+  switch (kind) {
+    case JobKind::plan: return "plan";
+    case JobKind::execute: return "execute";
+    case JobKind::task: return "task";
+  }
+  return "plan";
 }
 
-}  // namespace
-
-const char* to_string(JobState state) {
+std::string_view to_string(JobState state) {
   switch (state) {
     case JobState::queued: return "queued";
     case JobState::running: return "running";
@@ -25,49 +26,75 @@ bool finished(JobState state) {
   return state == JobState::succeeded || state == JobState::failed || state == JobState::canceled;
 }
 
-Job::Job(std::string id, std::string kind, std::string group, nlohmann::json request)
-    : id_(std::move(id)), kind_(std::move(kind)), group_(std::move(group)),
-      request_(std::move(request)), created_(std::chrono::system_clock::now()) {}
+Job::Job(std::string id, JobKind kind, MotionGroup group, nlohmann::json request)
+    : id_(std::move(id)), kind_(kind), group_(group),
+      request_(std::make_shared<const nlohmann::json>(std::move(request))),
+      created_(Clock::now()) {}
 
 JobState Job::state() const {
   std::lock_guard lock(mutex_);
   return state_;
 }
 
-void Job::start() {
+JobView Job::view() const {
   std::lock_guard lock(mutex_);
-  if (state_ != JobState::queued) return;
-  state_ = JobState::running;
-  started_ = std::chrono::system_clock::now();
+  return {id_,      kind_, group_,    state_,    error_,   created_,
+          started_, ended_, request_, progress_, result_};
 }
 
-void Job::finish(JobState state, const std::string& error, nlohmann::json result) {
+void Job::start() {
+  std::vector<std::function<void(const Job&)>> listeners;
+  {
+    std::lock_guard lock(mutex_);
+    if (state_ != JobState::queued) return;
+    state_ = JobState::running;
+    started_ = Clock::now();
+    listeners = on_change_;
+  }
+  for (auto& listener : listeners) listener(*this);
+}
+
+void Job::finish(JobState state, const std::string& error, JobResult result) {
   std::vector<std::function<void(const Job&)>> callbacks;
+  std::vector<std::function<void(const Job&)>> listeners;
   {
     std::lock_guard lock(mutex_);
     if (finished(state_)) return;
     state_ = state;
     error_ = error;
-    if (!result.is_null()) result_ = std::move(result);
-    ended_ = std::chrono::system_clock::now();
-    if (started_ == std::chrono::system_clock::time_point{}) started_ = ended_;
+    if (!std::holds_alternative<std::monostate>(result)) result_ = std::move(result);
+    ended_ = Clock::now();
+    if (!started_) started_ = ended_;
     callbacks.swap(on_finished_);
+    listeners.swap(on_change_);
     on_cancel_ = nullptr;
   }
+  for (auto& listener : listeners) listener(*this);
   for (auto& callback : callbacks) callback(*this);
 }
 
-void Job::succeed(nlohmann::json result) { finish(JobState::succeeded, "", std::move(result)); }
-void Job::fail(const std::string& error, nlohmann::json result) {
+void Job::succeed(JobResult result) { finish(JobState::succeeded, "", std::move(result)); }
+void Job::fail(const std::string& error, JobResult result) {
   finish(JobState::failed, error, std::move(result));
 }
-void Job::cancelled(const std::string& why, nlohmann::json result) {
+void Job::cancelled(const std::string& why, JobResult result) {
   finish(JobState::canceled, why, std::move(result));
 }
 
-void Job::set_progress(nlohmann::json progress) {
+void Job::set_progress(JobProgress progress) {
+  std::vector<std::function<void(const Job&)>> listeners;
+  {
+    std::lock_guard lock(mutex_);
+    if (finished(state_)) return;
+    progress_ = std::move(progress);
+    listeners = on_change_;
+  }
+  for (auto& listener : listeners) listener(*this);
+}
+
+JobResult Job::result() const {
   std::lock_guard lock(mutex_);
-  progress_ = std::move(progress);
+  return result_;
 }
 
 void Job::request_cancel() {
@@ -81,8 +108,15 @@ void Job::request_cancel() {
 }
 
 void Job::set_on_cancel(std::function<void()> on_cancel) {
-  std::lock_guard lock(mutex_);
-  on_cancel_ = std::move(on_cancel);
+  bool already = false;
+  {
+    std::lock_guard lock(mutex_);
+    if (finished(state_)) return;
+    on_cancel_ = std::move(on_cancel);
+    already = cancel_.load();
+  }
+  // A cancel that came before the work could carry it: carry it now.
+  if (already) request_cancel();
 }
 
 void Job::on_finished(std::function<void(const Job&)> callback) {
@@ -96,52 +130,14 @@ void Job::on_finished(std::function<void(const Job&)> callback) {
   callback(*this);
 }
 
-nlohmann::json Job::to_json() const {
+void Job::on_change(std::function<void(const Job&)> callback) {
   std::lock_guard lock(mutex_);
-  nlohmann::json out = {{"id", id_},
-                        {"kind", kind_},
-                        {"group", group_},
-                        {"status", to_string(state_)},
-                        {"created_at", unix_seconds(created_)},
-                        {"request", request_}};
-  if (started_ != std::chrono::system_clock::time_point{}) {
-    out["started_at"] = unix_seconds(started_);
-  }
-  if (finished(state_)) out["finished_at"] = unix_seconds(ended_);
-  if (!error_.empty()) out["error"] = error_;
-  if (!progress_.is_null()) out["progress"] = progress_;
-  if (!result_.is_null()) out["result"] = result_;
-  return out;
+  if (!finished(state_)) on_change_.push_back(std::move(callback));
 }
 
-nlohmann::json Job::result() const {
+void Job::set_trace_columns(std::vector<std::string> columns) {
   std::lock_guard lock(mutex_);
-  return result_;
-}
-
-void Job::set_arm_plan(std::shared_ptr<const planning::ArmPlanResult> plan) {
-  std::lock_guard lock(mutex_);
-  arm_plan_ = std::move(plan);
-}
-
-std::shared_ptr<const planning::ArmPlanResult> Job::arm_plan() const {
-  std::lock_guard lock(mutex_);
-  return arm_plan_;
-}
-
-void Job::set_base_plan(std::shared_ptr<const planning::BasePlanResult> plan) {
-  std::lock_guard lock(mutex_);
-  base_plan_ = std::move(plan);
-}
-
-std::shared_ptr<const planning::BasePlanResult> Job::base_plan() const {
-  std::lock_guard lock(mutex_);
-  return base_plan_;
-}
-
-void Job::set_trace_joints(std::vector<std::string> joints) {
-  std::lock_guard lock(mutex_);
-  trace_.joints = std::move(joints);
+  trace_.columns = std::move(columns);
 }
 
 void Job::add_trace(double t, std::vector<double> desired, std::vector<double> actual) {
@@ -151,13 +147,9 @@ void Job::add_trace(double t, std::vector<double> desired, std::vector<double> a
   trace_.actual.push_back(std::move(actual));
 }
 
-nlohmann::json Job::trace_json() const {
+Trace Job::trace() const {
   std::lock_guard lock(mutex_);
-  return {{"id", id_},
-          {"joints", trace_.joints},
-          {"time", trace_.time},
-          {"desired", trace_.desired},
-          {"actual", trace_.actual}};
+  return trace_;
 }
 
 }  // namespace porthos::jobs

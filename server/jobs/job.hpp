@@ -1,93 +1,148 @@
 #pragma once
-// A job: a plan or an execution, with its lifecycle (queued, running, succeeded, failed,
-// canceled), request, result and progress. Shared between the thread doing the work and the HTTP
-// threads reading it; every field behind `mutex`, except the cancel flag.
+// A job: a plan, an execution or a task, with its lifecycle (queued, running, succeeded, failed,
+// canceled), the request that made it, typed progress and result, and the trace of an execution.
+// Shared between the thread doing the work and the threads reading it: every field is behind the
+// job's mutex, except the cancel flag. Readers take a consistent copy (JobView); routes/ renders
+// it as JSON.
 
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-namespace porthos::planning {
-struct ArmPlanResult;
-struct BasePlanResult;
-}
+#include "execution/arm_execution.hpp"
+#include "execution/base_execution.hpp"
+#include "porthos/common/names.hpp"
+#include "porthos/planning/arm_planner.hpp"
+#include "porthos/planning/base_planner.hpp"
 
 namespace porthos::jobs {
 
+enum class JobKind { plan, execute, task };
+std::string_view to_string(JobKind kind);
+
 enum class JobState { queued, running, succeeded, failed, canceled };
-const char* to_string(JobState state);
+std::string_view to_string(JobState state);
 bool finished(JobState state);
 
-// Desired and actual joint positions over an execution (thesis figures 4.1-4.8).
+// Progress of a task (a chain of plans and executions): the stage it is in.
+struct TaskProgress {
+  std::string stage;
+  std::size_t stage_index = 0;  // 0-based
+  std::size_t stages = 0;
+  double fraction = 0.0;        // of the current stage, when it knows
+};
+
+// One stage of a finished (or stopped) task.
+struct TaskStage {
+  std::string name;
+  JobState state = JobState::succeeded;
+  std::string error;
+  double planning_time = 0.0;    // s of wall time spent planning this stage
+  double execution_time = 0.0;   // s of simulated time spent moving
+  double sim_time_start = 0.0;
+  double sim_time_end = 0.0;
+  std::map<std::string, double> figures;  // stage-specific numbers (errors, distances)
+};
+
+struct TaskReport {
+  std::vector<TaskStage> stages;
+  std::map<std::string, double> figures;  // task-wide numbers (final placement error, ...)
+  std::optional<std::string> holding;     // what the gripper holds at the end
+};
+
+using JobProgress = std::variant<std::monostate, execution::ArmProgress, execution::BaseProgress,
+                                 TaskProgress>;
+using JobResult =
+    std::variant<std::monostate, std::shared_ptr<const planning::ArmPlanResult>,
+                 std::shared_ptr<const planning::BasePlanResult>, execution::ArmExecutionOutcome,
+                 execution::BaseExecutionOutcome, std::shared_ptr<const TaskReport>>;
+
+// Desired and actual positions over an execution (thesis figures 4.1-4.8): joint positions for
+// the arm, (x, y, theta) for the base.
 struct Trace {
-  std::vector<std::string> joints;
-  std::vector<double> time;                  // s since the execution started
+  std::vector<std::string> columns;
+  std::vector<double> time;  // s since the execution started
   std::vector<std::vector<double>> desired;
   std::vector<std::vector<double>> actual;
 };
 
+using Clock = std::chrono::system_clock;
+
+// A consistent copy of a job at one moment.
+struct JobView {
+  std::string id;
+  JobKind kind = JobKind::plan;
+  MotionGroup group = MotionGroup::arm;
+  JobState state = JobState::queued;
+  std::string error;
+  Clock::time_point created;
+  std::optional<Clock::time_point> started;
+  std::optional<Clock::time_point> ended;
+  std::shared_ptr<const nlohmann::json> request;
+  JobProgress progress;
+  JobResult result;
+};
+
 class Job {
  public:
-  Job(std::string id, std::string kind, std::string group, nlohmann::json request);
+  Job(std::string id, JobKind kind, MotionGroup group, nlohmann::json request);
 
   const std::string& id() const { return id_; }
-  const std::string& kind() const { return kind_; }    // "plan" | "execute"
-  const std::string& group() const { return group_; }  // "arm" | "base"
+  JobKind kind() const { return kind_; }
+  MotionGroup group() const { return group_; }
 
   JobState state() const;
+  JobView view() const;
   void start();
-  void succeed(nlohmann::json result);
-  void fail(const std::string& error, nlohmann::json result = nullptr);
-  void cancelled(const std::string& why, nlohmann::json result = nullptr);
-  void set_progress(nlohmann::json progress);
+  void succeed(JobResult result);
+  void fail(const std::string& error, JobResult result = {});
+  void cancelled(const std::string& why, JobResult result = {});
+  void set_progress(JobProgress progress);
+  JobResult result() const;
 
   // Asks the work to stop; `on_cancel` (set by the work) carries it where it must go.
   void request_cancel();
   bool cancel_requested() const { return cancel_.load(); }
   void set_on_cancel(std::function<void()> on_cancel);
 
-  // Called once when the job reaches a final state (on the thread that finishes it).
+  // Called once when the job reaches a final state (on the thread that finishes it), or at once
+  // when it has already.
   void on_finished(std::function<void(const Job&)> callback);
+  // Called on every progress change and once when it finishes (stream subscribers).
+  void on_change(std::function<void(const Job&)> callback);
 
-  nlohmann::json to_json() const;
-  nlohmann::json result() const;
-
-  // Typed outputs for later jobs (an execution of this plan).
-  void set_arm_plan(std::shared_ptr<const planning::ArmPlanResult> plan);
-  std::shared_ptr<const planning::ArmPlanResult> arm_plan() const;
-  void set_base_plan(std::shared_ptr<const planning::BasePlanResult> plan);
-  std::shared_ptr<const planning::BasePlanResult> base_plan() const;
-
-  void set_trace_joints(std::vector<std::string> joints);
+  void set_trace_columns(std::vector<std::string> columns);
   void add_trace(double t, std::vector<double> desired, std::vector<double> actual);
-  nlohmann::json trace_json() const;
+  Trace trace() const;
 
  private:
-  void finish(JobState state, const std::string& error, nlohmann::json result);
+  void finish(JobState state, const std::string& error, JobResult result);
 
   const std::string id_;
-  const std::string kind_;
-  const std::string group_;
-  const nlohmann::json request_;
-  const std::chrono::system_clock::time_point created_;
+  const JobKind kind_;
+  const MotionGroup group_;
+  const std::shared_ptr<const nlohmann::json> request_;
+  const Clock::time_point created_;
 
   mutable std::mutex mutex_;
   JobState state_ = JobState::queued;
   std::string error_;
-  nlohmann::json result_;
-  nlohmann::json progress_;
-  std::chrono::system_clock::time_point started_;
-  std::chrono::system_clock::time_point ended_;
+  JobResult result_;
+  JobProgress progress_;
+  std::optional<Clock::time_point> started_;
+  std::optional<Clock::time_point> ended_;
   std::function<void()> on_cancel_;
   std::vector<std::function<void(const Job&)>> on_finished_;
-  std::shared_ptr<const planning::ArmPlanResult> arm_plan_;
-  std::shared_ptr<const planning::BasePlanResult> base_plan_;
+  std::vector<std::function<void(const Job&)>> on_change_;
   Trace trace_;
   std::atomic<bool> cancel_{false};
 };

@@ -36,9 +36,7 @@ void JobManager::stop() {
   for (auto& task : left) task.job->cancelled("server is stopping");
 }
 
-JobPtr JobManager::create(const std::string& kind, const std::string& group,
-                          nlohmann::json request) {
-  std::lock_guard lock(mutex_);
+JobPtr JobManager::register_job(JobKind kind, MotionGroup group, nlohmann::json request) {
   auto job = std::make_shared<Job>("job-" + std::to_string(next_id_++), kind, group,
                                    std::move(request));
   jobs_[job->id()] = job;
@@ -47,18 +45,42 @@ JobPtr JobManager::create(const std::string& kind, const std::string& group,
   return job;
 }
 
-bool JobManager::run(const JobPtr& job, std::function<void(Job&)> work) {
+JobPtr JobManager::add(JobKind kind, MotionGroup group, nlohmann::json request) {
+  JobPtr job;
+  std::vector<std::function<void(const JobPtr&)>> listeners;
   {
     std::lock_guard lock(mutex_);
-    if (stopping_ || queue_.size() >= queue_capacity_) {
-      jobs_.erase(job->id());
-      order_.erase(std::remove(order_.begin(), order_.end(), job->id()), order_.end());
-      return false;
+    job = register_job(kind, group, std::move(request));
+    listeners = on_new_job_;
+  }
+  for (auto& listener : listeners) listener(job);
+  return job;
+}
+
+Result<JobPtr> JobManager::submit(JobKind kind, MotionGroup group, nlohmann::json request,
+                                  std::function<void(Job&)> work) {
+  JobPtr job;
+  std::vector<std::function<void(const JobPtr&)>> listeners;
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_) return Error(ErrorCode::unavailable, "server is stopping");
+    if (queue_.size() >= queue_capacity_) {
+      return Error(ErrorCode::queue_full, "the planning queue is full (" +
+                                              std::to_string(queue_capacity_) +
+                                              " jobs); retry later");
     }
+    job = register_job(kind, group, std::move(request));
     queue_.push_back({job, std::move(work)});
+    listeners = on_new_job_;
   }
   cv_.notify_one();
-  return true;
+  for (auto& listener : listeners) listener(job);
+  return job;
+}
+
+void JobManager::on_new_job(std::function<void(const JobPtr&)> callback) {
+  std::lock_guard lock(mutex_);
+  on_new_job_.push_back(std::move(callback));
 }
 
 void JobManager::discard(const std::string& id) {

@@ -1,6 +1,6 @@
 #pragma once
-// Jobs by id, and a bounded pool of planning workers with a bounded queue. Executions are jobs
-// too, but they run in the simulation thread, not here.
+// Jobs by id, and a bounded pool of planning workers with a bounded queue. Executions and tasks are
+// jobs too, but their work runs elsewhere (the simulation thread, stage by stage).
 
 #include <condition_variable>
 #include <cstddef>
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "jobs/job.hpp"
+#include "porthos/common/result.hpp"
 
 namespace porthos::jobs {
 
@@ -24,19 +25,26 @@ class JobManager {
   JobManager(const JobManager&) = delete;
   JobManager& operator=(const JobManager&) = delete;
 
-  JobPtr create(const std::string& kind, const std::string& group, nlohmann::json request);
-  // Runs `work` on a worker; false when the queue is full (the job is then forgotten).
-  bool run(const JobPtr& job, std::function<void(Job&)> work);
+  // A job whose `work` runs on a planning worker. Error queue_full when the queue is full, and
+  // unavailable once stopping; either way nothing is registered.
+  Result<JobPtr> submit(JobKind kind, MotionGroup group, nlohmann::json request,
+                        std::function<void(Job&)> work);
+  // A job whose work runs elsewhere (an execution, a task).
+  JobPtr add(JobKind kind, MotionGroup group, nlohmann::json request);
   // Forgets a job that never became visible (refused before it ran).
   void discard(const std::string& id);
 
   JobPtr find(const std::string& id) const;
   std::vector<JobPtr> list() const;  // oldest first
 
+  // Called for every job registered from now on (stream subscribers).
+  void on_new_job(std::function<void(const JobPtr&)> callback);
+
   std::size_t workers() const { return threads_.size(); }
   std::size_t queue_capacity() const { return queue_capacity_; }
   std::size_t queued() const;
 
+  // Cancels every unfinished job, waits for the workers, answers the queue as canceled.
   void stop();
 
  private:
@@ -44,6 +52,7 @@ class JobManager {
     JobPtr job;
     std::function<void(Job&)> work;
   };
+  JobPtr register_job(JobKind kind, MotionGroup group, nlohmann::json request);  // mutex_ held
   void worker();
   void prune();
 
@@ -56,6 +65,7 @@ class JobManager {
   std::vector<std::string> order_;
   std::uint64_t next_id_ = 1;
   bool stopping_ = false;
+  std::vector<std::function<void(const JobPtr&)>> on_new_job_;
   std::vector<std::thread> threads_;
 };
 

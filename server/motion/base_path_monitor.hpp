@@ -14,6 +14,7 @@
 
 #include "porthos/planning/base_planner.hpp"
 
+
 namespace porthos::motion {
 
 struct BasePathMonitorSetup {

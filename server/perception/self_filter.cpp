@@ -32,7 +32,7 @@ std::array<double, 3> to_local(const RobotShape& s, const std::array<double, 3>&
 }  // namespace
 
 std::vector<RobotShape> robot_shapes(const mjModel& model, const mjData& data,
-                                     const sim::RobotLayout& robot) {
+                                     const model::RobotLayout& robot) {
   std::vector<RobotShape> shapes;
   for (int body : robot.bodies()) {
     for (int g = model.body_geomadr[body]; g < model.body_geomadr[body] + model.body_geomnum[body];

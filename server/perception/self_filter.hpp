@@ -10,7 +10,7 @@
 #include <mujoco/mujoco.h>
 
 #include "render/frame.hpp"
-#include "sim/robot_layout.hpp"
+#include "model/robot_layout.hpp"
 
 namespace porthos::perception {
 
@@ -23,7 +23,7 @@ struct RobotShape {
 
 // The robot's geoms posed as in `data` (after mj_kinematics).
 std::vector<RobotShape> robot_shapes(const mjModel& model, const mjData& data,
-                                     const sim::RobotLayout& robot);
+                                     const model::RobotLayout& robot);
 
 // True when world point p lies within `padding` of the shape.
 bool inside_padded(const RobotShape& shape, const std::array<double, 3>& p, double padding);

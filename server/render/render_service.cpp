@@ -6,7 +6,7 @@
 
 namespace porthos::render {
 
-RenderService::RenderService(sim::ScenePtr scene, std::size_t max_queue)
+RenderService::RenderService(model::ScenePtr scene, std::size_t max_queue)
     : max_queue_(max_queue) {
   thread_ = std::thread([this, scene = std::move(scene)]() mutable { run(std::move(scene)); });
 }
@@ -48,7 +48,7 @@ bool RenderService::wait_ready() {
   return ready_;
 }
 
-void RenderService::run(sim::ScenePtr scene) {
+void RenderService::run(model::ScenePtr scene) {
   std::unique_ptr<Renderer> renderer;
   try {
     renderer = std::make_unique<Renderer>(std::move(scene));

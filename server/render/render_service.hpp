@@ -20,7 +20,7 @@ class RenderService {
   using Job = std::function<void(Renderer&)>;
   using Failure = std::function<void(const std::string& message)>;
 
-  explicit RenderService(sim::ScenePtr scene, std::size_t max_queue = 64);
+  explicit RenderService(model::ScenePtr scene, std::size_t max_queue = 64);
   ~RenderService();
   RenderService(const RenderService&) = delete;
   RenderService& operator=(const RenderService&) = delete;
@@ -43,7 +43,7 @@ class RenderService {
     Job job;
     Failure failed;
   };
-  void run(sim::ScenePtr scene);
+  void run(model::ScenePtr scene);
 
   std::size_t max_queue_;
   std::mutex mutex_;

@@ -17,16 +17,16 @@ constexpr int kMaxGeoms = 4000;
 
 }  // namespace
 
-Renderer::Renderer(sim::ScenePtr scene) { build(std::move(scene)); }
+Renderer::Renderer(model::ScenePtr scene) { build(std::move(scene)); }
 
 Renderer::~Renderer() { release(); }
 
-void Renderer::build(sim::ScenePtr scene) {
+void Renderer::build(model::ScenePtr scene) {
   scene_ = std::move(scene);
   const mjModel* model = scene_->model.get();
   if (!gl_) gl_ = std::make_unique<OsMesaContext>();
   gl_->make_current();
-  data_ = sim::make_data(*model);
+  data_ = model::make_data(*model);
   mjv_defaultOption(&option_);
   mjv_defaultScene(&vscene_);
   mjv_makeScene(model, &vscene_, kMaxGeoms);
@@ -60,7 +60,7 @@ void Renderer::lose_context() {
   gl_.reset();
 }
 
-void Renderer::ensure_ready(const sim::ScenePtr& scene) {
+void Renderer::ensure_ready(const model::ScenePtr& scene) {
   if (ready_ && scene == scene_) return;
   if (ready_) release();
   if (!gl_) ++rebuilds_;

@@ -10,15 +10,15 @@
 
 #include "render/frame.hpp"
 #include "render/osmesa_context.hpp"
-#include "sim/mujoco_ptr.hpp"
-#include "sim/scene.hpp"
+#include "model/mujoco_ptr.hpp"
+#include "model/scene.hpp"
 #include "sim/snapshot.hpp"
 
 namespace porthos::render {
 
 class Renderer {
  public:
-  explicit Renderer(sim::ScenePtr scene);
+  explicit Renderer(model::ScenePtr scene);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -37,13 +37,13 @@ class Renderer {
   int context_rebuilds() const { return rebuilds_; }
 
  private:
-  void build(sim::ScenePtr scene);
+  void build(model::ScenePtr scene);
   void release();
-  void ensure_ready(const sim::ScenePtr& scene);
+  void ensure_ready(const model::ScenePtr& scene);
 
-  sim::ScenePtr scene_;
+  model::ScenePtr scene_;
   std::unique_ptr<OsMesaContext> gl_;
-  sim::DataPtr data_;
+  model::DataPtr data_;
   mjvScene vscene_{};
   mjrContext context_{};
   mjvOption option_{};

@@ -8,48 +8,75 @@ using http::Method;
 using http::Request;
 using http::Responder;
 
+namespace {
+
+sim::BaseVelocityCommand base_command(const api::BaseVelocityRequest& request) {
+  return {{request.v, request.omega}, request.duration};
+}
+
+sim::GripperCommand gripper_command(const api::GripperRequest& request,
+                                    const model::RobotLayout& robot) {
+  switch (request.kind) {
+    case api::GripperRequest::Kind::open: return {robot.max_gripper_opening()};
+    case api::GripperRequest::Kind::close: return {0.0};
+    case api::GripperRequest::Kind::opening: return {request.opening};
+  }
+  return {0.0};
+}
+
+struct BaseReply {
+  planning::Twist2D twist;
+  control::BaseCommandState state;
+};
+
+}  // namespace
+
 void add_command_routes(http::Router& router, Context& context) {
   router.add(Method::post, "/v1/base/velocity",
              [&context](const Request& request, Responder respond) {
-               auto command = api::parse_base_velocity(json_body(request));
+               const auto command = base_command(api::parse_base_velocity(json_body(request)));
                sim::check_command(*context.sim.scene(), command);
-               context.sim.submit(
+               context.sim.call(
                    [command](sim::Simulation& simulation) {
                      simulation.apply(command);
-                     const auto& state = simulation.base().state();
-                     return nlohmann::json{{"v", command.v},
-                                           {"omega", command.omega},
-                                           {"has_duration", state.has_duration},
-                                           {"expires_at", state.expires_at}};
+                     return BaseReply{command.twist, simulation.base().state()};
                    },
-                   respond_with(std::move(respond)));
+                   respond_with<BaseReply>(std::move(respond), [](const BaseReply& r) {
+                     return nlohmann::json{{"v", r.twist.v},
+                                           {"omega", r.twist.omega},
+                                           {"has_duration", r.state.has_duration},
+                                           {"expires_at", r.state.expires_at}};
+                   }));
              });
 
   router.add(Method::post, "/v1/arm/joints", [&context](const Request& request, Responder respond) {
-    auto command = api::parse_arm_joints(json_body(request));
+    const auto parsed = api::parse_arm_joints(json_body(request));
+    const sim::ArmTargetsCommand command{parsed.positions, parsed.velocity_scale};
     sim::check_command(*context.sim.scene(), command);
-    context.sim.submit(
+    context.sim.call(
         [command](sim::Simulation& simulation) {
           simulation.apply(command);
-          nlohmann::json targets = nlohmann::json::object();
-          for (const auto& [name, position] : command.positions) targets[name] = position;
-          return nlohmann::json{{"targets", targets}};
+          return Done{};
         },
-        respond_with(std::move(respond)));
+        respond_with<Done>(std::move(respond), [command](const Done&) {
+          return nlohmann::json{{"targets", command.positions}};
+        }));
   });
 
   router.add(Method::post, "/v1/gripper", [&context](const Request& request, Responder respond) {
-    auto command = api::parse_gripper(json_body(request));
-    sim::check_command(*context.sim.scene(), command);
-    context.sim.submit(
+    const auto scene = context.sim.scene();
+    const auto command = gripper_command(api::parse_gripper(json_body(request)), scene->robot);
+    sim::check_command(*scene, command);
+    context.sim.call(
         [command](sim::Simulation& simulation) {
           simulation.apply(command);
           const auto& robot = simulation.scene().robot;
-          const double opening = simulation.arm().goal(robot.claw_right_index()) -
-                                 simulation.arm().goal(robot.claw_left_index());
-          return nlohmann::json{{"target_opening", opening}};
+          return simulation.arm().goal(robot.claw_right_index()) -
+                 simulation.arm().goal(robot.claw_left_index());
         },
-        respond_with(std::move(respond)));
+        respond_with<double>(std::move(respond), [](double opening) {
+          return nlohmann::json{{"target_opening", opening}};
+        }));
   });
 }
 

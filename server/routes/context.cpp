@@ -1,22 +1,33 @@
 #include "routes/context.hpp"
 
-#include "motion/planning_scene_builder.hpp"
 #include "porthos/api/json_input.hpp"
+#include "routes/job_views.hpp"
 
 namespace porthos::routes {
 
-sim::ReplyFn respond_with(http::Responder respond, unsigned ok_status) {
-  return [respond = std::move(respond), ok_status](sim::CommandReply reply) {
-    if (reply.error) {
-      respond(http::Response::error(*reply.error));
-    } else {
-      respond(http::Response::json(reply.body, ok_status));
+motion::MotionService::Accepted respond_job(http::Responder respond, bool wait) {
+  return [respond = std::move(respond), wait](Result<jobs::JobPtr> accepted) {
+    if (!accepted.ok()) {
+      respond(http::Response::error(accepted.error()));
+      return;
     }
+    const auto& job = accepted.value();
+    if (wait) {
+      job->on_finished([respond](const jobs::Job& done) {
+        respond(http::Response::json(job_json(done.view())));
+      });
+      return;
+    }
+    auto response = http::Response::json(job_json(job->view()), 202);
+    response.headers.emplace_back("Location", "/v1/jobs/" + job->id());
+    respond(std::move(response));
   };
 }
 
-planning::PlanningScenePtr current_planning_scene(Context& context) {
-  return motion::build_planning_scene(*context.sim.latest(), context.octomap.latest()->tree);
+jobs::JobPtr find_job(const Context& context, const std::string& id) {
+  auto job = context.jobs.find(id);
+  if (!job) throw Error(ErrorCode::unknown_job, "no job '" + id + "'");
+  return job;
 }
 
 api::Json json_body(const http::Request& request) { return api::parse_object(request.body); }

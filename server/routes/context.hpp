@@ -1,16 +1,19 @@
 #pragma once
-// What the route handlers share: the simulation loop and the immutable scene it runs.
+// What the route handlers share: the services of the server, and the small helpers every route
+// family uses to answer (parse -> check -> submit -> respond).
 
 #include <chrono>
 #include <string>
 
 #include <boost/asio/thread_pool.hpp>
+#include <nlohmann/json.hpp>
 
 #include "http/message.hpp"
-#include "porthos/planning/planning_scene.hpp"
 #include "jobs/job_manager.hpp"
+#include "motion/motion_service.hpp"
 #include "perception/kinect_settings.hpp"
 #include "perception/octomap_service.hpp"
+#include "porthos/api/json_input.hpp"
 #include "render/render_service.hpp"
 #include "sim/sim_loop.hpp"
 #include "world/world_manager.hpp"
@@ -23,18 +26,31 @@ struct Context {
   perception::KinectSettings& kinect;
   perception::OctomapService& octomap;
   jobs::JobManager& jobs;
-  // Goals are validated here: off the I/O threads, but ahead of the planning queue, so a bad
-  // goal is refused at once even while every worker is busy.
+  motion::MotionService& motion;
+  // Off the I/O threads, one at a time: goal validation, world changes, IK, path monitors.
   boost::asio::thread_pool& validation;
   world::WorldManager& world;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 };
 
-// The planners' view of the world now: the latest simulation state and OctoMap.
-planning::PlanningScenePtr current_planning_scene(Context& context);
+// A simulation command's reply that answers `respond` with render(value), or the error.
+template <class T, class Render>
+sim::Reply<T> respond_with(http::Responder respond, Render render, unsigned ok_status = 200) {
+  return [respond = std::move(respond), render = std::move(render), ok_status](Result<T> result) {
+    if (!result.ok()) {
+      respond(http::Response::error(result.error()));
+    } else {
+      respond(http::Response::json(render(result.value()), ok_status));
+    }
+  };
+}
 
-// A ReplyFn that answers a command's outcome on `respond` (errors keep their status).
-sim::ReplyFn respond_with(http::Responder respond, unsigned ok_status = 200);
+// Answers a job that was accepted (202 with the job, or the finished job when `wait`), or the
+// error that refused it.
+motion::MotionService::Accepted respond_job(http::Responder respond, bool wait);
+
+// The job `id`, or Error unknown_job.
+jobs::JobPtr find_job(const Context& context, const std::string& id);
 
 // The request body as a JSON object (400 on malformed JSON or a non-object).
 api::Json json_body(const http::Request& request);

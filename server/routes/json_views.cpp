@@ -18,9 +18,77 @@ json twist_json(const planning::Twist2D& twist) {
 
 json rate_json(const std::optional<double>& rtf) { return rtf ? json(*rtf) : json("max"); }
 
+json isometry_json(const planning::Isometry& t) {
+  const Eigen::Quaterniond q(t.linear());
+  return {{"position", {t.translation().x(), t.translation().y(), t.translation().z()}},
+          {"orientation", {q.x(), q.y(), q.z(), q.w()}}};
+}
+
+json shape_json(const planning::Shape& s) {
+  json out = isometry_json(s.origin);
+  switch (s.type) {
+    case planning::Shape::Type::box:
+      out["type"] = "box";
+      out["size"] = {2 * s.size.x(), 2 * s.size.y(), 2 * s.size.z()};
+      break;
+    case planning::Shape::Type::cylinder:
+      out["type"] = "cylinder";
+      out["radius"] = s.size.x();
+      out["length"] = 2 * s.size.y();
+      break;
+    case planning::Shape::Type::capsule:
+      out["type"] = "capsule";
+      out["radius"] = s.size.x();
+      out["length"] = 2 * s.size.y();
+      break;
+    case planning::Shape::Type::sphere:
+      out["type"] = "sphere";
+      out["radius"] = s.size.x();
+      break;
+    case planning::Shape::Type::plane: out["type"] = "plane"; break;
+  }
+  return out;
+}
+
+planning::Isometry isometry(const std::array<double, 3>& p, const std::array<double, 4>& wxyz) {
+  planning::Isometry t = planning::Isometry::Identity();
+  t.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  t.linear() =
+      Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
+  return t;
+}
+
 }  // namespace
 
-json state_json(const sim::StateSnapshot& s, const sim::Scene& scene) {
+json control_json(const sim::StateSnapshot& s) {
+  return {{"arm_mode", std::string(to_string(s.arm_mode))},
+          {"slip_compensation", s.slip_compensation},
+          {"watchdog_timeout", s.watchdog_timeout},
+          {"odometry_heading", std::string(to_string(s.odometry_heading))}};
+}
+
+json world_json(const world::WorldDescription& world) {
+  json objects = json::array();
+  for (const auto& o : world.objects) {
+    json shapes = json::array();
+    for (const auto& s : o.object.shapes) shapes.push_back(shape_json(s));
+    objects.push_back({{"name", o.object.name},
+                       {"source", o.added ? "added" : "scene"},
+                       {"dynamic", o.dynamic},
+                       {"pose", isometry_json(o.object.pose)},
+                       {"shapes", shapes}});
+  }
+  json held = json::array();
+  for (const auto& a : world.attached) {
+    held.push_back({{"object", a.object},
+                    {"link", a.link},
+                    {"pose_in_link", isometry_json(isometry(a.position, a.quaternion))},
+                    {"touch_links", a.touch_links}});
+  }
+  return {{"scene", world.scene}, {"objects", objects}, {"attached", held}};
+}
+
+json state_json(const sim::StateSnapshot& s, const model::Scene& scene) {
   json joints = json::object();
   const auto& layout = scene.robot.joints();
   for (std::size_t i = 0; i < layout.size() && i < s.joints.size(); ++i) {
@@ -40,7 +108,7 @@ json state_json(const sim::StateSnapshot& s, const sim::Scene& scene) {
                   {"expires_at", cmd.expires_at},
                   {"last_stop", cmd.last_stop}};
   json odometry = pose2d_json(s.odometry);
-  odometry["heading_source"] = s.odometry_heading;
+  odometry["heading_source"] = std::string(to_string(s.odometry_heading));
   const double target_opening =
       layout.size() > scene.robot.claw_left_index()
           ? s.joints[scene.robot.claw_right_index()].target -
@@ -67,23 +135,19 @@ json state_json(const sim::StateSnapshot& s, const sim::Scene& scene) {
          {{"frame", "world"},
           {"position", s.end_effector_position},
           {"orientation", s.end_effector_orientation}}}}},
-      {"control",
-       {{"arm_mode", s.arm_mode},
-        {"slip_compensation", s.slip_compensation},
-        {"watchdog_timeout", s.watchdog_timeout},
-        {"odometry_heading", s.odometry_heading}}},
+      {"control", control_json(s)},
       {"instability_resets", s.instability_resets},
   };
 }
 
-json robot_json(const sim::Scene& scene) {
+json robot_json(const model::Scene& scene) {
   const mjModel& m = *scene.model;
   const auto& robot = scene.robot;
   json joints = json::array();
   for (const auto& j : robot.joints()) {
     joints.push_back({{"name", j.name},
                       {"type", j.prismatic ? "prismatic" : "revolute"},
-                      {"group", j.group == sim::JointGroup::arm ? "arm" : "gripper"},
+                      {"group", j.group == model::JointGroup::arm ? "arm" : "gripper"},
                       {"lower", j.lower},
                       {"upper", j.upper},
                       {"effort", j.effort},

@@ -43,8 +43,7 @@ nlohmann::json stats_json(const perception::OctomapSnapshot& s) {
 perception::OctomapService::Done respond_stats(Responder respond) {
   return [respond](std::optional<std::string> error, perception::OctomapSnapshotPtr snapshot) {
     if (error || !snapshot) {
-      respond(Response::error(api::unavailable(error.value_or("octomap unavailable"),
-                                               "octomap_failed")));
+      respond(Response::error(Error(ErrorCode::octomap_failed, error.value_or("octomap unavailable"))));
       return;
     }
     respond(Response::json(stats_json(*snapshot)));
@@ -59,7 +58,7 @@ void add_octomap_routes(http::Router& router, Context& context) {
     const std::string format = in.string("format").value_or("bt");
     in.finish();
     if (format != "bt" && format != "ot") {
-      throw api::unprocessable("format must be 'bt' (binary) or 'ot' (full)", "invalid_value");
+      throw Error(ErrorCode::invalid_value, "format must be 'bt' (binary) or 'ot' (full)");
     }
     const auto snapshot = context.octomap.latest();
     std::ostringstream out;
@@ -110,17 +109,15 @@ void add_octomap_routes(http::Router& router, Context& context) {
                config.self_filter_padding =
                    change.self_filter_padding.value_or(config.self_filter_padding);
                if (config.prob_hit <= 0.5 || config.prob_miss >= 0.5) {
-                 throw api::unprocessable("prob_hit must be > 0.5 and prob_miss < 0.5",
-                                          "out_of_range");
+                 throw Error(ErrorCode::out_of_range, "prob_hit must be > 0.5 and prob_miss < 0.5");
                }
                if (config.clamping_min >= config.clamping_max) {
-                 throw api::unprocessable("clamping_min must be below clamping_max",
-                                          "out_of_range");
+                 throw Error(ErrorCode::out_of_range, "clamping_min must be below clamping_max");
                }
                context.octomap.configure(config, [respond](std::optional<std::string> error,
                                                            perception::OctomapSnapshotPtr s) {
                  if (error || !s) {
-                   respond(Response::error(api::unavailable(error.value_or("unavailable"))));
+                   respond(Response::error(Error(ErrorCode::unavailable, error.value_or("unavailable"))));
                  } else {
                    respond(Response::json(config_json(s->config)));
                  }

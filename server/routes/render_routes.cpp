@@ -17,33 +17,31 @@ namespace {
 constexpr const char* kOverview = "overview";
 
 // Camera by name: "overview" (the free camera) or a camera of the model. 422 when unknown.
-render::CameraView camera_view(const sim::Scene& scene, const std::string& name) {
+render::CameraView camera_view(const model::Scene& scene, const std::string& name) {
   render::CameraView view;
   if (name == kOverview) return view;
   view.camera_id = mj_name2id(scene.model.get(), mjOBJ_CAMERA, name.c_str());
   if (view.camera_id < 0) {
-    throw api::unprocessable("unknown camera '" + name + "' (use 'overview' or a model camera)",
-                             "unknown_camera");
+    throw Error(ErrorCode::unknown_camera, "unknown camera '" + name + "' (use 'overview' or a model camera)");
   }
   return view;
 }
 
 void check_size(render::RenderService& service, std::int64_t width, std::int64_t height) {
-  if (!service.wait_ready()) throw api::unavailable("rendering is unavailable", "render_unavailable");
+  if (!service.wait_ready()) throw Error(ErrorCode::render_unavailable, "rendering is unavailable");
   if (width < 1 || height < 1 || width > service.max_width() || height > service.max_height()) {
-    throw api::unprocessable("width and height must be in [1, " +
+    throw Error(ErrorCode::out_of_range, "width and height must be in [1, " +
                                  std::to_string(service.max_width()) + "] x [1, " +
-                                 std::to_string(service.max_height()) + "]",
-                             "out_of_range");
+                                 std::to_string(service.max_height()) + "]");
   }
 }
 
 // Queues `job` on the render thread; answers 429 when the queue is full, 503 when it failed.
 void submit(Context& context, render::RenderService::Job job, const Responder& respond) {
   const bool queued = context.render.submit(std::move(job), [respond](const std::string& error) {
-    respond(Response::error(api::unavailable("rendering failed: " + error, "render_failed")));
+    respond(Response::error(Error(ErrorCode::render_failed, "rendering failed: " + error)));
   });
-  if (!queued) throw api::too_many_requests("render queue is full, retry later", "render_busy");
+  if (!queued) throw Error(ErrorCode::render_busy, "render queue is full, retry later");
 }
 
 void add_frame_headers(Response& response, const render::Frame& frame) {
@@ -111,8 +109,7 @@ void add_render_routes(http::Router& router, Context& context) {
     render::RenderRequest job;
     job.view = camera_view(*state->scene, query.camera);
     if (job.view.camera_id < 0) {
-      throw api::unprocessable("point clouds come from a model camera, not 'overview'",
-                               "unknown_camera");
+      throw Error(ErrorCode::unknown_camera, "point clouds come from a model camera, not 'overview'");
     }
     check_size(context.render, query.width, query.height);
     job.width = static_cast<int>(query.width);
@@ -155,7 +152,7 @@ void add_render_routes(http::Router& router, Context& context) {
                model.max_range = change.max_range.value_or(model.max_range);
                if (change.seed) model.seed = static_cast<std::uint64_t>(*change.seed);
                if (model.min_range >= model.max_range) {
-                 throw api::unprocessable("min_range must be below max_range", "out_of_range");
+                 throw Error(ErrorCode::out_of_range, "min_range must be below max_range");
                }
                context.kinect.set(model);
                respond(Response::json(kinect_json(model)));

@@ -1,9 +1,10 @@
 #include <boost/asio/post.hpp>
 
-#include "motion/planning_scene_builder.hpp"
 #include "porthos/api/query_input.hpp"
 #include "porthos/api/scene_requests.hpp"
+#include "routes/json_views.hpp"
 #include "routes/routes.hpp"
+#include "world/planning_scene_builder.hpp"
 #include "world/scene_text.hpp"
 
 namespace porthos::routes {
@@ -31,7 +32,7 @@ world::SceneObject scene_object(const api::ObjectRequest& r, const sim::StateSna
   pose.translation() = Eigen::Vector3d(r.position[0], r.position[1], r.position[2]);
   pose.linear() = Eigen::Quaterniond(r.orientation[3], r.orientation[0], r.orientation[1],
                                      r.orientation[2]).toRotationMatrix();
-  if (r.frame == "base") pose = motion::base_pose(*state.scene, state) * pose;
+  if (r.frame == Frame::base) pose = world::base_pose(*state.scene, state) * pose;
   const Eigen::Quaterniond q(pose.linear());
   object.position = {pose.translation().x(), pose.translation().y(), pose.translation().z()};
   object.quaternion = {q.w(), q.x(), q.y(), q.z()};
@@ -66,14 +67,14 @@ void change_world(Context& context, std::function<void()> change, Responder resp
                                          respond = std::move(respond), status] {
     try {
       change();
-    } catch (const api::ApiError& error) {
+    } catch (const Error& error) {
       respond(Response::error(error));
       return;
     } catch (const std::exception& error) {
-      respond(Response::error(api::internal_error(error.what())));
+      respond(Response::error(Error(ErrorCode::internal, error.what())));
       return;
     }
-    respond(Response::json(context.world.describe(), status));
+    respond(Response::json(world_json(context.world.describe()), status));
   });
 }
 
@@ -90,8 +91,8 @@ void add_scene_routes(http::Router& router, Context& context) {
                               "text/plain"));
       return;
     }
-    if (format != "json") throw api::unprocessable("format must be 'json' or 'scene'", "invalid_value");
-    respond(Response::json(context.world.describe()));
+    if (format != "json") throw Error(ErrorCode::invalid_value, "format must be 'json' or 'scene'");
+    respond(Response::json(world_json(context.world.describe())));
   });
 
   router.add(Method::post, "/v1/scene/objects", [&context](const Request& request, Responder respond) {

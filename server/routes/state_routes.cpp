@@ -1,6 +1,7 @@
 #include "porthos/api/requests.hpp"
 #include "routes/json_views.hpp"
 #include "routes/routes.hpp"
+#include "sim/command_checks.hpp"
 
 namespace porthos::routes {
 
@@ -9,20 +10,10 @@ using http::Request;
 using http::Responder;
 using http::Response;
 
-namespace {
-
-nlohmann::json control_json(const sim::StateSnapshot& s) {
-  return {{"arm_mode", s.arm_mode},
-          {"slip_compensation", s.slip_compensation},
-          {"watchdog_timeout", s.watchdog_timeout},
-          {"odometry_heading", s.odometry_heading}};
-}
-
-}  // namespace
-
 void add_state_routes(http::Router& router, Context& context) {
   router.add(Method::get, "/v1/state", [&context](const Request&, Responder respond) {
-    respond(Response::json(state_json(*context.sim.latest(), *context.sim.scene())));
+    const auto snapshot = context.sim.latest();
+    respond(Response::json(state_json(*snapshot, *snapshot->scene)));
   });
 
   router.add(Method::get, "/v1/control", [&context](const Request&, Responder respond) {
@@ -30,15 +21,18 @@ void add_state_routes(http::Router& router, Context& context) {
   });
 
   router.add(Method::put, "/v1/control", [&context](const Request& request, Responder respond) {
-    auto config = api::parse_control_config(json_body(request));
-    context.sim.submit(
-        [config](sim::Simulation& simulation) {
-          simulation.apply(config);
+    const auto config = api::parse_control_config(json_body(request));
+    const sim::ControlSettings settings{config.arm_mode, config.slip_compensation,
+                                        config.watchdog_timeout, config.odometry_heading};
+    sim::check_control(settings);
+    context.sim.call(
+        [settings](sim::Simulation& simulation) {
+          simulation.apply(settings);
           sim::StateSnapshot snapshot;
           simulation.fill_snapshot(snapshot);
-          return control_json(snapshot);
+          return snapshot;
         },
-        respond_with(std::move(respond)));
+        respond_with<sim::StateSnapshot>(std::move(respond), control_json));
   });
 }
 

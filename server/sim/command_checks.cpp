@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "porthos/api/error.hpp"
+#include "porthos/common/error.hpp"
 
 namespace porthos::sim {
 
@@ -15,69 +15,72 @@ std::string format(double value) {
   return out.str();
 }
 
+[[noreturn]] void out_of_range(const std::string& message) {
+  throw Error(ErrorCode::out_of_range, message);
+}
+
 }  // namespace
 
-void check_command(const Scene& scene, const api::BaseVelocityRequest& request) {
+void check_command(const model::Scene& scene, const BaseVelocityCommand& command) {
   const auto& limits = scene.robot.drive_limits();
-  if (std::abs(request.v) > limits.max_v) {
-    throw api::unprocessable("v = " + format(request.v) + " m/s exceeds the limit of +/-" +
-                                 format(limits.max_v) + " m/s",
-                             "out_of_range");
+  if (std::abs(command.twist.v) > limits.max_v) {
+    out_of_range("v = " + format(command.twist.v) + " m/s exceeds the limit of +/-" +
+                 format(limits.max_v) + " m/s");
   }
-  if (std::abs(request.omega) > limits.max_omega) {
-    throw api::unprocessable("omega = " + format(request.omega) +
-                                 " rad/s exceeds the limit of +/-" + format(limits.max_omega) +
-                                 " rad/s",
-                             "out_of_range");
+  if (std::abs(command.twist.omega) > limits.max_omega) {
+    out_of_range("omega = " + format(command.twist.omega) + " rad/s exceeds the limit of +/-" +
+                 format(limits.max_omega) + " rad/s");
   }
-  if (request.duration && *request.duration > kMaxBaseCommandDuration) {
-    throw api::unprocessable("duration must be <= " + format(kMaxBaseCommandDuration) + " s",
-                             "out_of_range");
+  if (command.duration && (*command.duration <= 0.0 || *command.duration > kMaxBaseCommandDuration)) {
+    out_of_range("duration must be in (0, " + format(kMaxBaseCommandDuration) + "] s");
   }
 }
 
-void check_command(const Scene& scene, const api::ArmJointsRequest& request) {
-  for (const auto& [name, position] : request.positions) {
-    const ControlledJoint* joint = scene.robot.find_joint(name);
-    if (joint == nullptr || joint->group != JointGroup::arm) {
-      throw api::unprocessable("unknown arm joint '" + name + "'", "unknown_joint");
+void check_command(const model::Scene& scene, const ArmTargetsCommand& command) {
+  for (const auto& [name, position] : command.positions) {
+    const model::ControlledJoint* joint = scene.robot.find_joint(name);
+    if (joint == nullptr || joint->group != model::JointGroup::arm) {
+      throw Error(ErrorCode::unknown_joint, "unknown arm joint '" + name + "'");
     }
     if (position < joint->lower || position > joint->upper) {
-      throw api::unprocessable("joint '" + name + "' target " + format(position) +
-                                   " is outside its limits [" + format(joint->lower) + ", " +
-                                   format(joint->upper) + "]",
-                               "out_of_range");
+      out_of_range("joint '" + name + "' target " + format(position) + " rad is outside its limits [" +
+                   format(joint->lower) + ", " + format(joint->upper) + "] rad");
     }
   }
+  if (command.velocity_scale && !(*command.velocity_scale > 0.0 && *command.velocity_scale <= 1.0)) {
+    out_of_range("velocity_scale must be in (0, 1]");
+  }
 }
 
-void check_command(const Scene& scene, const api::GripperRequest& request) {
-  if (request.kind != api::GripperRequest::Kind::opening) return;
+void check_command(const model::Scene& scene, const GripperCommand& command) {
   const double max_opening = scene.robot.max_gripper_opening();
-  if (request.opening < 0.0 || request.opening > max_opening + 1e-12) {
-    throw api::unprocessable("opening must be in [0, " + format(max_opening) + "] m",
-                             "out_of_range");
+  if (command.opening < 0.0 || command.opening > max_opening + 1e-12) {
+    out_of_range("opening must be in [0, " + format(max_opening) + "] m");
   }
 }
 
-void check_command(const Scene& scene, const api::ResetRequest& request) {
-  if (request.keyframe && find_keyframe(*scene.model, *request.keyframe) < 0) {
-    throw api::unprocessable("scene has no keyframe '" + *request.keyframe + "'",
-                             "unknown_keyframe");
+void check_control(const ControlSettings& settings) {
+  if (settings.watchdog_timeout &&
+      !(*settings.watchdog_timeout > 0.0 && *settings.watchdog_timeout <= kMaxWatchdogTimeout)) {
+    out_of_range("watchdog_timeout must be in (0, " + format(kMaxWatchdogTimeout) + "] s");
   }
 }
 
-void check_command(const Scene&, const api::RateRequest& request) {
-  if (request.rtf && (*request.rtf <= 0.0 || *request.rtf > kMaxRealTimeFactor)) {
-    throw api::unprocessable("rtf must be in (0, " + format(kMaxRealTimeFactor) + "] or \"max\"",
-                             "out_of_range");
+void check_keyframe(const model::Scene& scene, const std::optional<std::string>& keyframe) {
+  if (keyframe && model::find_keyframe(*scene.model, *keyframe) < 0) {
+    throw Error(ErrorCode::unknown_keyframe, "scene has no keyframe '" + *keyframe + "'");
   }
 }
 
-void check_command(const Scene&, const api::StepRequest& request) {
-  if (request.steps < 1 || request.steps > kMaxStepsPerRequest) {
-    throw api::unprocessable("steps must be in [1, " + std::to_string(kMaxStepsPerRequest) + "]",
-                             "out_of_range");
+void check_rate(const RateSetting& rate) {
+  if (rate.rtf && (*rate.rtf <= 0.0 || *rate.rtf > kMaxRealTimeFactor)) {
+    out_of_range("rtf must be in (0, " + format(kMaxRealTimeFactor) + "] or \"max\"");
+  }
+}
+
+void check_steps(std::int64_t steps) {
+  if (steps < 1 || steps > kMaxStepsPerRequest) {
+    out_of_range("steps must be in [1, " + std::to_string(kMaxStepsPerRequest) + "]");
   }
 }
 

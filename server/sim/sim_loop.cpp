@@ -5,6 +5,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "sim/command_checks.hpp"
+
 namespace porthos::sim {
 
 namespace {
@@ -22,13 +24,16 @@ struct Overloaded : Ts... {
 template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
 
-void reply_error(const ReplyFn& done, api::ApiError error) {
-  if (done) done(CommandReply{std::move(error), {}});
+template <class T>
+void answer(const Reply<T>& reply, Result<T> result) {
+  if (reply) reply(std::move(result));
 }
+
+Error stopping_error() { return Error(ErrorCode::unavailable, "server is stopping"); }
 
 }  // namespace
 
-SimLoop::SimLoop(ScenePtr scene, LoopOptions options)
+SimLoop::SimLoop(model::ScenePtr scene, LoopOptions options)
     : scene_(scene), simulation_(std::make_unique<Simulation>(std::move(scene))),
       paused_(options.start_paused),
       rtf_(options.rtf) {
@@ -43,6 +48,18 @@ void SimLoop::start() {
   thread_ = std::thread([this] { run(); });
 }
 
+void SimLoop::fail(Command& command, const Error& error) {
+  std::visit(Overloaded{
+                 [&](Apply& c) { if (c.fail) c.fail(error); },
+                 [&](Pause& c) { answer(c.reply, Result<RunState>(error)); },
+                 [&](Resume& c) { answer(c.reply, Result<RunState>(error)); },
+                 [&](Step& c) { answer(c.reply, Result<StepReport>(error)); },
+                 [&](SetRate& c) { answer(c.reply, Result<RateSetting>(error)); },
+                 [&](Replace& c) { answer(c.reply, Result<Done>(error)); },
+             },
+             command);
+}
+
 void SimLoop::stop() {
   {
     std::lock_guard lock(queue_mutex_);
@@ -55,9 +72,10 @@ void SimLoop::stop() {
     std::lock_guard lock(queue_mutex_);
     leftover.swap(queue_);
   }
-  for (auto& command : leftover) reply_error(command.done, api::unavailable("server is stopping"));
-  for (auto& [steps, done] : pending_steps_) reply_error(done, api::unavailable("server is stopping"));
+  for (auto& command : leftover) fail(command, stopping_error());
+  for (auto& step : pending_steps_) answer(step.reply, Result<StepReport>(stopping_error()));
   pending_steps_.clear();
+  pending_step_count_ = 0;
 }
 
 void SimLoop::post(Command command) {
@@ -69,24 +87,34 @@ void SimLoop::post(Command command) {
       return;
     }
   }
-  reply_error(command.done, api::unavailable("server is stopping"));
+  fail(command, stopping_error());
 }
 
-void SimLoop::submit(SimulationFn work, ReplyFn done) {
-  post({Apply{std::move(work)}, std::move(done)});
-}
-void SimLoop::pause(ReplyFn done) { post({Pause{}, std::move(done)}); }
-void SimLoop::resume(ReplyFn done) { post({Resume{}, std::move(done)}); }
-void SimLoop::step(std::int64_t steps, ReplyFn done) { post({Step{steps}, std::move(done)}); }
-void SimLoop::set_rate(std::optional<double> rtf, ReplyFn done) {
-  post({SetRate{rtf}, std::move(done)});
-}
-void SimLoop::replace_scene(ScenePtr scene, std::map<std::string, std::vector<double>> placed,
-                            ReplyFn done) {
-  post({Replace{std::move(scene), std::move(placed)}, std::move(done)});
+void SimLoop::tell(std::function<void(Simulation&)> work) {
+  call(
+      [work = std::move(work)](Simulation& simulation) {
+        work(simulation);
+        return Done{};
+      },
+      [](Result<Done> result) {
+        if (!result.ok()) spdlog::warn("simulation command failed: {}", result.error().what());
+      });
 }
 
-ScenePtr SimLoop::scene() const {
+void SimLoop::pause(Reply<RunState> reply) { post(Pause{std::move(reply)}); }
+void SimLoop::resume(Reply<RunState> reply) { post(Resume{std::move(reply)}); }
+void SimLoop::step(std::int64_t steps, Reply<StepReport> reply) {
+  post(Step{steps, std::move(reply)});
+}
+void SimLoop::set_rate(std::optional<double> rtf, Reply<RateSetting> reply) {
+  post(SetRate{rtf, std::move(reply)});
+}
+void SimLoop::replace_scene(model::ScenePtr scene,
+                            std::map<std::string, std::vector<double>> placed, Reply<Done> reply) {
+  post(Replace{std::move(scene), std::move(placed), std::move(reply)});
+}
+
+model::ScenePtr SimLoop::scene() const {
   std::lock_guard lock(scene_mutex_);
   return scene_;
 }
@@ -128,76 +156,80 @@ void SimLoop::publish() {
   snapshot_ = std::move(snapshot);
 }
 
-std::optional<std::pair<ReplyFn, CommandReply>> SimLoop::execute(Command& command) {
-  CommandReply reply;
-  std::visit(
+SimLoop::Deferred SimLoop::execute_replace(Replace& replace) {
+  if (simulation_->arm_executing()) {
+    return [reply = std::move(replace.reply)] {
+      answer(reply, Result<Done>(Error(
+                        ErrorCode::arm_busy,
+                        "the arm is executing a trajectory; the world changes when it is done")));
+    };
+  }
+  auto base_execution = simulation_->release_base_execution();
+  simulation_ = Simulation::continuing(replace.scene, *simulation_, replace.placed);
+  if (base_execution) simulation_->start_base_execution(std::move(base_execution));
+  {
+    std::lock_guard lock(scene_mutex_);
+    scene_ = replace.scene;
+  }
+  return [reply = std::move(replace.reply)] { answer(reply, Result<Done>(Done{})); };
+}
+
+SimLoop::Deferred SimLoop::execute(Command& command) {
+  return std::visit(
       Overloaded{
-          [&](Apply& apply) {
-            try {
-              reply.body = apply.work(*simulation_);
-            } catch (const api::ApiError& error) {
-              reply.error = error;
-            } catch (const std::exception& error) {
-              spdlog::error("command failed on the simulation thread: {}", error.what());
-              reply.error = api::internal_error(error.what());
-            }
-          },
-          [&](Pause&) {
+          [&](Apply& apply) -> Deferred { return apply.work(*simulation_); },
+          [&](Pause& pause) -> Deferred {
             paused_ = true;
-            reply.body = {{"paused", true}};
+            return [reply = std::move(pause.reply)] { answer(reply, Result<RunState>({true})); };
           },
-          [&](Resume&) {
+          [&](Resume& resume) -> Deferred {
             paused_ = false;
             reanchor();
-            reply.body = {{"paused", false}};
+            return [reply = std::move(resume.reply)] { answer(reply, Result<RunState>({false})); };
           },
-          [&](Step& step) {
+          [&](Step& step) -> Deferred {
             if (!paused_) {
-              reply.error = api::conflict("stepping needs a paused simulation (POST /v1/sim/pause)",
-                                          "not_paused");
-              return;
+              return [reply = std::move(step.reply)] {
+                answer(reply, Result<StepReport>(Error(
+                                  ErrorCode::not_paused,
+                                  "stepping needs a paused simulation (POST /v1/sim/pause)")));
+              };
             }
-            pending_steps_.emplace_back(step.steps, std::move(command.done));
-            command.done = nullptr;  // answered when the steps have run
+            if (pending_step_count_ + step.steps > kMaxPendingSteps) {
+              return [reply = std::move(step.reply)] {
+                answer(reply, Result<StepReport>(Error(
+                                  ErrorCode::queue_full,
+                                  "too many steps are waiting to run (at most " +
+                                      std::to_string(kMaxPendingSteps) + "); retry later")));
+              };
+            }
+            pending_step_count_ += step.steps;
+            pending_steps_.push_back(std::move(step));
+            return {};  // answered when the steps have run
           },
-          [&](SetRate& rate) {
+          [&](SetRate& rate) -> Deferred {
             rtf_ = rate.rtf;
             reanchor();
-            reply.body = {{"rtf", rtf_ ? nlohmann::json(*rtf_) : nlohmann::json("max")}};
+            return [reply = std::move(rate.reply), rtf = rtf_] {
+              answer(reply, Result<RateSetting>({rtf}));
+            };
           },
-          [&](Replace& replace) {
-            if (simulation_->arm_executing()) {
-              reply.error = api::conflict(
-                  "the arm is executing a trajectory; the world changes when it is done",
-                  "arm_busy");
-              return;
-            }
-            auto base_execution = simulation_->release_base_execution();
-            simulation_ = Simulation::continuing(replace.scene, *simulation_, replace.placed);
-            if (base_execution) simulation_->start_base_execution(std::move(base_execution));
-            std::lock_guard lock(scene_mutex_);
-            scene_ = replace.scene;
-          },
+          [&](Replace& replace) -> Deferred { return execute_replace(replace); },
       },
-      command.action);
-  if (!command.done) return std::nullopt;
-  return std::make_pair(std::move(command.done), std::move(reply));
+      command);
 }
 
 void SimLoop::run_pending_steps() {
-  auto& [left, done] = pending_steps_.front();
-  const std::int64_t chunk = std::min(left, kStepChunk);
+  auto& step = pending_steps_.front();
+  const std::int64_t chunk = std::min(step.steps, kStepChunk);
   for (std::int64_t i = 0; i < chunk; ++i) simulation_->step();
-  left -= chunk;
-  if (left == 0) {
-    ReplyFn reply = std::move(done);
-    pending_steps_.pop_front();
-    publish();
-    if (reply) {
-      reply(CommandReply{std::nullopt,
-                         {{"sim_time", simulation_->time()}, {"step", simulation_->step_count()}}});
-    }
-  }
+  step.steps -= chunk;
+  pending_step_count_ -= chunk;
+  if (step.steps > 0) return;
+  Reply<StepReport> reply = std::move(step.reply);
+  pending_steps_.pop_front();
+  publish();
+  answer(reply, Result<StepReport>({simulation_->time(), simulation_->step_count()}));
 }
 
 void SimLoop::run_paced() {
@@ -227,37 +259,41 @@ void SimLoop::run_paced() {
   if (stepped && Clock::now() - last_publish_ >= kPublishInterval) publish();
 }
 
+// Sleeps until a command arrives or, when running paced, the next step is due.
+void SimLoop::wait_for_work(std::unique_lock<std::mutex>& lock) {
+  if (!queue_.empty() || stopping_) return;
+  const auto wake = [&] { return !queue_.empty() || stopping_; };
+  if (paused_ && pending_steps_.empty()) {
+    queue_cv_.wait(lock, wake);
+  } else if (rtf_ && pending_steps_.empty()) {
+    const double dt = simulation_->timestep();
+    const double next = (simulation_->time() + dt - sim_anchor_) / *rtf_;
+    const auto due = wall_anchor_ + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(next));
+    queue_cv_.wait_until(lock, due, wake);
+  }
+}
+
 void SimLoop::run() {
   std::deque<Command> batch;
   while (true) {
     {
       std::unique_lock lock(queue_mutex_);
-      const bool idle = paused_ && pending_steps_.empty();
-      if (queue_.empty() && !stopping_) {
-        if (idle) {
-          queue_cv_.wait(lock, [&] { return !queue_.empty() || stopping_; });
-        } else if (rtf_ && pending_steps_.empty()) {
-          const double dt = simulation_->timestep();
-          const double next = (simulation_->time() + dt - sim_anchor_) / *rtf_;
-          const auto due = wall_anchor_ + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>(next));
-          queue_cv_.wait_until(lock, due, [&] { return !queue_.empty() || stopping_; });
-        }
-      }
+      wait_for_work(lock);
       if (stopping_) return;
       batch.swap(queue_);
     }
     if (!batch.empty()) {
       const double time_before = simulation_->time();
-      std::vector<std::pair<ReplyFn, CommandReply>> replies;
+      std::vector<Deferred> replies;
       for (auto& command : batch) {
-        if (auto reply = execute(command)) replies.push_back(std::move(*reply));
+        if (auto reply = execute(command)) replies.push_back(std::move(reply));
       }
       batch.clear();
       if (simulation_->time() != time_before) reanchor();  // a reset moved the clock
       // Publish first: a client that got its reply must see the state it produced.
       publish();
-      for (auto& [done, reply] : replies) done(std::move(reply));
+      for (auto& reply : replies) reply();
     }
     if (!pending_steps_.empty()) {
       run_pending_steps();

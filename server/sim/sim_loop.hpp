@@ -3,8 +3,10 @@
 // timestep paced to wall time (real time by default, a real-time factor, or as fast as possible),
 // applies queued commands between steps, and publishes a StateSnapshot for readers.
 //
-// Every public method is thread-safe. Commands run on the simulation thread, in order; their
-// replies arrive through a callback, called once on the simulation thread (keep it short).
+// Every public method is thread-safe. Commands run on the simulation thread, in order; each
+// answers once, through its reply, on the simulation thread (keep replies short), after the
+// snapshot that shows the command's effect is published. Once stopping, commands are answered
+// with Error unavailable.
 
 #include <chrono>
 #include <condition_variable>
@@ -16,23 +18,19 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <type_traits>
 #include <variant>
 
-#include <nlohmann/json.hpp>
-
-#include "porthos/api/error.hpp"
+#include "porthos/common/error.hpp"
+#include "porthos/common/result.hpp"
+#include "sim/commands.hpp"
 #include "sim/simulation.hpp"
 #include "sim/snapshot.hpp"
 
 namespace porthos::sim {
 
-struct CommandReply {
-  std::optional<api::ApiError> error;
-  nlohmann::json body = nlohmann::json::object();
-};
-using ReplyFn = std::function<void(CommandReply)>;
-// Work done on the simulation thread between two steps; may throw api::ApiError.
-using SimulationFn = std::function<nlohmann::json(Simulation&)>;
+template <class T>
+using Reply = std::function<void(Result<T>)>;
 
 struct LoopOptions {
   std::optional<double> rtf = 1.0;  // empty: as fast as possible
@@ -41,59 +39,78 @@ struct LoopOptions {
 
 class SimLoop {
  public:
-  SimLoop(ScenePtr scene, LoopOptions options);
+  SimLoop(model::ScenePtr scene, LoopOptions options);
   ~SimLoop();
   SimLoop(const SimLoop&) = delete;
   SimLoop& operator=(const SimLoop&) = delete;
 
   void start();
-  // Stops the thread; commands still queued are answered with 503.
+  // Stops the thread; commands still queued are answered with Error unavailable.
   void stop();
 
-  void submit(SimulationFn work, ReplyFn done);
-  void pause(ReplyFn done);
-  void resume(ReplyFn done);
-  // Only while paused (409 otherwise); answers after the steps have run.
-  void step(std::int64_t steps, ReplyFn done);
-  void set_rate(std::optional<double> rtf, ReplyFn done);
+  // Runs `work` on the simulation thread between two steps; `reply` (may be empty) gets its value,
+  // or the porthos::Error it threw.
+  template <class Work, class T = std::invoke_result_t<Work&, Simulation&>>
+  void call(Work work, std::type_identity_t<Reply<T>> reply);
+  // Runs `work` on the simulation thread; nobody waits for it (errors are logged).
+  void tell(std::function<void(Simulation&)> work);
+
+  void pause(Reply<RunState> reply);
+  void resume(Reply<RunState> reply);
+  // Only while paused (Error not_paused otherwise); answers after the steps have run. At most
+  // kMaxPendingSteps steps wait (Error queue_full beyond).
+  void step(std::int64_t steps, Reply<StepReport> reply);
+  void set_rate(std::optional<double> rtf, Reply<RateSetting> reply);
   // Continues the simulation on a rebuilt model of the world (objects added, attached, ...):
   // same-named joints keep their state; `placed` sets joints that are new (joint -> qpos).
-  // 409 while the arm executes a trajectory.
-  void replace_scene(ScenePtr scene, std::map<std::string, std::vector<double>> placed,
-                     ReplyFn done);
+  // Error arm_busy while the arm executes a trajectory.
+  void replace_scene(model::ScenePtr scene, std::map<std::string, std::vector<double>> placed,
+                     Reply<Done> reply);
 
   SnapshotPtr latest() const;
-  ScenePtr scene() const;
+  model::ScenePtr scene() const;
 
  private:
-  struct Apply { SimulationFn work; };
-  struct Pause {};
-  struct Resume {};
-  struct Step { std::int64_t steps; };
-  struct SetRate { std::optional<double> rtf; };
+  // Work for the simulation thread; returns what to run once the resulting state is published.
+  using Deferred = std::function<void()>;
+  struct Apply {
+    std::function<Deferred(Simulation&)> work;
+    std::function<void(const Error&)> fail;  // answers it when it never runs
+  };
+  struct Pause { Reply<RunState> reply; };
+  struct Resume { Reply<RunState> reply; };
+  struct Step {
+    std::int64_t steps;
+    Reply<StepReport> reply;
+  };
+  struct SetRate {
+    std::optional<double> rtf;
+    Reply<RateSetting> reply;
+  };
   struct Replace {
-    ScenePtr scene;
+    model::ScenePtr scene;
     std::map<std::string, std::vector<double>> placed;
+    Reply<Done> reply;
   };
-  struct Command {
-    std::variant<Apply, Pause, Resume, Step, SetRate, Replace> action;
-    ReplyFn done;
-  };
+  using Command = std::variant<Apply, Pause, Resume, Step, SetRate, Replace>;
   using Clock = std::chrono::steady_clock;
 
+  static void fail(Command& command, const Error& error);
   void post(Command command);
   void run();
-  // Runs one command; returns its reply, to be sent once the resulting state is published.
-  std::optional<std::pair<ReplyFn, CommandReply>> execute(Command& command);
+  // Runs one command; returns what to answer once the resulting state is published.
+  Deferred execute(Command& command);
+  Deferred execute_replace(Replace& replace);
   void run_pending_steps();
   void run_paced();
+  void wait_for_work(std::unique_lock<std::mutex>& lock);
   void reanchor();
   void publish();
   double measured_rtf(Clock::time_point now);
 
   mutable std::mutex scene_mutex_;
-  ScenePtr scene_;
-  std::unique_ptr<Simulation> simulation_;  // touched only by the simulation thread once started
+  model::ScenePtr scene_;
+  std::unique_ptr<Simulation> simulation_;  // owned by the simulation thread once started
 
   mutable std::mutex queue_mutex_;
   std::condition_variable queue_cv_;
@@ -105,7 +122,8 @@ class SimLoop {
   std::optional<double> rtf_;
   Clock::time_point wall_anchor_;
   double sim_anchor_ = 0.0;
-  std::deque<std::pair<std::int64_t, ReplyFn>> pending_steps_;  // steps left, reply when done
+  std::deque<Step> pending_steps_;  // steps left, reply when done
+  std::int64_t pending_step_count_ = 0;
   std::deque<std::pair<Clock::time_point, double>> rtf_samples_;
   Clock::time_point last_publish_;
 
@@ -114,5 +132,29 @@ class SimLoop {
 
   std::thread thread_;
 };
+
+template <class Work, class T>
+void SimLoop::call(Work work, std::type_identity_t<Reply<T>> reply) {
+  auto shared_reply = std::make_shared<Reply<T>>(std::move(reply));
+  Apply apply;
+  apply.work = [work = std::move(work), shared_reply](Simulation& simulation) mutable -> Deferred {
+    std::optional<Result<T>> result;
+    try {
+      result.emplace(work(simulation));
+    } catch (const Error& error) {
+      result.emplace(error);
+    } catch (const std::exception& error) {
+      result.emplace(Error(ErrorCode::internal, error.what()));
+    }
+    if (!*shared_reply) return {};
+    return [shared_reply, result = std::move(*result)]() mutable {
+      (*shared_reply)(std::move(result));
+    };
+  };
+  apply.fail = [shared_reply](const Error& error) {
+    if (*shared_reply) (*shared_reply)(error);
+  };
+  post(std::move(apply));
+}
 
 }  // namespace porthos::sim

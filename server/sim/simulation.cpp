@@ -4,13 +4,13 @@
 
 #include <spdlog/spdlog.h>
 
-#include "porthos/api/error.hpp"
+#include "porthos/common/error.hpp"
 
 namespace porthos::sim {
 
-Simulation::Simulation(ScenePtr scene)
+Simulation::Simulation(model::ScenePtr scene)
     : scene_(std::move(scene)),
-      data_(make_data(*scene_->model)),
+      data_(model::make_data(*scene_->model)),
       arm_(scene_->robot),
       base_(scene_->robot),
       odometry_(scene_->robot) {
@@ -18,7 +18,7 @@ Simulation::Simulation(ScenePtr scene)
 }
 
 std::unique_ptr<Simulation> Simulation::continuing(
-    ScenePtr scene, const Simulation& previous,
+    model::ScenePtr scene, const Simulation& previous,
     const std::map<std::string, std::vector<double>>& placed) {
   auto next = std::make_unique<Simulation>(std::move(scene));
   const mjModel& from = *previous.scene_->model;
@@ -74,7 +74,7 @@ void Simulation::reset(const std::optional<std::string>& keyframe) {
     arm_execution_.reset();
   }
   const mjModel& model = *scene_->model;
-  const int key = find_keyframe(model, keyframe.value_or("home"));
+  const int key = model::find_keyframe(model, keyframe.value_or("home"));
   if (key >= 0) {
     mj_resetDataKeyframe(&model, data_.get(), key);
   } else {
@@ -136,82 +136,69 @@ void Simulation::step() {
   }
 }
 
-void Simulation::start_arm_execution(std::unique_ptr<motion::ArmExecution> execution) {
+void Simulation::start_arm_execution(std::unique_ptr<execution::ArmExecution> execution) {
   if (arm_execution_) {
-    throw api::conflict("the arm is already executing a trajectory; cancel it first", "arm_busy");
+    throw Error(ErrorCode::arm_busy, "the arm is already executing a trajectory; cancel it first");
   }
   arm_execution_ = std::move(execution);
 }
 
-bool Simulation::cancel_arm_execution() {
-  if (!arm_execution_) return false;
+bool Simulation::cancel_arm_execution(std::optional<execution::ExecutionId> which) {
+  if (!arm_execution_ || (which && arm_execution_->id() != *which)) return false;
   arm_execution_->cancel();
   return true;
 }
 
-void Simulation::start_base_execution(std::unique_ptr<motion::BaseExecution> execution) {
+void Simulation::start_base_execution(std::unique_ptr<execution::BaseExecution> execution) {
   if (base_execution_) {
-    throw api::conflict("the base is already executing a plan; cancel it first", "base_busy");
+    throw Error(ErrorCode::base_busy, "the base is already executing a plan; cancel it first");
   }
   base_execution_ = std::move(execution);
 }
 
-bool Simulation::cancel_base_execution(const void* which) {
-  if (!base_execution_ || (which && base_execution_->path_index().get() != which)) return false;
+bool Simulation::cancel_base_execution(std::optional<execution::ExecutionId> which) {
+  if (!base_execution_ || (which && base_execution_->id() != *which)) return false;
   base_execution_->cancel();
   return true;
 }
 
-bool Simulation::abort_base_execution(const std::string& reason, const void* which) {
-  if (!base_execution_ || (which && base_execution_->path_index().get() != which)) return false;
+bool Simulation::abort_base_execution(const std::string& reason,
+                                      std::optional<execution::ExecutionId> which) {
+  if (!base_execution_ || (which && base_execution_->id() != *which)) return false;
   base_execution_->abort(reason);
   return true;
 }
 
-void Simulation::apply(const api::BaseVelocityRequest& request) {
+void Simulation::apply(const BaseVelocityCommand& command) {
   if (base_execution_) {
-    throw api::conflict("the base is executing a plan; cancel it before driving it by hand",
-                        "base_busy");
+    throw Error(ErrorCode::base_busy, "the base is executing a plan; cancel it before driving it by hand");
   }
-  base_.command({request.v, request.omega}, request.duration, data_->time);
+  base_.command(command.twist, command.duration, data_->time);
 }
 
-void Simulation::apply(const api::ArmJointsRequest& request) {
+void Simulation::apply(const ArmTargetsCommand& command) {
   if (arm_execution_) {
-    throw api::conflict("the arm is executing a trajectory; cancel it before new targets",
-                        "arm_busy");
+    throw Error(ErrorCode::arm_busy, "the arm is executing a trajectory; cancel it before new targets");
   }
-  const double scale = request.velocity_scale.value_or(1.0);
-  for (const auto& [name, position] : request.positions) {
+  const double scale = command.velocity_scale.value_or(1.0);
+  for (const auto& [name, position] : command.positions) {
     if (const auto index = scene_->robot.joint_index(name)) arm_.set_goal(*index, position, scale);
   }
 }
 
-void Simulation::apply(const api::GripperRequest& request) {
+void Simulation::apply(const GripperCommand& command) {
   const auto& robot = scene_->robot;
-  double opening = 0.0;
-  switch (request.kind) {
-    case api::GripperRequest::Kind::open: opening = robot.max_gripper_opening(); break;
-    case api::GripperRequest::Kind::close: opening = 0.0; break;
-    case api::GripperRequest::Kind::opening: opening = request.opening; break;
-  }
+  const double opening = command.opening;
   // The two fingers move symmetrically: claw_right opens positive, claw_left negative.
   arm_.set_goal(robot.claw_right_index(), opening / 2.0);
   arm_.set_goal(robot.claw_left_index(), -opening / 2.0);
 }
 
-void Simulation::apply(const api::ControlConfigRequest& request) {
-  if (request.arm_mode) {
-    arm_.set_mode(*request.arm_mode == "thesis" ? control::ArmMode::thesis
-                                                : control::ArmMode::feedforward);
-  }
-  if (request.slip_compensation) base_.set_slip_compensation(*request.slip_compensation);
-  if (request.watchdog_timeout) base_.set_watchdog_timeout(*request.watchdog_timeout);
-  if (request.odometry_heading) {
-    odometry_.set_heading_source(*request.odometry_heading == "wheels"
-                                     ? control::HeadingSource::wheels
-                                     : control::HeadingSource::gyro);
-  }
+void Simulation::apply(const ControlSettings& settings) {
+  if (settings.arm_mode) arm_.set_mode(*settings.arm_mode);
+  if (settings.slip_compensation) base_.set_slip_compensation(*settings.slip_compensation);
+  if (settings.watchdog_timeout) base_.set_watchdog_timeout(*settings.watchdog_timeout);
+  if (settings.odometry_heading) odometry_.set_heading_source(*settings.odometry_heading);
 }
 
 void Simulation::fill_snapshot(StateSnapshot& snapshot) {
@@ -247,8 +234,8 @@ void Simulation::fill_snapshot(StateSnapshot& snapshot) {
   snapshot.gripper_opening = data.qpos[robot.joints()[robot.claw_right_index()].qpos_adr] -
                              data.qpos[robot.joints()[robot.claw_left_index()].qpos_adr];
 
-  snapshot.arm_mode = std::string(control::to_string(arm_.mode()));
-  snapshot.odometry_heading = std::string(control::to_string(odometry_.heading_source()));
+  snapshot.arm_mode = arm_.mode();
+  snapshot.odometry_heading = odometry_.heading_source();
   snapshot.slip_compensation = base_.slip_compensation();
   snapshot.watchdog_timeout = base_.watchdog_timeout();
   snapshot.instability_resets = instability_resets_;

@@ -16,27 +16,27 @@
 #include "control/arm_controller.hpp"
 #include "control/base_controller.hpp"
 #include "control/odometry.hpp"
-#include "motion/arm_execution.hpp"
-#include "motion/base_execution.hpp"
-#include "porthos/api/requests.hpp"
-#include "sim/mujoco_ptr.hpp"
-#include "sim/scene.hpp"
+#include "execution/arm_execution.hpp"
+#include "execution/base_execution.hpp"
+#include "model/mujoco_ptr.hpp"
+#include "model/scene.hpp"
+#include "sim/commands.hpp"
 #include "sim/snapshot.hpp"
 
 namespace porthos::sim {
 
 class Simulation {
  public:
-  explicit Simulation(ScenePtr scene);
+  explicit Simulation(model::ScenePtr scene);
   // A simulation of `scene` (a rebuilt model of the same world) continuing `previous`: joints
   // with the same name keep their positions and velocities, `placed` gives new ones theirs;
   // time, step count, odometry and the arm's goals carry over.
   static std::unique_ptr<Simulation> continuing(
-      ScenePtr scene, const Simulation& previous,
+      model::ScenePtr scene, const Simulation& previous,
       const std::map<std::string, std::vector<double>>& placed);
 
-  const Scene& scene() const { return *scene_; }
-  const ScenePtr& scene_ptr() const { return scene_; }
+  const model::Scene& scene() const { return *scene_; }
+  const model::ScenePtr& scene_ptr() const { return scene_; }
   const mjData& data() const { return *data_; }
   std::uint64_t step_count() const { return steps_; }
   double time() const { return data_->time; }
@@ -52,26 +52,28 @@ class Simulation {
   void teleport(const std::optional<planning::Pose2D>& base,
                 const std::map<std::string, double>& joints);
 
-  // Commands, already checked against the limits (sim/command_checks.hpp).
-  void apply(const api::BaseVelocityRequest& request);
-  void apply(const api::ArmJointsRequest& request);
-  void apply(const api::GripperRequest& request);
-  void apply(const api::ControlConfigRequest& request);
+  // Commands, already checked against the limits (sim/command_checks.hpp). Driving the base or
+  // the arm while a plan executes on it throws Error base_busy / arm_busy.
+  void apply(const BaseVelocityCommand& command);
+  void apply(const ArmTargetsCommand& command);
+  void apply(const GripperCommand& command);
+  void apply(const ControlSettings& settings);
 
-  // Trajectory execution on the arm (one at a time; 409 when one is running).
-  void start_arm_execution(std::unique_ptr<motion::ArmExecution> execution);
-  bool cancel_arm_execution();
+  // Trajectory execution on the arm (one at a time; Error arm_busy when one is running).
+  void start_arm_execution(std::unique_ptr<execution::ArmExecution> execution);
+  // Cancel and abort reach only the execution `which` names, so a late request cannot stop the
+  // next one; nullopt: whichever runs. False when it is not running.
+  bool cancel_arm_execution(std::optional<execution::ExecutionId> which = std::nullopt);
   bool arm_executing() const { return arm_execution_ != nullptr; }
 
-  // Base plan execution (one at a time; 409 when one is running). A base execution survives a
-  // rebuilt world: the SimLoop moves it into the continuing Simulation.
-  void start_base_execution(std::unique_ptr<motion::BaseExecution> execution);
-  // Only the execution `which` names (its path_index()), so a late request cannot stop the
-  // next one; null: whichever runs.
-  bool cancel_base_execution(const void* which = nullptr);
-  bool abort_base_execution(const std::string& reason, const void* which = nullptr);
+  // Base plan execution (one at a time; Error base_busy when one is running). A base execution
+  // survives a rebuilt world: the SimLoop moves it into the continuing Simulation.
+  void start_base_execution(std::unique_ptr<execution::BaseExecution> execution);
+  bool cancel_base_execution(std::optional<execution::ExecutionId> which = std::nullopt);
+  bool abort_base_execution(const std::string& reason,
+                            std::optional<execution::ExecutionId> which = std::nullopt);
   bool base_executing() const { return base_execution_ != nullptr; }
-  std::unique_ptr<motion::BaseExecution> release_base_execution() {
+  std::unique_ptr<execution::BaseExecution> release_base_execution() {
     return std::move(base_execution_);
   }
 
@@ -85,13 +87,13 @@ class Simulation {
  private:
   void restart_controllers();
 
-  ScenePtr scene_;
-  DataPtr data_;  // owned by this Simulation's thread
+  model::ScenePtr scene_;
+  model::DataPtr data_;  // owned by this Simulation's thread
   control::ArmController arm_;
   control::BaseController base_;
   control::WheelOdometry odometry_;
-  std::unique_ptr<motion::ArmExecution> arm_execution_;
-  std::unique_ptr<motion::BaseExecution> base_execution_;
+  std::unique_ptr<execution::ArmExecution> arm_execution_;
+  std::unique_ptr<execution::BaseExecution> base_execution_;
   std::uint64_t steps_ = 0;
   int instability_resets_ = 0;
   int seen_bad_qacc_ = 0;

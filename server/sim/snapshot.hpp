@@ -10,8 +10,9 @@
 #include <vector>
 
 #include "control/base_controller.hpp"
+#include "model/scene.hpp"
+#include "porthos/common/names.hpp"
 #include "porthos/planning/diff_drive.hpp"
-#include "sim/scene.hpp"
 
 namespace porthos::sim {
 
@@ -31,7 +32,7 @@ struct BodyPose {
 };
 
 struct StateSnapshot {
-  ScenePtr scene;  // the model this state belongs to
+  model::ScenePtr scene;  // the model this state belongs to
   std::uint64_t step = 0;
   double sim_time = 0.0;
   double real_time_factor = 0.0;        // measured over the last second of wall time
@@ -51,8 +52,8 @@ struct StateSnapshot {
   std::array<double, 4> end_effector_orientation{0, 0, 0, 1};  // x y z w
   double gripper_opening = 0.0;
 
-  std::string arm_mode;
-  std::string odometry_heading;
+  ArmMode arm_mode = ArmMode::feedforward;
+  HeadingSource odometry_heading = HeadingSource::gyro;
   bool slip_compensation = true;
   double watchdog_timeout = 0.5;
   int instability_resets = 0;           // MuJoCo's automatic resets after a divergence

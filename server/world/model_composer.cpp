@@ -164,9 +164,9 @@ mjModel* compile(const XMLDocument& doc, const std::filesystem::path& dir) {
 
 }  // namespace
 
-sim::ScenePtr compose_scene(const std::filesystem::path& scene_file,
+model::ScenePtr compose_scene(const std::filesystem::path& scene_file,
                             const std::filesystem::path& mjcf_dir, const Composition& composition,
-                            const sim::Scene* same_robot) {
+                            const model::Scene* same_robot) {
   (void)mjcf_dir;
   XMLDocument doc;
   if (doc.LoadFile(scene_file.c_str()) != tinyxml2::XML_SUCCESS) {
@@ -229,7 +229,7 @@ sim::ScenePtr compose_scene(const std::filesystem::path& scene_file,
   }
 
   // Compile once to learn the joints, then again with the keyframes rebuilt by joint name.
-  auto first = sim::adopt_model(compile(doc, dir));
+  auto first = model::adopt_model(compile(doc, dir));
   if (same_robot == nullptr) keyframes.clear();
   if (!keyframes.empty()) {
     XMLElement* keyframe = doc.NewElement("keyframe");
@@ -257,15 +257,15 @@ sim::ScenePtr compose_scene(const std::filesystem::path& scene_file,
       keyframe->InsertEndChild(key);
     }
   }
-  auto scene = std::make_shared<sim::Scene>();
-  scene->model = keyframes.empty() ? first : sim::adopt_model(compile(doc, dir));
+  auto scene = std::make_shared<model::Scene>();
+  scene->model = keyframes.empty() ? first : model::adopt_model(compile(doc, dir));
   scene->name = scene_file.stem().string();
   scene->path = scene_file;
-  scene->robot = sim::RobotLayout::from_model(*scene->model);
+  scene->robot = model::RobotLayout::from_model(*scene->model);
   for (const auto& attachment : composition.attachments) {
     scene->attached.push_back({attachment.object, attachment.link, attachment.touch_links});
   }
-  sim::attach_planning_model(*scene, same_robot);
+  model::attach_planning_model(*scene, same_robot);
   return scene;
 }
 

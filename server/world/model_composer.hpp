@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scene.hpp"
+#include "model/scene.hpp"
 #include "world/scene_object.hpp"
 
 namespace porthos::world {
@@ -26,8 +26,8 @@ struct Composition {
 };
 
 // Throws std::runtime_error with MuJoCo's or the parser's message.
-sim::ScenePtr compose_scene(const std::filesystem::path& scene_file,
+model::ScenePtr compose_scene(const std::filesystem::path& scene_file,
                             const std::filesystem::path& mjcf_dir, const Composition& composition,
-                            const sim::Scene* same_robot);
+                            const model::Scene* same_robot);
 
 }  // namespace porthos::world

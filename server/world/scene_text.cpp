@@ -56,7 +56,7 @@ class Lines {
     bool ok = true;
     try {
       numbers(count, "numbers");
-    } catch (const api::ApiError&) {
+    } catch (const Error&) {
       ok = false;
     }
     index_ = saved;
@@ -64,7 +64,7 @@ class Lines {
   }
 
   [[noreturn]] void fail(const std::string& message) const {
-    throw api::bad_request(".scene line " + std::to_string(index_) + ": " + message, "malformed_scene");
+    throw Error(ErrorCode::malformed_scene, ".scene line " + std::to_string(index_) + ": " + message);
   }
 
  private:
@@ -92,7 +92,7 @@ SceneText parse_scene_text(const std::string& text) {
     object.name = header.substr(2);
     try {
       api::check_object_name(object.name);
-    } catch (const api::ApiError& error) {
+    } catch (const Error& error) {
       lines.fail(error.what());
     }
     if (lines.next_has_numbers(3)) {  // newer format: the object's own pose

@@ -27,7 +27,7 @@ struct SceneText {
   std::vector<SceneObject> objects;
 };
 
-// Throws api::ApiError 400 "malformed_scene" naming the line.
+// Throws Error 400 "malformed_scene" naming the line.
 SceneText parse_scene_text(const std::string& text);
 
 std::string write_scene_text(const std::string& name, const std::vector<SceneObject>& objects);

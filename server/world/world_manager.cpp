@@ -1,10 +1,11 @@
 #include "world/world_manager.hpp"
 
+#include <algorithm>
 #include <future>
 
 #include <Eigen/Geometry>
 
-#include "motion/planning_scene_builder.hpp"
+#include "world/planning_scene_builder.hpp"
 #include "porthos/planning/collision_checker.hpp"
 #include "porthos/planning/kinematics.hpp"
 
@@ -38,8 +39,8 @@ std::optional<Isometry> body_pose(const sim::StateSnapshot& state, int body) {
 // The world pose of a robot link in the snapshot.
 Isometry link_pose(const sim::StateSnapshot& state, int link) {
   const auto& scene = *state.scene;
-  return motion::base_pose(scene, state) *
-         planning::link_pose(*scene.planning_robot, motion::joint_vector(scene, state), link);
+  return world::base_pose(scene, state) *
+         planning::link_pose(*scene.planning_robot, world::joint_vector(scene, state), link);
 }
 
 std::string free_joint_of(const mjModel& m, int body) {
@@ -50,36 +51,6 @@ std::string free_joint_of(const mjModel& m, int body) {
     }
   }
   return "";
-}
-
-nlohmann::json shape_json(const planning::Shape& s) {
-  const Eigen::Quaterniond q(s.origin.linear());
-  nlohmann::json out = {{"position", {s.origin.translation().x(), s.origin.translation().y(), s.origin.translation().z()}},
-                        {"orientation", {q.x(), q.y(), q.z(), q.w()}}};
-  switch (s.type) {
-    case planning::Shape::Type::box:
-      out["type"] = "box";
-      out["size"] = {2 * s.size.x(), 2 * s.size.y(), 2 * s.size.z()};
-      break;
-    case planning::Shape::Type::cylinder:
-      out["type"] = "cylinder";
-      out["radius"] = s.size.x();
-      out["length"] = 2 * s.size.y();
-      break;
-    case planning::Shape::Type::capsule:
-      out["type"] = "capsule";
-      out["radius"] = s.size.x();
-      out["length"] = 2 * s.size.y();
-      break;
-    case planning::Shape::Type::sphere:
-      out["type"] = "sphere";
-      out["radius"] = s.size.x();
-      break;
-    case planning::Shape::Type::plane:
-      out["type"] = "plane";
-      break;
-  }
-  return out;
 }
 
 planning::WorldObject planning_object(const SceneObject& object) {
@@ -112,7 +83,7 @@ planning::WorldObject planning_object(const SceneObject& object) {
 // object) out of it at once, which is a corrupted simulation, not a scene.
 void refuse_overlap_with_robot(const sim::StateSnapshot& state, const SceneObject& object) {
   auto scene = std::make_shared<planning::PlanningScene>(
-      *motion::build_planning_scene(state, nullptr, motion::attached_objects(*state.scene)));
+      *world::build_planning_scene(state, nullptr, world::attached_objects(*state.scene)));
   scene->objects = {planning_object(object)};
   planning::CollisionOptions options;
   options.octomap = false;
@@ -122,15 +93,18 @@ void refuse_overlap_with_robot(const sim::StateSnapshot& state, const SceneObjec
   if (contacts.empty()) return;
   const auto& c = contacts.front();
   const std::string robot_part = c.first.starts_with("object:") ? c.second : c.first;
-  throw api::conflict("'" + object.name + "' would overlap the robot (" + robot_part +
-                          ") where it stands now; place it clear of the robot",
-                      "overlaps_robot");
+  throw Error(ErrorCode::overlaps_robot, "'" + object.name + "' would overlap the robot (" + robot_part +
+                          ") where it stands now; place it clear of the robot");
 }
 
-nlohmann::json pose_json(const Isometry& t) {
-  const Eigen::Quaterniond q(t.linear());
-  return {{"position", {t.translation().x(), t.translation().y(), t.translation().z()}},
-          {"orientation", {q.x(), q.y(), q.z(), q.w()}}};
+bool has_object(const Composition& c, const std::string& name) {
+  return std::any_of(c.objects.begin(), c.objects.end(),
+                     [&](const SceneObject& o) { return o.name == name; });
+}
+
+bool is_held(const Composition& c, const std::string& name) {
+  return std::any_of(c.attachments.begin(), c.attachments.end(),
+                     [&](const Attachment& a) { return a.object == name; });
 }
 
 }  // namespace
@@ -138,55 +112,64 @@ nlohmann::json pose_json(const Isometry& t) {
 WorldManager::WorldManager(sim::SimLoop& sim, std::filesystem::path mjcf_dir)
     : sim_(sim), base_(sim.scene()), mjcf_dir_(std::move(mjcf_dir)) {}
 
-bool WorldManager::is_added(const std::string& name) const {
-  return std::any_of(composition_.objects.begin(), composition_.objects.end(),
-                     [&](const SceneObject& o) { return o.name == name; });
+WorldManager::CompositionPtr WorldManager::published() const {
+  std::lock_guard lock(published_mutex_);
+  return composition_;
 }
 
-std::vector<SceneObject> WorldManager::added_objects() const {
-  std::lock_guard lock(mutex_);
-  return composition_.objects;
-}
+std::vector<SceneObject> WorldManager::added_objects() const { return published()->objects; }
 
 void WorldManager::apply(const Composition& next,
                          std::map<std::string, std::vector<double>> placed) {
   const auto current = sim_.scene();
-  sim::ScenePtr scene;
+  model::ScenePtr scene;
   try {
     scene = compose_scene(base_->path, mjcf_dir_, next, current.get());
   } catch (const std::exception& error) {
-    throw api::unprocessable(error.what(), "invalid_scene");
+    throw Error(ErrorCode::invalid_scene, error.what());
   }
-  std::promise<sim::CommandReply> swapped;
+  std::promise<Result<Done>> swapped;
   auto reply = swapped.get_future();
   sim_.replace_scene(scene, std::move(placed),
-                     [&swapped](sim::CommandReply r) { swapped.set_value(std::move(r)); });
-  auto result = reply.get();
-  if (result.error) throw *result.error;
-  composition_ = next;
+                     [&swapped](Result<Done> r) { swapped.set_value(std::move(r)); });
+  const auto result = reply.get();
+  if (!result.ok()) throw result.error();
+  std::lock_guard lock(published_mutex_);
+  composition_ = std::make_shared<const Composition>(next);
+}
+
+void WorldManager::check_new_object(const Composition& next, const mjModel& m,
+                                    const SceneObject& object, bool replace_existing) const {
+  const bool added = has_object(next, object.name);
+  if (added && !replace_existing) {
+    throw Error(ErrorCode::name_taken, "an object '" + object.name + "' exists already");
+  }
+  if (!added && (mj_name2id(&m, mjOBJ_BODY, object.name.c_str()) >= 0 ||
+                 mj_name2id(&m, mjOBJ_GEOM, object.name.c_str()) >= 0 ||
+                 mj_name2id(&m, mjOBJ_JOINT, object.name.c_str()) >= 0)) {
+    throw Error(ErrorCode::name_taken, "'" + object.name + "' names a part of the scene already");
+  }
+  if (is_held(next, object.name)) {
+    throw Error(ErrorCode::attached, "'" + object.name + "' is held; detach it first");
+  }
 }
 
 void WorldManager::add_objects(std::vector<SceneObject> objects, bool replace_existing) {
-  std::lock_guard lock(mutex_);
+  if (objects.size() > kMaxObjects) {
+    throw Error(ErrorCode::out_of_range, "at most " + std::to_string(kMaxObjects) +
+                                             " objects at once (got " +
+                                             std::to_string(objects.size()) + ")");
+  }
+  std::lock_guard lock(change_mutex_);
   const auto state = sim_.latest();
   const mjModel& m = *state->scene->model;
-  Composition next = composition_;
+  Composition next = *published();
+  if (next.objects.size() + objects.size() > kMaxObjects * 4) {
+    throw Error(ErrorCode::out_of_range, "the world holds at most " +
+                                             std::to_string(kMaxObjects * 4) + " added objects");
+  }
   for (auto& object : objects) {
-    const bool added = std::any_of(next.objects.begin(), next.objects.end(),
-                                   [&](const SceneObject& o) { return o.name == object.name; });
-    if (added && !replace_existing) {
-      throw api::conflict("an object '" + object.name + "' exists already", "name_taken");
-    }
-    if (!added && (mj_name2id(&m, mjOBJ_BODY, object.name.c_str()) >= 0 ||
-                   mj_name2id(&m, mjOBJ_GEOM, object.name.c_str()) >= 0 ||
-                   mj_name2id(&m, mjOBJ_JOINT, object.name.c_str()) >= 0)) {
-      throw api::conflict("'" + object.name + "' names a part of the scene already", "name_taken");
-    }
-    for (const auto& a : next.attachments) {
-      if (a.object == object.name) {
-        throw api::conflict("'" + object.name + "' is held; detach it first", "attached");
-      }
-    }
+    check_new_object(next, m, object, replace_existing);
     refuse_overlap_with_robot(*state, object);
     std::erase_if(next.objects, [&](const SceneObject& o) { return o.name == object.name; });
     next.objects.push_back(std::move(object));
@@ -195,42 +178,42 @@ void WorldManager::add_objects(std::vector<SceneObject> objects, bool replace_ex
 }
 
 void WorldManager::remove_object(const std::string& name) {
-  std::lock_guard lock(mutex_);
-  if (!is_added(name)) {
+  std::lock_guard lock(change_mutex_);
+  const Composition& current = *published();
+  if (!has_object(current, name)) {
     const auto state = sim_.latest();
     if (mj_name2id(state->scene->model.get(), mjOBJ_BODY, name.c_str()) >= 0) {
-      throw api::unprocessable("'" + name + "' belongs to the scene file; only added objects can be removed",
-                               "not_removable");
+      throw Error(ErrorCode::not_removable,
+                  "'" + name + "' belongs to the scene file; only added objects can be removed");
     }
-    throw api::not_found("no object '" + name + "'", "unknown_object");
+    throw Error(ErrorCode::unknown_object, "no object '" + name + "'");
   }
-  for (const auto& a : composition_.attachments) {
-    if (a.object == name) throw api::conflict("'" + name + "' is held; detach it first", "attached");
+  if (is_held(current, name)) {
+    throw Error(ErrorCode::attached, "'" + name + "' is held; detach it first");
   }
-  Composition next = composition_;
+  Composition next = current;
   std::erase_if(next.objects, [&](const SceneObject& o) { return o.name == name; });
   apply(next, {});
 }
 
 void WorldManager::attach(const std::string& object, const std::string& link,
                           std::optional<std::vector<std::string>> touch_links) {
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(change_mutex_);
+  const Composition& current = *published();
   const auto state = sim_.latest();
   const auto& scene = *state->scene;
   const mjModel& m = *scene.model;
-  for (const auto& a : composition_.attachments) {
-    if (a.object == object) throw api::conflict("'" + object + "' is held already", "attached");
-  }
+  if (is_held(current, object)) throw Error(ErrorCode::attached, "'" + object + "' is held already");
   const int body = mj_name2id(&m, mjOBJ_BODY, object.c_str());
-  if (body <= 0) throw api::not_found("no object '" + object + "'", "unknown_object");
+  if (body <= 0) throw Error(ErrorCode::unknown_object, "no object '" + object + "'");
   const auto world = body_pose(*state, body);
-  if (!world) throw api::unprocessable("'" + object + "' is part of the robot", "not_attachable");
-  if (!is_added(object) && free_joint_of(m, body).empty()) {
-    throw api::unprocessable("'" + object + "' is fixed in the scene; only free or added objects "
-                             "can be held", "not_attachable");
+  if (!world) throw Error(ErrorCode::not_attachable, "'" + object + "' is part of the robot");
+  if (!has_object(current, object) && free_joint_of(m, body).empty()) {
+    throw Error(ErrorCode::not_attachable,
+                "'" + object + "' is fixed in the scene; only free or added objects can be held");
   }
   const int link_index = scene.planning_robot->link_index(link);
-  if (link_index < 0) throw api::unprocessable("no robot link '" + link + "'", "unknown_link");
+  if (link_index < 0) throw Error(ErrorCode::unknown_link, "no robot link '" + link + "'");
   Attachment attachment;
   attachment.object = object;
   attachment.link = link;
@@ -241,25 +224,26 @@ void WorldManager::attach(const std::string& object, const std::string& link,
                       : std::vector<std::string>{link});
   for (const auto& touch : attachment.touch_links) {
     if (scene.planning_robot->link_index(touch) < 0) {
-      throw api::unprocessable("no robot link '" + touch + "' in touch_links", "unknown_link");
+      throw Error(ErrorCode::unknown_link, "no robot link '" + touch + "' in touch_links");
     }
   }
-  Composition next = composition_;
+  Composition next = current;
   next.attachments.push_back(attachment);
   apply(next, {});
 }
 
 void WorldManager::detach(const std::string& object) {
-  std::lock_guard lock(mutex_);
-  const auto it = std::find_if(composition_.attachments.begin(), composition_.attachments.end(),
+  std::lock_guard lock(change_mutex_);
+  const Composition& current = *published();
+  const auto it = std::find_if(current.attachments.begin(), current.attachments.end(),
                                [&](const Attachment& a) { return a.object == object; });
-  if (it == composition_.attachments.end()) {
-    throw api::conflict("'" + object + "' is not held", "not_attached");
+  if (it == current.attachments.end()) {
+    throw Error(ErrorCode::not_attached, "'" + object + "' is not held");
   }
   const auto state = sim_.latest();
   const int link = state->scene->planning_robot->link_index(it->link);
   const Isometry world = link_pose(*state, link) * isometry(it->position, it->quaternion);
-  Composition next = composition_;
+  Composition next = current;
   std::erase_if(next.attachments, [&](const Attachment& a) { return a.object == object; });
   std::map<std::string, std::vector<double>> placed;
   std::array<double, 3> p{};
@@ -280,30 +264,21 @@ void WorldManager::detach(const std::string& object) {
   apply(next, placed);
 }
 
-nlohmann::json WorldManager::describe() const {
-  std::lock_guard lock(mutex_);
+WorldDescription WorldManager::describe() const {
+  const auto composition = published();
   const auto state = sim_.latest();
   const auto& scene = *state->scene;
   const mjModel& m = *scene.model;
-  nlohmann::json objects = nlohmann::json::array();
-  for (const auto& object : motion::world_objects(scene, state ? *state : sim::StateSnapshot{})) {
-    nlohmann::json shapes = nlohmann::json::array();
-    for (const auto& s : object.shapes) shapes.push_back(shape_json(s));
+  WorldDescription out;
+  out.scene = scene.name;
+  for (auto& object : world_objects(scene, *state)) {
     const int body = mj_name2id(&m, mjOBJ_BODY, object.name.c_str());
-    objects.push_back({{"name", object.name},
-                       {"source", is_added(object.name) ? "added" : "scene"},
-                       {"dynamic", body > 0 && !free_joint_of(m, body).empty()},
-                       {"pose", pose_json(object.pose)},
-                       {"shapes", shapes}});
+    const bool added = has_object(*composition, object.name);
+    const bool dynamic = body > 0 && !free_joint_of(m, body).empty();
+    out.objects.push_back({std::move(object), added, dynamic});
   }
-  nlohmann::json held = nlohmann::json::array();
-  for (const auto& a : composition_.attachments) {
-    held.push_back({{"object", a.object},
-                    {"link", a.link},
-                    {"pose_in_link", pose_json(isometry(a.position, a.quaternion))},
-                    {"touch_links", a.touch_links}});
-  }
-  return {{"scene", scene.name}, {"objects", objects}, {"attached", held}};
+  out.attached = composition->attachments;
+  return out;
 }
 
 }  // namespace porthos::world

@@ -14,38 +14,56 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "porthos/api/error.hpp"
+#include "porthos/planning/planning_scene.hpp"
 #include "sim/sim_loop.hpp"
 #include "world/model_composer.hpp"
 
 namespace porthos::world {
 
+// What the world holds now (GET /v1/scene).
+struct DescribedObject {
+  planning::WorldObject object;  // pose in the world, shapes
+  bool added = false;            // added at run time, not from the scene file
+  bool dynamic = false;          // free to move
+};
+struct WorldDescription {
+  std::string scene;
+  std::vector<DescribedObject> objects;
+  std::vector<Attachment> attached;
+};
+
 class WorldManager {
  public:
   WorldManager(sim::SimLoop& sim, std::filesystem::path mjcf_dir);
 
-  // All throw api::ApiError (404 unknown, 409 conflicts, 422 invalid) without changing anything.
+  // All throw Error (404 unknown, 409 conflicts, 422 invalid) without changing anything.
   void add_objects(std::vector<SceneObject> objects, bool replace_existing);
   void remove_object(const std::string& name);
   void attach(const std::string& object, const std::string& link,
               std::optional<std::vector<std::string>> touch_links);
   void detach(const std::string& object);
 
-  // Objects known now: scene geometry, added objects, held objects.
-  nlohmann::json describe() const;
+  // Objects known now: scene geometry, added objects, held objects. Reads published snapshots
+  // only: it never waits for a change in progress.
+  WorldDescription describe() const;
   std::vector<SceneObject> added_objects() const;
 
+  // Objects a single import or change may bring at most.
+  static constexpr std::size_t kMaxObjects = 256;
+
  private:
+  using CompositionPtr = std::shared_ptr<const Composition>;
   void apply(const Composition& next, std::map<std::string, std::vector<double>> placed);
-  bool is_added(const std::string& name) const;
+  CompositionPtr published() const;
+  void check_new_object(const Composition& next, const mjModel& m, const SceneObject& object,
+                        bool replace_existing) const;
 
   sim::SimLoop& sim_;
-  const sim::ScenePtr base_;  // the scene as loaded: its files and its free bodies' joints
+  const model::ScenePtr base_;  // the scene as loaded: its files and its free bodies' joints
   const std::filesystem::path mjcf_dir_;
-  mutable std::mutex mutex_;   // guards composition_, serialises changes
-  Composition composition_;
+  std::mutex change_mutex_;             // serialises changes
+  mutable std::mutex published_mutex_;  // guards composition_ (the pointer only)
+  CompositionPtr composition_ = std::make_shared<const Composition>();
 };
 
 }  // namespace porthos::world

@@ -1,9 +1,11 @@
-// Strict parsing of request bodies: every malformed input is a 400/422 ApiError naming the field.
+// Strict parsing of request bodies: every malformed input is a 400/422 Error naming the field.
 
 #include <gtest/gtest.h>
 
 #include "porthos/api/error.hpp"
 #include "porthos/api/requests.hpp"
+
+#include <set>
 
 using namespace porthos::api;
 
@@ -12,8 +14,8 @@ namespace {
 int status_of(const std::function<void()>& fn) {
   try {
     fn();
-  } catch (const ApiError& error) {
-    return error.status();
+  } catch (const Error& error) {
+    return http_status(error);
   }
   return 0;
 }
@@ -21,8 +23,8 @@ int status_of(const std::function<void()>& fn) {
 std::string code_of(const std::function<void()>& fn) {
   try {
     fn();
-  } catch (const ApiError& error) {
-    return error.code();
+  } catch (const Error& error) {
+    return std::string(porthos::to_string(error.code()));
   }
   return "";
 }
@@ -90,8 +92,25 @@ TEST(ApiRequests, RateAndStep) {
   EXPECT_EQ(status_of([] { parse_step(parse_object(R"({"steps":1.5})")); }), 400);
 }
 
+TEST(ApiRequests, ErrorBodiesAreValidUtf8WhateverTheMessage) {
+  const auto json = nlohmann::json::parse(error_body(Error(ErrorCode::unknown_route, "no route for /\xff\xc3(")));
+  EXPECT_EQ(json["error"]["code"], "unknown_route");
+  EXPECT_EQ(json["error"]["message"], "no route for /\xef\xbf\xbd\xef\xbf\xbd(");
+}
+
+TEST(ApiRequests, EveryErrorCodeHasOneNameAndAStatus) {
+  std::set<std::string> names;
+  for (const auto code : porthos::all_error_codes()) {
+    const auto name = std::string(porthos::to_string(code));
+    EXPECT_TRUE(names.insert(name).second) << name;
+    EXPECT_EQ(porthos::error_code_from_string(name), code);
+    const int status = http_status(Error(code, ""));
+    EXPECT_TRUE(status >= 400 && status < 600) << name;
+  }
+}
+
 TEST(ApiRequests, ErrorJsonShape) {
-  const auto json = unprocessable("nope", "out_of_range").to_json();
+  const auto json = nlohmann::json::parse(error_body(Error(ErrorCode::out_of_range, "nope")));
   EXPECT_EQ(json["error"]["code"], "out_of_range");
   EXPECT_EQ(json["error"]["message"], "nope");
 }

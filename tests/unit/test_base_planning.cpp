@@ -9,7 +9,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "motion/planning_scene_builder.hpp"
+#include "world/planning_scene_builder.hpp"
 #include "porthos/planning/base_planner.hpp"
 #include "test_support.hpp"
 
@@ -22,7 +22,7 @@ PlanningScenePtr planning_scene(const std::string& name,
                                 const std::map<std::string, double>& joints = {}) {
   sim::Simulation simulation(test::scene(name));
   if (!joints.empty()) simulation.teleport(std::nullopt, joints);
-  return motion::build_planning_scene(test::snapshot(simulation), nullptr);
+  return world::build_planning_scene(test::snapshot(simulation), nullptr);
 }
 
 BasePlanRequest cylinder_request(const std::string& planner) {
@@ -134,7 +134,7 @@ TEST(BasePlanner, BadRequestsAreRefusedBeforePlanning) {
     try {
       prepare_base_plan(scene, r);
     } catch (const PlanRequestError& error) {
-      return error.code();
+      return std::string(porthos::to_string(error.code()));
     }
     return std::string("accepted");
   };

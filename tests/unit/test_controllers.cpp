@@ -12,20 +12,20 @@ using namespace porthos;
 
 namespace {
 
-api::ArmJointsRequest arm_targets(std::map<std::string, double> positions) {
-  api::ArmJointsRequest request;
-  request.positions = std::move(positions);
-  return request;
+sim::ArmTargetsCommand arm_targets(std::map<std::string, double> positions) {
+  sim::ArmTargetsCommand command;
+  command.positions = std::move(positions);
+  return command;
 }
 
-api::BaseVelocityRequest drive(double v, double omega, std::optional<double> duration) {
-  return {v, omega, duration};
+sim::BaseVelocityCommand drive(double v, double omega, std::optional<double> duration) {
+  return {{v, omega}, duration};
 }
 
-void set_mode(sim::Simulation& simulation, const char* mode) {
-  api::ControlConfigRequest config;
-  config.arm_mode = mode;
-  simulation.apply(config);
+void set_mode(sim::Simulation& simulation, ArmMode mode) {
+  sim::ControlSettings settings;
+  settings.arm_mode = mode;
+  simulation.apply(settings);
 }
 
 // Mean measured twist over [from, to] s after the command starts.
@@ -66,7 +66,7 @@ TEST(Controllers, EveryArmJointReachesItsTargetInBothModes) {
   const std::map<std::string, double> goal = {
       {"shoulder_base", 0.8}, {"shoulder_pitch", 0.7}, {"shoulder_yaw", -0.8}, {"elbow_pitch", 1.0},
       {"wrist_roll", 1.0},    {"wrist_yaw", -0.8},     {"wrist_pitch", 0.9}};
-  for (const char* mode : {"feedforward", "thesis"}) {
+  for (const ArmMode mode : {ArmMode::feedforward, ArmMode::thesis}) {
     sim::Simulation simulation(test::scene());
     set_mode(simulation, mode);
     simulation.apply(arm_targets(goal));
@@ -75,14 +75,14 @@ TEST(Controllers, EveryArmJointReachesItsTargetInBothModes) {
     const auto& joints = simulation.scene().robot.joints();
     for (std::size_t i = 0; i < 7; ++i) {
       EXPECT_NEAR(state.joints[i].position, goal.at(joints[i].name), 0.02)
-          << mode << " " << joints[i].name;
+          << to_string(mode) << " " << joints[i].name;
     }
   }
 }
 
 TEST(Controllers, FeedforwardTracksBetterThanThesisGainsAlone) {
   double worst[2] = {0.0, 0.0};
-  const char* modes[2] = {"feedforward", "thesis"};
+  const ArmMode modes[2] = {ArmMode::feedforward, ArmMode::thesis};
   for (int k = 0; k < 2; ++k) {
     sim::Simulation simulation(test::scene());
     set_mode(simulation, modes[k]);
@@ -101,15 +101,10 @@ TEST(Controllers, FeedforwardTracksBetterThanThesisGainsAlone) {
 
 TEST(Controllers, GripperOpensAndCloses) {
   sim::Simulation simulation(test::scene());
-  api::GripperRequest open;
-  open.kind = api::GripperRequest::Kind::open;
-  simulation.apply(open);
+  simulation.apply(sim::GripperCommand{simulation.scene().robot.max_gripper_opening()});
   test::run(simulation, 2.5);
   EXPECT_NEAR(test::snapshot(simulation).gripper_opening, 0.034, 0.002);
-  api::GripperRequest half;
-  half.kind = api::GripperRequest::Kind::opening;
-  half.opening = 0.02;
-  simulation.apply(half);
+  simulation.apply(sim::GripperCommand{0.02});
   test::run(simulation, 2.5);
   EXPECT_NEAR(test::snapshot(simulation).gripper_opening, 0.02, 0.002);
 }
@@ -153,7 +148,7 @@ TEST(Controllers, MeasuredTwistFollowsCommandWithinTwoPercent) {
 
 TEST(Controllers, WithoutSlipCompensationSkidSteeringUnderturns) {
   sim::Simulation simulation(test::scene());
-  api::ControlConfigRequest config;
+  sim::ControlSettings config;
   config.slip_compensation = false;
   simulation.apply(config);
   test::run(simulation, 0.5);

@@ -12,17 +12,17 @@ using namespace porthos;
 
 namespace {
 
-const mjModel& model_of(const sim::ScenePtr& scene) { return *scene->model; }
+const mjModel& model_of(const model::ScenePtr& scene) { return *scene->model; }
 
 }  // namespace
 
 TEST(Model, EveryShippedSceneCompilesWithoutWarningsAndHasHome) {
-  const auto names = sim::list_scenes(PORTHOS_MJCF_DIR);
+  const auto names = model::list_scenes(PORTHOS_MJCF_DIR);
   ASSERT_EQ(names, (std::vector<std::string>{"cylinder", "empty", "narrow_passage", "table_can"}));
   for (const auto& name : names) {
     const auto loaded = test::scene(name.c_str());
     EXPECT_EQ(loaded->compiler_warnings, "") << name;
-    EXPECT_GE(sim::find_keyframe(model_of(loaded), "home"), 0) << name;
+    EXPECT_GE(model::find_keyframe(model_of(loaded), "home"), 0) << name;
   }
 }
 

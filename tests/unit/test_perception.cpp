@@ -17,15 +17,15 @@ using namespace porthos;
 
 namespace {
 
-sim::ScenePtr depth_box_scene() { return test::scene(PORTHOS_TEST_SCENES "/depth_box.xml"); }
+model::ScenePtr depth_box_scene() { return test::scene(PORTHOS_TEST_SCENES "/depth_box.xml"); }
 
-double& qpos_of(const sim::Scene& scene, sim::StateSnapshot& state, const char* joint) {
+double& qpos_of(const model::Scene& scene, sim::StateSnapshot& state, const char* joint) {
   return state.qpos[scene.model->jnt_qposadr[mj_name2id(scene.model.get(), mjOBJ_JOINT, joint)]];
 }
 
 // A snapshot of `scene` at its home keyframe with the target box's face at x = face_x and the
 // arm lowered out of the Kinect's view.
-sim::StateSnapshot box_state(const sim::ScenePtr& scene, double face_x) {
+sim::StateSnapshot box_state(const model::ScenePtr& scene, double face_x) {
   sim::Simulation simulation(scene);
   auto state = test::snapshot(simulation);
   qpos_of(*scene, state, "target_x") = face_x;
@@ -35,7 +35,7 @@ sim::StateSnapshot box_state(const sim::ScenePtr& scene, double face_x) {
   return state;
 }
 
-render::RenderRequest camera(const sim::Scene& scene, const char* name, int w = 640, int h = 480) {
+render::RenderRequest camera(const model::Scene& scene, const char* name, int w = 640, int h = 480) {
   render::RenderRequest request;
   request.view.camera_id = mj_name2id(scene.model.get(), mjOBJ_CAMERA, name);
   request.width = w;
@@ -52,10 +52,10 @@ class RendererTest : public ::testing::Test {
     renderer_ = std::make_unique<render::Renderer>(scene_);
   }
   static void TearDownTestSuite() { renderer_.reset(); }
-  static sim::ScenePtr scene_;
+  static model::ScenePtr scene_;
   static std::unique_ptr<render::Renderer> renderer_;
 };
-sim::ScenePtr RendererTest::scene_;
+model::ScenePtr RendererTest::scene_;
 std::unique_ptr<render::Renderer> RendererTest::renderer_;
 
 TEST_F(RendererTest, DepthOfAFacingWallIsItsDistanceAtEveryPixel) {
@@ -189,12 +189,12 @@ TEST(PointCloud, PcdHeaderAndBinaryLayout) {
 namespace {
 
 struct TableCan {
-  sim::ScenePtr scene = test::scene("table_can");
+  model::ScenePtr scene = test::scene("table_can");
   sim::Simulation simulation{scene};
   render::Renderer renderer{scene};
 
   void move_arm(std::map<std::string, double> positions, double seconds) {
-    api::ArmJointsRequest request;
+    sim::ArmTargetsCommand request;
     request.positions = std::move(positions);
     simulation.apply(request);
     test::run(simulation, seconds);
@@ -277,7 +277,7 @@ TEST(Octomap, SelfFilterKeepsTheMovingArmOutOfTheMap) {
         {{"shoulder_base", -0.5}, {"shoulder_pitch", 1.0}, {"elbow_pitch", 0.3}}};
     std::uint64_t index = 0;
     for (const auto& pose : poses) {
-      api::ArmJointsRequest request;
+      sim::ArmTargetsCommand request;
       request.positions = pose;
       world.simulation.apply(request);
       for (int k = 0; k < 4; ++k) {  // integrate while the arm is moving there

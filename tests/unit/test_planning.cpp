@@ -102,7 +102,7 @@ TEST(Planning, RobotModelFromMujoco) {
 TEST(Planning, ForwardKinematicsMatchesMujoco) {
   const auto scene = test::scene();
   const mjModel& m = *scene->model;
-  auto data = sim::make_data(m);
+  auto data = model::make_data(m);
   const auto& robot = *robot_model();
   std::mt19937 rng(3);
   for (int trial = 0; trial < 50; ++trial) {
@@ -356,7 +356,7 @@ TEST(Planning, BadRequestsFailBeforePlanning) {
     try {
       prepare_arm_plan(scene, request);
     } catch (const PlanRequestError& error) {
-      return error.code();
+      return std::string(porthos::to_string(error.code()));
     }
     return std::string("accepted");
   };

@@ -43,7 +43,7 @@ TEST(Router, UnknownPathIs404AndWrongMethodIs405WithAllow) {
 TEST(Router, HandlerExceptionsBecomeJsonErrors) {
   Router router;
   router.add(Method::post, "/v1/a", [](const Request&, Responder) {
-    throw porthos::api::unprocessable("bad", "out_of_range");
+    throw porthos::Error(porthos::ErrorCode::out_of_range, "bad");
   });
   router.add(Method::post, "/v1/b", [](const Request&, Responder) {
     throw std::runtime_error("boom");

@@ -6,18 +6,18 @@
 #include <string>
 #include <numbers>
 
-#include "sim/scene.hpp"
+#include "model/scene.hpp"
 #include "sim/simulation.hpp"
 
 namespace porthos::test {
 
 // Scenes are immutable: each is loaded once per test run (loading computes the robot's ACM).
-inline sim::ScenePtr scene(const std::string& name = "empty") {
-  static bool handlers = (sim::install_mujoco_handlers(), true);
+inline model::ScenePtr scene(const std::string& name = "empty") {
+  static bool handlers = (model::install_mujoco_handlers(), true);
   (void)handlers;
-  static std::map<std::string, sim::ScenePtr> cache;
+  static std::map<std::string, model::ScenePtr> cache;
   auto& entry = cache[name];
-  if (!entry) entry = sim::load_scene(name, PORTHOS_MJCF_DIR);
+  if (!entry) entry = model::load_scene(name, PORTHOS_MJCF_DIR);
   return entry;
 }
 

@@ -15,7 +15,7 @@ struct Bounds2DSpec {
 };
 
 struct BasePlanOptions {
-  std::optional<std::string> mode;          // control | dubins | reeds_shepp
+  std::optional<BasePlanMode> mode;
   std::optional<Pose2DSpec> start;          // default: where the base stands
   std::optional<Bounds2DSpec> bounds;
   std::optional<double> margin;

@@ -1,35 +1,22 @@
 #pragma once
-// The API's error model: every failure a client can see is an ApiError, rendered as
-// {"error":{"code":"...","message":"..."}} with its HTTP status.
+// How errors reach clients: every failure a client can see is a porthos::Error, rendered as
+// {"error":{"code":"...","message":"..."}} with the HTTP status of its code's kind. This is the
+// only place where error kinds become HTTP statuses.
 
-#include <stdexcept>
 #include <string>
 
-#include <nlohmann/json_fwd.hpp>
+#include "porthos/common/error.hpp"
 
 namespace porthos::api {
 
-class ApiError : public std::runtime_error {
- public:
-  ApiError(int status, std::string code, const std::string& message)
-      : std::runtime_error(message), status_(status), code_(std::move(code)) {}
+using porthos::Error;
+using porthos::ErrorCode;
 
-  int status() const { return status_; }
-  const std::string& code() const { return code_; }
-  nlohmann::json to_json() const;
+int http_status(ErrorKind kind);
+inline int http_status(const Error& error) { return http_status(error.kind()); }
 
- private:
-  int status_;
-  std::string code_;
-};
-
-// One constructor per status the API uses, so call sites read as the contract does.
-ApiError bad_request(const std::string& message, std::string code = "bad_request");
-ApiError not_found(const std::string& message, std::string code = "not_found");
-ApiError conflict(const std::string& message, std::string code = "conflict");
-ApiError unprocessable(const std::string& message, std::string code = "unprocessable");
-ApiError too_many_requests(const std::string& message, std::string code = "queue_full");
-ApiError internal_error(const std::string& message, std::string code = "internal");
-ApiError unavailable(const std::string& message, std::string code = "unavailable");
+// The error's JSON body. Bytes of the message that are not UTF-8 are replaced (U+FFFD), so an
+// error about a client's bad bytes can always be sent.
+std::string error_body(const Error& error);
 
 }  // namespace porthos::api

@@ -10,6 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "porthos/common/error.hpp"
+#include "porthos/common/names.hpp"
+
 namespace porthos::api {
 
 using Json = nlohmann::json;
@@ -37,6 +40,15 @@ class ObjectReader {
   const Json* optional_object(std::string_view key);
   const Json& array(std::string_view key);
   const Json* optional_array(std::string_view key);
+  // A name of enum E (porthos/common/names.hpp); `code` (invalid_value by default) with the
+  // valid names when it is none of them.
+  template <class E>
+  std::optional<E> optional_enum(std::string_view key, ErrorCode code = ErrorCode::invalid_value) {
+    const auto text = optional_string(key);
+    if (!text) return std::nullopt;
+    if (const auto value = parse_name<E>(*text)) return value;
+    throw Error(code, field(key) + " must be " + name_choices<E>() + ", got '" + *text + "'");
+  }
   // Any JSON value (for fields that accept several types); marks the field as read.
   const Json* optional_value(std::string_view key);
 

@@ -16,20 +16,20 @@ namespace porthos::api {
 struct PoseSpec {
   std::array<double, 3> position{};
   std::array<double, 4> orientation{0, 0, 0, 1};  // x y z w, normalised by the parser
-  std::string frame = "base";                    // base | world
+  Frame frame = Frame::base;
   double position_tolerance = 1e-3;
   double orientation_tolerance = 0.01;
   bool orientation_given = true;                 // false: position only
 };
 
 struct CollisionSpec {
-  std::string sources = "both";  // objects | octomap | both
+  CollisionSources sources = CollisionSources::both;
   double padding = 0.01;         // m around the robot's links
 };
 
 struct OrientationConstraintSpec {
   std::array<double, 4> orientation{0, 0, 0, 1};
-  std::string frame = "base";
+  Frame frame = Frame::base;
   std::array<double, 3> tolerance{0.1, 0.1, 0.1};  // rad about the target's axes
 };
 
@@ -41,7 +41,7 @@ struct Pose2DSpec {
 
 // POST /v1/plan
 struct PlanRequest {
-  std::string group = "arm";
+  MotionGroup group = MotionGroup::arm;
   std::optional<std::map<std::string, double>> joints;  // arm goal: joint targets
   std::optional<PoseSpec> pose;                          // arm goal: gripper pose
   std::optional<Pose2DSpec> pose2d;                      // base goal (issue 5)
@@ -89,8 +89,8 @@ struct TrajectorySpec {
 struct ExecuteRequest {
   std::optional<std::string> plan;             // a plan job id
   std::optional<TrajectorySpec> trajectory;    // or an explicit arm trajectory
-  std::optional<std::string> group;            // when given, the plan must be of this group
-  std::string controller;                      // base executions: smooth | waypoint
+  std::optional<MotionGroup> group;            // when given, the plan must be of this group
+  std::optional<BaseController> controller;    // base executions
   bool wait = false;
   Json base_options = Json::object();
 };

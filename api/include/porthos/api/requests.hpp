@@ -54,10 +54,10 @@ RateRequest parse_rate(const Json& body);
 
 // PUT /v1/control
 struct ControlConfigRequest {
-  std::optional<std::string> arm_mode;        // "feedforward" | "thesis"
+  std::optional<ArmMode> arm_mode;
   std::optional<bool> slip_compensation;
   std::optional<double> watchdog_timeout;     // s of simulated time
-  std::optional<std::string> odometry_heading;  // "gyro" | "wheels"
+  std::optional<HeadingSource> odometry_heading;
 };
 ControlConfigRequest parse_control_config(const Json& body);
 

@@ -26,7 +26,7 @@ struct ObjectRequest {
   std::vector<ShapeSpec> shapes;
   std::array<double, 3> position{0, 0, 0};
   std::array<double, 4> orientation{0, 0, 0, 1};  // x y z w
-  std::string frame = "world";                     // world | base
+  Frame frame = Frame::world;
   bool dynamic = false;
   double mass = 0.1;
   std::optional<std::array<double, 4>> rgba;

@@ -18,6 +18,7 @@
 
 #include <Eigen/Geometry>
 
+#include "porthos/common/error.hpp"
 #include "porthos/planning/collision_checker.hpp"
 #include "porthos/planning/planners.hpp"
 #include "porthos/planning/planning_scene.hpp"
@@ -25,14 +26,10 @@
 
 namespace porthos::planning {
 
-class PlanRequestError : public std::runtime_error {
+// A request refused before any planning time is spent (bad planner, limits, collisions, IK).
+class PlanRequestError : public Error {
  public:
-  PlanRequestError(std::string code, const std::string& message)
-      : std::runtime_error(message), code_(std::move(code)) {}
-  const std::string& code() const { return code_; }
-
- private:
-  std::string code_;
+  using Error::Error;
 };
 
 struct JointGoal {

@@ -12,7 +12,7 @@
 
 #include "porthos/planning/diff_drive.hpp"
 
-namespace porthos::sim {
+namespace porthos::model {
 
 enum class JointGroup { arm, gripper };
 
@@ -93,4 +93,4 @@ class RobotLayout {
   std::vector<int> bodies_;
 };
 
-}  // namespace porthos::sim
+}  // namespace porthos::model

@@ -1,11 +1,11 @@
-#include "sim/mujoco_ptr.hpp"
+#include "model/mujoco_ptr.hpp"
 
 #include <stdexcept>
 #include <string>
 
 #include <spdlog/spdlog.h>
 
-namespace porthos::sim {
+namespace porthos::model {
 
 ModelPtr adopt_model(mjModel* model) {
   return ModelPtr(model, [](const mjModel* m) { mj_deleteModel(const_cast<mjModel*>(m)); });
@@ -32,4 +32,4 @@ void install_mujoco_handlers() {
   mju_user_error = raise_error;
 }
 
-}  // namespace porthos::sim
+}  // namespace porthos::model

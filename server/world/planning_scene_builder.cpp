@@ -1,8 +1,8 @@
-#include "motion/planning_scene_builder.hpp"
+#include "world/planning_scene_builder.hpp"
 
 #include <stdexcept>
 
-namespace porthos::motion {
+namespace porthos::world {
 
 namespace {
 
@@ -32,18 +32,18 @@ std::optional<planning::Shape> shape_of(const mjModel& m, int g) {
 
 }  // namespace
 
-planning::JointVector joint_vector(const sim::Scene& scene, const sim::StateSnapshot& state) {
+planning::JointVector joint_vector(const model::Scene& scene, const sim::StateSnapshot& state) {
   planning::JointVector q(scene.variable_qpos.size());
   for (std::size_t v = 0; v < q.size(); ++v) q[v] = state.qpos.at(scene.variable_qpos[v]);
   return q;
 }
 
-planning::Isometry base_pose(const sim::Scene& scene, const sim::StateSnapshot& state) {
+planning::Isometry base_pose(const model::Scene& scene, const sim::StateSnapshot& state) {
   const double* q = state.qpos.data() + scene.robot.base_qpos_adr();
   return pose_of(q, q + 3);
 }
 
-std::vector<planning::WorldObject> world_objects(const sim::Scene& scene,
+std::vector<planning::WorldObject> world_objects(const model::Scene& scene,
                                                  const sim::StateSnapshot& state) {
   const mjModel& m = *scene.model;
   std::vector<planning::WorldObject> objects;
@@ -73,7 +73,7 @@ std::vector<planning::WorldObject> world_objects(const sim::Scene& scene,
   return objects;
 }
 
-std::vector<planning::AttachedObject> attached_objects(const sim::Scene& scene) {
+std::vector<planning::AttachedObject> attached_objects(const model::Scene& scene) {
   const mjModel& m = *scene.model;
   const auto& robot = *scene.planning_robot;
   std::vector<planning::AttachedObject> out;
@@ -99,7 +99,7 @@ planning::PlanningScenePtr build_planning_scene(const sim::StateSnapshot& state,
                                                 std::shared_ptr<const octomap::OcTree> octree,
                                                 std::vector<planning::AttachedObject> attached) {
   if (!state.scene) throw std::invalid_argument("snapshot without a scene");
-  const sim::Scene& scene = *state.scene;
+  const model::Scene& scene = *state.scene;
   auto out = std::make_shared<planning::PlanningScene>();
   out->robot = scene.planning_robot;
   out->acm = scene.acm;
@@ -112,4 +112,4 @@ planning::PlanningScenePtr build_planning_scene(const sim::StateSnapshot& state,
   return out;
 }
 
-}  // namespace porthos::motion
+}  // namespace porthos::world

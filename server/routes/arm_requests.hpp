@@ -1,14 +1,12 @@
 #pragma once
 // From API requests to the planning library's types for the arm, and plan results to JSON.
-// Throws api::ApiError (422) for names and frames the robot does not have.
-
-#include <nlohmann/json.hpp>
+// Throws Error (422) for names and frames the robot does not have.
 
 #include "porthos/api/planning_requests.hpp"
 #include "porthos/planning/arm_planner.hpp"
 #include "porthos/planning/planning_scene.hpp"
 
-namespace porthos::motion {
+namespace porthos::routes {
 
 planning::CollisionOptions collision_options(const api::CollisionSpec& spec);
 
@@ -23,10 +21,5 @@ planning::JointVector with_joints(const planning::PlanningScene& scene,
                                   const std::map<std::string, double>& joints,
                                   const std::vector<int>& allowed);
 
-nlohmann::json plan_result_json(const planning::ArmPlanResult& result);
 
-// Trajectory JSON with joint names, as accepted by POST /v1/execute.
-nlohmann::json trajectory_json(const planning::Trajectory& trajectory,
-                               const std::vector<std::string>& joint_names);
-
-}  // namespace porthos::motion
+}  // namespace porthos::routes

@@ -10,10 +10,10 @@
 
 #include "porthos/planning/acm.hpp"
 #include "porthos/planning/robot_model.hpp"
-#include "sim/mujoco_ptr.hpp"
-#include "sim/robot_layout.hpp"
+#include "model/mujoco_ptr.hpp"
+#include "model/robot_layout.hpp"
 
-namespace porthos::sim {
+namespace porthos::model {
 
 // A body held by a robot link (see world/model_composer.hpp).
 struct AttachedBody {
@@ -56,4 +56,4 @@ std::vector<std::string> list_scenes(const std::filesystem::path& mjcf_dir);
 // Id of keyframe `name`, or -1.
 int find_keyframe(const mjModel& model, std::string_view name);
 
-}  // namespace porthos::sim
+}  // namespace porthos::model

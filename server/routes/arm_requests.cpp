@@ -1,10 +1,10 @@
-#include "motion/arm_requests.hpp"
+#include "routes/arm_requests.hpp"
 
 #include <algorithm>
 
 #include "porthos/api/error.hpp"
 
-namespace porthos::motion {
+namespace porthos::routes {
 
 namespace {
 
@@ -16,8 +16,8 @@ Eigen::Quaterniond quaternion(const std::array<double, 4>& xyzw) {
 
 planning::CollisionOptions collision_options(const api::CollisionSpec& spec) {
   planning::CollisionOptions options;
-  options.objects = spec.sources != "octomap";
-  options.octomap = spec.sources != "objects";
+  options.objects = spec.sources != CollisionSources::octomap;
+  options.octomap = spec.sources != CollisionSources::objects;
   options.padding = spec.padding;
   return options;
 }
@@ -26,7 +26,7 @@ planning::Isometry pose_in_root(const api::PoseSpec& pose, const planning::Plann
   planning::Isometry target = planning::Isometry::Identity();
   target.translation() = Eigen::Vector3d(pose.position[0], pose.position[1], pose.position[2]);
   target.linear() = quaternion(pose.orientation).toRotationMatrix();
-  return pose.frame == "world" ? scene.base_pose.inverse() * target : target;
+  return pose.frame == Frame::world ? scene.base_pose.inverse() * target : target;
 }
 
 planning::JointVector with_joints(const planning::PlanningScene& scene,
@@ -36,7 +36,7 @@ planning::JointVector with_joints(const planning::PlanningScene& scene,
   for (const auto& [name, value] : joints) {
     const int v = scene.robot->variable_index(name);
     if (v < 0 || std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
-      throw api::unprocessable("unknown joint '" + name + "' for this group", "unknown_joint");
+      throw Error(ErrorCode::unknown_joint, "unknown joint '" + name + "' for this group");
     }
     q[v] = value;
   }
@@ -46,11 +46,8 @@ planning::JointVector with_joints(const planning::PlanningScene& scene,
 planning::ArmPlanRequest arm_plan_request(const api::PlanRequest& request,
                                           const planning::PlanningScene& scene) {
   planning::ArmPlanRequest out;
-  out.group = request.group;
-  if (!scene.robot->groups().count(request.group)) {
-    throw api::unprocessable("unknown group '" + request.group + "'", "unknown_group");
-  }
-  const auto& vars = scene.robot->group(request.group);
+  out.group = "arm";
+  const auto& vars = scene.robot->group(out.group);
   if (request.joints) {
     const auto q = with_joints(scene, *request.joints, vars);
     planning::JointGoal goal;
@@ -64,7 +61,7 @@ planning::ArmPlanRequest arm_plan_request(const api::PlanRequest& request,
     goal.orientation = request.pose->orientation_given;
     out.goal = goal;
   } else {
-    throw api::unprocessable("the arm takes a 'joints' or 'pose' goal", "invalid_goal");
+    throw Error(ErrorCode::invalid_goal, "the arm takes a 'joints' or 'pose' goal");
   }
   out.planner = request.planner.empty() ? "RRTConnect" : request.planner;
   out.params = request.params;
@@ -75,7 +72,7 @@ planning::ArmPlanRequest arm_plan_request(const api::PlanRequest& request,
     planning::OrientationConstraint constraint;
     // The planner measures the gripper's orientation in the world: express the constraint there.
     Eigen::Matrix3d rotation = quaternion(request.path_constraint->orientation).toRotationMatrix();
-    if (request.path_constraint->frame == "base") rotation = scene.base_pose.linear() * rotation;
+    if (request.path_constraint->frame == Frame::base) rotation = scene.base_pose.linear() * rotation;
     constraint.orientation = Eigen::Quaterniond(rotation);
     const auto& t = request.path_constraint->tolerance;
     constraint.tolerance = Eigen::Vector3d(t[0], t[1], t[2]);
@@ -87,35 +84,6 @@ planning::ArmPlanRequest arm_plan_request(const api::PlanRequest& request,
   return out;
 }
 
-nlohmann::json trajectory_json(const planning::Trajectory& trajectory,
-                               const std::vector<std::string>& joint_names) {
-  nlohmann::json points = nlohmann::json::array();
-  for (std::size_t k = 0; k < trajectory.time.size(); ++k) {
-    points.push_back({{"t", trajectory.time[k]},
-                      {"positions", trajectory.positions[k]},
-                      {"velocities", trajectory.velocities[k]}});
-  }
-  return {{"joint_names", joint_names}, {"duration", trajectory.duration()}, {"points", points}};
-}
 
-nlohmann::json plan_result_json(const planning::ArmPlanResult& r) {
-  nlohmann::json path = nlohmann::json::array();
-  for (const auto& q : r.path) path.push_back(q);
-  nlohmann::json out = {{"planner", r.planner},
-                        {"planning_time", r.planning_time},
-                        {"simplify_time", r.simplify_time},
-                        {"states_sampled", r.states_sampled},
-                        {"validity_checks", r.validity_checks},
-                        {"joint_names", r.joint_names},
-                        {"path", path},
-                        {"path_length", r.path_length},
-                        {"ee_path_length", r.ee_path_length},
-                        {"valid", r.valid},
-                        {"trajectory", trajectory_json(r.trajectory, r.joint_names)}};
-  if (r.max_orientation_deviation > 0.0) {
-    out["max_orientation_deviation"] = r.max_orientation_deviation;
-  }
-  return out;
-}
 
-}  // namespace porthos::motion
+}  // namespace porthos::routes

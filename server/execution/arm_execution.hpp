@@ -5,7 +5,7 @@
 // settles. Cancelling decelerates every joint to a stop within its acceleration limit.
 //
 // Thread ownership: created anywhere, then owned and updated by the simulation thread only. It
-// reports through an ExecutionListener, called on the simulation thread.
+// reports through an ArmExecutionListener, called on the simulation thread.
 
 #include <memory>
 #include <string>
@@ -14,33 +14,33 @@
 #include <mujoco/mujoco.h>
 
 #include "control/arm_controller.hpp"
+#include "execution/execution_id.hpp"
+#include "execution/listener.hpp"
+#include "model/robot_layout.hpp"
 #include "porthos/planning/trajectory.hpp"
-#include "sim/robot_layout.hpp"
 
-namespace porthos::motion {
+namespace porthos::execution {
 
-struct ExecutionOutcome {
-  enum class Status { succeeded, canceled, failed };
-  Status status = Status::succeeded;
+struct ArmProgress {
+  double fraction = 0.0;        // of the trajectory's duration
+  double tracking_error = 0.0;  // rad, largest joint error now
+};
+
+struct ArmExecutionOutcome {
+  ExecutionStatus status = ExecutionStatus::succeeded;
   std::string error;
+  double started_at = 0.0;          // sim time
   double duration = 0.0;            // s of simulated time, start to settled
   double trajectory_duration = 0.0; // s
   double goal_error = 0.0;          // rad, largest joint error at the end
   double max_tracking_error = 0.0;  // rad, largest joint error while following
   double rms_tracking_error = 0.0;  // rad
-  // What the moving arm touched outside the robot (MuJoCo contacts), as "arm body/other body".
+  // What the moving arm touched outside the robot (MuJoCo contacts), as "arm body/other".
   std::vector<std::string> contacts;
 };
 
-class ExecutionListener {
- public:
-  virtual ~ExecutionListener() = default;
-  virtual void started(double sim_time) = 0;
-  virtual void progress(double fraction, double tracking_error) = 0;
-  virtual void sample(double t, const std::vector<double>& desired,
-                      const std::vector<double>& actual) = 0;
-  virtual void finished(const ExecutionOutcome& outcome) = 0;
-};
+using ArmExecutionListener =
+    ExecutionListener<std::vector<double>, ArmProgress, ArmExecutionOutcome>;
 
 class ArmExecution {
  public:
@@ -50,11 +50,13 @@ class ArmExecution {
 
   // `joints`: RobotLayout joint indices, one per trajectory column.
   ArmExecution(planning::Trajectory trajectory, std::vector<std::size_t> joints,
-               std::shared_ptr<ExecutionListener> listener);
+               std::shared_ptr<ArmExecutionListener> listener);
+
+  ExecutionId id() const { return id_; }
 
   // Called by the simulation before the arm controller; false once finished (listener told).
   bool update(const mjModel& model, control::ArmController& arm, const mjData& data,
-              const sim::RobotLayout& layout);
+              const model::RobotLayout& layout);
   void cancel() { cancel_requested_ = true; }
   // Ends it at once (e.g. a reset), as failed with `reason`.
   void abort(const std::string& reason);
@@ -63,12 +65,17 @@ class ArmExecution {
 
  private:
   enum class Phase { following, settling, stopping, done };
-  void finish(ExecutionOutcome::Status status, const std::string& error);
-  void record_contacts(const mjModel& model, const mjData& data, const sim::RobotLayout& layout);
+  void brake(control::ArmController& arm, const model::RobotLayout& layout);
+  void follow(control::ArmController& arm, const mjData& data, const model::RobotLayout& layout,
+              double t);
+  void settle(const mjData& data, const model::RobotLayout& layout, double t);
+  std::vector<double> actual(const mjData& data, const model::RobotLayout& layout) const;
+  void finish(ExecutionStatus status, const std::string& error);
 
+  const ExecutionId id_ = next_execution_id();
   planning::Trajectory trajectory_;
   std::vector<std::size_t> joints_;
-  std::shared_ptr<ExecutionListener> listener_;
+  std::shared_ptr<ArmExecutionListener> listener_;
   Phase phase_ = Phase::following;
   bool cancel_requested_ = false;
   double start_time_ = -1.0;
@@ -83,4 +90,4 @@ class ArmExecution {
   std::vector<std::string> contacts_;
 };
 
-}  // namespace porthos::motion
+}  // namespace porthos::execution

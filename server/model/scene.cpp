@@ -1,4 +1,4 @@
-#include "sim/scene.hpp"
+#include "model/scene.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 
 #include "porthos/planning/robot_model_mujoco.hpp"
 
-namespace porthos::sim {
+namespace porthos::model {
 
 std::filesystem::path resolve_scene_path(std::string_view name_or_path,
                                          const std::filesystem::path& mjcf_dir) {
@@ -84,4 +84,4 @@ int find_keyframe(const mjModel& model, std::string_view name) {
   return mj_name2id(&model, mjOBJ_KEY, std::string(name).c_str());
 }
 
-}  // namespace porthos::sim
+}  // namespace porthos::model

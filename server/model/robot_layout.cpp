@@ -1,11 +1,11 @@
-#include "sim/robot_layout.hpp"
+#include "model/robot_layout.hpp"
 
 #include <stdexcept>
 #include <string>
 
 #include "porthos/planning/robot_model_mujoco.hpp"
 
-namespace porthos::sim {
+namespace porthos::model {
 
 namespace {
 
@@ -103,4 +103,4 @@ double RobotLayout::max_gripper_opening() const {
   return joints_[claw_right_index()].upper - joints_[claw_left_index()].lower;
 }
 
-}  // namespace porthos::sim
+}  // namespace porthos::model

@@ -6,7 +6,7 @@
 
 #include <mujoco/mujoco.h>
 
-namespace porthos::sim {
+namespace porthos::model {
 
 struct MjDataDeleter {
   void operator()(mjData* data) const { mj_deleteData(data); }
@@ -24,4 +24,4 @@ DataPtr make_data(const mjModel& model);
 // Routes MuJoCo's warnings to the log and turns its errors into exceptions (instead of exit()).
 void install_mujoco_handlers();
 
-}  // namespace porthos::sim
+}  // namespace porthos::model

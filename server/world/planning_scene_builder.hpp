@@ -14,23 +14,23 @@ namespace octomap {
 class OcTree;
 }
 
-namespace porthos::motion {
+namespace porthos::world {
 
 // The robot's joint vector (planning variables) in a snapshot.
-planning::JointVector joint_vector(const sim::Scene& scene, const sim::StateSnapshot& state);
+planning::JointVector joint_vector(const model::Scene& scene, const sim::StateSnapshot& state);
 
 // The robot's root (base_link) pose in the world.
-planning::Isometry base_pose(const sim::Scene& scene, const sim::StateSnapshot& state);
+planning::Isometry base_pose(const model::Scene& scene, const sim::StateSnapshot& state);
 
 planning::PlanningScenePtr build_planning_scene(
     const sim::StateSnapshot& state, std::shared_ptr<const octomap::OcTree> octree,
     std::vector<planning::AttachedObject> attached = {});
 
 // The objects the robot holds (Scene::attached) as the planners see them.
-std::vector<planning::AttachedObject> attached_objects(const sim::Scene& scene);
+std::vector<planning::AttachedObject> attached_objects(const model::Scene& scene);
 
 // The known objects only (names: body name, or geom name for the world body's geoms).
-std::vector<planning::WorldObject> world_objects(const sim::Scene& scene,
+std::vector<planning::WorldObject> world_objects(const model::Scene& scene,
                                                  const sim::StateSnapshot& state);
 
-}  // namespace porthos::motion
+}  // namespace porthos::world

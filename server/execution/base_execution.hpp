@@ -19,15 +19,24 @@
 
 #include "control/base_controller.hpp"
 #include "control/base_tracking.hpp"
+#include "execution/execution_id.hpp"
+#include "execution/listener.hpp"
+#include "porthos/common/names.hpp"
 #include "porthos/planning/base_planner.hpp"
-#include "sim/robot_layout.hpp"
+#include "model/robot_layout.hpp"
 
-namespace porthos::motion {
+namespace porthos::execution {
+
+struct BaseProgress {
+  double fraction = 0.0;           // of the timed plan (smooth) or of the waypoints
+  double cross_track_error = 0.0;  // m from the planned path now
+  std::string phase;               // following, correcting, stopping
+};
 
 struct BaseExecutionOutcome {
-  enum class Status { succeeded, canceled, failed };
-  Status status = Status::succeeded;
+  ExecutionStatus status = ExecutionStatus::succeeded;
   std::string error;
+  double started_at = 0.0;           // sim time
   double duration = 0.0;             // s of simulated time, start to stopped at the goal
   double trajectory_duration = 0.0;  // s, the timed plan (smooth)
   planning::Pose2D final_pose;
@@ -38,18 +47,11 @@ struct BaseExecutionOutcome {
   std::vector<std::string> contacts;   // "robot body/other geom" the base touched
 };
 
-class BaseExecutionListener {
- public:
-  virtual ~BaseExecutionListener() = default;
-  virtual void started(double sim_time) = 0;
-  virtual void progress(double fraction, double cross_track_error, const std::string& phase) = 0;
-  virtual void sample(double t, const planning::Pose2D& desired, const planning::Pose2D& actual) = 0;
-  virtual void finished(const BaseExecutionOutcome& outcome) = 0;
-};
+using BaseExecutionListener =
+    ExecutionListener<planning::Pose2D, BaseProgress, BaseExecutionOutcome>;
 
 struct BaseExecutionSettings {
-  enum class Controller { smooth, waypoint };
-  Controller controller = Controller::smooth;
+  BaseController controller = BaseController::smooth;
   planning::Pose2D goal;
   double position_tolerance = 0.01;  // m, the final correction's (smooth)
   double yaw_tolerance = 0.005;      // rad
@@ -66,7 +68,7 @@ class BaseExecution {
                 std::shared_ptr<BaseExecutionListener> listener);
 
   // Called by the simulation before the base controller; false once finished (listener told).
-  bool update(const mjModel& model, const mjData& data, const sim::RobotLayout& layout,
+  bool update(const mjModel& model, const mjData& data, const model::RobotLayout& layout,
               control::BaseController& base);
   void cancel() { cancel_requested_ = true; }
   // Brakes to a stop, then fails with `reason` (e.g. the path became blocked).
@@ -74,17 +76,23 @@ class BaseExecution {
   // Ends it at once (a reset), as failed with `reason`.
   void abort_now(const std::string& reason);
 
+  ExecutionId id() const { return id_; }
   const std::shared_ptr<std::atomic<std::size_t>>& path_index() const { return path_index_; }
 
  private:
   enum class Phase { following, correcting, stopping, done };
   planning::Twist2D follow(const planning::Pose2D& pose, double t, planning::Pose2D& desired);
   void start_correction();
-  void learn_pivot(const mjData& data, const sim::RobotLayout& layout, double heading);
-  void record_contacts(const mjModel& model, const mjData& data, const sim::RobotLayout& layout);
-  void finish(BaseExecutionOutcome::Status status, const std::string& error,
+  void learn_pivot(const mjData& data, const model::RobotLayout& layout, double heading);
+  void measure_cross_track(const planning::Pose2D& pose);
+  void check_stop_requests(double t);
+  // Brakes; true once stopped and finished (or a correction started).
+  bool stop(control::BaseController& base, const planning::Pose2D& pose);
+  void report(const mjModel& model, double t, const planning::Pose2D& desired,
               const planning::Pose2D& pose);
+  void finish(ExecutionStatus status, const std::string& error, const planning::Pose2D& pose);
 
+  const ExecutionId id_ = next_execution_id();
   std::shared_ptr<const planning::BasePlanResult> plan_;
   BaseExecutionSettings settings_;
   std::shared_ptr<BaseExecutionListener> listener_;
@@ -95,7 +103,7 @@ class BaseExecution {
   std::optional<control::PoseStabilizer> parking_;     // the smooth controller's final correction
   bool cancel_requested_ = false;
   std::string abort_reason_;
-  BaseExecutionOutcome::Status stop_status_ = BaseExecutionOutcome::Status::canceled;
+  ExecutionStatus stop_status_ = ExecutionStatus::canceled;
   double start_time_ = -1.0;
   double now_ = 0.0;
   planning::Pose2D last_pose_;
@@ -109,4 +117,4 @@ class BaseExecution {
   std::vector<std::string> contacts_;
 };
 
-}  // namespace porthos::motion
+}  // namespace porthos::execution

@@ -1,0 +1,145 @@
+#include "execution/arm_execution.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "execution/contacts.hpp"
+
+namespace porthos::execution {
+
+namespace {
+constexpr int kTraceEvery = 10;  // steps: 50 Hz at dt = 2 ms
+}
+
+ArmExecution::ArmExecution(planning::Trajectory trajectory, std::vector<std::size_t> joints,
+                           std::shared_ptr<ArmExecutionListener> listener)
+    : trajectory_(std::move(trajectory)), joints_(std::move(joints)),
+      listener_(std::move(listener)) {}
+
+void ArmExecution::finish(ExecutionStatus status, const std::string& error) {
+  phase_ = Phase::done;
+  ArmExecutionOutcome outcome;
+  outcome.status = status;
+  outcome.error = error;
+  outcome.started_at = std::max(start_time_, 0.0);
+  outcome.duration = start_time_ >= 0.0 ? now_ - start_time_ : 0.0;
+  outcome.trajectory_duration = trajectory_.duration();
+  outcome.goal_error = goal_error_;
+  outcome.max_tracking_error = max_error_;
+  outcome.rms_tracking_error =
+      error_samples_ > 0 ? std::sqrt(sum_squared_error_ / error_samples_) : 0.0;
+  outcome.contacts = contacts_;
+  if (listener_) listener_->finished(outcome);
+}
+
+void ArmExecution::abort(const std::string& reason) {
+  if (phase_ != Phase::done) finish(ExecutionStatus::failed, reason);
+}
+
+std::vector<double> ArmExecution::actual(const mjData& data,
+                                         const model::RobotLayout& layout) const {
+  std::vector<double> out(joints_.size());
+  for (std::size_t k = 0; k < joints_.size(); ++k) {
+    out[k] = data.qpos[layout.joints()[joints_[k]].qpos_adr];
+  }
+  return out;
+}
+
+// Brakes every joint from its current reference at its acceleration limit.
+void ArmExecution::brake(control::ArmController& arm, const model::RobotLayout& layout) {
+  for (std::size_t k = 0; k < joints_.size(); ++k) {
+    const auto& info = layout.joints()[joints_[k]];
+    const auto& ref = arm.reference(joints_[k]);
+    const double stop =
+        ref.position + ref.velocity * std::abs(ref.velocity) / (2.0 * info.acceleration);
+    arm.set_goal(joints_[k], stop);
+  }
+  phase_ = Phase::stopping;
+}
+
+void ArmExecution::follow(control::ArmController& arm, const mjData& data,
+                          const model::RobotLayout& layout, double t) {
+  trajectory_.sample(t, q_, qd_, qdd_);
+  const auto now = actual(data, layout);
+  double error = 0.0;
+  for (std::size_t k = 0; k < joints_.size(); ++k) {
+    arm.set_reference(joints_[k], {q_[k], qd_[k], qdd_[k]});
+    const double e = std::abs(now[k] - arm.reference(joints_[k]).position);
+    error = std::max(error, e);
+    sum_squared_error_ += e * e;
+    ++error_samples_;
+  }
+  max_error_ = std::max(max_error_, error);
+  if (steps_ % kTraceEvery == 0 && listener_) {
+    listener_->sample(t, q_, now);
+    listener_->progress({std::min(1.0, t / std::max(trajectory_.duration(), 1e-9)), error});
+  }
+  if (t >= trajectory_.duration()) {
+    for (std::size_t k = 0; k < joints_.size(); ++k) {
+      arm.set_goal(joints_[k], trajectory_.positions.back()[k]);
+    }
+    phase_ = Phase::settling;
+    settle_start_ = t;
+  }
+}
+
+void ArmExecution::settle(const mjData& data, const model::RobotLayout& layout, double t) {
+  const auto now = actual(data, layout);
+  goal_error_ = 0.0;
+  for (std::size_t k = 0; k < joints_.size(); ++k) {
+    goal_error_ = std::max(goal_error_, std::abs(now[k] - trajectory_.positions.back()[k]));
+  }
+  if (steps_ % kTraceEvery == 0 && listener_) {
+    listener_->sample(t, trajectory_.positions.back(), now);
+    listener_->progress({1.0, goal_error_});
+  }
+  if (goal_error_ <= kSettleTolerance) {
+    finish(ExecutionStatus::succeeded, "");
+  } else if (t - settle_start_ > kSettleTimeout) {
+    if (goal_error_ <= kGoalTolerance) {
+      finish(ExecutionStatus::succeeded, "");
+    } else {
+      finish(ExecutionStatus::failed, "the arm did not reach the goal within tolerance (error " +
+                                          std::to_string(goal_error_) + " rad)");
+    }
+  }
+}
+
+bool ArmExecution::update(const mjModel& model, control::ArmController& arm, const mjData& data,
+                          const model::RobotLayout& layout) {
+  if (phase_ == Phase::done) return false;
+  const int arm_root = model.jnt_bodyid[layout.joints().front().joint_id];  // link1
+  record_contacts(
+      model, data, model.body_rootid[layout.base_body()],
+      [&](int body) {
+        for (int b = body; b > 0; b = model.body_parentid[b]) {
+          if (b == arm_root) return true;
+        }
+        return false;
+      },
+      false, contacts_);
+  now_ = data.time;
+  if (start_time_ < 0.0) {
+    start_time_ = data.time;
+    if (listener_) listener_->started(data.time);
+  }
+  const double t = data.time - start_time_;
+  if (cancel_requested_ && (phase_ == Phase::following || phase_ == Phase::settling)) {
+    brake(arm, layout);
+  }
+  switch (phase_) {
+    case Phase::following: follow(arm, data, layout, t); break;
+    case Phase::settling: settle(data, layout, t); break;
+    case Phase::stopping: {
+      bool stopped = true;
+      for (std::size_t k = 0; k < joints_.size(); ++k) stopped = stopped && arm.at_goal(joints_[k]);
+      if (stopped) finish(ExecutionStatus::canceled, "canceled");
+      break;
+    }
+    case Phase::done: break;
+  }
+  ++steps_;
+  return phase_ != Phase::done;
+}
+
+}  // namespace porthos::execution

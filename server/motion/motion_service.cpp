@@ -1,0 +1,236 @@
+#include "motion/motion_service.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <boost/asio/post.hpp>
+
+#include "execution/arm_execution.hpp"
+#include "motion/base_path_monitor.hpp"
+#include "motion/job_listener.hpp"
+#include "world/planning_scene_builder.hpp"
+
+namespace porthos::motion {
+
+namespace {
+
+std::string format(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// The arm joints of a trajectory's columns (Error unknown_joint), checked against their position
+// and velocity limits (Error out_of_range).
+std::vector<std::size_t> check_arm_trajectory(const model::RobotLayout& robot,
+                                              const ArmExecutionRequest& request) {
+  const auto& t = request.trajectory;
+  std::vector<std::size_t> joints;
+  for (const auto& name : request.joint_names) {
+    const auto index = robot.joint_index(name);
+    if (!index || robot.joints()[*index].group != model::JointGroup::arm) {
+      throw Error(ErrorCode::unknown_joint, "unknown arm joint '" + name + "'");
+    }
+    joints.push_back(*index);
+  }
+  for (std::size_t k = 0; k < t.positions.size(); ++k) {
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const auto& joint = robot.joints()[joints[j]];
+      const double q = t.positions[k][j];
+      if (q < joint.lower || q > joint.upper) {
+        throw Error(ErrorCode::out_of_range,
+                    "point " + std::to_string(k) + ": joint '" + joint.name + "' at " + format(q) +
+                        " rad is outside its limits [" + format(joint.lower) + ", " +
+                        format(joint.upper) + "] rad");
+      }
+      if (k == 0) continue;
+      const double v = (q - t.positions[k - 1][j]) / (t.time[k] - t.time[k - 1]);
+      if (std::abs(v) > joint.velocity * 1.05) {
+        throw Error(ErrorCode::out_of_range,
+                    "point " + std::to_string(k) + ": joint '" + joint.name + "' moves at " +
+                        format(std::abs(v)) + " rad/s, faster than its limit of " +
+                        format(joint.velocity) + " rad/s");
+      }
+    }
+  }
+  return joints;
+}
+
+// Error start_mismatch when the arm is not where the trajectory starts.
+void check_arm_start(const sim::StateSnapshot& state, const std::vector<std::size_t>& joints,
+                     const planning::Trajectory& trajectory) {
+  double mismatch = 0.0;
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    mismatch = std::max(mismatch,
+                        std::abs(state.joints[joints[k]].position - trajectory.positions.front()[k]));
+  }
+  if (mismatch > MotionService::kArmStartTolerance) {
+    throw Error(ErrorCode::start_mismatch, "the arm is " + format(mismatch) +
+                                               " rad away from the trajectory's start; plan again "
+                                               "from here");
+  }
+}
+
+}  // namespace
+
+MotionService::MotionService(sim::SimLoop& sim, perception::OctomapService& octomap,
+                             jobs::JobManager& jobs, boost::asio::thread_pool& validation)
+    : sim_(sim), octomap_(octomap), jobs_(jobs), validation_(validation) {}
+
+planning::PlanningScenePtr MotionService::planning_scene() const {
+  return world::build_planning_scene(*sim_.latest(), octomap_.latest()->tree);
+}
+
+void MotionService::validate(std::function<void()> check, const Accepted& accepted) {
+  if (pending_validations_->fetch_add(1) >= kMaxPendingValidations) {
+    pending_validations_->fetch_sub(1);
+    accepted(Error(ErrorCode::queue_full, "too many requests are being validated; retry later"));
+    return;
+  }
+  boost::asio::post(validation_, [check = std::move(check), accepted,
+                                  pending = pending_validations_] {
+    try {
+      check();
+    } catch (const Error& error) {
+      accepted(error);
+    } catch (const std::exception& error) {
+      accepted(Error(ErrorCode::internal, error.what()));
+    }
+    pending->fetch_sub(1);
+  });
+}
+
+void MotionService::plan_arm(planning::PlanningScenePtr scene, planning::ArmPlanRequest request,
+                             nlohmann::json echo, Accepted accepted) {
+  validate(
+      [this, scene = std::move(scene), request = std::move(request), echo = std::move(echo),
+       accepted] {
+        const auto problem = planning::prepare_arm_plan(scene, request);
+        accepted(jobs_.submit(jobs::JobKind::plan, MotionGroup::arm, echo, [problem](jobs::Job& job) {
+          auto result = std::make_shared<const planning::ArmPlanResult>(
+              planning::solve_arm_plan(problem, [&job] { return job.cancel_requested(); }));
+          if (result->success) {
+            job.succeed(result);
+          } else if (job.cancel_requested()) {
+            job.cancelled("canceled while planning", result);
+          } else {
+            job.fail(result->error, result);
+          }
+        }));
+      },
+      accepted);
+}
+
+void MotionService::plan_base(planning::PlanningScenePtr scene, planning::BasePlanRequest request,
+                              nlohmann::json echo, Accepted accepted) {
+  validate(
+      [this, scene = std::move(scene), request = std::move(request), echo = std::move(echo),
+       accepted] {
+        const auto problem = planning::prepare_base_plan(scene, request);
+        accepted(jobs_.submit(jobs::JobKind::plan, MotionGroup::base, echo, [problem](jobs::Job& job) {
+          auto result = std::make_shared<const planning::BasePlanResult>(
+              planning::solve_base_plan(problem, [&job] { return job.cancel_requested(); }));
+          if (result->success) {
+            job.succeed(result);
+          } else if (job.cancel_requested()) {
+            job.cancelled("canceled while planning", result);
+          } else {
+            job.fail(result->error, result);
+          }
+        }));
+      },
+      accepted);
+}
+
+void MotionService::execute_arm(ArmExecutionRequest request, nlohmann::json echo,
+                                Accepted accepted) {
+  const auto state = sim_.latest();
+  std::vector<std::size_t> joints;
+  try {
+    joints = check_arm_trajectory(state->scene->robot, request);
+    check_arm_start(*state, joints, request.trajectory);
+  } catch (const Error& error) {
+    accepted(error);
+    return;
+  }
+  auto job = jobs_.add(jobs::JobKind::execute, MotionGroup::arm, std::move(echo));
+  job->set_trace_columns(request.joint_names);
+  auto execution = std::make_shared<std::unique_ptr<execution::ArmExecution>>(
+      std::make_unique<execution::ArmExecution>(std::move(request.trajectory), joints,
+                                                std::make_shared<ArmJobListener>(job)));
+  const auto id = (*execution)->id();
+  sim_.call(
+      [execution](sim::Simulation& simulation) {
+        simulation.start_arm_execution(std::move(*execution));
+        return Done{};
+      },
+      [this, job, id, accepted](Result<Done> started) {
+        if (!started.ok()) {
+          jobs_.discard(job->id());
+          accepted(started.error());
+          return;
+        }
+        job->set_on_cancel([this, id] {
+          sim_.tell([id](sim::Simulation& simulation) { simulation.cancel_arm_execution(id); });
+        });
+        accepted(job);
+      });
+}
+
+void MotionService::start_base_monitor(const jobs::JobPtr& job, const BaseExecutionRequest& request,
+                                       execution::ExecutionId id,
+                                       std::shared_ptr<std::atomic<std::size_t>> path_index) {
+  std::weak_ptr<jobs::Job> weak = job;
+  start_base_path_monitor(
+      validation_.get_executor(),
+      {[this] { return planning_scene(); }, request.plan, std::move(path_index),
+       [weak] {
+         const auto j = weak.lock();
+         return !j || jobs::finished(j->state());
+       },
+       [this, id](const std::string& reason) {
+         sim_.tell([reason, id](sim::Simulation& simulation) {
+           simulation.abort_base_execution(reason, id);
+         });
+       }});
+}
+
+void MotionService::execute_base(BaseExecutionRequest request, nlohmann::json echo,
+                                 Accepted accepted) {
+  const auto state = sim_.latest();
+  const auto& start = request.plan->path.front();
+  const double offset = std::hypot(state->base_pose.x - start.x, state->base_pose.y - start.y);
+  if (offset > kBaseStartTolerance) {
+    accepted(Error(ErrorCode::start_mismatch, "the base is " + format(offset) +
+                                                  " m away from the plan's start; plan again "
+                                                  "from here"));
+    return;
+  }
+  auto job = jobs_.add(jobs::JobKind::execute, MotionGroup::base, std::move(echo));
+  job->set_trace_columns({"x", "y", "theta"});
+  auto execution = std::make_shared<std::unique_ptr<execution::BaseExecution>>(
+      std::make_unique<execution::BaseExecution>(request.plan, request.settings,
+                                                 std::make_shared<BaseJobListener>(job)));
+  const auto id = (*execution)->id();
+  auto path_index = (*execution)->path_index();
+  sim_.call(
+      [execution](sim::Simulation& simulation) {
+        simulation.start_base_execution(std::move(*execution));
+        return Done{};
+      },
+      [this, job, id, path_index, request, accepted](Result<Done> started) {
+        if (!started.ok()) {
+          jobs_.discard(job->id());
+          accepted(started.error());
+          return;
+        }
+        job->set_on_cancel([this, id] {
+          sim_.tell([id](sim::Simulation& simulation) { simulation.cancel_base_execution(id); });
+        });
+        if (request.monitor) start_base_monitor(job, request, id, path_index);
+        accepted(job);
+      });
+}
+
+}  // namespace porthos::motion

@@ -1,0 +1,25 @@
+#pragma once
+// JSON renderings of jobs (shapes in api/openapi.yaml: Job, PlanResult, BasePlanResult,
+// ExecutionResult, BaseExecutionResult, TaskResult, Trace).
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "jobs/job.hpp"
+
+namespace porthos::routes {
+
+nlohmann::json job_json(const jobs::JobView& job);
+// The job without its request and result (GET /v1/jobs).
+nlohmann::json job_summary_json(const jobs::JobView& job);
+nlohmann::json trace_json(const std::string& id, const jobs::Trace& trace);
+
+nlohmann::json arm_plan_json(const planning::ArmPlanResult& result);
+nlohmann::json base_plan_json(const planning::BasePlanResult& result);
+// A trajectory with joint names, as POST /v1/execute accepts it.
+nlohmann::json trajectory_json(const planning::Trajectory& trajectory,
+                               const std::vector<std::string>& joint_names);
+
+}  // namespace porthos::routes
