@@ -6,13 +6,16 @@ add_executable(porthos_unit_tests
   unit/test_base_planning.cpp
   unit/test_controllers.cpp
   unit/test_diff_drive.cpp
+  unit/test_executions.cpp
+  unit/test_jobs.cpp
   unit/test_joint_setpoint.cpp
   unit/test_model.cpp
   unit/test_perception.cpp
   unit/test_planning.cpp
   unit/test_pid.cpp
   unit/test_router.cpp
-  unit/test_sim_loop.cpp)
+  unit/test_sim_loop.cpp
+  unit/test_world.cpp)
 target_compile_definitions(porthos_unit_tests PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}"
                            PORTHOS_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 target_link_libraries(porthos_unit_tests PRIVATE porthos_server GTest::gtest_main)

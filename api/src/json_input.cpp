@@ -33,6 +33,20 @@ Json parse_object(std::string_view body) {
   return parsed;
 }
 
+void require_positive(double value, const std::string& field, double max,
+                      const std::string& unit) {
+  if (value > 0.0 && value <= max) return;
+  std::ostringstream range;
+  range << field << " must be ";
+  if (std::isinf(max)) {
+    range << "> 0";
+  } else {
+    range << "in (0, " << max << "]";
+  }
+  if (!unit.empty()) range << " " << unit;
+  throw Error(ErrorCode::out_of_range, range.str());
+}
+
 double finite_number(const Json& value, const std::string& field) {
   if (!value.is_number()) throw wrong_type(field, "a number", value);
   const double x = value.get<double>();

@@ -21,10 +21,6 @@ std::array<double, 3> parse_vector3(const std::string& text, const std::string& 
   return out;
 }
 
-void require_positive(double value, const char* name) {
-  if (!(value > 0.0)) throw Error(ErrorCode::out_of_range, std::string(name) + " must be > 0");
-}
-
 void require_probability(double value, const char* name) {
   if (!(value > 0.0 && value < 1.0)) {
     throw Error(ErrorCode::out_of_range, std::string(name) + " must be in (0, 1)");

@@ -30,12 +30,6 @@ Frame frame(ObjectReader& in, Frame fallback) {
   return in.optional_enum<Frame>("frame").value_or(fallback);
 }
 
-void positive(double value, const std::string& field, double max) {
-  if (!(value > 0.0 && value <= max)) {
-    throw Error(ErrorCode::out_of_range, field + " must be in (0, " + std::to_string(max) + "]");
-  }
-}
-
 std::map<std::string, double> joint_map(const Json& value, const std::string& field) {
   if (!value.is_object()) throw Error(ErrorCode::invalid_type, "field '" + field + "' must be an object");
   if (value.empty()) throw Error(ErrorCode::empty, field + " must name at least one joint");
@@ -67,8 +61,8 @@ PoseSpec parse_pose(const Json& value, const std::string& field) {
   pose.orientation_tolerance =
       in.optional_number("orientation_tolerance").value_or(pose.orientation_tolerance);
   in.finish();
-  positive(pose.position_tolerance, field + ".position_tolerance", 0.1);
-  positive(pose.orientation_tolerance, field + ".orientation_tolerance", 1.0);
+  require_positive(pose.position_tolerance, field + ".position_tolerance", 0.1, "m");
+  require_positive(pose.orientation_tolerance, field + ".orientation_tolerance", 1.0, "rad");
   return pose;
 }
 
@@ -133,7 +127,7 @@ PlanRequest parse_plan(const Json& body) {
       }
     }
     pc.finish();
-    for (double t : spec.tolerance) positive(t, "path_constraint.tolerance", 3.15);
+    for (double t : spec.tolerance) require_positive(t, "path_constraint.tolerance", 3.15, "rad");
     r.path_constraint = spec;
   }
   r.velocity_scale = in.optional_number("velocity_scale").value_or(1.0);
@@ -141,9 +135,9 @@ PlanRequest parse_plan(const Json& body) {
   r.simplify_timeout = in.optional_number("simplify_timeout").value_or(r.simplify_timeout);
   if (const Json* base = in.optional_object("base")) r.base_options = *base;
   in.finish();
-  positive(r.timeout, "timeout", 300.0);
-  positive(r.velocity_scale, "velocity_scale", 1.0);
-  positive(r.acceleration_scale, "acceleration_scale", 1.0);
+  require_positive(r.timeout, "timeout", std::numeric_limits<double>::infinity(), "s");  // the planners bound it
+  require_positive(r.velocity_scale, "velocity_scale", 1.0);
+  require_positive(r.acceleration_scale, "acceleration_scale", 1.0);
   if (!(r.simplify_timeout >= 0.0 && r.simplify_timeout <= 60.0)) {
     throw Error(ErrorCode::out_of_range, "simplify_timeout must be in [0, 60] s");
   }
@@ -164,7 +158,7 @@ IkRequestSpec parse_ik(const Json& body) {
   if (r.max_solutions < 1 || r.max_solutions > 32) {
     throw Error(ErrorCode::out_of_range, "max_solutions must be in [1, 32]");
   }
-  positive(r.timeout, "timeout", 10.0);
+  require_positive(r.timeout, "timeout", 10.0, "s");
   return r;
 }
 

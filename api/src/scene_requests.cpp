@@ -36,11 +36,7 @@ std::array<double, 4> colour(const Json& value, const std::string& field) {
   return c;
 }
 
-void positive(double value, const std::string& field) {
-  if (!(value > 0.0 && value <= 50.0)) {
-    throw Error(ErrorCode::out_of_range, field + " must be in (0, 50] m");
-  }
-}
+void positive(double value, const std::string& field) { require_positive(value, field, 50.0, "m"); }
 
 ShapeSpec parse_shape(const Json& value, const std::string& field) {
   ObjectReader in(value, field);

@@ -32,7 +32,6 @@ struct ArmPlanProblem {
 namespace {
 
 constexpr double kLimitSlack = 0.02;  // rad: measured joints may sit a little past a limit
-constexpr double kMaxTimeout = 300.0;
 constexpr double kBlendRadius = 0.15;  // rad, joint-space distance of a corner blend
 
 std::string describe(const std::vector<Contact>& contacts) {
@@ -89,41 +88,24 @@ JointVector full_vector(const JointVector& base, const std::vector<int>& vars, c
 
 }  // namespace
 
-ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanRequest& request) {
-  auto problem = std::make_shared<ArmPlanProblem>();
-  problem->scene = scene;
-  problem->request = request;
-  const auto& robot = *scene->robot;
+namespace {
+
+// Planner, limits and options: what needs no geometry.
+void check_request(const RobotModel& robot, const ArmPlanRequest& request) {
   if (!robot.groups().count(request.group)) {
     throw PlanRequestError(ErrorCode::unknown_group, "unknown group '" + request.group + "'");
   }
-  problem->variables = robot.group(request.group);
-  const auto& vars = problem->variables;
-  if (!(request.timeout > 0.0 && request.timeout <= kMaxTimeout)) {
-    throw PlanRequestError(ErrorCode::out_of_range, "timeout must be in (0, 300] s");
-  }
-  if (request.simplify != "full" && request.simplify != "shortcut" && request.simplify != "none") {
-    throw PlanRequestError(ErrorCode::invalid_value, "simplify must be 'full', 'shortcut' or 'none'");
+  if (!(request.timeout > 0.0 && request.timeout <= kMaxPlanningTimeout)) {
+    throw PlanRequestError(ErrorCode::out_of_range,
+                           "timeout must be in (0, " +
+                               std::to_string(static_cast<int>(kMaxPlanningTimeout)) + "] s");
   }
   if (!(request.velocity_scale > 0.0 && request.velocity_scale <= 1.0) ||
       !(request.acceleration_scale > 0.0 && request.acceleration_scale <= 1.0)) {
-    throw PlanRequestError(ErrorCode::out_of_range, "velocity and acceleration scales must be in (0, 1]");
+    throw PlanRequestError(ErrorCode::out_of_range,
+                           "velocity and acceleration scales must be in (0, 1]");
   }
-  {  // the planner and its parameters, on a throw-away space
-    auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(vars.size()));
-    ob::RealVectorBounds bounds(static_cast<unsigned>(vars.size()));
-    bounds.setLow(-1);
-    bounds.setHigh(1);
-    space->setBounds(bounds);
-    try {
-      make_geometric_planner(request.planner, std::make_shared<ob::SpaceInformation>(space),
-                             request.params);
-    } catch (const std::invalid_argument& error) {
-      const bool unknown = std::string(error.what()).starts_with("unknown planner");
-      throw PlanRequestError(unknown ? ErrorCode::unknown_planner : ErrorCode::invalid_parameter, error.what());
-    }
-  }
-
+  check_geometric_planner(request.planner, request.params);
   // OMPL 1.5's BiTRRT can loop forever in connectTrees on a constrained (projected) space: its
   // extension keeps "advancing" without getting closer and never polls the termination
   // condition, so neither the timeout nor a cancel would free the worker (seen in table_can).
@@ -132,101 +114,304 @@ ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanR
                            "BiTRRT cannot be stopped reliably on a path-constrained problem; use "
                            "RRTConnect, RRT, PRM, KPIECE1 or EST");
   }
+}
 
-  // Start: the current state, nudged into the limits when it sits just past one.
-  problem->start = scene->current;
-  for (int v : vars) {
+bool within_constraint(const PlanningScene& scene, const JointVector& q,
+                       const std::optional<OrientationConstraint>& constraint) {
+  return !constraint ||
+         satisfies(orientation_deviation(*scene.robot, scene.base_pose, q, *constraint),
+                   *constraint);
+}
+
+// The current state, nudged into the limits when it sits just past one; collision-free and
+// within the path constraint.
+JointVector prepare_start(const ArmPlanProblem& problem, CollisionChecker& checker) {
+  const auto& scene = *problem.scene;
+  const auto& robot = *scene.robot;
+  JointVector start = scene.current;
+  for (int v : problem.variables) {
     const auto& variable = robot.variables()[v];
-    double& value = problem->start[v];
+    double& value = start[v];
     if (value < variable.limits.lower - kLimitSlack || value > variable.limits.upper + kLimitSlack) {
-      throw PlanRequestError(ErrorCode::start_out_of_limits, "start: joint '" + variable.name +
-                                                        "' is outside its limits");
+      throw PlanRequestError(ErrorCode::start_out_of_limits,
+                             "start: joint '" + variable.name + "' is outside its limits");
     }
     value = std::clamp(value, variable.limits.lower, variable.limits.upper);
   }
-  CollisionChecker checker(scene, collision_options(request, vars));
-  if (!checker.valid(problem->start)) {
+  if (!checker.valid(start)) {
     throw PlanRequestError(ErrorCode::start_in_collision,
-                           "the start state is in collision: " + describe(checker.contacts(problem->start)));
+                           "the start state is in collision: " + describe(checker.contacts(start)));
   }
-  const auto& constraint = request.path_constraint;
-  if (constraint &&
-      !satisfies(orientation_deviation(robot, scene->base_pose, problem->start, *constraint),
-                 *constraint)) {
+  if (!within_constraint(scene, start, problem.request.path_constraint)) {
     throw PlanRequestError(ErrorCode::start_violates_constraint,
                            "the start state's gripper orientation is outside the path constraint");
   }
+  return start;
+}
 
+JointVector joint_goal(const ArmPlanProblem& problem, const JointGoal& goal,
+                       CollisionChecker& checker) {
+  const auto& robot = *problem.scene->robot;
+  const auto& vars = problem.variables;
+  if (goal.positions.size() != vars.size()) {
+    throw PlanRequestError(ErrorCode::invalid_goal, "the joint goal needs one value per group joint");
+  }
+  JointVector q = problem.start;
+  for (std::size_t k = 0; k < vars.size(); ++k) {
+    const auto& variable = robot.variables()[vars[k]];
+    const double value = goal.positions[k];
+    if (!std::isfinite(value) || value < variable.limits.lower || value > variable.limits.upper) {
+      throw PlanRequestError(ErrorCode::out_of_range, "goal: joint '" + variable.name +
+                                                          "' is outside its limits");
+    }
+    q[vars[k]] = value;
+  }
+  if (!checker.valid(q)) {
+    throw PlanRequestError(ErrorCode::goal_in_collision,
+                           "the goal state is in collision: " + describe(checker.contacts(q)));
+  }
+  if (!within_constraint(*problem.scene, q, problem.request.path_constraint)) {
+    throw PlanRequestError(ErrorCode::goal_violates_constraint,
+                           "the goal's gripper orientation is outside the path constraint");
+  }
+  return q;
+}
+
+// Collision-free IK solutions of a pose goal, within the path constraint.
+std::vector<JointVector> pose_goals(const ArmPlanProblem& problem, const PoseGoal& pose,
+                                    CollisionChecker& checker) {
+  const auto& scene = *problem.scene;
+  const auto& request = problem.request;
+  IkRequest ik;
+  ik.target = pose.target;
+  ik.position_tolerance = pose.position_tolerance;
+  ik.orientation_tolerance = pose.orientation_tolerance;
+  ik.orientation = pose.orientation;
+  ik.max_solutions = std::max(1, request.goal_samples);
+  ik.timeout = 0.3;
+  ik.seed = request.seed.value_or(1);
+  ik.accept = [&](const JointVector& q) {
+    return within_constraint(scene, q, request.path_constraint) && checker.valid(q);
+  };
+  auto solved = solve_ik(*scene.robot, problem.variables, problem.start, ik);
+  if (!solved.solutions.empty()) return std::move(solved.solutions);
+  if (solved.rejected > 0) {
+    throw PlanRequestError(ErrorCode::goal_in_collision,
+                           "the goal pose is reachable only in collision" +
+                               std::string(request.path_constraint
+                                               ? " or outside the path constraint"
+                                               : ""));
+  }
+  std::ostringstream message;
+  message << "the goal pose is unreachable (closest: " << solved.position_error * 1000 << " mm, "
+          << solved.orientation_error << " rad off after " << solved.attempts << " IK attempts)";
+  throw PlanRequestError(ErrorCode::goal_unreachable, message.str());
+}
+
+}  // namespace
+
+ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanRequest& request) {
+  check_request(*scene->robot, request);
+  auto problem = std::make_shared<ArmPlanProblem>();
+  problem->scene = scene;
+  problem->request = request;
+  problem->variables = scene->robot->group(request.group);
+  CollisionChecker checker(scene, collision_options(request, problem->variables));
+  problem->start = prepare_start(*problem, checker);
   if (const auto* joints = std::get_if<JointGoal>(&request.goal)) {
-    if (joints->positions.size() != vars.size()) {
-      throw PlanRequestError(ErrorCode::invalid_goal, "the joint goal needs one value per group joint");
-    }
-    JointVector goal = problem->start;
-    for (std::size_t k = 0; k < vars.size(); ++k) {
-      const auto& variable = robot.variables()[vars[k]];
-      const double value = joints->positions[k];
-      if (!std::isfinite(value) || value < variable.limits.lower || value > variable.limits.upper) {
-        throw PlanRequestError(ErrorCode::out_of_range, "goal: joint '" + variable.name +
-                                                   "' is outside its limits");
-      }
-      goal[vars[k]] = value;
-    }
-    if (!checker.valid(goal)) {
-      throw PlanRequestError(ErrorCode::goal_in_collision,
-                             "the goal state is in collision: " + describe(checker.contacts(goal)));
-    }
-    if (constraint &&
-        !satisfies(orientation_deviation(robot, scene->base_pose, goal, *constraint), *constraint)) {
-      throw PlanRequestError(ErrorCode::goal_violates_constraint,
-                             "the goal's gripper orientation is outside the path constraint");
-    }
-    problem->goals.push_back(goal);
+    problem->goals.push_back(joint_goal(*problem, *joints, checker));
   } else {
-    const auto& pose = std::get<PoseGoal>(request.goal);
-    IkRequest ik;
-    ik.target = pose.target;
-    ik.position_tolerance = pose.position_tolerance;
-    ik.orientation_tolerance = pose.orientation_tolerance;
-    ik.orientation = pose.orientation;
-    ik.max_solutions = std::max(1, request.goal_samples);
-    ik.timeout = 0.3;
-    ik.seed = request.seed.value_or(1);
-    ik.accept = [&](const JointVector& q) {
-      if (constraint &&
-          !satisfies(orientation_deviation(robot, scene->base_pose, q, *constraint), *constraint)) {
-        return false;
-      }
-      return checker.valid(q);
-    };
-    auto solved = solve_ik(robot, vars, problem->start, ik);
-    if (solved.solutions.empty()) {
-      if (solved.rejected > 0) {
-        throw PlanRequestError(ErrorCode::goal_in_collision,
-                               "the goal pose is reachable only in collision" +
-                                   std::string(constraint ? " or outside the path constraint" : ""));
-      }
-      std::ostringstream message;
-      message << "the goal pose is unreachable (closest: " << solved.position_error * 1000
-              << " mm, " << solved.orientation_error << " rad off after " << solved.attempts
-              << " IK attempts)";
-      throw PlanRequestError(ErrorCode::goal_unreachable, message.str());
-    }
-    problem->goals = std::move(solved.solutions);
+    problem->goals = pose_goals(*problem, std::get<PoseGoal>(request.goal), checker);
   }
   return problem;
 }
 
 namespace {
 
+// The OMPL space of one attempt: the group's joint space, projected onto the orientation
+// constraint's manifold when the request has one.
+struct ArmSpace {
+  unsigned dim = 0;
+  std::shared_ptr<ob::ProjectedStateSpace> manifold;
+  ob::SpaceInformationPtr si;
+
+  // The joint values of a state of either space.
+  const double* values(const ob::State* state) const {
+    if (manifold) return state->as<ob::ConstrainedStateSpace::StateType>()->data();
+    return state->as<ob::RealVectorStateSpace::StateType>()->values;
+  }
+  void set_values(ob::State* state, const JointVector& q, const std::vector<int>& vars) const {
+    for (unsigned k = 0; k < dim; ++k) {
+      if (manifold) {
+        (*state->as<ob::ConstrainedStateSpace::StateType>())[k] = q[vars[k]];
+      } else {
+        state->as<ob::RealVectorStateSpace::StateType>()->values[k] = q[vars[k]];
+      }
+    }
+  }
+  std::vector<std::vector<double>> points(const og::PathGeometric& path) const {
+    std::vector<std::vector<double>> out;
+    for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+      const double* x = values(path.getState(i));
+      out.emplace_back(x, x + dim);
+    }
+    return out;
+  }
+};
+
+ArmSpace make_space(const ArmPlanProblem& problem, double refinement) {
+  const auto& robot = *problem.scene->robot;
+  const auto& vars = problem.variables;
+  ArmSpace space;
+  space.dim = static_cast<unsigned>(vars.size());
+  auto joint_space = std::make_shared<ob::RealVectorStateSpace>(space.dim);
+  ob::RealVectorBounds bounds(space.dim);
+  for (unsigned k = 0; k < space.dim; ++k) {
+    bounds.setLow(k, robot.variables()[vars[k]].limits.lower);
+    bounds.setHigh(k, robot.variables()[vars[k]].limits.upper);
+  }
+  joint_space->setBounds(bounds);
+  if (const auto& constraint = problem.request.path_constraint) {
+    auto manifold_constraint = std::make_shared<OrientationManifold>(problem, *constraint);
+    space.manifold = std::make_shared<ob::ProjectedStateSpace>(joint_space, manifold_constraint);
+    space.manifold->setDelta(ompl::magic::CONSTRAINED_STATE_SPACE_DELTA / refinement);
+    space.si = std::make_shared<ob::ConstrainedSpaceInformation>(space.manifold);
+  } else {
+    space.si = std::make_shared<ob::SpaceInformation>(joint_space);
+  }
+  return space;
+}
+
+// Motion checks against the real geometry (no padding) every `step` rad: the final word on a
+// path, finer than the planner's checks, whose padding covers what they cannot see.
+class ExactPathChecker {
+ public:
+  ExactPathChecker(const ArmPlanProblem& problem)
+      : problem_(problem), checker_(problem.scene, exact_options(problem)),
+        step_(problem.request.validation_step) {}
+
+  bool clear_motion(const std::vector<double>& a, const std::vector<double>& b) {
+    const auto& vars = problem_.variables;
+    const int pieces = std::max(1, static_cast<int>(std::ceil(path_length({a, b}) / step_)));
+    std::vector<double> q(a.size());
+    for (int k = 1; k <= pieces; ++k) {
+      for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + (b[j] - a[j]) * k / pieces;
+      if (!checker_.valid(full_vector(problem_.start, vars, q.data()))) return false;
+    }
+    return true;
+  }
+  bool clear_path(const std::vector<std::vector<double>>& path) {
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      if (!clear_motion(path[i - 1], path[i])) return false;
+    }
+    return true;
+  }
+  std::size_t checks() const { return checker_.checks(); }
+
+ private:
+  static CollisionOptions exact_options(const ArmPlanProblem& problem) {
+    CollisionOptions options = collision_options(problem.request, problem.variables);
+    options.padding = 0.0;
+    return options;
+  }
+
+  const ArmPlanProblem& problem_;
+  CollisionChecker checker_;
+  double step_;
+};
+
+void set_up(og::SimpleSetup& setup, const ArmSpace& space, const ArmPlanProblem& problem,
+            const std::shared_ptr<ob::GoalStates>& goals) {
+  ob::ScopedState<> start(space.si->getStateSpace());
+  space.set_values(start.get(), problem.start, problem.variables);
+  setup.setStartState(start);
+  for (const auto& goal : problem.goals) {
+    ob::ScopedState<> state(space.si->getStateSpace());
+    space.set_values(state.get(), goal, problem.variables);
+    goals->addState(state);
+  }
+  setup.setGoal(goals);
+  setup.setPlanner(make_geometric_planner(problem.request.planner, space.si, problem.request.params));
+}
+
+std::string failure_reason(ob::PlannerStatus status, bool cancelled) {
+  if (cancelled) return "canceled";
+  if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
+    return "only an approximate solution was found within the timeout";
+  }
+  return "no solution found within the timeout (" + status.asString() + ")";
+}
+
+// Simplifies the planned path. Shortcut candidates are first checked twice as coarsely as the
+// planner's motions, which is cheap and almost always right: the exact check catches the rare
+// miss, and only then is the path simplified again at the planner's resolution.
+std::vector<std::vector<double>> simplify(const og::PathGeometric& planned, const ArmSpace& space,
+                                          const ArmPlanProblem& problem,
+                                          const std::shared_ptr<ob::GoalStates>& goals,
+                                          double resolution, ExactPathChecker& exact) {
+  const auto& request = problem.request;
+  og::PathSimplifier simplifier(space.si, goals);
+  const auto stop = ob::timedPlannerTerminationCondition(request.simplify_timeout);
+  // Motion checks every `fraction` of the space's extent (the space computes its segment
+  // length in setup()).
+  const auto simplified_at = [&](double fraction) {
+    og::PathGeometric path = planned;
+    if (!space.manifold) {
+      space.si->setStateValidityCheckingResolution(fraction);
+      space.si->getStateSpace()->setup();
+    }
+    switch (request.simplify) {
+      case SimplifyMode::full: simplifier.simplify(path, stop); break;
+      case SimplifyMode::shortcut:
+        simplifier.reduceVertices(path);
+        simplifier.shortcutPath(path);
+        simplifier.reduceVertices(path);
+        break;
+      case SimplifyMode::none: break;
+    }
+    if (space.manifold) path.interpolate();  // keep the timed path on the constraint manifold
+    return space.points(path);
+  };
+  if (space.manifold) return simplified_at(resolution);
+  auto simplified = simplified_at(2 * resolution);
+  if (!exact.clear_path(simplified)) simplified = simplified_at(resolution);
+  return simplified;
+}
+
+// Times the path and measures the gripper's travel and orientation deviation along it.
+void time_and_measure(ArmPlanResult& result, const ArmPlanProblem& problem) {
+  const auto& robot = *problem.scene->robot;
+  const auto& request = problem.request;
+  TimingLimits limits;
+  for (int v : problem.variables) {
+    limits.velocity.push_back(robot.variables()[v].limits.velocity * request.velocity_scale);
+    limits.acceleration.push_back(robot.variables()[v].limits.acceleration *
+                                  request.acceleration_scale);
+  }
+  result.trajectory = time_parameterize(result.path, limits);
+  Eigen::Vector3d previous = Eigen::Vector3d::Zero();
+  const auto& timed = result.trajectory.positions;
+  for (std::size_t i = 0; i < timed.size(); ++i) {
+    const JointVector q = full_vector(problem.start, problem.variables, timed[i].data());
+    const Eigen::Vector3d ee = link_pose(robot, q, robot.end_effector()).translation();
+    if (i > 0) result.ee_path_length += (ee - previous).norm();
+    previous = ee;
+    if (request.path_constraint) {
+      const auto deviation =
+          orientation_deviation(robot, problem.scene->base_pose, q, *request.path_constraint);
+      result.max_orientation_deviation =
+          std::max(result.max_orientation_deviation, deviation.cwiseAbs().maxCoeff());
+    }
+  }
+}
+
 // One planning attempt with motion checks `refinement` times finer than the request's
 // resolution (and, on the constraint manifold, than OMPL's default step along it).
 ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double refinement, double timeout,
                          const std::function<bool()>& cancelled) {
-  const auto& scene = *problem->scene;
-  const auto& robot = *scene.robot;
+  const auto& robot = *problem->scene->robot;
   const auto& request = problem->request;
   const auto& vars = problem->variables;
-  const unsigned dim = static_cast<unsigned>(vars.size());
   const double resolution = request.resolution / refinement;
 
   ArmPlanResult result;
@@ -235,168 +420,54 @@ ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double refinement, do
   for (int v : vars) result.joint_names.push_back(robot.variables()[v].name);
 
   OmplRun run(request.seed);
-  auto joint_space = std::make_shared<ob::RealVectorStateSpace>(dim);
-  ob::RealVectorBounds bounds(dim);
-  for (unsigned k = 0; k < dim; ++k) {
-    bounds.setLow(k, robot.variables()[vars[k]].limits.lower);
-    bounds.setHigh(k, robot.variables()[vars[k]].limits.upper);
-  }
-  joint_space->setBounds(bounds);
-
-  std::shared_ptr<ob::ProjectedStateSpace> manifold;
-  ob::SpaceInformationPtr si;
-  if (request.path_constraint) {
-    auto constraint = std::make_shared<OrientationManifold>(*problem, *request.path_constraint);
-    manifold = std::make_shared<ob::ProjectedStateSpace>(joint_space, constraint);
-    manifold->setDelta(ompl::magic::CONSTRAINED_STATE_SPACE_DELTA / refinement);
-    si = std::make_shared<ob::ConstrainedSpaceInformation>(manifold);
-  } else {
-    si = std::make_shared<ob::SpaceInformation>(joint_space);
-  }
-  // The joint values of a state of either space.
-  const auto values = [&](const ob::State* state) -> const double* {
-    if (manifold) return state->as<ob::ConstrainedStateSpace::StateType>()->data();
-    return state->as<ob::RealVectorStateSpace::StateType>()->values;
-  };
-  const auto set_values = [&](ob::State* state, const JointVector& q) {
-    for (unsigned k = 0; k < dim; ++k) {
-      if (manifold) {
-        (*state->as<ob::ConstrainedStateSpace::StateType>())[k] = q[vars[k]];
-      } else {
-        state->as<ob::RealVectorStateSpace::StateType>()->values[k] = q[vars[k]];
-      }
-    }
-  };
-
-  auto checker = std::make_shared<CollisionChecker>(problem->scene,
-                                                    collision_options(request, vars));
+  const ArmSpace space = make_space(*problem, refinement);
+  auto checker = std::make_shared<CollisionChecker>(problem->scene, collision_options(request, vars));
   JointVector scratch = problem->start;  // the full vector checked, reused (this thread only)
-  si->setStateValidityChecker([&](const ob::State* state) {
-    if (!si->satisfiesBounds(state)) return false;
-    const double* x = values(state);
-    for (unsigned k = 0; k < dim; ++k) scratch[vars[k]] = x[k];
+  space.si->setStateValidityChecker([&](const ob::State* state) {
+    if (!space.si->satisfiesBounds(state)) return false;
+    const double* x = space.values(state);
+    for (unsigned k = 0; k < space.dim; ++k) scratch[vars[k]] = x[k];
     return checker->valid(scratch);
   });
-  si->setStateValidityCheckingResolution(resolution);
-  og::SimpleSetup setup(si);
-  ob::ScopedState<> start(si->getStateSpace());
-  set_values(start.get(), problem->start);
-  setup.setStartState(start);
-  auto goals = std::make_shared<ob::GoalStates>(si);
-  for (const auto& goal : problem->goals) {
-    ob::ScopedState<> state(si->getStateSpace());
-    set_values(state.get(), goal);
-    goals->addState(state);
-  }
-  setup.setGoal(goals);
-  setup.setPlanner(make_geometric_planner(request.planner, si, request.params));
+  space.si->setStateValidityCheckingResolution(resolution);
+  og::SimpleSetup setup(space.si);
+  auto goals = std::make_shared<ob::GoalStates>(space.si);
+  set_up(setup, space, *problem, goals);
 
   const auto stop = ob::plannerOrTerminationCondition(
       ob::timedPlannerTerminationCondition(timeout),
       ob::PlannerTerminationCondition([&] { return cancelled && cancelled(); }));
   const ob::PlannerStatus status = setup.solve(stop);
   result.planning_time = setup.getLastPlanComputationTime();
-  ob::PlannerData data(si);
+  ob::PlannerData data(space.si);
   setup.getPlannerData(data);
   result.states_sampled = data.numVertices();
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     result.validity_checks = checker->checks();
-    result.error = cancelled && cancelled() ? "canceled"
-                   : status == ob::PlannerStatus::APPROXIMATE_SOLUTION
-                       ? "only an approximate solution was found within the timeout"
-                       : "no solution found within the timeout (" + status.asString() + ")";
+    result.error = failure_reason(status, cancelled && cancelled());
     return result;
   }
 
-  const og::PathGeometric& planned = setup.getSolutionPath();
-  // Post-processing is checked against the real geometry (no padding), finer than the planner
-  // checks: the planner's padding is the margin for what its coarser checks cannot see.
-  CollisionOptions exact_options = collision_options(request, vars);
-  exact_options.padding = 0.0;
-  CollisionChecker exact(problem->scene, exact_options);
-  const double step = request.validation_step;
-  const auto clear_motion = [&](const std::vector<double>& a, const std::vector<double>& b) {
-    const int pieces = std::max(1, static_cast<int>(std::ceil(path_length({a, b}) / step)));
-    std::vector<double> q(dim);
-    for (int k = 1; k <= pieces; ++k) {
-      for (unsigned j = 0; j < dim; ++j) q[j] = a[j] + (b[j] - a[j]) * k / pieces;
-      if (!exact.valid(full_vector(problem->start, vars, q.data()))) return false;
-    }
-    return true;
-  };
-  const auto clear_path = [&](const std::vector<std::vector<double>>& p) {
-    for (std::size_t i = 1; i < p.size(); ++i) {
-      if (!clear_motion(p[i - 1], p[i])) return false;
-    }
-    return true;
-  };
-
+  ExactPathChecker exact(*problem);
   const auto simplify_start = std::chrono::steady_clock::now();
-  og::PathSimplifier simplifier(si, goals);
-  const auto simplify_stop = ob::timedPlannerTerminationCondition(request.simplify_timeout);
-  // Simplifies the planned path with motion checks every `fraction` of the space's extent (the
-  // space computes its segment length in setup()).
-  const auto simplified_path = [&](double fraction) {
-    og::PathGeometric path = planned;
-    if (!manifold) {
-      si->setStateValidityCheckingResolution(fraction);
-      si->getStateSpace()->setup();
-    }
-    if (request.simplify == "full") {
-      simplifier.simplify(path, simplify_stop);
-    } else if (request.simplify == "shortcut") {
-      simplifier.reduceVertices(path);
-      simplifier.shortcutPath(path);
-      simplifier.reduceVertices(path);
-    }
-    if (manifold) path.interpolate();  // keep the timed path on the constraint manifold
-    std::vector<std::vector<double>> points;
-    for (std::size_t i = 0; i < path.getStateCount(); ++i) {
-      const double* x = values(path.getState(i));
-      points.emplace_back(x, x + dim);
-    }
-    return points;
-  };
-  // Shortcut candidates are first checked twice as coarsely as the planner's motions, which is
-  // cheap and almost always right: the exact check catches the rare miss, and only then is the
-  // path simplified again at the planner's resolution.
-  std::vector<std::vector<double>> simplified = simplified_path(manifold ? resolution : 2 * resolution);
-  if (!manifold && !clear_path(simplified)) simplified = simplified_path(resolution);
+  const auto simplified =
+      simplify(setup.getSolutionPath(), space, *problem, goals, resolution, exact);
   result.simplify_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - simplify_start).count();
 
   // Round the corners so the arm need not stop at each waypoint (a constrained path is already
   // dense along its manifold); keep the unrounded path if the rounded one does not check out.
-  result.path = manifold ? simplified : round_corners(simplified, kBlendRadius, clear_motion);
-  result.valid = clear_path(result.path);
-  if (!result.valid && !manifold) {
+  const auto clear_motion = [&](const std::vector<double>& a, const std::vector<double>& b) {
+    return exact.clear_motion(a, b);
+  };
+  result.path = space.manifold ? simplified : round_corners(simplified, kBlendRadius, clear_motion);
+  result.valid = exact.clear_path(result.path);
+  if (!result.valid && !space.manifold) {
     result.path = simplified;
-    result.valid = clear_path(result.path);
+    result.valid = exact.clear_path(result.path);
   }
   result.path_length = path_length(result.path);
-
-  TimingLimits limits;
-  for (int v : vars) {
-    limits.velocity.push_back(robot.variables()[v].limits.velocity * request.velocity_scale);
-    limits.acceleration.push_back(robot.variables()[v].limits.acceleration *
-                                  request.acceleration_scale);
-  }
-  result.trajectory = time_parameterize(result.path, limits);
-
-  Eigen::Vector3d previous = Eigen::Vector3d::Zero();
-  const auto timed = result.trajectory.positions;
-  for (std::size_t i = 0; i < timed.size(); ++i) {
-    const JointVector q = full_vector(problem->start, vars, timed[i].data());
-    const Eigen::Vector3d ee = link_pose(robot, q, robot.end_effector()).translation();
-    if (i > 0) result.ee_path_length += (ee - previous).norm();
-    previous = ee;
-    if (request.path_constraint) {
-      const auto deviation =
-          orientation_deviation(robot, scene.base_pose, q, *request.path_constraint);
-      result.max_orientation_deviation =
-          std::max(result.max_orientation_deviation, deviation.cwiseAbs().maxCoeff());
-    }
-  }
+  time_and_measure(result, *problem);
   result.validity_checks = checker->checks() + exact.checks();
   result.success = result.valid;
   if (!result.valid) result.error = "the path collides between the planner's checks";

@@ -424,7 +424,8 @@ BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene, const BasePl
                            "unknown " + std::string(control ? "control" : "geometric") +
                                " planner '" + r.planner + "' (" + joined(names) + ")");
   }
-  require(r.timeout > 0.0 && r.timeout <= 600.0, "timeout must be in (0, 600] s");
+  require(r.timeout > 0.0 && r.timeout <= kMaxPlanningTimeout,
+          "timeout must be in (0, " + std::to_string(static_cast<int>(kMaxPlanningTimeout)) + "] s");
   require(r.max_v > 0.0 && r.max_omega > 0.0, "max_v and max_omega must be > 0");
   require(r.propagation_step > 0.0 && r.propagation_step <= 1.0,
           "propagation_step must be in (0, 1] s");

@@ -1,7 +1,14 @@
 #include "porthos/planning/planners.hpp"
 
+#include "porthos/planning/ompl_support.hpp"
+#include "porthos/planning/plan_request_error.hpp"
+
+#include <algorithm>
 #include <functional>
+#include <mutex>
 #include <stdexcept>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <ompl/control/planners/est/EST.h>
 #include <ompl/control/planners/kpiece/KPIECE1.h>
@@ -43,6 +50,16 @@
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
 namespace porthos::planning {
+
+namespace {
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& name : names) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
+}  // namespace
 
 namespace oc = ompl::control;
 namespace og = ompl::geometric;
@@ -145,6 +162,36 @@ ob::PlannerPtr make_geometric_planner(const std::string& name, const ob::SpaceIn
     return planner;
   }
   throw std::invalid_argument("unknown planner '" + name + "'");
+}
+
+void check_geometric_planner(const std::string& name, const PlannerParams& params) {
+  const auto known = std::find_if(registry().begin(), registry().end(),
+                                  [&](const auto& entry) { return entry.first == name; });
+  if (known == registry().end()) {
+    throw PlanRequestError(ErrorCode::unknown_planner, "unknown planner '" + name + "' (known: " +
+                                                           join(geometric_planner_names()) + ")");
+  }
+  static std::mutex mutex;
+  static std::map<std::string, std::pair<ob::PlannerPtr, PlannerParams>> prototypes;
+  std::lock_guard lock(mutex);
+  auto& [planner, defaults] = prototypes[name];
+  if (!planner) {
+    OmplRun run(std::nullopt);  // never while a seeded run owns the seed generator
+    auto space = std::make_shared<ob::RealVectorStateSpace>(1);
+    ob::RealVectorBounds bounds(1);
+    bounds.setLow(-1);
+    bounds.setHigh(1);
+    space->setBounds(bounds);
+    planner = known->second(std::make_shared<ob::SpaceInformation>(space));
+    defaults = planner_parameters(planner);
+  }
+  try {
+    apply_params(planner, name, params);
+  } catch (const std::invalid_argument& error) {
+    apply_params(planner, name, defaults);
+    throw PlanRequestError(ErrorCode::invalid_parameter, error.what());
+  }
+  apply_params(planner, name, defaults);
 }
 
 const std::vector<std::string>& kinodynamic_planner_names() {

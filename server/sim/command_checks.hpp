@@ -24,7 +24,7 @@ constexpr double kMaxBaseCommandDuration = 3600.0;  // s
 // One step request holds the simulation thread for at most this many steps (100 s of simulated
 // time, about a second of wall time), and at most kMaxPendingSteps wait: more is 429.
 constexpr std::int64_t kMaxStepsPerRequest = 50000;
-constexpr std::int64_t kMaxPendingSteps = 200000;
+constexpr std::int64_t kMaxPendingSteps = 100000;
 constexpr double kMaxRealTimeFactor = 1000.0;
 constexpr double kMaxWatchdogTimeout = 60.0;  // s
 

@@ -162,38 +162,12 @@ mjModel* compile(const XMLDocument& doc, const std::filesystem::path& dir) {
   return model;
 }
 
-}  // namespace
-
-model::ScenePtr compose_scene(const std::filesystem::path& scene_file,
-                            const std::filesystem::path& mjcf_dir, const Composition& composition,
-                            const model::Scene* same_robot) {
-  (void)mjcf_dir;
-  XMLDocument doc;
-  if (doc.LoadFile(scene_file.c_str()) != tinyxml2::XML_SUCCESS) {
-    throw std::runtime_error("cannot read scene " + scene_file.string() + ": " + doc.ErrorStr());
-  }
+// Moves each held body under its link (its free joint removed), or creates it there; the link
+// and the fingers it may touch do not collide with it.
+void attach_bodies(XMLDocument& doc, const Composition& composition) {
   XMLElement* root = doc.RootElement();
-  const auto dir = scene_file.parent_path();
-  expand_includes(doc, dir);
-
-  // The keyframes to rebuild: those of the scene as last composed (or as loaded).
-  KeyframeTable keyframes;
-  if (same_robot != nullptr) keyframes = keyframes_of(*same_robot->model);
-  for (XMLElement* key = root->FirstChildElement("keyframe"); key != nullptr;) {
-    XMLElement* next = key->NextSiblingElement("keyframe");
-    root->DeleteChild(key);
-    key = next;
-  }
-
-  XMLElement* world = doc.NewElement("worldbody");
-  root->InsertEndChild(world);
   XMLElement* contact = doc.NewElement("contact");
   root->InsertEndChild(contact);
-  for (const auto& object : composition.objects) {
-    const bool attached = std::any_of(composition.attachments.begin(), composition.attachments.end(),
-                                      [&](const Attachment& a) { return a.object == object.name; });
-    if (!attached) world->InsertEndChild(object_body(doc, object, true));
-  }
   for (const auto& attachment : composition.attachments) {
     XMLElement* link = find_body(root, attachment.link);
     if (link == nullptr) throw std::runtime_error("no link '" + attachment.link + "' to attach to");
@@ -227,36 +201,80 @@ model::ScenePtr compose_scene(const std::filesystem::path& scene_file,
       contact->InsertEndChild(exclude);
     }
   }
+}
+
+// The added objects that are not held, as free or static bodies of the world.
+void add_objects(XMLDocument& doc, const Composition& composition) {
+  XMLElement* world = doc.NewElement("worldbody");
+  doc.RootElement()->InsertEndChild(world);
+  for (const auto& object : composition.objects) {
+    const bool attached = std::any_of(composition.attachments.begin(), composition.attachments.end(),
+                                      [&](const Attachment& a) { return a.object == object.name; });
+    if (!attached) world->InsertEndChild(object_body(doc, object, true));
+  }
+}
+
+// Keyframes rebuilt by joint name for the model `m` compiled from `doc`: each joint takes its
+// override, else its value in the old keyframe, else the model's default.
+void rebuild_keyframes(XMLDocument& doc, const mjModel& m, const KeyframeTable& keyframes,
+                       const Composition& composition) {
+  XMLElement* keyframe = doc.NewElement("keyframe");
+  doc.RootElement()->InsertEndChild(keyframe);
+  for (const auto& [name, joints] : keyframes) {
+    std::vector<double> qpos(m.qpos0, m.qpos0 + m.nq);
+    for (int j = 0; j < m.njnt; ++j) {
+      const char* joint = mj_id2name(&m, mjOBJ_JOINT, j);
+      if (joint == nullptr) continue;
+      const int n = qpos_size(m.jnt_type[j]);
+      const std::vector<double>* values = nullptr;
+      if (auto o = composition.keyframe_overrides.find(joint);
+          o != composition.keyframe_overrides.end()) {
+        values = &o->second;
+      } else if (auto k = joints.find(joint); k != joints.end()) {
+        values = &k->second;
+      }
+      if (values != nullptr && static_cast<int>(values->size()) == n) {
+        std::copy(values->begin(), values->end(), qpos.begin() + m.jnt_qposadr[j]);
+      }
+    }
+    XMLElement* key = doc.NewElement("key");
+    key->SetAttribute("name", name.c_str());
+    key->SetAttribute("qpos", join(qpos.data(), m.nq).c_str());
+    keyframe->InsertEndChild(key);
+  }
+}
+
+void remove_keyframes(XMLDocument& doc) {
+  XMLElement* root = doc.RootElement();
+  for (XMLElement* key = root->FirstChildElement("keyframe"); key != nullptr;) {
+    XMLElement* next = key->NextSiblingElement("keyframe");
+    root->DeleteChild(key);
+    key = next;
+  }
+}
+
+}  // namespace
+
+model::ScenePtr compose_scene(const std::filesystem::path& scene_file,
+                              const std::filesystem::path& mjcf_dir,
+                              const Composition& composition, const model::Scene* same_robot) {
+  (void)mjcf_dir;
+  XMLDocument doc;
+  if (doc.LoadFile(scene_file.c_str()) != tinyxml2::XML_SUCCESS) {
+    throw std::runtime_error("cannot read scene " + scene_file.string() + ": " + doc.ErrorStr());
+  }
+  const auto dir = scene_file.parent_path();
+  expand_includes(doc, dir);
+  // The keyframes to rebuild: those of the scene as last composed (or as loaded).
+  KeyframeTable keyframes;
+  if (same_robot != nullptr) keyframes = keyframes_of(*same_robot->model);
+  remove_keyframes(doc);
+  add_objects(doc, composition);
+  attach_bodies(doc, composition);
 
   // Compile once to learn the joints, then again with the keyframes rebuilt by joint name.
   auto first = model::adopt_model(compile(doc, dir));
-  if (same_robot == nullptr) keyframes.clear();
-  if (!keyframes.empty()) {
-    XMLElement* keyframe = doc.NewElement("keyframe");
-    root->InsertEndChild(keyframe);
-    const mjModel& m = *first;
-    for (const auto& [name, joints] : keyframes) {
-      std::vector<double> qpos(m.qpos0, m.qpos0 + m.nq);
-      for (int j = 0; j < m.njnt; ++j) {
-        const char* joint = mj_id2name(&m, mjOBJ_JOINT, j);
-        if (joint == nullptr) continue;
-        const int n = qpos_size(m.jnt_type[j]);
-        const std::vector<double>* values = nullptr;
-        if (auto o = composition.keyframe_overrides.find(joint); o != composition.keyframe_overrides.end()) {
-          values = &o->second;
-        } else if (auto k = joints.find(joint); k != joints.end()) {
-          values = &k->second;
-        }
-        if (values != nullptr && static_cast<int>(values->size()) == n) {
-          std::copy(values->begin(), values->end(), qpos.begin() + m.jnt_qposadr[j]);
-        }
-      }
-      XMLElement* key = doc.NewElement("key");
-      key->SetAttribute("name", name.c_str());
-      key->SetAttribute("qpos", join(qpos.data(), m.nq).c_str());
-      keyframe->InsertEndChild(key);
-    }
-  }
+  if (!keyframes.empty()) rebuild_keyframes(doc, *first, keyframes, composition);
   auto scene = std::make_shared<model::Scene>();
   scene->model = keyframes.empty() ? first : model::adopt_model(compile(doc, dir));
   scene->name = scene_file.stem().string();

@@ -3,6 +3,7 @@
 // become 400 errors that name the offending field.
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <set>
 #include <string>
@@ -68,5 +69,10 @@ class ObjectReader {
 
 // A JSON value as a finite double, or a 400 naming `field`.
 double finite_number(const Json& value, const std::string& field);
+
+// Error out_of_range naming `field` (and `unit`) unless 0 < value <= max.
+void require_positive(double value, const std::string& field,
+                      double max = std::numeric_limits<double>::infinity(),
+                      const std::string& unit = "");
 
 }  // namespace porthos::api

@@ -18,7 +18,7 @@
 
 #include <Eigen/Geometry>
 
-#include "porthos/common/error.hpp"
+#include "porthos/planning/plan_request_error.hpp"
 #include "porthos/planning/collision_checker.hpp"
 #include "porthos/planning/planners.hpp"
 #include "porthos/planning/planning_scene.hpp"
@@ -26,11 +26,9 @@
 
 namespace porthos::planning {
 
-// A request refused before any planning time is spent (bad planner, limits, collisions, IK).
-class PlanRequestError : public Error {
- public:
-  using Error::Error;
-};
+// How a planned path is simplified: full is OMPL's simplify (vertex reduction, shortcuts, better
+// goals, B-spline smoothing); shortcut is vertex reduction and shortcuts only.
+enum class SimplifyMode { full, shortcut, none };
 
 struct JointGoal {
   std::vector<double> positions;  // in the group's joint order
@@ -61,9 +59,8 @@ struct ArmPlanRequest {
   std::optional<OrientationConstraint> path_constraint;
   double velocity_scale = 1.0;
   double acceleration_scale = 1.0;
-  // "full": OMPL's simplify (vertex reduction, shortcuts, better goals, B-spline smoothing);
-  // "shortcut": vertex reduction and shortcuts only; "none". Corner blending follows any of them.
-  std::string simplify = "full";
+  // Corner blending follows any of them.
+  SimplifyMode simplify = SimplifyMode::full;
   double simplify_timeout = 0.5;           // s
   // The planner checks motions every `resolution` x the joint space's extent (7.6 rad for the
   // arm), with the robot padded; the final path is then re-checked without padding every

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "porthos/planning/arm_planner.hpp"  // PlanRequestError
+#include "porthos/planning/plan_request_error.hpp"
 #include "porthos/planning/base_collision.hpp"
 #include "porthos/planning/base_trajectory.hpp"
 #include "porthos/planning/planners.hpp"

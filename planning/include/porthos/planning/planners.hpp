@@ -11,6 +11,9 @@
 
 namespace porthos::planning {
 
+// The longest a plan may take (s), arm or base.
+constexpr double kMaxPlanningTimeout = 300.0;
+
 using PlannerParams = std::map<std::string, std::string>;
 
 // The geometric planners that apply to a joint space (single-threaded, no extra inputs).
@@ -20,6 +23,12 @@ const std::vector<std::string>& geometric_planner_names();
 ompl::base::PlannerPtr make_geometric_planner(const std::string& name,
                                               const ompl::base::SpaceInformationPtr& si,
                                               const PlannerParams& params = {});
+
+// Checks a planner name and its parameters without creating a planner for the run: names and
+// values are tried on one prototype per planner, so validation draws no seeds from OMPL's
+// global seed generator (seeded runs stay reproducible). Throws PlanRequestError
+// unknown_planner or invalid_parameter.
+void check_geometric_planner(const std::string& name, const PlannerParams& params);
 
 // The control planners for the differential drive: RRT, EST, KPIECE1, SST, PDST.
 const std::vector<std::string>& kinodynamic_planner_names();

@@ -1,0 +1,178 @@
+// The executors the simulation thread runs, on the real model: an arm trajectory followed to its
+// goal or cancelled to a stop; a base plan driven to its goal or cancelled.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+#include "execution/arm_execution.hpp"
+#include "execution/base_execution.hpp"
+#include "porthos/planning/base_planner.hpp"
+#include "test_support.hpp"
+#include "world/planning_scene_builder.hpp"
+
+using namespace porthos;
+
+namespace {
+
+// Records what an execution reports.
+template <class Listener>
+class Recorder : public Listener {
+ public:
+  void started(double t) override { started_at = t; }
+  void progress(const typename Listener::ProgressType& p) override { last_progress = p; }
+  void sample(double, const typename Listener::SampleType&,
+              const typename Listener::SampleType&) override {
+    ++samples;
+  }
+  void finished(const typename Listener::OutcomeType& o) override { outcome = o; }
+
+  std::optional<double> started_at;
+  std::optional<typename Listener::ProgressType> last_progress;
+  int samples = 0;
+  std::optional<typename Listener::OutcomeType> outcome;
+};
+
+using ArmRecorder = Recorder<execution::ArmExecutionListener>;
+using BaseRecorder = Recorder<execution::BaseExecutionListener>;
+
+// The seven arm joints from where they are to `goal`, timed within their limits.
+planning::Trajectory arm_move(const sim::Simulation& simulation, const std::vector<double>& goal) {
+  const auto& joints = simulation.scene().robot.joints();
+  std::vector<double> start;
+  planning::TimingLimits limits;
+  for (std::size_t i = 0; i < 7; ++i) {
+    start.push_back(simulation.data().qpos[joints[i].qpos_adr]);
+    limits.velocity.push_back(joints[i].velocity);
+    limits.acceleration.push_back(joints[i].acceleration);
+  }
+  return planning::time_parameterize({start, goal}, limits);
+}
+
+std::vector<std::size_t> arm_indices() { return {0, 1, 2, 3, 4, 5, 6}; }
+
+void run_until_done(sim::Simulation& simulation, const std::function<bool()>& done,
+                    double limit_s) {
+  const int steps = static_cast<int>(limit_s / simulation.timestep());
+  for (int i = 0; i < steps && !done(); ++i) simulation.step();
+}
+
+}  // namespace
+
+TEST(ArmExecution, FollowsTheTrajectoryToItsGoal) {
+  sim::Simulation simulation(test::scene());
+  const std::vector<double> goal = {0.4, 0.5, -0.3, 0.8, 0.2, -0.4, 0.3};
+  auto recorder = std::make_shared<ArmRecorder>();
+  simulation.start_arm_execution(std::make_unique<execution::ArmExecution>(
+      arm_move(simulation, goal), arm_indices(), recorder));
+  EXPECT_THROW(simulation.start_arm_execution(std::make_unique<execution::ArmExecution>(
+                   arm_move(simulation, goal), arm_indices(), nullptr)),
+               Error);  // one at a time
+  run_until_done(simulation, [&] { return recorder->outcome.has_value(); }, 10.0);
+  ASSERT_TRUE(recorder->outcome);
+  const auto& o = *recorder->outcome;
+  EXPECT_EQ(o.status, execution::ExecutionStatus::succeeded) << o.error;
+  EXPECT_LE(o.goal_error, execution::ArmExecution::kSettleTolerance);
+  EXPECT_LT(o.max_tracking_error, 0.02);
+  EXPECT_GT(o.duration, o.trajectory_duration);
+  EXPECT_TRUE(o.contacts.empty());
+  EXPECT_GT(recorder->samples, 10);
+  EXPECT_FALSE(simulation.arm_executing());
+  const auto& joints = simulation.scene().robot.joints();
+  for (std::size_t i = 0; i < 7; ++i) {
+    EXPECT_NEAR(simulation.data().qpos[joints[i].qpos_adr], goal[i], 0.01) << joints[i].name;
+  }
+}
+
+TEST(ArmExecution, CancelBrakesToAStopShortOfTheGoal) {
+  sim::Simulation simulation(test::scene());
+  auto recorder = std::make_shared<ArmRecorder>();
+  auto execution = std::make_unique<execution::ArmExecution>(
+      arm_move(simulation, {1.5, 0, 0, 0, 0, 0, 0}), arm_indices(), recorder);
+  const auto id = execution->id();
+  simulation.start_arm_execution(std::move(execution));
+  test::run(simulation, 0.4);
+  EXPECT_FALSE(simulation.cancel_arm_execution(execution::next_execution_id()));  // another one
+  EXPECT_TRUE(simulation.cancel_arm_execution(id));
+  run_until_done(simulation, [&] { return recorder->outcome.has_value(); }, 5.0);
+  ASSERT_TRUE(recorder->outcome);
+  EXPECT_EQ(recorder->outcome->status, execution::ExecutionStatus::canceled);
+  test::run(simulation, 0.5);
+  const auto state = test::snapshot(simulation);
+  EXPECT_LT(std::abs(state.joints[0].velocity), 0.02);
+  EXPECT_GT(state.joints[0].position, 0.05);
+  EXPECT_LT(state.joints[0].position, 1.4);
+}
+
+TEST(ArmExecution, AResetEndsItAsFailed) {
+  sim::Simulation simulation(test::scene());
+  auto recorder = std::make_shared<ArmRecorder>();
+  simulation.start_arm_execution(std::make_unique<execution::ArmExecution>(
+      arm_move(simulation, {1.0, 0, 0, 0, 0, 0, 0}), arm_indices(), recorder));
+  test::run(simulation, 0.2);
+  simulation.reset();
+  ASSERT_TRUE(recorder->outcome);
+  EXPECT_EQ(recorder->outcome->status, execution::ExecutionStatus::failed);
+  EXPECT_FALSE(simulation.arm_executing());
+}
+
+namespace {
+
+std::shared_ptr<const planning::BasePlanResult> dubins_plan(sim::Simulation& simulation,
+                                                            planning::Pose2D goal) {
+  const auto scene = world::build_planning_scene(test::snapshot(simulation), nullptr);
+  planning::BasePlanRequest request;
+  request.mode = planning::BasePlanRequest::Mode::dubins;
+  request.goal = goal;
+  request.seed = 3;
+  auto result = planning::plan_base(scene, request);
+  EXPECT_TRUE(result.success) << result.error;
+  return std::make_shared<const planning::BasePlanResult>(std::move(result));
+}
+
+execution::BaseExecutionSettings settings_for(const planning::BasePlanResult& plan) {
+  execution::BaseExecutionSettings settings;
+  settings.goal = plan.goal;
+  return settings;
+}
+
+}  // namespace
+
+TEST(BaseExecution, DrivesThePlanToItsGoal) {
+  sim::Simulation simulation(test::scene());
+  const auto plan = dubins_plan(simulation, {1.2, 0.6, 0.5});
+  auto recorder = std::make_shared<BaseRecorder>();
+  simulation.start_base_execution(
+      std::make_unique<execution::BaseExecution>(plan, settings_for(*plan), recorder));
+  run_until_done(simulation, [&] { return recorder->outcome.has_value(); }, 60.0);
+  ASSERT_TRUE(recorder->outcome);
+  const auto& o = *recorder->outcome;
+  EXPECT_EQ(o.status, execution::ExecutionStatus::succeeded) << o.error;
+  EXPECT_LT(o.position_error, 0.02);
+  EXPECT_LT(o.yaw_error, 0.02);
+  EXPECT_LT(o.max_cross_track_error, 0.1);
+  EXPECT_TRUE(o.contacts.empty());
+  EXPECT_FALSE(simulation.base_executing());
+}
+
+TEST(BaseExecution, CancelStopsTheBaseAndOnlyTheExecutionItNames) {
+  sim::Simulation simulation(test::scene());
+  const auto plan = dubins_plan(simulation, {3.0, 0.0, 0.0});
+  auto recorder = std::make_shared<BaseRecorder>();
+  auto execution =
+      std::make_unique<execution::BaseExecution>(plan, settings_for(*plan), recorder);
+  const auto id = execution->id();
+  simulation.start_base_execution(std::move(execution));
+  EXPECT_THROW(simulation.apply(sim::BaseVelocityCommand{{0.1, 0.0}, 1.0}), Error);  // busy
+  test::run(simulation, 1.5);
+  EXPECT_FALSE(simulation.cancel_base_execution(execution::next_execution_id()));
+  EXPECT_TRUE(simulation.cancel_base_execution(id));
+  run_until_done(simulation, [&] { return recorder->outcome.has_value(); }, 10.0);
+  ASSERT_TRUE(recorder->outcome);
+  EXPECT_EQ(recorder->outcome->status, execution::ExecutionStatus::canceled);
+  const auto state = test::snapshot(simulation);
+  EXPECT_LT(std::abs(state.base_twist.v), 0.02);
+  EXPECT_GT(state.base_pose.x, 0.1);
+  EXPECT_LT(state.base_pose.x, 2.5);
+}

@@ -1,0 +1,144 @@
+// The job manager: a bounded queue of planning work, cancel, discard, pruning, listeners, stop.
+
+#include <gtest/gtest.h>
+
+#include <future>
+
+#include "jobs/job_manager.hpp"
+
+using namespace porthos;
+using jobs::JobKind;
+using jobs::JobManager;
+using jobs::JobState;
+
+namespace {
+
+// Work that holds its worker until released.
+struct Gate {
+  std::promise<void> opened;
+  std::shared_future<void> open = opened.get_future().share();
+  std::promise<void> entered;
+
+  std::function<void(jobs::Job&)> work() {
+    auto shared_open = open;
+    return [this, shared_open](jobs::Job& job) {
+      entered.set_value();
+      shared_open.wait();
+      job.succeed({});
+    };
+  }
+};
+
+std::function<void(jobs::Job&)> succeed() {
+  return [](jobs::Job& job) { job.succeed({}); };
+}
+
+}  // namespace
+
+TEST(JobManager, TheQueueIsBoundedAndARefusedJobIsNeverRegistered) {
+  JobManager manager(1, 2);
+  Gate gate;
+  const auto running = manager.submit(JobKind::plan, MotionGroup::arm, {}, gate.work());
+  ASSERT_TRUE(running.ok());
+  gate.entered.get_future().wait();  // the worker holds it: the queue is empty
+  ASSERT_TRUE(manager.submit(JobKind::plan, MotionGroup::arm, {}, succeed()).ok());
+  ASSERT_TRUE(manager.submit(JobKind::plan, MotionGroup::arm, {}, succeed()).ok());
+  EXPECT_EQ(manager.queued(), 2u);
+  const auto refused = manager.submit(JobKind::plan, MotionGroup::arm, {}, succeed());
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().code(), ErrorCode::queue_full);
+  EXPECT_EQ(manager.list().size(), 3u);
+  gate.opened.set_value();
+  manager.stop();
+  EXPECT_EQ(running.value()->state(), JobState::succeeded);
+}
+
+TEST(JobManager, AJobCancelledWhileQueuedNeverRuns) {
+  JobManager manager(1, 4);
+  Gate gate;
+  const auto first = manager.submit(JobKind::plan, MotionGroup::arm, {}, gate.work());
+  gate.entered.get_future().wait();
+  bool ran = false;
+  const auto second = manager.submit(JobKind::plan, MotionGroup::base, {},
+                                     [&ran](jobs::Job& job) {
+                                       ran = true;
+                                       job.succeed({});
+                                     });
+  ASSERT_TRUE(second.ok());
+  second.value()->request_cancel();
+  std::promise<JobState> done;
+  second.value()->on_finished([&done](const jobs::Job& job) { done.set_value(job.state()); });
+  gate.opened.set_value();
+  EXPECT_EQ(done.get_future().get(), JobState::canceled);
+  EXPECT_FALSE(ran);
+  EXPECT_EQ(second.value()->view().error, "canceled before it started");
+}
+
+TEST(JobManager, CancelReachesTheWorkThroughItsHandler) {
+  JobManager manager(1, 4);
+  const auto job = manager.add(JobKind::execute, MotionGroup::arm, {});
+  int carried = 0;
+  job->set_on_cancel([&carried] { ++carried; });
+  job->request_cancel();
+  EXPECT_EQ(carried, 1);
+  EXPECT_TRUE(job->cancel_requested());
+  // A cancel that came first is carried as soon as the work says how.
+  const auto early = manager.add(JobKind::execute, MotionGroup::base, {});
+  early->request_cancel();
+  int late = 0;
+  early->set_on_cancel([&late] { ++late; });
+  EXPECT_EQ(late, 1);
+}
+
+TEST(JobManager, DiscardForgetsAndFinishedJobsArePrunedOldestFirst) {
+  JobManager manager(1, 4, 3);
+  const auto discarded = manager.add(JobKind::execute, MotionGroup::arm, {});
+  manager.discard(discarded->id());
+  EXPECT_EQ(manager.find(discarded->id()), nullptr);
+  const auto unfinished = manager.add(JobKind::execute, MotionGroup::arm, {});
+  std::vector<jobs::JobPtr> done;
+  for (int i = 0; i < 5; ++i) {
+    auto job = manager.add(JobKind::execute, MotionGroup::arm, {});
+    job->succeed({});
+    done.push_back(job);
+  }
+  manager.add(JobKind::plan, MotionGroup::arm, {});  // registering prunes
+  EXPECT_NE(manager.find(unfinished->id()), nullptr);  // unfinished jobs always stay
+  EXPECT_EQ(manager.find(done[0]->id()), nullptr);
+  EXPECT_EQ(manager.find(done[1]->id()), nullptr);
+  EXPECT_NE(manager.find(done[4]->id()), nullptr);
+}
+
+TEST(JobManager, ListenersSeeNewJobsAndEveryChange) {
+  JobManager manager(1, 4);
+  std::vector<std::string> seen;
+  manager.on_new_job([&seen](const jobs::JobPtr& job) { seen.push_back(job->id()); });
+  const auto job = manager.add(JobKind::execute, MotionGroup::arm, {});
+  ASSERT_EQ(seen, std::vector<std::string>{job->id()});
+  std::vector<JobState> changes;
+  job->on_change([&changes](const jobs::Job& j) { changes.push_back(j.state()); });
+  job->start();
+  job->set_progress(execution::ArmProgress{0.5, 0.01});
+  job->fail("stopped");
+  job->set_progress(execution::ArmProgress{0.9, 0.01});  // after the end: ignored
+  EXPECT_EQ(changes, (std::vector<JobState>{JobState::running, JobState::running, JobState::failed}));
+  EXPECT_EQ(job->view().error, "stopped");
+}
+
+TEST(JobManager, StopCancelsWhatIsQueuedAndRefusesNewWork) {
+  auto manager = std::make_unique<JobManager>(1, 4);
+  Gate gate;
+  const auto running = manager->submit(JobKind::plan, MotionGroup::arm, {}, gate.work());
+  gate.entered.get_future().wait();
+  const auto queued = manager->submit(JobKind::plan, MotionGroup::arm, {}, succeed());
+  std::thread opener([&gate] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    gate.opened.set_value();
+  });
+  manager->stop();
+  opener.join();
+  EXPECT_EQ(queued.value()->state(), JobState::canceled);
+  const auto refused = manager->submit(JobKind::plan, MotionGroup::arm, {}, succeed());
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().code(), ErrorCode::unavailable);
+}
