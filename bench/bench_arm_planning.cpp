@@ -7,6 +7,7 @@
 //
 //   porthos-bench-arm-planning [runs=20] [log-prefix=arm_benchmark]
 
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,13 +15,11 @@
 #include <map>
 #include <numeric>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include <octomap/OcTree.h>
 
 #include "bench_support.hpp"
-#include "world/planning_scene_builder.hpp"
 #include "perception/octomap_integrator.hpp"
 #include "perception/self_filter.hpp"
 #include "porthos/planning/arm_planner.hpp"
@@ -29,6 +28,7 @@
 #include "render/kinect_model.hpp"
 #include "render/renderer.hpp"
 #include "sim/simulation.hpp"
+#include "world/planning_scene_builder.hpp"
 
 using namespace porthos;
 using namespace porthos::planning;
@@ -41,9 +41,11 @@ struct Thesis {
   double path;  // mean gripper path (m)
   double time;  // mean planning time (s)
 };
-const std::map<std::string, Thesis> kThesis = {
-    {"RRT", {1.07, 1.34}},   {"RRTConnect", {0.6968, 0.09}}, {"PRM", {1.0548, 0.25}},
-    {"KPIECE1", {1.2727, 0.36}}, {"EST", {1.5225, 0.58}}};
+const std::map<std::string, Thesis> kThesis = {{"RRT", {1.07, 1.34}},
+                                               {"RRTConnect", {0.6968, 0.09}},
+                                               {"PRM", {1.0548, 0.25}},
+                                               {"KPIECE1", {1.2727, 0.36}},
+                                               {"EST", {1.5225, 0.58}}};
 
 Isometry pose(double x, double y, double z, Eigen::Quaterniond q) {
   Isometry t = Isometry::Identity();
@@ -65,15 +67,19 @@ struct Run {
   double wall = 0.0;  // the whole call: goal IK, checker set-up, planning, post-processing
 };
 
-void write_log(const std::string& path, const std::string& experiment, double time_limit,
-               int runs, double total, const std::vector<std::pair<std::string, std::vector<Run>>>& data) {
-  bench::OmplLog log{experiment,
-                     "Porthos table_can, 7-DOF Cyton arm, OctoMap 3 cm only, start (0.45406, -0.18, "
-                     "0.4447) goal (0.45406, 0.18, 0.4447)",
-                     time_limit, runs, total, "geometric_",
-                     {"time REAL", "solved BOOLEAN", "simplification time REAL", "solution length REAL",
-                      "gripper path length REAL", "graph states INTEGER", "validity checks INTEGER"},
-                     {}};
+void write_log(const std::string& path, const std::string& experiment, double time_limit, int runs,
+               double total, const std::vector<std::pair<std::string, std::vector<Run>>>& data) {
+  bench::OmplLog log{
+      experiment,
+      "Porthos table_can, 7-DOF Cyton arm, OctoMap 3 cm only, start (0.45406, -0.18, "
+      "0.4447) goal (0.45406, 0.18, 0.4447)",
+      time_limit,
+      runs,
+      total,
+      "geometric_",
+      {"time REAL", "solved BOOLEAN", "simplification time REAL", "solution length REAL",
+       "gripper path length REAL", "graph states INTEGER", "validity checks INTEGER"},
+      {}};
   for (const auto& [name, list] : data) {
     std::vector<std::vector<double>> values;
     for (const auto& r : list) {
@@ -100,7 +106,8 @@ int main(int argc, char** argv) {
 
   // 1. The camera-clear pose, by IK (its link7 pose is recorded in the lab's positions.txt).
   IkRequest clear;
-  clear.target = pose(0.28454, -0.15722, 0.70554, Eigen::Quaterniond(0.70712, 0.7071, -0.000503, -0.00041502));
+  clear.target =
+      pose(0.28454, -0.15722, 0.70554, Eigen::Quaterniond(0.70712, 0.7071, -0.000503, -0.00041502));
   const auto clear_ik = solve_ik(robot, arm, robot.default_positions(), clear);
   std::map<std::string, double> clear_joints;
   for (int v : arm) clear_joints[robot.variables()[v].name] = clear_ik.solutions.at(0)[v];
@@ -119,13 +126,16 @@ int main(int argc, char** argv) {
     for (std::uint64_t frame = 0; frame < 10; ++frame) {
       auto f = renderer.render(state, kinect);
       render::KinectModel{}.apply(f.depth, frame);
-      const auto shapes = perception::robot_shapes(*scene->model, renderer.pose(state), scene->robot);
+      const auto shapes =
+          perception::robot_shapes(*scene->model, renderer.pose(state), scene->robot);
       perception::integrate_frame(*octree, f, perception::self_mask(f, shapes, 0.03), {4.0});
     }
   }
   std::size_t occupied = 0;
-  for (auto it = octree->begin_leafs(); it != octree->end_leafs(); ++it) occupied += octree->isNodeOccupied(*it);
-  std::printf("OctoMap: %zu leaves, %zu occupied (3 cm, 10 Kinect frames)\n", octree->getNumLeafNodes(), occupied);
+  for (auto it = octree->begin_leafs(); it != octree->end_leafs(); ++it)
+    occupied += octree->isNodeOccupied(*it);
+  std::printf("OctoMap: %zu leaves, %zu occupied (3 cm, 10 Kinect frames)\n",
+              octree->getNumLeafNodes(), occupied);
 
   // 3. The start: the as-coded start pose, reached by IK (collision-free against the OctoMap).
   auto world = world::build_planning_scene(state, octree);
@@ -142,8 +152,8 @@ int main(int argc, char** argv) {
   scene_at_start->current = start.solutions.at(0);
 
   // 4. The benchmark.
-  std::vector<std::string> planners = {"RRTConnect", "RRT", "PRM", "KPIECE1", "EST",
-                                       "BiTRRT", "LBKPIECE1", "BKPIECE1", "SBL", "BiEST"};
+  std::vector<std::string> planners = {"RRTConnect", "RRT",       "PRM",      "KPIECE1", "EST",
+                                       "BiTRRT",     "LBKPIECE1", "BKPIECE1", "SBL",     "BiEST"};
   if (const char* only = getenv("PORTHOS_PLANNERS")) planners = {only};
   for (const bool constrained : {false, true}) {
     if (getenv("PORTHOS_FREE_ONLY") && constrained) break;
@@ -173,7 +183,8 @@ int main(int argc, char** argv) {
         if (getenv("PORTHOS_PAD")) request.collision.padding = std::atof(getenv("PORTHOS_PAD"));
         if (constrained) {
           OrientationConstraint c;
-          c.orientation = Eigen::Quaterniond(world->base_pose.linear() * kGripper.toRotationMatrix());
+          c.orientation =
+              Eigen::Quaterniond(world->base_pose.linear() * kGripper.toRotationMatrix());
           request.path_constraint = c;
         }
         Run run;
@@ -182,9 +193,12 @@ int main(int argc, char** argv) {
           const auto result = plan_arm(scene_at_start, request);
           const double wall =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - call).count();
-          if (!result.success) std::printf("  %s run %d failed: %s\n", name.c_str(), r + 1, result.error.c_str());
-          run = {result.success, result.planning_time, result.simplify_time, result.path_length,
-                 result.ee_path_length, result.states_sampled, result.validity_checks, wall};
+          if (!result.success)
+            std::printf("  %s run %d failed: %s\n", name.c_str(), r + 1, result.error.c_str());
+          run = {result.success,         result.planning_time,
+                 result.simplify_time,   result.path_length,
+                 result.ee_path_length,  result.states_sampled,
+                 result.validity_checks, wall};
         } catch (const PlanRequestError& error) {
           std::printf("  %s: %s\n", name.c_str(), error.what());
         }
@@ -209,16 +223,18 @@ int main(int argc, char** argv) {
         std::snprintf(thesis_text, sizeof(thesis_text), "%.4f m %.2f s", thesis->second.path,
                       thesis->second.time);
       }
-      std::printf("%-11s %4d/%-2d %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.4fm %7.0f | %s\n",
-                  name.c_str(), solved, runs, mean(plan) * 1e3, median(plan) * 1e3,
-                  mean(simplify) * 1e3, median(simplify) * 1e3, median(total) * 1e3,
-                  median(wall) * 1e3, mean(ee),
-                  solved ? checks / solved : 0.0, thesis_text);
+      std::printf(
+          "%-11s %4d/%-2d %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.4fm %7.0f | %s\n",
+          name.c_str(), solved, runs, mean(plan) * 1e3, median(plan) * 1e3, mean(simplify) * 1e3,
+          median(simplify) * 1e3, median(total) * 1e3, median(wall) * 1e3, mean(ee),
+          solved ? checks / solved : 0.0, thesis_text);
       data.emplace_back(name, list);
     }
-    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    const double spent =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     const std::string path = prefix + (constrained ? "_constrained.log" : "_free.log");
-    write_log(path, constrained ? "table_can_constrained" : "table_can_free", 10.0, runs, spent, data);
+    write_log(path, constrained ? "table_can_constrained" : "table_can_free", 10.0, runs, spent,
+              data);
     std::printf("OMPL benchmark log: %s\n", path.c_str());
   }
   return 0;

@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "bench_support.hpp"
-#include "world/planning_scene_builder.hpp"
 #include "porthos/planning/base_planner.hpp"
 #include "porthos/planning/ompl_support.hpp"
 #include "sim/simulation.hpp"
+#include "world/planning_scene_builder.hpp"
 
 using namespace porthos;
 using namespace porthos::planning;
@@ -56,8 +56,10 @@ int main(int argc, char** argv) {
   simulation.fill_snapshot(state);
   const auto planning_scene = world::build_planning_scene(state, nullptr);
   const Pose2D start = base_pose_2d(*planning_scene);
-  std::printf("narrow_passage: start (%.3f, %.3f, %.3f), goal (17, 17, -pi), %d runs per planner, "
-              "30 s limit\n", start.x, start.y, start.theta, runs);
+  std::printf(
+      "narrow_passage: start (%.3f, %.3f, %.3f), goal (17, 17, -pi), %d runs per planner, "
+      "30 s limit\n",
+      start.x, start.y, start.theta, runs);
 
   const double limit = 30.0;
   const std::vector<Variant> variants = {
@@ -71,14 +73,17 @@ int main(int argc, char** argv) {
   std::printf("%-18s %7s %12s %10s %9s %9s %9s %9s | %12s %8s\n", "planner", "success", "states",
               "path st.", "plan mean", "plan med", "length", "exec est", "thesis states",
               "path st.");
-  bench::OmplLog log{"narrow_passage_base",
-                     "Porthos narrow_passage, P3-AT footprint, SE(2) x (v, omega), start (1, 1, 0) "
-                     "goal (17, 17, -pi)",
-                     limit, runs, 0.0, "control_",
-                     {"time REAL", "solved BOOLEAN", "graph states INTEGER",
-                      "solution segments INTEGER", "solution length REAL",
-                      "solution duration REAL", "validity checks INTEGER"},
-                     {}};
+  bench::OmplLog log{
+      "narrow_passage_base",
+      "Porthos narrow_passage, P3-AT footprint, SE(2) x (v, omega), start (1, 1, 0) "
+      "goal (17, 17, -pi)",
+      limit,
+      runs,
+      0.0,
+      "control_",
+      {"time REAL", "solved BOOLEAN", "graph states INTEGER", "solution segments INTEGER",
+       "solution length REAL", "solution duration REAL", "validity checks INTEGER"},
+      {}};
   const auto began = std::chrono::steady_clock::now();
   for (const auto& variant : variants) {
     std::vector<double> states, path_states, times, lengths, durations;
@@ -117,10 +122,11 @@ int main(int argc, char** argv) {
                 variant.label.c_str(), solved, runs, mean(states), mean(path_states), mean(times),
                 median(times), mean(lengths), mean(durations), reference);
   }
-  log.total_time =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  log.total_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   const std::string path = prefix + "_narrow_passage.log";
   bench::write_ompl_log(path, log);
-  std::printf("(states: valid states in the planner's tree; exec est: the timed path's duration)\n"
-              "OMPL benchmark log: %s\n", path.c_str());
+  std::printf(
+      "(states: valid states in the planner's tree; exec est: the timed path's duration)\n"
+      "OMPL benchmark log: %s\n",
+      path.c_str());
 }

@@ -43,7 +43,8 @@ class Connection {
     http::write(socket_, request);
     http::response<http::string_body> response;
     http::read(socket_, buffer_, response);
-    if (response.result_int() != 200) throw std::runtime_error("status " + std::to_string(response.result_int()));
+    if (response.result_int() != 200)
+      throw std::runtime_error("status " + std::to_string(response.result_int()));
     return std::move(response.body());
   }
 
@@ -72,7 +73,9 @@ int main(int argc, char** argv) {
   const std::string path = argc > 4 ? argv[4] : "/v1/state";
 
   Connection probe(port);
-  const auto sim_time = [&] { return nlohmann::json::parse(probe.get("/v1/state"))["sim_time"].get<double>(); };
+  const auto sim_time = [&] {
+    return nlohmann::json::parse(probe.get("/v1/state"))["sim_time"].get<double>();
+  };
 
   std::atomic<bool> stop{false};
   std::mutex mutex;
@@ -120,9 +123,10 @@ int main(int argc, char** argv) {
   std::printf("latency ms: p50 %.3f  p90 %.3f  p99 %.3f  max %.3f\n", percentile(latencies, 0.50),
               percentile(latencies, 0.90), percentile(latencies, 0.99),
               latencies.empty() ? 0.0 : latencies.back());
-  std::printf("real-time factor over the run %.4f (sim %.3f s / wall %.3f s); server-measured "
-              "min %.4f median %.4f\n",
-              (sim1 - sim0) / wall, sim1 - sim0, wall, reported.empty() ? 0.0 : reported.front(),
-              percentile(reported, 0.5));
+  std::printf(
+      "real-time factor over the run %.4f (sim %.3f s / wall %.3f s); server-measured "
+      "min %.4f median %.4f\n",
+      (sim1 - sim0) / wall, sim1 - sim0, wall, reported.empty() ? 0.0 : reported.front(),
+      percentile(reported, 0.5));
   return failures.load() == 0 ? 0 : 1;
 }

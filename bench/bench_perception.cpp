@@ -67,8 +67,8 @@ int main() {
     frame.depth = raw;
     model.apply(frame.depth, 1);
   });
-  const double cloud_ms =
-      time_ms(20, [&] { perception::depth_to_cloud(frame, perception::CloudFrame::world, 1, false); });
+  const double cloud_ms = time_ms(
+      20, [&] { perception::depth_to_cloud(frame, perception::CloudFrame::world, 1, false); });
   const auto shapes = perception::robot_shapes(*scene->model, renderer.pose(state), scene->robot);
   std::vector<std::uint8_t> mask;
   const double mask_ms = time_ms(20, [&] { mask = perception::self_mask(frame, shapes, 0.03); });

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <vector>
 #include <cstdio>
 #include <thread>
+#include <vector>
 
 #include "model/scene.hpp"
 #include "sim/sim_loop.hpp"

@@ -2,12 +2,12 @@
 // Shared by the planning benchmarks: summary statistics and OMPL's benchmark log format (read by
 // ompl_benchmark_statistics and Planner Arena).
 
+#include <unistd.h>
 #include <algorithm>
 #include <ctime>
 #include <fstream>
 #include <numeric>
 #include <string>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -44,7 +44,8 @@ inline void write_ompl_log(const std::string& path, const OmplLog& log) {
       << "Experiment " << log.experiment << "\n"
       << "Running on " << host << "\n"
       << "Starting at " << std::time(nullptr) << "\n"
-      << "<<<|\n" << log.description << "\n|>>>\n"
+      << "<<<|\n"
+      << log.description << "\n|>>>\n"
       << "<<<|\n|>>>\n"
       << "1 is the random seed\n"
       << log.time_limit << " seconds per run\n"

@@ -7,19 +7,19 @@
 #include <thread>
 #include <vector>
 
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/thread_pool.hpp>
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
 
 #include "http/server.hpp"
 #include "jobs/job_manager.hpp"
 #include "motion/motion_service.hpp"
-#include "porthos/planning/ompl_support.hpp"
 #include "perception/kinect_settings.hpp"
 #include "perception/octomap_service.hpp"
+#include "porthos/planning/ompl_support.hpp"
 #include "render/render_service.hpp"
 #include "routes/routes.hpp"
 #include "sim/command_checks.hpp"
@@ -81,7 +81,8 @@ int main(int argc, char** argv) {
                  "planning threads (the default leaves the simulation thread its core)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  app.add_option("--planning-queue", options.planning_queue, "plan jobs waiting at most (429 beyond)")
+  app.add_option("--planning-queue", options.planning_queue,
+                 "plan jobs waiting at most (429 beyond)")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
   app.add_option("--http-threads", options.http_threads, "HTTP I/O threads")

@@ -14,11 +14,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "model/mujoco_ptr.hpp"
+#include "model/scene.hpp"
 #include "perception/png.hpp"
 #include "render/kinect_model.hpp"
 #include "render/renderer.hpp"
-#include "model/mujoco_ptr.hpp"
-#include "model/scene.hpp"
 #include "sim/simulation.hpp"
 
 namespace {
@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
   app.add_option("--settle", settle, "seconds simulated (controllers holding) before the shot")
       ->capture_default_str();
   app.add_option("--camera", camera, "overview, kinect or a model camera")->capture_default_str();
-  app.add_option("--kind", kind, "rgb or depth (16-bit, mm)")->check(CLI::IsMember({"rgb", "depth"}));
+  app.add_option("--kind", kind, "rgb or depth (16-bit, mm)")
+      ->check(CLI::IsMember({"rgb", "depth"}));
   app.add_option("--width", width)->capture_default_str();
   app.add_option("--height", height)->capture_default_str();
   app.add_option("--lookat", lookat, "overview camera target x,y,z (default: near the robot)");

@@ -15,8 +15,8 @@ BasePlanOptions parse_base_plan_options(const Json& base) {
   }
   if (const Json* bounds = in.optional_object("bounds")) {
     ObjectReader b(*bounds, "base.bounds");
-    o.bounds = Bounds2DSpec{b.number("x_low"), b.number("x_high"), b.number("y_low"),
-                            b.number("y_high")};
+    o.bounds =
+        Bounds2DSpec{b.number("x_low"), b.number("x_high"), b.number("y_low"), b.number("y_high")};
     b.finish();
   }
   o.margin = in.optional_number("margin");

@@ -11,7 +11,8 @@ namespace {
 const char* type_name(const Json& value) { return value.type_name(); }
 
 Error wrong_type(const std::string& field, const char* expected, const Json& value) {
-  return Error(ErrorCode::invalid_type, "field '" + field + "' must be " + expected + ", got " + type_name(value));
+  return Error(ErrorCode::invalid_type,
+               "field '" + field + "' must be " + expected + ", got " + type_name(value));
 }
 
 }  // namespace
@@ -28,13 +29,13 @@ Json parse_object(std::string_view body) {
     throw Error(ErrorCode::invalid_number, std::string("number out of range: ") + e.what());
   }
   if (!parsed.is_object()) {
-    throw Error(ErrorCode::invalid_type, std::string("request body must be a JSON object, got ") + type_name(parsed));
+    throw Error(ErrorCode::invalid_type,
+                std::string("request body must be a JSON object, got ") + type_name(parsed));
   }
   return parsed;
 }
 
-void require_positive(double value, const std::string& field, double max,
-                      const std::string& unit) {
+void require_positive(double value, const std::string& field, double max, const std::string& unit) {
   if (value > 0.0 && value <= max) return;
   std::ostringstream range;
   range << field << " must be ";
@@ -86,7 +87,9 @@ const Json& ObjectReader::require(std::string_view key) {
   return *value;
 }
 
-double ObjectReader::number(std::string_view key) { return finite_number(require(key), field(key)); }
+double ObjectReader::number(std::string_view key) {
+  return finite_number(require(key), field(key));
+}
 
 std::optional<double> ObjectReader::optional_number(std::string_view key) {
   const Json* value = find(key);

@@ -13,7 +13,8 @@ std::array<double, 3> parse_vector3(const std::string& text, const std::string& 
   for (int i = 0; i < 3; ++i) {
     const std::size_t comma = text.find(',', begin);
     if ((i < 2) == (comma == std::string::npos)) {
-      throw Error(ErrorCode::invalid_type, "query parameter '" + name + "' must be three numbers x,y,z");
+      throw Error(ErrorCode::invalid_type,
+                  "query parameter '" + name + "' must be three numbers x,y,z");
     }
     out[i] = parse_query_number(text.substr(begin, comma - begin), name);
     begin = comma + 1;
@@ -61,7 +62,8 @@ PointCloudQuery parse_pointcloud_query(const std::map<std::string, std::string>&
   q.realism = in.boolean("realism");
   in.finish();
   if (q.frame != "world" && q.frame != "camera") {
-    throw Error(ErrorCode::invalid_value, "frame must be 'world' or 'camera', got '" + q.frame + "'");
+    throw Error(ErrorCode::invalid_value,
+                "frame must be 'world' or 'camera', got '" + q.frame + "'");
   }
   if (q.stride < 1 || q.stride > 64) {
     throw Error(ErrorCode::out_of_range, "stride must be in [1, 64]");

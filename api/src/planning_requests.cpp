@@ -11,7 +11,8 @@ namespace {
 template <std::size_t N>
 std::array<double, N> numbers(const Json& value, const std::string& field) {
   if (!value.is_array() || value.size() != N) {
-    throw Error(ErrorCode::invalid_type, "field '" + field + "' must be an array of " + std::to_string(N) + " numbers");
+    throw Error(ErrorCode::invalid_type,
+                "field '" + field + "' must be an array of " + std::to_string(N) + " numbers");
   }
   std::array<double, N> out{};
   for (std::size_t i = 0; i < N; ++i) out[i] = finite_number(value[i], field);
@@ -31,7 +32,8 @@ Frame frame(ObjectReader& in, Frame fallback) {
 }
 
 std::map<std::string, double> joint_map(const Json& value, const std::string& field) {
-  if (!value.is_object()) throw Error(ErrorCode::invalid_type, "field '" + field + "' must be an object");
+  if (!value.is_object())
+    throw Error(ErrorCode::invalid_type, "field '" + field + "' must be an object");
   if (value.empty()) throw Error(ErrorCode::empty, field + " must name at least one joint");
   std::map<std::string, double> out;
   for (const auto& [name, v] : value.items()) out[name] = finite_number(v, field + "." + name);
@@ -57,7 +59,8 @@ PoseSpec parse_pose(const Json& value, const std::string& field) {
     pose.orientation_given = false;
   }
   pose.frame = frame(in, Frame::base);
-  pose.position_tolerance = in.optional_number("position_tolerance").value_or(pose.position_tolerance);
+  pose.position_tolerance =
+      in.optional_number("position_tolerance").value_or(pose.position_tolerance);
   pose.orientation_tolerance =
       in.optional_number("orientation_tolerance").value_or(pose.orientation_tolerance);
   in.finish();
@@ -81,10 +84,12 @@ CollisionSpec parse_collision(const Json& value, const std::string& field) {
 PlanRequest parse_plan(const Json& body) {
   ObjectReader in(body);
   PlanRequest r;
-  r.group = in.optional_enum<MotionGroup>("group", ErrorCode::unknown_group).value_or(MotionGroup::arm);
+  r.group =
+      in.optional_enum<MotionGroup>("group", ErrorCode::unknown_group).value_or(MotionGroup::arm);
   const Json& goal_json = in.object("goal");
   ObjectReader goal(goal_json, "goal");
-  if (const Json* joints = goal.optional_value("joints")) r.joints = joint_map(*joints, "goal.joints");
+  if (const Json* joints = goal.optional_value("joints"))
+    r.joints = joint_map(*joints, "goal.joints");
   if (const Json* pose = goal.optional_object("pose")) r.pose = parse_pose(*pose, "goal.pose");
   if (const Json* pose2d = goal.optional_object("pose2d")) {
     ObjectReader p(*pose2d, "goal.pose2d");
@@ -94,7 +99,8 @@ PlanRequest parse_plan(const Json& body) {
   goal.finish();
   const int goals = r.joints.has_value() + r.pose.has_value() + r.pose2d.has_value();
   if (goals != 1) {
-    throw Error(ErrorCode::invalid_request, "goal needs exactly one of 'joints', 'pose' (arm) or 'pose2d' (base)");
+    throw Error(ErrorCode::invalid_request,
+                "goal needs exactly one of 'joints', 'pose' (arm) or 'pose2d' (base)");
   }
   r.planner = in.optional_string("planner").value_or("");
   if (const Json* params = in.optional_object("params")) {
@@ -105,14 +111,16 @@ PlanRequest parse_plan(const Json& body) {
         if (value.is_number()) finite_number(value, "params." + key);
         r.params[key] = value.is_boolean() ? (value.get<bool>() ? "1" : "0") : value.dump();
       } else {
-        throw Error(ErrorCode::invalid_type, "params." + key + " must be a string, number or boolean");
+        throw Error(ErrorCode::invalid_type,
+                    "params." + key + " must be a string, number or boolean");
       }
     }
   }
   r.timeout = in.optional_number("timeout").value_or(r.timeout);
   r.seed = seed(in);
   r.wait = in.optional_boolean("wait").value_or(false);
-  if (const Json* c = in.optional_object("collision")) r.collision = parse_collision(*c, "collision");
+  if (const Json* c = in.optional_object("collision"))
+    r.collision = parse_collision(*c, "collision");
   if (const Json* c = in.optional_object("path_constraint")) {
     ObjectReader pc(*c, "path_constraint");
     OrientationConstraintSpec spec;
@@ -135,7 +143,8 @@ PlanRequest parse_plan(const Json& body) {
   r.simplify_timeout = in.optional_number("simplify_timeout").value_or(r.simplify_timeout);
   if (const Json* base = in.optional_object("base")) r.base_options = *base;
   in.finish();
-  require_positive(r.timeout, "timeout", std::numeric_limits<double>::infinity(), "s");  // the planners bound it
+  require_positive(r.timeout, "timeout", std::numeric_limits<double>::infinity(),
+                   "s");  // the planners bound it
   require_positive(r.velocity_scale, "velocity_scale", 1.0);
   require_positive(r.acceleration_scale, "acceleration_scale", 1.0);
   if (!(r.simplify_timeout >= 0.0 && r.simplify_timeout <= 60.0)) {
@@ -149,7 +158,8 @@ IkRequestSpec parse_ik(const Json& body) {
   IkRequestSpec r;
   r.group = in.optional_string("group").value_or("arm");
   r.pose = parse_pose(in.object("pose"), "pose");
-  if (const Json* c = in.optional_object("collision")) r.collision = parse_collision(*c, "collision");
+  if (const Json* c = in.optional_object("collision"))
+    r.collision = parse_collision(*c, "collision");
   r.check_collisions = in.optional_boolean("check_collisions").value_or(true);
   r.max_solutions = static_cast<int>(in.optional_integer("max_solutions").value_or(1));
   r.timeout = in.optional_number("timeout").value_or(r.timeout);
@@ -166,10 +176,13 @@ CollisionCheckRequest parse_collision_check(const Json& body) {
   ObjectReader in(body);
   CollisionCheckRequest r;
   if (const Json* joints = in.optional_value("joints")) {
-    if (!joints->is_object()) throw Error(ErrorCode::invalid_type, "field 'joints' must be an object");
-    for (const auto& [name, v] : joints->items()) r.joints[name] = finite_number(v, "joints." + name);
+    if (!joints->is_object())
+      throw Error(ErrorCode::invalid_type, "field 'joints' must be an object");
+    for (const auto& [name, v] : joints->items())
+      r.joints[name] = finite_number(v, "joints." + name);
   }
-  if (const Json* c = in.optional_object("collision")) r.collision = parse_collision(*c, "collision");
+  if (const Json* c = in.optional_object("collision"))
+    r.collision = parse_collision(*c, "collision");
   r.max_contacts = static_cast<int>(in.optional_integer("max_contacts").value_or(16));
   in.finish();
   if (r.max_contacts < 0 || r.max_contacts > 256) {
@@ -207,7 +220,8 @@ ExecuteRequest parse_execute(const Json& body) {
       if (positions.size() != spec.joint_names.size()) {
         throw Error(ErrorCode::invalid_value, field + ".positions needs one value per joint");
       }
-      if (i == 0 && t != 0.0) throw Error(ErrorCode::invalid_value, "the first point must have t = 0");
+      if (i == 0 && t != 0.0)
+        throw Error(ErrorCode::invalid_value, "the first point must have t = 0");
       if (i > 0 && !(t > spec.time.back())) {
         throw Error(ErrorCode::invalid_value, field + ".t must increase");
       }
@@ -226,7 +240,8 @@ ExecuteRequest parse_execute(const Json& body) {
       }
     }
     if (!with_velocities) spec.velocities.clear();
-    if (spec.time.back() > 3600.0) throw Error(ErrorCode::out_of_range, "trajectories last at most 3600 s");
+    if (spec.time.back() > 3600.0)
+      throw Error(ErrorCode::out_of_range, "trajectories last at most 3600 s");
     r.trajectory = std::move(spec);
   }
   r.controller = in.optional_enum<BaseController>("controller", ErrorCode::unknown_controller);
@@ -234,7 +249,8 @@ ExecuteRequest parse_execute(const Json& body) {
   if (const Json* base = in.optional_object("base")) r.base_options = *base;
   in.finish();
   if (r.plan.has_value() == r.trajectory.has_value()) {
-    throw Error(ErrorCode::invalid_request, "give exactly one of 'plan' (a plan job id) and 'trajectory'");
+    throw Error(ErrorCode::invalid_request,
+                "give exactly one of 'plan' (a plan job id) and 'trajectory'");
   }
   return r;
 }

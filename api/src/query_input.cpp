@@ -26,7 +26,8 @@ std::optional<std::int64_t> QueryReader::integer(const std::string& key) {
   errno = 0;
   const long long parsed = std::strtoll(value->c_str(), &end, 10);
   if (value->empty() || *end != '\0' || errno == ERANGE) {
-    throw Error(ErrorCode::invalid_type, "query parameter '" + key + "' must be an integer, got '" + *value + "'");
+    throw Error(ErrorCode::invalid_type,
+                "query parameter '" + key + "' must be an integer, got '" + *value + "'");
   }
   return parsed;
 }
@@ -35,7 +36,8 @@ double parse_query_number(const std::string& text, const std::string& name) {
   char* end = nullptr;
   const double parsed = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0') {
-    throw Error(ErrorCode::invalid_type, "query parameter '" + name + "' must be a number, got '" + text + "'");
+    throw Error(ErrorCode::invalid_type,
+                "query parameter '" + name + "' must be a number, got '" + text + "'");
   }
   if (!std::isfinite(parsed)) {
     throw Error(ErrorCode::invalid_number, "query parameter '" + name + "' must be finite");
@@ -54,7 +56,8 @@ std::optional<bool> QueryReader::boolean(const std::string& key) {
   if (value == nullptr) return std::nullopt;
   if (*value == "true" || *value == "1") return true;
   if (*value == "false" || *value == "0") return false;
-  throw Error(ErrorCode::invalid_type, "query parameter '" + key + "' must be true or false, got '" + *value + "'");
+  throw Error(ErrorCode::invalid_type,
+              "query parameter '" + key + "' must be true or false, got '" + *value + "'");
 }
 
 void QueryReader::finish() const {

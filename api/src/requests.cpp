@@ -40,7 +40,8 @@ GripperRequest parse_gripper(const Json& body) {
   const auto opening = in.optional_number("opening");
   in.finish();
   if (command.has_value() == opening.has_value()) {
-    throw Error(ErrorCode::invalid_request, "give exactly one of 'command' (open|close) and 'opening' (m)");
+    throw Error(ErrorCode::invalid_request,
+                "give exactly one of 'command' (open|close) and 'opening' (m)");
   }
   if (command) {
     if (*command == "open") {
@@ -48,7 +49,8 @@ GripperRequest parse_gripper(const Json& body) {
     } else if (*command == "close") {
       request.kind = GripperRequest::Kind::close;
     } else {
-      throw Error(ErrorCode::invalid_value, "command must be 'open' or 'close', got '" + *command + "'");
+      throw Error(ErrorCode::invalid_value,
+                  "command must be 'open' or 'close', got '" + *command + "'");
     }
   } else {
     request.kind = GripperRequest::Kind::opening;

@@ -13,7 +13,8 @@ namespace {
 template <std::size_t N>
 std::array<double, N> numbers(const Json& value, const std::string& field) {
   if (!value.is_array() || value.size() != N) {
-    throw Error(ErrorCode::invalid_type, "field '" + field + "' must be an array of " + std::to_string(N) + " numbers");
+    throw Error(ErrorCode::invalid_type,
+                "field '" + field + "' must be an array of " + std::to_string(N) + " numbers");
   }
   std::array<double, N> out{};
   for (std::size_t i = 0; i < N; ++i) out[i] = finite_number(value[i], field);
@@ -31,7 +32,8 @@ std::array<double, 4> unit_quaternion(const Json& value, const std::string& fiel
 std::array<double, 4> colour(const Json& value, const std::string& field) {
   auto c = numbers<4>(value, field);
   for (double x : c) {
-    if (x < 0.0 || x > 1.0) throw Error(ErrorCode::out_of_range, field + " values must be in [0, 1]");
+    if (x < 0.0 || x > 1.0)
+      throw Error(ErrorCode::out_of_range, field + " values must be in [0, 1]");
   }
   return c;
 }
@@ -59,7 +61,8 @@ ShapeSpec parse_shape(const Json& value, const std::string& field) {
   if (const Json* pose = in.optional_object("pose")) {
     ObjectReader p(*pose, in.field("pose"));
     shape.position = numbers<3>(p.array("position"), p.field("position"));
-    if (const Json* q = p.optional_array("orientation")) shape.orientation = unit_quaternion(*q, p.field("orientation"));
+    if (const Json* q = p.optional_array("orientation"))
+      shape.orientation = unit_quaternion(*q, p.field("orientation"));
     p.finish();
   }
   if (const Json* rgba = in.optional_array("rgba")) shape.rgba = colour(*rgba, in.field("rgba"));
@@ -70,12 +73,13 @@ ShapeSpec parse_shape(const Json& value, const std::string& field) {
 }  // namespace
 
 void check_object_name(const std::string& name) {
-  const bool ok = !name.empty() && name.size() <= 64 &&
-                  std::all_of(name.begin(), name.end(), [](char c) {
-                    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-                  });
+  const bool ok =
+      !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+      });
   if (!ok) {
-    throw Error(ErrorCode::invalid_name, "object names are 1-64 letters, digits, '_' or '-', got '" + name + "'");
+    throw Error(ErrorCode::invalid_name,
+                "object names are 1-64 letters, digits, '_' or '-', got '" + name + "'");
   }
 }
 
@@ -100,7 +104,8 @@ ObjectRequest parse_object_request(const Json& body) {
   const Json& pose = in.object("pose");
   ObjectReader p(pose, "pose");
   r.position = numbers<3>(p.array("position"), "pose.position");
-  if (const Json* q = p.optional_array("orientation")) r.orientation = unit_quaternion(*q, "pose.orientation");
+  if (const Json* q = p.optional_array("orientation"))
+    r.orientation = unit_quaternion(*q, "pose.orientation");
   p.finish();
   r.frame = in.optional_enum<Frame>("frame").value_or(Frame::world);
   r.dynamic = in.optional_boolean("dynamic").value_or(false);
@@ -108,7 +113,8 @@ ObjectRequest parse_object_request(const Json& body) {
   if (const Json* rgba = in.optional_array("rgba")) r.rgba = colour(*rgba, "rgba");
   in.finish();
   check_object_name(r.name);
-  if (!(r.mass > 0.0 && r.mass <= 100.0)) throw Error(ErrorCode::out_of_range, "mass must be in (0, 100] kg");
+  if (!(r.mass > 0.0 && r.mass <= 100.0))
+    throw Error(ErrorCode::out_of_range, "mass must be in (0, 100] kg");
   return r;
 }
 

@@ -24,11 +24,16 @@ std::size_t AllowedCollisionMatrix::count(Reason why) const {
 
 const char* to_string(AllowedCollisionMatrix::Reason reason) {
   switch (reason) {
-    case AllowedCollisionMatrix::Reason::none: return "none";
-    case AllowedCollisionMatrix::Reason::adjacent: return "adjacent";
-    case AllowedCollisionMatrix::Reason::always: return "always";
-    case AllowedCollisionMatrix::Reason::never: return "never";
-    case AllowedCollisionMatrix::Reason::user: return "user";
+    case AllowedCollisionMatrix::Reason::none:
+      return "none";
+    case AllowedCollisionMatrix::Reason::adjacent:
+      return "adjacent";
+    case AllowedCollisionMatrix::Reason::always:
+      return "always";
+    case AllowedCollisionMatrix::Reason::never:
+      return "never";
+    case AllowedCollisionMatrix::Reason::user:
+      return "user";
   }
   return "none";
 }
@@ -49,7 +54,8 @@ AllowedCollisionMatrix compute_acm(const RobotModel& robot, const AcmOptions& op
   scene->robot = std::shared_ptr<const RobotModel>(&robot, [](const RobotModel*) {});
   scene->current = robot.default_positions();
   auto everything = std::make_shared<AllowedCollisionMatrix>(n);  // nothing allowed
-  for (std::size_t i = 0; i < n; ++i) everything->allow(i, i, AllowedCollisionMatrix::Reason::adjacent);
+  for (std::size_t i = 0; i < n; ++i)
+    everything->allow(i, i, AllowedCollisionMatrix::Reason::adjacent);
   scene->acm = everything;
   CollisionOptions check_options;
   check_options.objects = false;

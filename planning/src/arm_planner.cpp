@@ -31,7 +31,7 @@ struct ArmPlanProblem {
 
 namespace {
 
-constexpr double kLimitSlack = 0.02;  // rad: measured joints may sit a little past a limit
+constexpr double kLimitSlack = 0.02;   // rad: measured joints may sit a little past a limit
 constexpr double kBlendRadius = 0.15;  // rad, joint-space distance of a corner blend
 
 std::string describe(const std::vector<Contact>& contacts) {
@@ -66,7 +66,8 @@ class OrientationManifold : public ob::Constraint {
  public:
   OrientationManifold(const ArmPlanProblem& problem, const OrientationConstraint& c)
       : ob::Constraint(static_cast<unsigned>(problem.variables.size()), 3, c.tolerance.minCoeff()),
-        problem_(problem), constraint_(c) {}
+        problem_(problem),
+        constraint_(c) {}
 
   void function(const Eigen::Ref<const Eigen::VectorXd>& x,
                 Eigen::Ref<Eigen::VectorXd> out) const override {
@@ -96,9 +97,9 @@ void check_request(const RobotModel& robot, const ArmPlanRequest& request) {
     throw PlanRequestError(ErrorCode::unknown_group, "unknown group '" + request.group + "'");
   }
   if (!(request.timeout > 0.0 && request.timeout <= kMaxPlanningTimeout)) {
-    throw PlanRequestError(ErrorCode::out_of_range,
-                           "timeout must be in (0, " +
-                               std::to_string(static_cast<int>(kMaxPlanningTimeout)) + "] s");
+    throw PlanRequestError(
+        ErrorCode::out_of_range,
+        "timeout must be in (0, " + std::to_string(static_cast<int>(kMaxPlanningTimeout)) + "] s");
   }
   if (!(request.velocity_scale > 0.0 && request.velocity_scale <= 1.0) ||
       !(request.acceleration_scale > 0.0 && request.acceleration_scale <= 1.0)) {
@@ -132,7 +133,8 @@ JointVector prepare_start(const ArmPlanProblem& problem, CollisionChecker& check
   for (int v : problem.variables) {
     const auto& variable = robot.variables()[v];
     double& value = start[v];
-    if (value < variable.limits.lower - kLimitSlack || value > variable.limits.upper + kLimitSlack) {
+    if (value < variable.limits.lower - kLimitSlack ||
+        value > variable.limits.upper + kLimitSlack) {
       throw PlanRequestError(ErrorCode::start_out_of_limits,
                              "start: joint '" + variable.name + "' is outside its limits");
     }
@@ -154,15 +156,16 @@ JointVector joint_goal(const ArmPlanProblem& problem, const JointGoal& goal,
   const auto& robot = *problem.scene->robot;
   const auto& vars = problem.variables;
   if (goal.positions.size() != vars.size()) {
-    throw PlanRequestError(ErrorCode::invalid_goal, "the joint goal needs one value per group joint");
+    throw PlanRequestError(ErrorCode::invalid_goal,
+                           "the joint goal needs one value per group joint");
   }
   JointVector q = problem.start;
   for (std::size_t k = 0; k < vars.size(); ++k) {
     const auto& variable = robot.variables()[vars[k]];
     const double value = goal.positions[k];
     if (!std::isfinite(value) || value < variable.limits.lower || value > variable.limits.upper) {
-      throw PlanRequestError(ErrorCode::out_of_range, "goal: joint '" + variable.name +
-                                                          "' is outside its limits");
+      throw PlanRequestError(ErrorCode::out_of_range,
+                             "goal: joint '" + variable.name + "' is outside its limits");
     }
     q[vars[k]] = value;
   }
@@ -196,11 +199,10 @@ std::vector<JointVector> pose_goals(const ArmPlanProblem& problem, const PoseGoa
   auto solved = solve_ik(*scene.robot, problem.variables, problem.start, ik);
   if (!solved.solutions.empty()) return std::move(solved.solutions);
   if (solved.rejected > 0) {
-    throw PlanRequestError(ErrorCode::goal_in_collision,
-                           "the goal pose is reachable only in collision" +
-                               std::string(request.path_constraint
-                                               ? " or outside the path constraint"
-                                               : ""));
+    throw PlanRequestError(
+        ErrorCode::goal_in_collision,
+        "the goal pose is reachable only in collision" +
+            std::string(request.path_constraint ? " or outside the path constraint" : ""));
   }
   std::ostringstream message;
   message << "the goal pose is unreachable (closest: " << solved.position_error * 1000 << " mm, "
@@ -287,7 +289,8 @@ ArmSpace make_space(const ArmPlanProblem& problem, double refinement) {
 class ExactPathChecker {
  public:
   ExactPathChecker(const ArmPlanProblem& problem)
-      : problem_(problem), checker_(problem.scene, exact_options(problem)),
+      : problem_(problem),
+        checker_(problem.scene, exact_options(problem)),
         step_(problem.request.validation_step) {}
 
   bool clear_motion(const std::vector<double>& a, const std::vector<double>& b) {
@@ -331,7 +334,8 @@ void set_up(og::SimpleSetup& setup, const ArmSpace& space, const ArmPlanProblem&
     goals->addState(state);
   }
   setup.setGoal(goals);
-  setup.setPlanner(make_geometric_planner(problem.request.planner, space.si, problem.request.params));
+  setup.setPlanner(
+      make_geometric_planner(problem.request.planner, space.si, problem.request.params));
 }
 
 std::string failure_reason(ob::PlannerStatus status, bool cancelled) {
@@ -361,13 +365,16 @@ std::vector<std::vector<double>> simplify(const og::PathGeometric& planned, cons
       space.si->getStateSpace()->setup();
     }
     switch (request.simplify) {
-      case SimplifyMode::full: simplifier.simplify(path, stop); break;
+      case SimplifyMode::full:
+        simplifier.simplify(path, stop);
+        break;
       case SimplifyMode::shortcut:
         simplifier.reduceVertices(path);
         simplifier.shortcutPath(path);
         simplifier.reduceVertices(path);
         break;
-      case SimplifyMode::none: break;
+      case SimplifyMode::none:
+        break;
     }
     if (space.manifold) path.interpolate();  // keep the timed path on the constraint manifold
     return space.points(path);
@@ -421,7 +428,8 @@ ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double refinement, do
 
   OmplRun run(request.seed);
   const ArmSpace space = make_space(*problem, refinement);
-  auto checker = std::make_shared<CollisionChecker>(problem->scene, collision_options(request, vars));
+  auto checker =
+      std::make_shared<CollisionChecker>(problem->scene, collision_options(request, vars));
   JointVector scratch = problem->start;  // the full vector checked, reused (this thread only)
   space.si->setStateValidityChecker([&](const ob::State* state) {
     if (!space.si->satisfiesBounds(state)) return false;
@@ -482,9 +490,10 @@ ArmPlanResult solve_arm_plan(const ArmPlanProblemPtr& problem,
   const auto start = std::chrono::steady_clock::now();
   auto result = solve_once(problem, 1.0, request.timeout, cancelled);
   // A path that collides between the planner's checks: plan again with checks twice as fine.
-  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!result.success && !result.trajectory.empty() && !result.valid &&
-      spent < request.timeout && !(cancelled && cancelled())) {
+  const double spent =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!result.success && !result.trajectory.empty() && !result.valid && spent < request.timeout &&
+      !(cancelled && cancelled())) {
     auto retry = solve_once(problem, 2.0, request.timeout - spent, cancelled);
     retry.planning_time += result.planning_time;
     retry.simplify_time += result.simplify_time;

@@ -83,7 +83,7 @@ struct BaseCollisionChecker::Impl {
   BaseCollisionOptions options;
   double root_height = 0.0;
   std::vector<Part> parts;
-  Part hull;  // the box around every part: one query clears most free poses
+  Part hull;              // the box around every part: one query clears most free poses
   double hull_top = 0.0;  // its top, in the root frame
   double radius = 0.0;
   std::vector<std::string> labels;  // user data of the world's objects
@@ -164,8 +164,10 @@ struct BaseCollisionChecker::Impl {
     for (auto& part : parts) {
       part.object->setTransform(part.root_to_shape);
       part.object->computeAABB();
-      if (first) box = part.object->getAABB();
-      else box += part.object->getAABB();
+      if (first)
+        box = part.object->getAABB();
+      else
+        box += part.object->getAABB();
       first = false;
     }
     if (first) return;

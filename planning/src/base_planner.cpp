@@ -205,8 +205,8 @@ class PoseGoalRegion : public ob::GoalSampleableRegion {
 
 class FootprintValidity : public ob::StateValidityChecker {
  public:
-  FootprintValidity(const ob::SpaceInformationPtr& si, std::shared_ptr<BaseCollisionChecker> checker,
-                    Bounds2D bounds)
+  FootprintValidity(const ob::SpaceInformationPtr& si,
+                    std::shared_ptr<BaseCollisionChecker> checker, Bounds2D bounds)
       : ob::StateValidityChecker(si), checker_(std::move(checker)), bounds_(bounds) {}
   bool isValid(const ob::State* state) const override {
     const Pose2D p = pose_of(state);
@@ -221,7 +221,9 @@ class FootprintValidity : public ob::StateValidityChecker {
 std::shared_ptr<ob::SE2StateSpace> make_space(const BasePlanRequest& r) {
   std::shared_ptr<ob::SE2StateSpace> space;
   switch (r.mode) {
-    case BasePlanRequest::Mode::control: space = std::make_shared<ob::SE2StateSpace>(); break;
+    case BasePlanRequest::Mode::control:
+      space = std::make_shared<ob::SE2StateSpace>();
+      break;
     case BasePlanRequest::Mode::dubins:
       space = std::make_shared<ob::DubinsStateSpace>(r.turning_radius);
       break;
@@ -250,8 +252,7 @@ oc::SpaceInformationPtr control_space_information(const BasePlanProblem& problem
   controls->setBounds(cb);
   auto si = std::make_shared<oc::SpaceInformation>(space, controls);
   si->setStatePropagator(std::make_shared<UnicyclePropagator>(si, r.rk4, r.integration_step));
-  si->setStateValidityChecker(
-      std::make_shared<FootprintValidity>(si, problem.checker, *r.bounds));
+  si->setStateValidityChecker(std::make_shared<FootprintValidity>(si, problem.checker, *r.bounds));
   // Steering towards a sample picks the best of `control_samples` random controls (OMPL's
   // default of one makes reaching a small goal region a matter of luck).
   const unsigned k = r.control_samples;
@@ -268,8 +269,7 @@ ob::SpaceInformationPtr geometric_space_information(const BasePlanProblem& probl
   const auto& r = problem.request;
   auto space = make_space(r);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(
-      std::make_shared<FootprintValidity>(si, problem.checker, *r.bounds));
+  si->setStateValidityChecker(std::make_shared<FootprintValidity>(si, problem.checker, *r.bounds));
   // Every 2 cm along a motion (OMPL counts in fractions of the space's extent).
   si->setStateValidityCheckingResolution(0.02 / space->getMaximumExtent());
   si->setup();
@@ -333,8 +333,10 @@ void solve_control(const BasePlanProblem& problem, const ob::PlannerTerminationC
   const auto goal = add_goal(pdef, si, problem);
   if (r.connect_radius > 0.0) {
     std::shared_ptr<ob::SE2StateSpace> connector;
-    if (r.reverse) connector = std::make_shared<ob::ReedsSheppStateSpace>(r.turning_radius);
-    else connector = std::make_shared<ob::DubinsStateSpace>(r.turning_radius);
+    if (r.reverse)
+      connector = std::make_shared<ob::ReedsSheppStateSpace>(r.turning_radius);
+    else
+      connector = std::make_shared<ob::DubinsStateSpace>(r.turning_radius);
     goal->connect_with(connector, r.connect_radius);
   }
   const auto status =
@@ -349,7 +351,8 @@ void solve_control(const BasePlanProblem& problem, const ob::PlannerTerminationC
     return;
   }
   auto& path = static_cast<oc::PathControl&>(*pdef->getSolutionPath());
-  for (std::size_t k = 0; k < path.getStateCount(); ++k) result.path.push_back(pose_of(path.getState(k)));
+  for (std::size_t k = 0; k < path.getStateCount(); ++k)
+    result.path.push_back(pose_of(path.getState(k)));
   for (std::size_t k = 0; k < path.getControlCount(); ++k) {
     const double* u = path.getControl(k)->as<oc::RealVectorControlSpace::ControlType>()->values;
     result.controls.push_back({{u[0], u[1]}, path.getControlDuration(k)});
@@ -411,7 +414,8 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
-BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene, const BasePlanRequest& request) {
+BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene,
+                                     const BasePlanRequest& request) {
   auto problem = std::make_shared<BasePlanProblem>();
   problem->scene = scene;
   auto& r = problem->request;
@@ -424,8 +428,9 @@ BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene, const BasePl
                            "unknown " + std::string(control ? "control" : "geometric") +
                                " planner '" + r.planner + "' (" + joined(names) + ")");
   }
-  require(r.timeout > 0.0 && r.timeout <= kMaxPlanningTimeout,
-          "timeout must be in (0, " + std::to_string(static_cast<int>(kMaxPlanningTimeout)) + "] s");
+  require(
+      r.timeout > 0.0 && r.timeout <= kMaxPlanningTimeout,
+      "timeout must be in (0, " + std::to_string(static_cast<int>(kMaxPlanningTimeout)) + "] s");
   require(r.max_v > 0.0 && r.max_omega > 0.0, "max_v and max_omega must be > 0");
   require(r.propagation_step > 0.0 && r.propagation_step <= 1.0,
           "propagation_step must be in (0, 1] s");
@@ -434,13 +439,16 @@ BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene, const BasePl
   require(r.min_control_steps >= 1 && r.min_control_steps <= r.max_control_steps,
           "control steps need 1 <= min_control_steps <= max_control_steps");
   require(r.turning_radius > 0.0, "turning_radius must be > 0");
-  require(r.control_samples >= 1 && r.control_samples <= 1000, "control_samples must be in [1, 1000]");
+  require(r.control_samples >= 1 && r.control_samples <= 1000,
+          "control_samples must be in [1, 1000]");
   require(r.position_tolerance > 0.0 && r.yaw_tolerance > 0.0, "goal tolerances must be > 0");
   require(r.margin >= 0.0, "margin must be >= 0");
-  require(r.connect_radius >= 0.0 && r.connect_radius <= 10.0, "connect_radius must be in [0, 10] m");
+  require(r.connect_radius >= 0.0 && r.connect_radius <= 10.0,
+          "connect_radius must be in [0, 10] m");
   require(r.limits.max_accel > 0.0 && r.limits.max_alpha > 0.0, "acceleration limits must be > 0");
   if (!control && r.mode == BasePlanRequest::Mode::dubins && r.reverse) {
-    throw PlanRequestError(ErrorCode::invalid_value, "dubins paths drive forward only: use reeds_shepp");
+    throw PlanRequestError(ErrorCode::invalid_value,
+                           "dubins paths drive forward only: use reeds_shepp");
   }
   if (!control && r.mode == BasePlanRequest::Mode::reeds_shepp && !r.reverse) {
     throw PlanRequestError(ErrorCode::invalid_value, "reeds_shepp paths reverse: set reverse true");
@@ -461,8 +469,8 @@ BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene, const BasePl
                         std::max(problem->start.y, r.goal.y) + r.margin};
   }
   if (!inside(*r.bounds, problem->start)) {
-    throw PlanRequestError(ErrorCode::start_out_of_bounds, "the start " + describe(problem->start) +
-                                                      " is outside the bounds");
+    throw PlanRequestError(ErrorCode::start_out_of_bounds,
+                           "the start " + describe(problem->start) + " is outside the bounds");
   }
   if (!inside(*r.bounds, r.goal)) {
     throw PlanRequestError(ErrorCode::goal_out_of_bounds,
@@ -485,9 +493,9 @@ BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene, const BasePl
                                " with " + joined(problem->checker->contacts(problem->start)));
   }
   if (!problem->checker->valid(r.goal)) {
-    throw PlanRequestError(ErrorCode::goal_in_collision, "the base would collide at the goal " +
-                                                    describe(r.goal) + " with " +
-                                                    joined(problem->checker->contacts(r.goal)));
+    throw PlanRequestError(ErrorCode::goal_in_collision,
+                           "the base would collide at the goal " + describe(r.goal) + " with " +
+                               joined(problem->checker->contacts(r.goal)));
   }
   return problem;
 }

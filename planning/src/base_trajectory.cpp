@@ -27,7 +27,8 @@ Pose2D BaseTrajectory::pose_at(double t) const {
   const auto [k, s] = locate(time, t);
   const Pose2D& a = poses[k];
   const Pose2D& b = poses[k + 1];
-  return {lerp(a.x, b.x, s), lerp(a.y, b.y, s), wrap_angle(a.theta + wrap_angle(b.theta - a.theta) * s)};
+  return {lerp(a.x, b.x, s), lerp(a.y, b.y, s),
+          wrap_angle(a.theta + wrap_angle(b.theta - a.theta) * s)};
 }
 
 Twist2D BaseTrajectory::twist_at(double t) const {
@@ -106,8 +107,10 @@ BaseTrajectory time_parameterize(const std::vector<Pose2D>& dense, const BaseMot
   auto ds2 = [&](std::size_t k) {
     double bound = std::numeric_limits<double>::infinity();
     if (du[k] <= 0.0) return bound;
-    if (dl[k] != 0.0) bound = std::min(bound, 2 * limits.max_accel * du[k] * du[k] / std::abs(dl[k]));
-    if (dth[k] != 0.0) bound = std::min(bound, 2 * limits.max_alpha * du[k] * du[k] / std::abs(dth[k]));
+    if (dl[k] != 0.0)
+      bound = std::min(bound, 2 * limits.max_accel * du[k] * du[k] / std::abs(dl[k]));
+    if (dth[k] != 0.0)
+      bound = std::min(bound, 2 * limits.max_alpha * du[k] * du[k] / std::abs(dth[k]));
     return bound;
   };
   for (std::size_t k = 0; k + 1 < n; ++k) {
@@ -153,7 +156,8 @@ double distance_to_path(const std::vector<Pose2D>& path, double x, double y, std
     const double ax = path[k].x, ay = path[k].y;
     const double bx = path[k + 1].x - ax, by = path[k + 1].y - ay;
     const double length2 = bx * bx + by * by;
-    const double u = length2 > 0.0 ? std::clamp(((x - ax) * bx + (y - ay) * by) / length2, 0.0, 1.0) : 0.0;
+    const double u =
+        length2 > 0.0 ? std::clamp(((x - ax) * bx + (y - ay) * by) / length2, 0.0, 1.0) : 0.0;
     const double d = std::hypot(ax + u * bx - x, ay + u * by - y);
     if (d < best) {
       best = d;

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <map>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
@@ -32,8 +32,8 @@ namespace {
 
 // A robot part: one shape of a link, or of an object the robot holds.
 struct Part {
-  int link = -1;       // the link it moves with
-  int attached = -1;   // index in scene.attached, -1 for the robot's own shapes
+  int link = -1;      // the link it moves with
+  int attached = -1;  // index in scene.attached, -1 for the robot's own shapes
   std::string label;
   Isometry local = Isometry::Identity();  // link frame -> shape frame
   bool moving = true;
@@ -116,7 +116,7 @@ struct CollisionChecker::Impl {
     std::vector<std::pair<int, int>> parts;  // indices into parts
   };
   std::vector<GroupPair> self_pairs;
-  std::vector<int> part_group;      // a robot part's link, or links + attached index
+  std::vector<int> part_group;  // a robot part's link, or links + attached index
   std::vector<fcl::AABBd> group_boxes;
   std::vector<Isometry> link_poses;  // world; only the moving links change per query
   std::vector<bool> link_moving;
@@ -141,7 +141,8 @@ struct CollisionChecker::Impl {
         part.label = robot.links()[l].name;
         part.local = shape.origin;
         part.moving = moved[l];
-        part.object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, options.padding));
+        part.object =
+            std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, options.padding));
         part.object->setUserData(nullptr);
         // Padding keeps a margin from the world; the robot's own links touch by design.
         part.self_object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0));
@@ -171,7 +172,8 @@ struct CollisionChecker::Impl {
           WorldEntry entry{"object:" + object.name,
                            std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0))};
           Isometry pose = object.pose * shape.origin;
-          if (shape.type == Shape::Type::plane) pose.translate(Eigen::Vector3d(0, 0, -kPlaneHalfDepth));
+          if (shape.type == Shape::Type::plane)
+            pose.translate(Eigen::Vector3d(0, 0, -kPlaneHalfDepth));
           entry.object->setTransform(pose);
           entry.object->computeAABB();
           world.push_back(std::move(entry));
@@ -269,7 +271,8 @@ struct CollisionChecker::Impl {
       const auto& link = links[l];
       const Isometry parent = link.parent >= 0 ? link_poses[link.parent] : scene->base_pose;
       link_poses[l] = parent * link.origin;
-      if (link.variable >= 0) link_poses[l] = link_poses[l] * joint_transform(link, q[link.variable]);
+      if (link.variable >= 0)
+        link_poses[l] = link_poses[l] * joint_transform(link, q[link.variable]);
     }
     for (std::size_t p = 0; p < parts.size(); ++p) {
       auto& part = parts[p];

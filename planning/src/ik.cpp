@@ -27,8 +27,8 @@ Errors errors(const RobotModel& model, const JointVector& q, int link, const Iso
   const Isometry pose = link_pose(model, q, link);
   Errors out;
   out.e.head<3>() = target.translation() - pose.translation();
-  out.e.tail<3>() = orientation ? rotation_error(pose.linear(), target.linear())
-                                : Eigen::Vector3d::Zero();
+  out.e.tail<3>() =
+      orientation ? rotation_error(pose.linear(), target.linear()) : Eigen::Vector3d::Zero();
   out.position = out.e.head<3>().norm();
   out.orientation = out.e.tail<3>().norm();
   return out;
@@ -100,9 +100,9 @@ IkResult solve_ik(const RobotModel& model, const std::vector<int>& group, const 
         ++result.rejected;
         continue;
       }
-      const bool distinct = std::none_of(
-          result.solutions.begin(), result.solutions.end(),
-          [&](const JointVector& s) { return distance(s, q, group) < 0.05; });
+      const bool distinct =
+          std::none_of(result.solutions.begin(), result.solutions.end(),
+                       [&](const JointVector& s) { return distance(s, q, group) < 0.05; });
       if (distinct) result.solutions.push_back(q);
       if (static_cast<int>(result.solutions.size()) >= request.max_solutions) break;
     } else if (last.position + 0.1 * last.orientation < best) {
@@ -116,8 +116,8 @@ IkResult solve_ik(const RobotModel& model, const std::vector<int>& group, const 
               return distance(a, seed, group) < distance(b, seed, group);
             });
   if (!result.solutions.empty()) {
-    const auto e = errors(model, result.solutions.front(), link, request.target,
-                          request.orientation);
+    const auto e =
+        errors(model, result.solutions.front(), link, request.target, request.orientation);
     result.position_error = e.position;
     result.orientation_error = e.orientation;
   }

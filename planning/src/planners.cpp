@@ -76,28 +76,44 @@ Factory make() {
 
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> planners = {
-      {"RRTConnect", make<og::RRTConnect>()},   {"RRT", make<og::RRT>()},
-      {"PRM", make<og::PRM>()},                 {"KPIECE1", make<og::KPIECE1>()},
-      {"EST", make<og::EST>()},                 {"BiEST", make<og::BiEST>()},
-      {"ProjEST", make<og::ProjEST>()},         {"BKPIECE1", make<og::BKPIECE1>()},
-      {"LBKPIECE1", make<og::LBKPIECE1>()},     {"SBL", make<og::SBL>()},
-      {"STRIDE", make<og::STRIDE>()},           {"LazyRRT", make<og::LazyRRT>()},
-      {"BiTRRT", make<og::BiTRRT>()},           {"TRRT", make<og::TRRT>()},
-      {"LBTRRT", make<og::LBTRRT>()},           {"LazyLBTRRT", make<og::LazyLBTRRT>()},
-      {"RRTstar", make<og::RRTstar>()},         {"InformedRRTstar", make<og::InformedRRTstar>()},
+      {"RRTConnect", make<og::RRTConnect>()},
+      {"RRT", make<og::RRT>()},
+      {"PRM", make<og::PRM>()},
+      {"KPIECE1", make<og::KPIECE1>()},
+      {"EST", make<og::EST>()},
+      {"BiEST", make<og::BiEST>()},
+      {"ProjEST", make<og::ProjEST>()},
+      {"BKPIECE1", make<og::BKPIECE1>()},
+      {"LBKPIECE1", make<og::LBKPIECE1>()},
+      {"SBL", make<og::SBL>()},
+      {"STRIDE", make<og::STRIDE>()},
+      {"LazyRRT", make<og::LazyRRT>()},
+      {"BiTRRT", make<og::BiTRRT>()},
+      {"TRRT", make<og::TRRT>()},
+      {"LBTRRT", make<og::LBTRRT>()},
+      {"LazyLBTRRT", make<og::LazyLBTRRT>()},
+      {"RRTstar", make<og::RRTstar>()},
+      {"InformedRRTstar", make<og::InformedRRTstar>()},
       {"RRTsharp", make<og::RRTsharp>()},
-      {"RRTXstatic", make<og::RRTXstatic>()},   {"PRMstar", make<og::PRMstar>()},
-      {"LazyPRM", make<og::LazyPRM>()},         {"LazyPRMstar", make<og::LazyPRMstar>()},
-      {"SPARS", make<og::SPARS>()},             {"SPARStwo", make<og::SPARStwo>()},
-      {"FMT", make<og::FMT>()},                 {"BFMT", make<og::BFMT>()},
+      {"RRTXstatic", make<og::RRTXstatic>()},
+      {"PRMstar", make<og::PRMstar>()},
+      {"LazyPRM", make<og::LazyPRM>()},
+      {"LazyPRMstar", make<og::LazyPRMstar>()},
+      {"SPARS", make<og::SPARS>()},
+      {"SPARStwo", make<og::SPARStwo>()},
+      {"FMT", make<og::FMT>()},
+      {"BFMT", make<og::BFMT>()},
       // OMPL 1.5 renames (with a warning) the k-nearest BIT* variants made under these names.
-      {"BITstar", [](const ob::SpaceInformationPtr& si) {
+      {"BITstar",
+       [](const ob::SpaceInformationPtr& si) {
          return std::make_shared<og::BITstar>(si, "kBITstar");
        }},
-      {"ABITstar", [](const ob::SpaceInformationPtr& si) {
+      {"ABITstar",
+       [](const ob::SpaceInformationPtr& si) {
          return std::make_shared<og::ABITstar>(si, "kABITstar");
        }},
-      {"AITstar", make<og::AITstar>()},         {"PDST", make<og::PDST>()},
+      {"AITstar", make<og::AITstar>()},
+      {"PDST", make<og::PDST>()},
       {"RLRT", make<og::RLRT>()},
       {"BiRLRT", make<og::BiRLRT>()},
   };

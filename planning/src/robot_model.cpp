@@ -7,7 +7,9 @@ namespace porthos::planning {
 
 RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Variable> variables,
                        std::map<std::string, std::vector<int>> groups, std::string end_effector)
-    : name_(std::move(name)), links_(std::move(links)), variables_(std::move(variables)),
+    : name_(std::move(name)),
+      links_(std::move(links)),
+      variables_(std::move(variables)),
       groups_(std::move(groups)) {
   for (std::size_t i = 0; i < links_.size(); ++i) {
     if (links_[i].parent >= static_cast<int>(i)) {
@@ -52,8 +54,8 @@ std::vector<bool> RobotModel::links_moved_by(const std::vector<int>& variables) 
   std::vector<bool> moved(links_.size(), false);
   for (std::size_t i = 0; i < links_.size(); ++i) {
     const auto& link = links_[i];
-    const bool own = link.variable >= 0 &&
-                     std::find(variables.begin(), variables.end(), link.variable) != variables.end();
+    const bool own = link.variable >= 0 && std::find(variables.begin(), variables.end(),
+                                                     link.variable) != variables.end();
     moved[i] = own || (link.parent >= 0 && moved[link.parent]);
   }
   return moved;

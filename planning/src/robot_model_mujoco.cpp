@@ -11,7 +11,8 @@ namespace {
 Isometry pose(const mjtNum* pos, const mjtNum* quat) {
   Isometry t = Isometry::Identity();
   t.translation() = Eigen::Vector3d(pos[0], pos[1], pos[2]);
-  t.linear() = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
   return t;
 }
 
@@ -66,7 +67,8 @@ RobotModel robot_model_from_mujoco(const mjModel& model, std::string_view root_b
     Link link;
     link.name = mj_id2name(&model, mjOBJ_BODY, b);
     link.parent = b == root ? -1 : link_of_body[model.body_parentid[b]];
-    link.origin = b == root ? Isometry::Identity() : pose(model.body_pos + 3 * b, model.body_quat + 4 * b);
+    link.origin =
+        b == root ? Isometry::Identity() : pose(model.body_pos + 3 * b, model.body_quat + 4 * b);
     link.inertial.mass = model.body_mass[b];
     link.inertial.origin = pose(model.body_ipos + 3 * b, model.body_iquat + 4 * b);
     link.inertial.principal = Eigen::Vector3d(model.body_inertia + 3 * b);
@@ -86,8 +88,8 @@ RobotModel robot_model_from_mujoco(const mjModel& model, std::string_view root_b
       limits.bounded = model.jnt_limited[j];
       limits.lower = limits.bounded ? model.jnt_range[2 * j] : -1e9;
       limits.upper = limits.bounded ? model.jnt_range[2 * j + 1] : 1e9;
-      limits.velocity = mujoco_numeric(model, "velocity_limit/" + variable.name,
-                                       limits.bounded ? 1.0 : 20.0);
+      limits.velocity =
+          mujoco_numeric(model, "velocity_limit/" + variable.name, limits.bounded ? 1.0 : 20.0);
       limits.acceleration = mujoco_numeric(model, "acceleration_limit/" + variable.name,
                                            default_acceleration_limit(variable.name));
       for (int a = 0; a < model.nu; ++a) {
@@ -115,10 +117,22 @@ RobotModel robot_model_from_mujoco(const mjModel& model, std::string_view root_b
       shape.origin = pose(model.geom_pos + 3 * g, model.geom_quat + 4 * g);
       const mjtNum* s = model.geom_size + 3 * g;
       switch (model.geom_type[g]) {
-        case mjGEOM_BOX: shape.type = Shape::Type::box; shape.size = {s[0], s[1], s[2]}; break;
-        case mjGEOM_CYLINDER: shape.type = Shape::Type::cylinder; shape.size = {s[0], s[1], 0}; break;
-        case mjGEOM_CAPSULE: shape.type = Shape::Type::capsule; shape.size = {s[0], s[1], 0}; break;
-        case mjGEOM_SPHERE: shape.type = Shape::Type::sphere; shape.size = {s[0], 0, 0}; break;
+        case mjGEOM_BOX:
+          shape.type = Shape::Type::box;
+          shape.size = {s[0], s[1], s[2]};
+          break;
+        case mjGEOM_CYLINDER:
+          shape.type = Shape::Type::cylinder;
+          shape.size = {s[0], s[1], 0};
+          break;
+        case mjGEOM_CAPSULE:
+          shape.type = Shape::Type::capsule;
+          shape.size = {s[0], s[1], 0};
+          break;
+        case mjGEOM_SPHERE:
+          shape.type = Shape::Type::sphere;
+          shape.size = {s[0], 0, 0};
+          break;
         default:
           throw std::runtime_error("geom '" + shape.name +
                                    "': only boxes, cylinders, capsules and spheres are supported");

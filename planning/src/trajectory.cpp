@@ -138,12 +138,15 @@ Trajectory time_parameterize(const std::vector<std::vector<double>>& path,
     }
     b[k] = bound;
   }
-  for (std::size_t k = 0; k < n; ++k) b[k + 1] = std::min(b[k + 1], b[k] + 2 * accel_limit[k] * length[k]);
-  for (std::size_t k = n; k > 0; --k) b[k - 1] = std::min(b[k - 1], b[k] + 2 * accel_limit[k - 1] * length[k - 1]);
+  for (std::size_t k = 0; k < n; ++k)
+    b[k + 1] = std::min(b[k + 1], b[k] + 2 * accel_limit[k] * length[k]);
+  for (std::size_t k = n; k > 0; --k)
+    b[k - 1] = std::min(b[k - 1], b[k] + 2 * accel_limit[k - 1] * length[k - 1]);
 
   Vec speed(n + 1), start(n + 1, 0.0);
   for (std::size_t k = 0; k <= n; ++k) speed[k] = std::sqrt(std::max(b[k], 0.0));
-  for (std::size_t i = 0; i < n; ++i) start[i + 1] = start[i] + 2 * length[i] / (speed[i] + speed[i + 1]);
+  for (std::size_t i = 0; i < n; ++i)
+    start[i + 1] = start[i] + 2 * length[i] / (speed[i] + speed[i + 1]);
 
   // Sample at dt: constant path acceleration within a segment.
   const double total = start[n];

@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <Eigen/Eigenvalues>
 #include <urdf_parser/urdf_parser.h>
+#include <Eigen/Eigenvalues>
 
 namespace porthos::planning {
 
@@ -33,7 +33,8 @@ std::string geometry(const Shape& s) {
   out.precision(17);
   switch (s.type) {
     case Shape::Type::box:
-      out << "<box size=\"" << 2 * s.size.x() << " " << 2 * s.size.y() << " " << 2 * s.size.z() << "\"/>";
+      out << "<box size=\"" << 2 * s.size.x() << " " << 2 * s.size.y() << " " << 2 * s.size.z()
+          << "\"/>";
       break;
     case Shape::Type::cylinder:
     case Shape::Type::capsule:  // URDF has no capsule: its enclosing cylinder
@@ -51,10 +52,14 @@ std::string geometry(const Shape& s) {
 
 const char* joint_type(JointType type) {
   switch (type) {
-    case JointType::revolute: return "revolute";
-    case JointType::continuous: return "continuous";
-    case JointType::prismatic: return "prismatic";
-    case JointType::fixed: break;
+    case JointType::revolute:
+      return "revolute";
+    case JointType::continuous:
+      return "continuous";
+    case JointType::prismatic:
+      return "prismatic";
+    case JointType::fixed:
+      break;
   }
   return "fixed";
 }
@@ -81,7 +86,8 @@ std::string to_urdf(const RobotModel& model) {
     if (link.inertial.mass > 0.0) {
       const auto& i = link.inertial;
       // Principal moments about the principal axes: the inertia tensor in the link frame.
-      const Eigen::Matrix3d tensor = i.origin.linear() * i.principal.asDiagonal() * i.origin.linear().transpose();
+      const Eigen::Matrix3d tensor =
+          i.origin.linear() * i.principal.asDiagonal() * i.origin.linear().transpose();
       Isometry com = Isometry::Identity();
       com.translation() = i.origin.translation();
       out << "    <inertial>" << origin(com) << "<mass value=\"" << i.mass << "\"/>"
@@ -92,7 +98,8 @@ std::string to_urdf(const RobotModel& model) {
     for (const auto& shape : link.shapes) {
       const auto g = geometry(shape);
       if (g.empty()) continue;
-      out << "    <visual>" << origin(shape.origin) << "<geometry>" << g << "</geometry></visual>\n";
+      out << "    <visual>" << origin(shape.origin) << "<geometry>" << g
+          << "</geometry></visual>\n";
       out << "    <collision name=\"" << shape.name << "\">" << origin(shape.origin) << "<geometry>"
           << g << "</geometry></collision>\n";
     }
@@ -134,11 +141,20 @@ RobotModel robot_model_from_urdf(const std::string& text,
           link.origin = pose(joint->parent_to_joint_origin_transform);
           link.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
           switch (joint->type) {
-            case urdf::Joint::REVOLUTE: link.joint_type = JointType::revolute; break;
-            case urdf::Joint::CONTINUOUS: link.joint_type = JointType::continuous; break;
-            case urdf::Joint::PRISMATIC: link.joint_type = JointType::prismatic; break;
-            case urdf::Joint::FIXED: link.joint_type = JointType::fixed; break;
-            default: throw std::runtime_error("joint '" + joint->name + "': unsupported type");
+            case urdf::Joint::REVOLUTE:
+              link.joint_type = JointType::revolute;
+              break;
+            case urdf::Joint::CONTINUOUS:
+              link.joint_type = JointType::continuous;
+              break;
+            case urdf::Joint::PRISMATIC:
+              link.joint_type = JointType::prismatic;
+              break;
+            case urdf::Joint::FIXED:
+              link.joint_type = JointType::fixed;
+              break;
+            default:
+              throw std::runtime_error("joint '" + joint->name + "': unsupported type");
           }
           if (link.joint_type != JointType::fixed) {
             Variable variable;

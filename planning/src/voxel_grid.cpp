@@ -25,7 +25,8 @@ VoxelGrid::VoxelGrid(const octomap::OcTree& tree) : resolution_(tree.getResoluti
   }
   if (!any) return;
   origin_ = lo;
-  for (int k = 0; k < 3; ++k) dims_[k] = static_cast<int>(std::lround((hi[k] - lo[k]) / resolution_));
+  for (int k = 0; k < 3; ++k)
+    dims_[k] = static_cast<int>(std::lround((hi[k] - lo[k]) / resolution_));
   bits_.assign((static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2] + 63) / 64, 0);
   for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
@@ -33,7 +34,8 @@ VoxelGrid::VoxelGrid(const octomap::OcTree& tree) : resolution_(tree.getResoluti
     const Eigen::Vector3d corner = Eigen::Vector3d(it.getX(), it.getY(), it.getZ()) -
                                    Eigen::Vector3d::Constant(it.getSize() / 2);
     int base[3];
-    for (int k = 0; k < 3; ++k) base[k] = static_cast<int>(std::lround((corner[k] - origin_[k]) / resolution_));
+    for (int k = 0; k < 3; ++k)
+      base[k] = static_cast<int>(std::lround((corner[k] - origin_[k]) / resolution_));
     for (int x = 0; x < n; ++x)
       for (int y = 0; y < n; ++y)
         for (int z = 0; z < n; ++z) set(base[0] + x, base[1] + y, base[2] + z);
@@ -42,7 +44,8 @@ VoxelGrid::VoxelGrid(const octomap::OcTree& tree) : resolution_(tree.getResoluti
 
 std::shared_ptr<const VoxelGrid> VoxelGrid::of(const std::shared_ptr<const octomap::OcTree>& tree) {
   static std::mutex mutex;
-  static std::vector<std::pair<std::weak_ptr<const octomap::OcTree>, std::shared_ptr<const VoxelGrid>>>
+  static std::vector<
+      std::pair<std::weak_ptr<const octomap::OcTree>, std::shared_ptr<const VoxelGrid>>>
       built;
   std::lock_guard lock(mutex);
   std::erase_if(built, [](const auto& entry) { return entry.first.expired(); });
@@ -72,7 +75,8 @@ bool VoxelGrid::collides(const fcl::CollisionObjectd& part, fcl::CollisionObject
   int hi[3];
   for (int k = 0; k < 3; ++k) {
     lo[k] = std::max(0, static_cast<int>(std::floor((box.min_[k] - origin_[k]) / resolution_)));
-    hi[k] = std::min(dims_[k] - 1, static_cast<int>(std::floor((box.max_[k] - origin_[k]) / resolution_)));
+    hi[k] = std::min(dims_[k] - 1,
+                     static_cast<int>(std::floor((box.max_[k] - origin_[k]) / resolution_)));
     if (lo[k] > hi[k]) return false;
   }
   fcl::CollisionRequestd request;

@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <fcl/narrowphase/collision_object.h>
+#include <Eigen/Geometry>
 
 namespace octomap {
 class OcTree;

@@ -11,9 +11,9 @@
 #include <mujoco/mujoco.h>
 
 #include "control/joint_setpoint.hpp"
-#include "porthos/common/names.hpp"
 #include "control/pid.hpp"
 #include "model/robot_layout.hpp"
+#include "porthos/common/names.hpp"
 
 namespace porthos::control {
 

@@ -7,10 +7,10 @@ namespace porthos::control {
 
 namespace {
 
-constexpr double kWheelP = 3.0;        // N*m per rad/s
-constexpr double kWheelI = 30.0;       // N*m per rad
-constexpr double kSlipRate = 3.0;      // 1/s: the slip factors converge in about 1/3 s
-constexpr double kSlipMinSpeed = 0.05; // m/s or rad/s below which slip is not learned
+constexpr double kWheelP = 3.0;         // N*m per rad/s
+constexpr double kWheelI = 30.0;        // N*m per rad
+constexpr double kSlipRate = 3.0;       // 1/s: the slip factors converge in about 1/3 s
+constexpr double kSlipMinSpeed = 0.05;  // m/s or rad/s below which slip is not learned
 
 // A <velocity> actuator (affine bias -kv * qvel) takes the wheel speed itself as its control.
 bool velocity_servo(const mjModel& model, int actuator) {

@@ -13,18 +13,18 @@
 #include <mujoco/mujoco.h>
 
 #include "control/pid.hpp"
-#include "porthos/planning/diff_drive.hpp"
 #include "model/robot_layout.hpp"
+#include "porthos/planning/diff_drive.hpp"
 
 namespace porthos::control {
 
 struct BaseCommandState {
-  planning::Twist2D commanded;   // the last accepted command (zero once expired)
-  planning::Twist2D reference;   // ramped reference being tracked
-  double expires_at = 0.0;       // sim time at which the command stops the base
-  bool has_duration = false;     // expiry from the command's duration, not the watchdog
-  bool active = false;           // a nonzero command is in force
-  std::string last_stop;         // "", "watchdog", "duration", "stop", "reset"
+  planning::Twist2D commanded;  // the last accepted command (zero once expired)
+  planning::Twist2D reference;  // ramped reference being tracked
+  double expires_at = 0.0;      // sim time at which the command stops the base
+  bool has_duration = false;    // expiry from the command's duration, not the watchdog
+  bool active = false;          // a nonzero command is in force
+  std::string last_stop;        // "", "watchdog", "duration", "stop", "reset"
 };
 
 class BaseController {

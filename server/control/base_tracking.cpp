@@ -87,8 +87,10 @@ Twist2D WaypointFollower::update(const Pose2D& pose) {
 
 Twist2D PoseStabilizer::update(const Pose2D& pose, double pivot) {
   if (done_) return {};
-  const double dx = goal_.x + pivot * std::cos(goal_.theta) - (pose.x + pivot * std::cos(pose.theta));
-  const double dy = goal_.y + pivot * std::sin(goal_.theta) - (pose.y + pivot * std::sin(pose.theta));
+  const double dx =
+      goal_.x + pivot * std::cos(goal_.theta) - (pose.x + pivot * std::cos(pose.theta));
+  const double dy =
+      goal_.y + pivot * std::sin(goal_.theta) - (pose.y + pivot * std::sin(pose.theta));
   const double rho = std::hypot(dx, dy);
   const double yaw_error = wrap_angle(goal_.theta - pose.theta);
   // Hysteresis: turning in place shifts a skid-steer base a little; only drive again when that

@@ -27,12 +27,12 @@ planning::Twist2D kanayama(const planning::Pose2D& actual, const planning::Pose2
 struct WaypointGains {
   double k_alpha = 5.0;
   double k_rho = 1.0;
-  double k_final = 3.0;             // the thesis code's final-yaw gain
-  double heading_tolerance = 0.003; // rad
-  double distance_tolerance = 0.03; // m
-  double yaw_tolerance = 0.003;     // rad
-  double max_v = 1.0;               // m/s
-  double max_omega = 1.0;           // rad/s
+  double k_final = 3.0;              // the thesis code's final-yaw gain
+  double heading_tolerance = 0.003;  // rad
+  double distance_tolerance = 0.03;  // m
+  double yaw_tolerance = 0.003;      // rad
+  double max_v = 1.0;                // m/s
+  double max_omega = 1.0;            // rad/s
 };
 
 class WaypointFollower {

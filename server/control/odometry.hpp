@@ -7,9 +7,9 @@
 
 #include <mujoco/mujoco.h>
 
+#include "model/robot_layout.hpp"
 #include "porthos/common/names.hpp"
 #include "porthos/planning/diff_drive.hpp"
-#include "model/robot_layout.hpp"
 
 namespace porthos::control {
 

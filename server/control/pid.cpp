@@ -9,8 +9,8 @@ Pid::Pid(PidGains gains, double output_limit, AntiWindup anti_windup)
 
 double Pid::update(double error, double error_rate, double dt, double feedforward) {
   const double unsaturated_without_i = feedforward + gains_.p * error + gains_.d * error_rate;
-  const double candidate = std::clamp(integral_term_ + gains_.i * error * dt, -gains_.i_clamp,
-                                      gains_.i_clamp);
+  const double candidate =
+      std::clamp(integral_term_ + gains_.i * error * dt, -gains_.i_clamp, gains_.i_clamp);
   if (anti_windup_ == AntiWindup::clamp) {
     integral_term_ = candidate;
   } else {

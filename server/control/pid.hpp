@@ -17,8 +17,8 @@ struct PidGains {
 class Pid {
  public:
   enum class AntiWindup {
-    clamp,               // integral term kept within +/- i_clamp (the thesis's controllers)
-    clamp_conditional,   // and no integration while the output saturates in the error's direction
+    clamp,              // integral term kept within +/- i_clamp (the thesis's controllers)
+    clamp_conditional,  // and no integration while the output saturates in the error's direction
   };
 
   Pid() = default;

@@ -13,7 +13,8 @@ constexpr int kTraceEvery = 10;  // steps: 50 Hz at dt = 2 ms
 
 ArmExecution::ArmExecution(planning::Trajectory trajectory, std::vector<std::size_t> joints,
                            std::shared_ptr<ArmExecutionListener> listener)
-    : trajectory_(std::move(trajectory)), joints_(std::move(joints)),
+    : trajectory_(std::move(trajectory)),
+      joints_(std::move(joints)),
       listener_(std::move(listener)) {}
 
 void ArmExecution::finish(ExecutionStatus status, const std::string& error) {
@@ -128,15 +129,20 @@ bool ArmExecution::update(const mjModel& model, control::ArmController& arm, con
     brake(arm, layout);
   }
   switch (phase_) {
-    case Phase::following: follow(arm, data, layout, t); break;
-    case Phase::settling: settle(data, layout, t); break;
+    case Phase::following:
+      follow(arm, data, layout, t);
+      break;
+    case Phase::settling:
+      settle(data, layout, t);
+      break;
     case Phase::stopping: {
       bool stopped = true;
       for (std::size_t k = 0; k < joints_.size(); ++k) stopped = stopped && arm.at_goal(joints_[k]);
       if (stopped) finish(ExecutionStatus::canceled, "canceled");
       break;
     }
-    case Phase::done: break;
+    case Phase::done:
+      break;
   }
   ++steps_;
   return phase_ != Phase::done;

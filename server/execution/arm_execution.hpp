@@ -29,12 +29,12 @@ struct ArmProgress {
 struct ArmExecutionOutcome {
   ExecutionStatus status = ExecutionStatus::succeeded;
   std::string error;
-  double started_at = 0.0;          // sim time
-  double duration = 0.0;            // s of simulated time, start to settled
-  double trajectory_duration = 0.0; // s
-  double goal_error = 0.0;          // rad, largest joint error at the end
-  double max_tracking_error = 0.0;  // rad, largest joint error while following
-  double rms_tracking_error = 0.0;  // rad
+  double started_at = 0.0;           // sim time
+  double duration = 0.0;             // s of simulated time, start to settled
+  double trajectory_duration = 0.0;  // s
+  double goal_error = 0.0;           // rad, largest joint error at the end
+  double max_tracking_error = 0.0;   // rad, largest joint error while following
+  double rms_tracking_error = 0.0;   // rad
   // What the moving arm touched outside the robot (MuJoCo contacts), as "arm body/other".
   std::vector<std::string> contacts;
 };
@@ -44,9 +44,9 @@ using ArmExecutionListener =
 
 class ArmExecution {
  public:
-  static constexpr double kGoalTolerance = 0.1;   // rad (the thesis's controllers)
+  static constexpr double kGoalTolerance = 0.1;     // rad (the thesis's controllers)
   static constexpr double kSettleTolerance = 0.01;  // rad
-  static constexpr double kSettleTimeout = 2.0;   // s
+  static constexpr double kSettleTimeout = 2.0;     // s
 
   // `joints`: RobotLayout joint indices, one per trajectory column.
   ArmExecution(planning::Trajectory trajectory, std::vector<std::size_t> joints,

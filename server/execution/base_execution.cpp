@@ -18,7 +18,7 @@ constexpr double kProgressPeriod = 0.1;  // s between progress reports
 constexpr double kStoppedV = 0.01;       // m/s: the base counts as stopped below these
 constexpr double kStoppedOmega = 0.02;   // rad/s
 constexpr int kMaxCorrections = 3;
-constexpr double kPivotRate = 0.002;     // per step: a time constant of a second at 2 ms
+constexpr double kPivotRate = 0.002;  // per step: a time constant of a second at 2 ms
 
 const char* phase_name(int phase) {
   static const char* names[] = {"following", "correcting", "stopping", "done"};
@@ -130,8 +130,9 @@ bool BaseExecution::stop(control::BaseController& base, const Pose2D& pose) {
   const double yaw_error = std::abs(wrap_angle(pose.theta - settings_.goal.theta));
   const bool off_goal =
       position_error > settings_.position_tolerance || yaw_error > settings_.yaw_tolerance;
-  if (stop_status_ == ExecutionStatus::succeeded && settings_.controller == BaseController::smooth &&
-      off_goal && corrections_ < kMaxCorrections) {
+  if (stop_status_ == ExecutionStatus::succeeded &&
+      settings_.controller == BaseController::smooth && off_goal &&
+      corrections_ < kMaxCorrections) {
     start_correction();  // braking drifted it off: once more
     return false;
   }

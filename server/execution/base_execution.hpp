@@ -21,9 +21,9 @@
 #include "control/base_tracking.hpp"
 #include "execution/execution_id.hpp"
 #include "execution/listener.hpp"
+#include "model/robot_layout.hpp"
 #include "porthos/common/names.hpp"
 #include "porthos/planning/base_planner.hpp"
-#include "model/robot_layout.hpp"
 
 namespace porthos::execution {
 
@@ -40,11 +40,11 @@ struct BaseExecutionOutcome {
   double duration = 0.0;             // s of simulated time, start to stopped at the goal
   double trajectory_duration = 0.0;  // s, the timed plan (smooth)
   planning::Pose2D final_pose;
-  double position_error = 0.0;       // m from the goal
-  double yaw_error = 0.0;            // rad
+  double position_error = 0.0;         // m from the goal
+  double yaw_error = 0.0;              // rad
   double max_cross_track_error = 0.0;  // m from the planned path
   double rms_cross_track_error = 0.0;
-  std::vector<std::string> contacts;   // "robot body/other geom" the base touched
+  std::vector<std::string> contacts;  // "robot body/other geom" the base touched
 };
 
 using BaseExecutionListener =
@@ -64,8 +64,8 @@ struct BaseExecutionSettings {
 
 class BaseExecution {
  public:
-  BaseExecution(std::shared_ptr<const planning::BasePlanResult> plan, BaseExecutionSettings settings,
-                std::shared_ptr<BaseExecutionListener> listener);
+  BaseExecution(std::shared_ptr<const planning::BasePlanResult> plan,
+                BaseExecutionSettings settings, std::shared_ptr<BaseExecutionListener> listener);
 
   // Called by the simulation before the base controller; false once finished (listener told).
   bool update(const mjModel& model, const mjData& data, const model::RobotLayout& layout,

@@ -67,9 +67,10 @@ void Router::dispatch(Request request, Responder respond) const {
     return;
   }
   if (!allowed.empty()) {
-    Response response = Response::error(Error(ErrorCode::method_not_allowed,
-        std::string(to_string(request.method)) + " is not allowed on " + request.path +
-            " (allowed: " + allowed + ")"));
+    Response response =
+        Response::error(Error(ErrorCode::method_not_allowed,
+                              std::string(to_string(request.method)) + " is not allowed on " +
+                                  request.path + " (allowed: " + allowed + ")"));
     response.headers.emplace_back("Allow", allowed);
     respond(std::move(response));
     return;

@@ -5,13 +5,13 @@
 #include <chrono>
 #include <optional>
 
+#include <spdlog/spdlog.h>
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/version.hpp>
-#include <spdlog/spdlog.h>
 
 namespace porthos::http {
 
@@ -28,11 +28,16 @@ std::string_view to_std(beast::string_view view) { return {view.data(), view.siz
 
 Method to_method(bhttp::verb verb) {
   switch (verb) {
-    case bhttp::verb::get: return Method::get;
-    case bhttp::verb::post: return Method::post;
-    case bhttp::verb::put: return Method::put;
-    case bhttp::verb::delete_: return Method::del;
-    default: return Method::other;
+    case bhttp::verb::get:
+      return Method::get;
+    case bhttp::verb::post:
+      return Method::post;
+    case bhttp::verb::put:
+      return Method::put;
+    case bhttp::verb::delete_:
+      return Method::del;
+    default:
+      return Method::other;
   }
 }
 
@@ -51,10 +56,9 @@ class Session : public std::enable_shared_from_this<Session> {
     parser_->header_limit(16 * 1024);
     parser_->body_limit(Router::kDefaultBodyLimit);
     stream_.expires_after(kIdleTimeout);
-    bhttp::async_read_header(stream_, buffer_, *parser_,
-                             [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                               self->on_header(ec);
-                             });
+    bhttp::async_read_header(
+        stream_, buffer_, *parser_,
+        [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_header(ec); });
   }
 
   void on_header(beast::error_code ec) {
@@ -62,9 +66,9 @@ class Session : public std::enable_shared_from_this<Session> {
     const auto& header = parser_->get();
     std::string path;
     std::map<std::string, std::string> query;
-    const std::size_t limit =
-        parse_target(to_std(header.target()), path, query) ? router_.body_limit(path)
-                                                   : Router::kDefaultBodyLimit;
+    const std::size_t limit = parse_target(to_std(header.target()), path, query)
+                                  ? router_.body_limit(path)
+                                  : Router::kDefaultBodyLimit;
     parser_->body_limit(limit);
     if (const auto length = parser_->content_length(); length && *length > limit) {
       return fail_read(bhttp::error::body_limit);
@@ -73,22 +77,21 @@ class Session : public std::enable_shared_from_this<Session> {
       // curl waits for this before sending bodies over 1 KiB.
       auto continue_response =
           std::make_shared<bhttp::response<bhttp::empty_body>>(bhttp::status::continue_, 11);
-      bhttp::async_write(stream_, *continue_response,
-                         [self = shared_from_this(), continue_response](beast::error_code ec,
-                                                                        std::size_t) {
-                           if (ec) return self->close();
-                           self->read_body();
-                         });
+      bhttp::async_write(
+          stream_, *continue_response,
+          [self = shared_from_this(), continue_response](beast::error_code ec, std::size_t) {
+            if (ec) return self->close();
+            self->read_body();
+          });
       return;
     }
     read_body();
   }
 
   void read_body() {
-    bhttp::async_read(stream_, buffer_, *parser_,
-                      [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                        self->on_request(ec);
-                      });
+    bhttp::async_read(
+        stream_, buffer_, *parser_,
+        [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_request(ec); });
   }
 
   void fail_read(beast::error_code ec) {
@@ -101,10 +104,11 @@ class Session : public std::enable_shared_from_this<Session> {
           Error(ErrorCode::payload_too_large, "request body exceeds the limit for this route")));
     }
     if (ec == bhttp::error::header_limit) {
-      return send_and_close(Response::error(
-          Error(ErrorCode::headers_too_large, "request headers exceed 16 KiB")));
+      return send_and_close(
+          Response::error(Error(ErrorCode::headers_too_large, "request headers exceed 16 KiB")));
     }
-    send_and_close(Response::error(Error(ErrorCode::malformed_http, "malformed HTTP request: " + ec.message())));
+    send_and_close(Response::error(
+        Error(ErrorCode::malformed_http, "malformed HTTP request: " + ec.message())));
   }
 
   void on_request(beast::error_code ec) {
@@ -116,7 +120,8 @@ class Session : public std::enable_shared_from_this<Session> {
     Request converted;
     converted.method = to_method(request.method());
     if (!parse_target(to_std(request.target()), converted.path, converted.query)) {
-      return send(Response::error(Error(ErrorCode::malformed_http, "bad percent-encoding in the request target")));
+      return send(Response::error(
+          Error(ErrorCode::malformed_http, "bad percent-encoding in the request target")));
     }
     converted.content_type = std::string(request[bhttp::field::content_type]);
     converted.body = std::move(request.body());
@@ -124,14 +129,13 @@ class Session : public std::enable_shared_from_this<Session> {
     // The responder may run on any thread, possibly after this call returns; only the first call
     // counts.
     auto answered = std::make_shared<std::atomic<bool>>(false);
-    router_.dispatch(std::move(converted),
-                     [self = shared_from_this(), answered](Response response) {
-                       if (answered->exchange(true)) return;
-                       asio::post(self->stream_.get_executor(),
-                                  [self, response = std::move(response)]() mutable {
-                                    self->send(std::move(response));
-                                  });
-                     });
+    router_.dispatch(std::move(converted), [self = shared_from_this(),
+                                            answered](Response response) {
+      if (answered->exchange(true)) return;
+      asio::post(self->stream_.get_executor(), [self, response = std::move(response)]() mutable {
+        self->send(std::move(response));
+      });
+    });
   }
 
   void send(Response response) {
@@ -191,7 +195,9 @@ class Session : public std::enable_shared_from_this<Session> {
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
   Listener(asio::io_context& io, const tcp::endpoint& endpoint, const Router& router)
-      : io_(io), acceptor_(asio::make_strand(io)), router_(router),
+      : io_(io),
+        acceptor_(asio::make_strand(io)),
+        router_(router),
         stopping_(std::make_shared<std::atomic<bool>>(false)) {
     acceptor_.open(endpoint.protocol());
     acceptor_.set_option(asio::socket_base::reuse_address(true));
@@ -239,8 +245,8 @@ class Listener : public std::enable_shared_from_this<Listener> {
 
 HttpServer::HttpServer(asio::io_context& io, const std::string& host, unsigned short port,
                        const Router& router)
-    : listener_(std::make_shared<Listener>(
-          io, tcp::endpoint(asio::ip::make_address(host), port), router)) {}
+    : listener_(std::make_shared<Listener>(io, tcp::endpoint(asio::ip::make_address(host), port),
+                                           router)) {}
 
 HttpServer::~HttpServer() = default;
 

@@ -4,20 +4,28 @@ namespace porthos::jobs {
 
 std::string_view to_string(JobKind kind) {
   switch (kind) {
-    case JobKind::plan: return "plan";
-    case JobKind::execute: return "execute";
-    case JobKind::task: return "task";
+    case JobKind::plan:
+      return "plan";
+    case JobKind::execute:
+      return "execute";
+    case JobKind::task:
+      return "task";
   }
   return "plan";
 }
 
 std::string_view to_string(JobState state) {
   switch (state) {
-    case JobState::queued: return "queued";
-    case JobState::running: return "running";
-    case JobState::succeeded: return "succeeded";
-    case JobState::failed: return "failed";
-    case JobState::canceled: return "canceled";
+    case JobState::queued:
+      return "queued";
+    case JobState::running:
+      return "running";
+    case JobState::succeeded:
+      return "succeeded";
+    case JobState::failed:
+      return "failed";
+    case JobState::canceled:
+      return "canceled";
   }
   return "failed";
 }
@@ -27,7 +35,9 @@ bool finished(JobState state) {
 }
 
 Job::Job(std::string id, JobKind kind, MotionGroup group, nlohmann::json request)
-    : id_(std::move(id)), kind_(kind), group_(group),
+    : id_(std::move(id)),
+      kind_(kind),
+      group_(group),
       request_(std::make_shared<const nlohmann::json>(std::move(request))),
       created_(Clock::now()) {}
 
@@ -38,7 +48,7 @@ JobState Job::state() const {
 
 JobView Job::view() const {
   std::lock_guard lock(mutex_);
-  return {id_,      kind_, group_,    state_,    error_,   created_,
+  return {id_,      kind_,  group_,   state_,    error_, created_,
           started_, ended_, request_, progress_, result_};
 }
 

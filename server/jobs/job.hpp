@@ -38,7 +38,7 @@ struct TaskProgress {
   std::string stage;
   std::size_t stage_index = 0;  // 0-based
   std::size_t stages = 0;
-  double fraction = 0.0;        // of the current stage, when it knows
+  double fraction = 0.0;  // of the current stage, when it knows
 };
 
 // One stage of a finished (or stopped) task.
@@ -46,8 +46,8 @@ struct TaskStage {
   std::string name;
   JobState state = JobState::succeeded;
   std::string error;
-  double planning_time = 0.0;    // s of wall time spent planning this stage
-  double execution_time = 0.0;   // s of simulated time spent moving
+  double planning_time = 0.0;   // s of wall time spent planning this stage
+  double execution_time = 0.0;  // s of simulated time spent moving
   double sim_time_start = 0.0;
   double sim_time_end = 0.0;
   std::map<std::string, double> figures;  // stage-specific numbers (errors, distances)
@@ -59,8 +59,8 @@ struct TaskReport {
   std::optional<std::string> holding;     // what the gripper holds at the end
 };
 
-using JobProgress = std::variant<std::monostate, execution::ArmProgress, execution::BaseProgress,
-                                 TaskProgress>;
+using JobProgress =
+    std::variant<std::monostate, execution::ArmProgress, execution::BaseProgress, TaskProgress>;
 using JobResult =
     std::variant<std::monostate, std::shared_ptr<const planning::ArmPlanResult>,
                  std::shared_ptr<const planning::BasePlanResult>, execution::ArmExecutionOutcome,

@@ -37,8 +37,8 @@ void JobManager::stop() {
 }
 
 JobPtr JobManager::register_job(JobKind kind, MotionGroup group, nlohmann::json request) {
-  auto job = std::make_shared<Job>("job-" + std::to_string(next_id_++), kind, group,
-                                   std::move(request));
+  auto job =
+      std::make_shared<Job>("job-" + std::to_string(next_id_++), kind, group, std::move(request));
   jobs_[job->id()] = job;
   order_.push_back(job->id());
   prune();
@@ -65,9 +65,9 @@ Result<JobPtr> JobManager::submit(JobKind kind, MotionGroup group, nlohmann::jso
     std::lock_guard lock(mutex_);
     if (stopping_) return Error(ErrorCode::unavailable, "server is stopping");
     if (queue_.size() >= queue_capacity_) {
-      return Error(ErrorCode::queue_full, "the planning queue is full (" +
-                                              std::to_string(queue_capacity_) +
-                                              " jobs); retry later");
+      return Error(
+          ErrorCode::queue_full,
+          "the planning queue is full (" + std::to_string(queue_capacity_) + " jobs); retry later");
     }
     job = register_job(kind, group, std::move(request));
     queue_.push_back({job, std::move(work)});

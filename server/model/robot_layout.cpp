@@ -27,7 +27,8 @@ int require_id(const mjModel& model, mjtObj type, std::string_view name, const c
 
 int actuator_for_joint(const mjModel& model, int joint_id, std::string_view name) {
   for (int a = 0; a < model.nu; ++a) {
-    if (model.actuator_trntype[a] == mjTRN_JOINT && model.actuator_trnid[2 * a] == joint_id) return a;
+    if (model.actuator_trntype[a] == mjTRN_JOINT && model.actuator_trnid[2 * a] == joint_id)
+      return a;
   }
   throw std::runtime_error("joint '" + std::string(name) + "' has no actuator");
 }
@@ -50,7 +51,7 @@ RobotLayout RobotLayout::from_model(const mjModel& model) {
     joint.effort = model.actuator_ctrlrange[2 * joint.actuator_id + 1];
     joint.velocity = planning::mujoco_numeric(model, "velocity_limit/" + joint.name, 1.0);
     joint.acceleration = planning::mujoco_numeric(model, "acceleration_limit/" + joint.name,
-                                        planning::default_acceleration_limit(name));
+                                                  planning::default_acceleration_limit(name));
     joint.damping = model.dof_damping[joint.dof_adr];
     layout.joints_.push_back(std::move(joint));
   }
@@ -67,14 +68,19 @@ RobotLayout RobotLayout::from_model(const mjModel& model) {
   layout.drive_.wheel_radius = planning::mujoco_numeric(model, "drive/wheel_radius", 0.111);
   layout.drive_.wheel_separation = planning::mujoco_numeric(model, "drive/wheel_separation", 0.40);
   layout.drive_limits_.max_v = planning::mujoco_numeric(model, "drive/max_linear_velocity", 1.0);
-  layout.drive_limits_.max_omega = planning::mujoco_numeric(model, "drive/max_angular_velocity", 2.0);
-  layout.drive_limits_.max_accel = planning::mujoco_numeric(model, "drive/max_linear_acceleration", 1.0);
-  layout.drive_limits_.max_alpha = planning::mujoco_numeric(model, "drive/max_angular_acceleration", 3.0);
-  layout.drive_limits_.turn_slip_factor = planning::mujoco_numeric(model, "drive/turn_slip_factor", 1.0);
+  layout.drive_limits_.max_omega =
+      planning::mujoco_numeric(model, "drive/max_angular_velocity", 2.0);
+  layout.drive_limits_.max_accel =
+      planning::mujoco_numeric(model, "drive/max_linear_acceleration", 1.0);
+  layout.drive_limits_.max_alpha =
+      planning::mujoco_numeric(model, "drive/max_angular_acceleration", 3.0);
+  layout.drive_limits_.turn_slip_factor =
+      planning::mujoco_numeric(model, "drive/turn_slip_factor", 1.0);
 
   layout.base_body_ = require_id(model, mjOBJ_BODY, "base_link", "body");
   const int base_joint = require_id(model, mjOBJ_JOINT, "base", "free joint");
-  if (model.jnt_type[base_joint] != mjJNT_FREE) throw std::runtime_error("joint 'base' must be free");
+  if (model.jnt_type[base_joint] != mjJNT_FREE)
+    throw std::runtime_error("joint 'base' must be free");
   layout.base_qpos_adr_ = model.jnt_qposadr[base_joint];
   layout.base_dof_adr_ = model.jnt_dofadr[base_joint];
   layout.end_effector_body_ = require_id(model, mjOBJ_BODY, "link7", "body");

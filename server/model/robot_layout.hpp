@@ -25,7 +25,7 @@ struct ControlledJoint {
   int qpos_adr = -1;
   int dof_adr = -1;
   int actuator_id = -1;
-  double lower = 0.0;         // rad or m
+  double lower = 0.0;  // rad or m
   double upper = 0.0;
   double effort = 0.0;        // N*m or N (actuator control range)
   double velocity = 0.0;      // rad/s or m/s
@@ -43,10 +43,10 @@ struct Wheel {
 };
 
 struct DriveLimits {
-  double max_v = 1.0;        // m/s
-  double max_omega = 2.0;    // rad/s
-  double max_accel = 1.0;    // m/s^2
-  double max_alpha = 3.0;    // rad/s^2
+  double max_v = 1.0;      // m/s
+  double max_omega = 2.0;  // rad/s
+  double max_accel = 1.0;  // m/s^2
+  double max_alpha = 3.0;  // rad/s^2
   // How much faster the wheels must turn than the unicycle model says for a given yaw rate
   // (skid steering); the starting point of the base controller's slip compensation.
   double turn_slip_factor = 1.0;

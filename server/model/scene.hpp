@@ -8,10 +8,10 @@
 #include <string_view>
 #include <vector>
 
-#include "porthos/planning/acm.hpp"
-#include "porthos/planning/robot_model.hpp"
 #include "model/mujoco_ptr.hpp"
 #include "model/robot_layout.hpp"
+#include "porthos/planning/acm.hpp"
+#include "porthos/planning/robot_model.hpp"
 
 namespace porthos::model {
 
@@ -23,8 +23,8 @@ struct AttachedBody {
 };
 
 struct Scene {
-  std::string name;             // "empty", or the file's stem for a path
-  std::filesystem::path path;   // the scene's MJCF file
+  std::string name;            // "empty", or the file's stem for a path
+  std::filesystem::path path;  // the scene's MJCF file
   ModelPtr model;
   RobotLayout robot;
   std::string compiler_warnings;  // MuJoCo's messages for a model that compiled anyway

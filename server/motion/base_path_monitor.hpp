@@ -14,7 +14,6 @@
 
 #include "porthos/planning/base_planner.hpp"
 
-
 namespace porthos::motion {
 
 struct BasePathMonitorSetup {

@@ -31,9 +31,15 @@ class JobListener : public Listener {
   }
   void finished(const Outcome& outcome) override {
     switch (outcome.status) {
-      case execution::ExecutionStatus::succeeded: job_->succeed(outcome); break;
-      case execution::ExecutionStatus::canceled: job_->cancelled("canceled", outcome); break;
-      case execution::ExecutionStatus::failed: job_->fail(outcome.error, outcome); break;
+      case execution::ExecutionStatus::succeeded:
+        job_->succeed(outcome);
+        break;
+      case execution::ExecutionStatus::canceled:
+        job_->cancelled("canceled", outcome);
+        break;
+      case execution::ExecutionStatus::failed:
+        job_->fail(outcome.error, outcome);
+        break;
     }
   }
 

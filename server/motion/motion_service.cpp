@@ -47,10 +47,10 @@ std::vector<std::size_t> check_arm_trajectory(const model::RobotLayout& robot,
       if (k == 0) continue;
       const double v = (q - t.positions[k - 1][j]) / (t.time[k] - t.time[k - 1]);
       if (std::abs(v) > joint.velocity * 1.05) {
-        throw Error(ErrorCode::out_of_range,
-                    "point " + std::to_string(k) + ": joint '" + joint.name + "' moves at " +
-                        format(std::abs(v)) + " rad/s, faster than its limit of " +
-                        format(joint.velocity) + " rad/s");
+        throw Error(ErrorCode::out_of_range, "point " + std::to_string(k) + ": joint '" +
+                                                 joint.name + "' moves at " + format(std::abs(v)) +
+                                                 " rad/s, faster than its limit of " +
+                                                 format(joint.velocity) + " rad/s");
       }
     }
   }
@@ -62,8 +62,8 @@ void check_arm_start(const sim::StateSnapshot& state, const std::vector<std::siz
                      const planning::Trajectory& trajectory) {
   double mismatch = 0.0;
   for (std::size_t k = 0; k < joints.size(); ++k) {
-    mismatch = std::max(mismatch,
-                        std::abs(state.joints[joints[k]].position - trajectory.positions.front()[k]));
+    mismatch = std::max(
+        mismatch, std::abs(state.joints[joints[k]].position - trajectory.positions.front()[k]));
   }
   if (mismatch > MotionService::kArmStartTolerance) {
     throw Error(ErrorCode::start_mismatch, "the arm is " + format(mismatch) +
@@ -88,17 +88,17 @@ void MotionService::validate(std::function<void()> check, const Accepted& accept
     accepted(Error(ErrorCode::queue_full, "too many requests are being validated; retry later"));
     return;
   }
-  boost::asio::post(validation_, [check = std::move(check), accepted,
-                                  pending = pending_validations_] {
-    try {
-      check();
-    } catch (const Error& error) {
-      accepted(error);
-    } catch (const std::exception& error) {
-      accepted(Error(ErrorCode::internal, error.what()));
-    }
-    pending->fetch_sub(1);
-  });
+  boost::asio::post(validation_,
+                    [check = std::move(check), accepted, pending = pending_validations_] {
+                      try {
+                        check();
+                      } catch (const Error& error) {
+                        accepted(error);
+                      } catch (const std::exception& error) {
+                        accepted(Error(ErrorCode::internal, error.what()));
+                      }
+                      pending->fetch_sub(1);
+                    });
 }
 
 void MotionService::plan_arm(planning::PlanningScenePtr scene, planning::ArmPlanRequest request,
@@ -107,17 +107,18 @@ void MotionService::plan_arm(planning::PlanningScenePtr scene, planning::ArmPlan
       [this, scene = std::move(scene), request = std::move(request), echo = std::move(echo),
        accepted] {
         const auto problem = planning::prepare_arm_plan(scene, request);
-        accepted(jobs_.submit(jobs::JobKind::plan, MotionGroup::arm, echo, [problem](jobs::Job& job) {
-          auto result = std::make_shared<const planning::ArmPlanResult>(
-              planning::solve_arm_plan(problem, [&job] { return job.cancel_requested(); }));
-          if (result->success) {
-            job.succeed(result);
-          } else if (job.cancel_requested()) {
-            job.cancelled("canceled while planning", result);
-          } else {
-            job.fail(result->error, result);
-          }
-        }));
+        accepted(
+            jobs_.submit(jobs::JobKind::plan, MotionGroup::arm, echo, [problem](jobs::Job& job) {
+              auto result = std::make_shared<const planning::ArmPlanResult>(
+                  planning::solve_arm_plan(problem, [&job] { return job.cancel_requested(); }));
+              if (result->success) {
+                job.succeed(result);
+              } else if (job.cancel_requested()) {
+                job.cancelled("canceled while planning", result);
+              } else {
+                job.fail(result->error, result);
+              }
+            }));
       },
       accepted);
 }
@@ -128,17 +129,18 @@ void MotionService::plan_base(planning::PlanningScenePtr scene, planning::BasePl
       [this, scene = std::move(scene), request = std::move(request), echo = std::move(echo),
        accepted] {
         const auto problem = planning::prepare_base_plan(scene, request);
-        accepted(jobs_.submit(jobs::JobKind::plan, MotionGroup::base, echo, [problem](jobs::Job& job) {
-          auto result = std::make_shared<const planning::BasePlanResult>(
-              planning::solve_base_plan(problem, [&job] { return job.cancel_requested(); }));
-          if (result->success) {
-            job.succeed(result);
-          } else if (job.cancel_requested()) {
-            job.cancelled("canceled while planning", result);
-          } else {
-            job.fail(result->error, result);
-          }
-        }));
+        accepted(
+            jobs_.submit(jobs::JobKind::plan, MotionGroup::base, echo, [problem](jobs::Job& job) {
+              auto result = std::make_shared<const planning::BasePlanResult>(
+                  planning::solve_base_plan(problem, [&job] { return job.cancel_requested(); }));
+              if (result->success) {
+                job.succeed(result);
+              } else if (job.cancel_requested()) {
+                job.cancelled("canceled while planning", result);
+              } else {
+                job.fail(result->error, result);
+              }
+            }));
       },
       accepted);
 }
@@ -182,18 +184,17 @@ void MotionService::start_base_monitor(const jobs::JobPtr& job, const BaseExecut
                                        execution::ExecutionId id,
                                        std::shared_ptr<std::atomic<std::size_t>> path_index) {
   std::weak_ptr<jobs::Job> weak = job;
-  start_base_path_monitor(
-      validation_.get_executor(),
-      {[this] { return planning_scene(); }, request.plan, std::move(path_index),
-       [weak] {
-         const auto j = weak.lock();
-         return !j || jobs::finished(j->state());
-       },
-       [this, id](const std::string& reason) {
-         sim_.tell([reason, id](sim::Simulation& simulation) {
-           simulation.abort_base_execution(reason, id);
-         });
-       }});
+  start_base_path_monitor(validation_.get_executor(),
+                          {[this] { return planning_scene(); }, request.plan, std::move(path_index),
+                           [weak] {
+                             const auto j = weak.lock();
+                             return !j || jobs::finished(j->state());
+                           },
+                           [this, id](const std::string& reason) {
+                             sim_.tell([reason, id](sim::Simulation& simulation) {
+                               simulation.abort_base_execution(reason, id);
+                             });
+                           }});
 }
 
 void MotionService::execute_base(BaseExecutionRequest request, nlohmann::json echo,

@@ -71,7 +71,8 @@ class MotionService {
   // Runs `check` on the validation pool, bounded; Error queue_full at once when full.
   void validate(std::function<void()> check, const Accepted& accepted);
   void start_base_monitor(const jobs::JobPtr& job, const BaseExecutionRequest& request,
-                          execution::ExecutionId id, std::shared_ptr<std::atomic<std::size_t>> path_index);
+                          execution::ExecutionId id,
+                          std::shared_ptr<std::atomic<std::size_t>> path_index);
 
   sim::SimLoop& sim_;
   perception::OctomapService& octomap_;

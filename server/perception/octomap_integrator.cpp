@@ -23,8 +23,7 @@ IntegrationResult integrate_frame(octomap::OcTree& tree, const render::Frame& fr
         continue;
       }
       const auto p = camera_to_world(frame.camera, back_project(frame.intrinsics, u, v, z));
-      cloud.push_back(static_cast<float>(p[0]), static_cast<float>(p[1]),
-                      static_cast<float>(p[2]));
+      cloud.push_back(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
     }
   }
   result.points = cloud.size();

@@ -26,13 +26,13 @@ namespace porthos::perception {
 
 struct OctomapConfig {
   bool enabled = true;
-  double rate_hz = 3.0;            // frames integrated per second of wall time
-  double resolution = 0.03;        // m (the thesis's 3 cm)
-  double prob_hit = 0.7;           // OctoMap's defaults
+  double rate_hz = 3.0;      // frames integrated per second of wall time
+  double resolution = 0.03;  // m (the thesis's 3 cm)
+  double prob_hit = 0.7;     // OctoMap's defaults
   double prob_miss = 0.4;
   double clamping_min = 0.1192;
   double clamping_max = 0.971;
-  double max_range = 4.0;          // m
+  double max_range = 4.0;             // m
   double self_filter_padding = 0.03;  // m
 };
 
@@ -93,7 +93,7 @@ class OctomapService {
   std::condition_variable cv_;
   std::deque<Request> requests_;
   bool stopping_ = false;
-  OctomapConfig config_;           // written by the service thread, read under mutex_
+  OctomapConfig config_;  // written by the service thread, read under mutex_
   OctomapSnapshotPtr snapshot_;
 
   // Service thread only.

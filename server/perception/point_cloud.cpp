@@ -31,8 +31,8 @@ PointCloud depth_to_cloud(const render::Frame& frame, CloudFrame cloud_frame, in
       if (!(z > 0.0f)) continue;
       auto p = back_project(frame.intrinsics, u, v, z);
       if (cloud_frame == CloudFrame::world) p = camera_to_world(frame.camera, p);
-      cloud.points.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]),
-                              static_cast<float>(p[2])});
+      cloud.points.push_back(
+          {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
       if (colour) {
         const std::uint8_t* c = frame.rgb.data() + index * 3;
         cloud.rgb.push_back((std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2]);

@@ -14,11 +14,16 @@ namespace {
 std::array<double, 3> half_extents(const RobotShape& s) {
   switch (s.type) {
     case mjGEOM_BOX:
-    case mjGEOM_ELLIPSOID: return s.size;
-    case mjGEOM_SPHERE: return {s.size[0], s.size[0], s.size[0]};
-    case mjGEOM_CYLINDER: return {s.size[0], s.size[0], s.size[1]};
-    case mjGEOM_CAPSULE: return {s.size[0], s.size[0], s.size[1] + s.size[0]};
-    default: return s.size;
+    case mjGEOM_ELLIPSOID:
+      return s.size;
+    case mjGEOM_SPHERE:
+      return {s.size[0], s.size[0], s.size[0]};
+    case mjGEOM_CYLINDER:
+      return {s.size[0], s.size[0], s.size[1]};
+    case mjGEOM_CAPSULE:
+      return {s.size[0], s.size[0], s.size[1] + s.size[0]};
+    default:
+      return s.size;
   }
 }
 
@@ -55,7 +60,8 @@ bool inside_padded(const RobotShape& shape, const std::array<double, 3>& p, doub
   const auto q = to_local(shape, p);
   const auto& s = shape.size;
   switch (shape.type) {
-    case mjGEOM_SPHERE: return std::hypot(q[0], q[1], q[2]) <= s[0] + padding;
+    case mjGEOM_SPHERE:
+      return std::hypot(q[0], q[1], q[2]) <= s[0] + padding;
     case mjGEOM_CYLINDER:
       return std::hypot(q[0], q[1]) <= s[0] + padding && std::abs(q[2]) <= s[1] + padding;
     case mjGEOM_CAPSULE: {
@@ -98,7 +104,8 @@ std::vector<std::uint8_t> self_mask(const render::Frame& frame,
                cam.position[i];
       }
       const auto& r = cam.rotation;  // columns are the optical axes
-      corners[c] = {r[0] * d[0] + r[3] * d[1] + r[6] * d[2], r[1] * d[0] + r[4] * d[1] + r[7] * d[2],
+      corners[c] = {r[0] * d[0] + r[3] * d[1] + r[6] * d[2],
+                    r[1] * d[0] + r[4] * d[1] + r[7] * d[2],
                     r[2] * d[0] + r[5] * d[1] + r[8] * d[2]};
     }
     // Project the part of the box beyond the clip plane: corners in front of it, and where the

@@ -9,16 +9,16 @@
 
 #include <mujoco/mujoco.h>
 
-#include "render/frame.hpp"
 #include "model/robot_layout.hpp"
+#include "render/frame.hpp"
 
 namespace porthos::perception {
 
 struct RobotShape {
-  int type = mjGEOM_BOX;                      // mjtGeom: box, cylinder, capsule, sphere, ellipsoid
-  std::array<double, 3> position{};           // world
-  std::array<double, 9> rotation{};           // world from geom, row-major
-  std::array<double, 3> size{};               // MuJoCo geom size
+  int type = mjGEOM_BOX;             // mjtGeom: box, cylinder, capsule, sphere, ellipsoid
+  std::array<double, 3> position{};  // world
+  std::array<double, 9> rotation{};  // world from geom, row-major
+  std::array<double, 3> size{};      // MuJoCo geom size
 };
 
 // The robot's geoms posed as in `data` (after mj_kinematics).

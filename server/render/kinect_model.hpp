@@ -10,13 +10,13 @@
 namespace porthos::render {
 
 struct KinectModel {
-  bool enabled = true;       // realism on: range, noise, quantisation
-  bool noise = true;         // only the noise part
-  double min_range = 0.5;    // m
-  double max_range = 4.0;    // m
-  double noise_coefficient = 1.425e-3;   // sigma_z = k z^2
-  double focal_baseline = 580.0 * 0.075; // f b in px * m
-  double disparity_step = 1.0 / 8.0;     // px
+  bool enabled = true;                    // realism on: range, noise, quantisation
+  bool noise = true;                      // only the noise part
+  double min_range = 0.5;                 // m
+  double max_range = 4.0;                 // m
+  double noise_coefficient = 1.425e-3;    // sigma_z = k z^2
+  double focal_baseline = 580.0 * 0.075;  // f b in px * m
+  double disparity_step = 1.0 / 8.0;      // px
   std::uint64_t seed = 1;
 
   // Applies the model in place. `frame_index` keys the noise: the same seed and index give the

@@ -6,8 +6,7 @@
 
 namespace porthos::render {
 
-RenderService::RenderService(model::ScenePtr scene, std::size_t max_queue)
-    : max_queue_(max_queue) {
+RenderService::RenderService(model::ScenePtr scene, std::size_t max_queue) : max_queue_(max_queue) {
   thread_ = std::thread([this, scene = std::move(scene)]() mutable { run(std::move(scene)); });
 }
 

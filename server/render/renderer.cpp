@@ -133,9 +133,8 @@ Frame Renderer::render(const sim::StateSnapshot& state, const RenderRequest& req
   frame.intrinsics.fy = request.height / (2.0 * tan_half_v);
   frame.intrinsics.fx = frame.intrinsics.fy;
   frame.intrinsics.cx = request.width / 2.0;
-  frame.intrinsics.cy = request.height / 2.0 +
-                        (gl_camera.frustum_top + gl_camera.frustum_bottom) / 2.0 / frame.near *
-                            frame.intrinsics.fy;
+  frame.intrinsics.cy = request.height / 2.0 + (gl_camera.frustum_top + gl_camera.frustum_bottom) /
+                                                   2.0 / frame.near * frame.intrinsics.fy;
   const double f[3] = {gl_camera.forward[0], gl_camera.forward[1], gl_camera.forward[2]};
   const double u[3] = {gl_camera.up[0], gl_camera.up[1], gl_camera.up[2]};
   const double r[3] = {f[1] * u[2] - f[2] * u[1], f[2] * u[0] - f[0] * u[2],

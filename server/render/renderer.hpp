@@ -8,10 +8,10 @@
 
 #include <mujoco/mujoco.h>
 
-#include "render/frame.hpp"
-#include "render/osmesa_context.hpp"
 #include "model/mujoco_ptr.hpp"
 #include "model/scene.hpp"
+#include "render/frame.hpp"
+#include "render/osmesa_context.hpp"
 #include "sim/snapshot.hpp"
 
 namespace porthos::render {

@@ -72,7 +72,8 @@ planning::ArmPlanRequest arm_plan_request(const api::PlanRequest& request,
     planning::OrientationConstraint constraint;
     // The planner measures the gripper's orientation in the world: express the constraint there.
     Eigen::Matrix3d rotation = quaternion(request.path_constraint->orientation).toRotationMatrix();
-    if (request.path_constraint->frame == Frame::base) rotation = scene.base_pose.linear() * rotation;
+    if (request.path_constraint->frame == Frame::base)
+      rotation = scene.base_pose.linear() * rotation;
     constraint.orientation = Eigen::Quaterniond(rotation);
     const auto& t = request.path_constraint->tolerance;
     constraint.tolerance = Eigen::Vector3d(t[0], t[1], t[2]);
@@ -83,7 +84,5 @@ planning::ArmPlanRequest arm_plan_request(const api::PlanRequest& request,
   out.simplify_timeout = request.simplify_timeout;
   return out;
 }
-
-
 
 }  // namespace porthos::routes

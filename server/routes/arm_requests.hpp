@@ -21,5 +21,4 @@ planning::JointVector with_joints(const planning::PlanningScene& scene,
                                   const std::map<std::string, double>& joints,
                                   const std::vector<int>& allowed);
 
-
 }  // namespace porthos::routes

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "routes/arm_requests.hpp"
 #include "porthos/api/base_requests.hpp"
 #include "porthos/api/error.hpp"
+#include "routes/arm_requests.hpp"
 
 namespace porthos::routes {
 
@@ -18,8 +18,8 @@ double within(std::optional<double> value, double fallback, double low, double h
               const std::string& field) {
   const double v = value.value_or(fallback);
   if (!(v > low && v <= high)) {
-    throw Error(ErrorCode::out_of_range, field + " must be in (" + std::to_string(low) + ", " +
-                                 std::to_string(high) + "]");
+    throw Error(ErrorCode::out_of_range,
+                field + " must be in (" + std::to_string(low) + ", " + std::to_string(high) + "]");
   }
   return v;
 }
@@ -48,8 +48,8 @@ planning::BasePlanRequest base_plan_request(const api::PlanRequest& request, con
   }
   if (o.start) r.start = planning::Pose2D{o.start->x, o.start->y, o.start->theta};
   if (o.bounds) {
-    r.bounds = planning::Bounds2D{o.bounds->x_low, o.bounds->x_high, o.bounds->y_low,
-                                  o.bounds->y_high};
+    r.bounds =
+        planning::Bounds2D{o.bounds->x_low, o.bounds->x_high, o.bounds->y_low, o.bounds->y_high};
   }
   r.margin = o.margin.value_or(r.margin);
   r.max_v = within(o.max_v, limits.max_v, 0.0, limits.max_v, "base.max_v");
@@ -59,7 +59,8 @@ planning::BasePlanRequest base_plan_request(const api::PlanRequest& request, con
   r.rk4 = o.integrator == "rk4";
   r.integration_step = o.integration_step.value_or(r.integration_step);
   r.propagation_step = o.propagation_step.value_or(r.propagation_step);
-  if (o.min_control_steps) r.min_control_steps = static_cast<unsigned>(std::max<std::int64_t>(0, *o.min_control_steps));
+  if (o.min_control_steps)
+    r.min_control_steps = static_cast<unsigned>(std::max<std::int64_t>(0, *o.min_control_steps));
   if (o.max_control_steps) {
     if (*o.max_control_steps > 10000) {
       throw Error(ErrorCode::out_of_range, "base.max_control_steps must be <= 10000");
@@ -67,13 +68,16 @@ planning::BasePlanRequest base_plan_request(const api::PlanRequest& request, con
     r.max_control_steps = static_cast<unsigned>(std::max<std::int64_t>(0, *o.max_control_steps));
   }
   if (o.control_samples) {
-    r.control_samples = static_cast<unsigned>(std::clamp<std::int64_t>(*o.control_samples, 0, 100000));
+    r.control_samples =
+        static_cast<unsigned>(std::clamp<std::int64_t>(*o.control_samples, 0, 100000));
   }
   r.turning_radius = o.turning_radius.value_or(r.turning_radius);
   r.connect_radius = o.connect_radius.value_or(r.connect_radius);
   r.position_tolerance = o.position_tolerance.value_or(r.position_tolerance);
   r.yaw_tolerance = o.yaw_tolerance.value_or(r.yaw_tolerance);
-  const auto collision = body.contains("collision") ? request.collision : api::CollisionSpec{CollisionSources::objects, 0.02};
+  const auto collision = body.contains("collision")
+                             ? request.collision
+                             : api::CollisionSpec{CollisionSources::objects, 0.02};
   r.collision.objects = collision.sources != CollisionSources::octomap;
   r.collision.octomap = collision.sources != CollisionSources::objects;
   r.collision.padding = collision.padding;
@@ -95,8 +99,8 @@ motion::BaseExecutionRequest base_execution_request(
   execution::BaseExecutionSettings& s = out.settings;
   s.controller = request.controller.value_or(BaseController::smooth);
   s.goal = plan.goal;
-  s.position_tolerance = within(o.position_tolerance, s.position_tolerance, 0.0, 0.5,
-                                "base.position_tolerance");
+  s.position_tolerance =
+      within(o.position_tolerance, s.position_tolerance, 0.0, 0.5, "base.position_tolerance");
   s.yaw_tolerance = within(o.yaw_tolerance, s.yaw_tolerance, 0.0, 0.5, "base.yaw_tolerance");
   s.max_v = limits.max_v;
   s.max_omega = limits.max_omega;

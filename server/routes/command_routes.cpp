@@ -17,9 +17,12 @@ sim::BaseVelocityCommand base_command(const api::BaseVelocityRequest& request) {
 sim::GripperCommand gripper_command(const api::GripperRequest& request,
                                     const model::RobotLayout& robot) {
   switch (request.kind) {
-    case api::GripperRequest::Kind::open: return {robot.max_gripper_opening()};
-    case api::GripperRequest::Kind::close: return {0.0};
-    case api::GripperRequest::Kind::opening: return {request.opening};
+    case api::GripperRequest::Kind::open:
+      return {robot.max_gripper_opening()};
+    case api::GripperRequest::Kind::close:
+      return {0.0};
+    case api::GripperRequest::Kind::opening:
+      return {request.opening};
   }
   return {0.0};
 }

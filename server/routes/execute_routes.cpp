@@ -35,8 +35,8 @@ planning::Trajectory trajectory_of(const api::TrajectorySpec& spec) {
   t.accelerations.assign(n, std::vector<double>(dof, 0.0));
   for (std::size_t k = 1; k + 1 < n; ++k) {
     for (std::size_t j = 0; j < dof; ++j) {
-      t.accelerations[k][j] = (t.velocities[k + 1][j] - t.velocities[k - 1][j]) /
-                              (spec.time[k + 1] - spec.time[k - 1]);
+      t.accelerations[k][j] =
+          (t.velocities[k + 1][j] - t.velocities[k - 1][j]) / (spec.time[k + 1] - spec.time[k - 1]);
     }
   }
   return t;
@@ -54,17 +54,17 @@ jobs::JobPtr finished_plan(const Context& context, const std::string& id) {
                 "plan " + plan->id() + " is still " + std::string(to_string(state)));
   }
   if (state != jobs::JobState::succeeded) {
-    throw Error(ErrorCode::plan_failed,
-                "plan " + plan->id() + " " + std::string(to_string(state)) + ": nothing to execute");
+    throw Error(ErrorCode::plan_failed, "plan " + plan->id() + " " + std::string(to_string(state)) +
+                                            ": nothing to execute");
   }
   return plan;
 }
 
 void check_group(const api::ExecuteRequest& spec, MotionGroup plan_group, const std::string& id) {
   if (spec.group && *spec.group != plan_group) {
-    throw Error(ErrorCode::wrong_group, "plan " + id + " is a " + std::string(to_string(plan_group)) +
-                                            " plan, not a " + std::string(to_string(*spec.group)) +
-                                            " plan");
+    throw Error(ErrorCode::wrong_group, "plan " + id + " is a " +
+                                            std::string(to_string(plan_group)) + " plan, not a " +
+                                            std::string(to_string(*spec.group)) + " plan");
   }
   if (plan_group != MotionGroup::base && spec.controller) {
     throw Error(ErrorCode::wrong_group,

@@ -12,9 +12,7 @@ json pose2d_json(const planning::Pose2D& pose) {
 
 namespace {
 
-json twist_json(const planning::Twist2D& twist) {
-  return {{"v", twist.v}, {"omega", twist.omega}};
-}
+json twist_json(const planning::Twist2D& twist) { return {{"v", twist.v}, {"omega", twist.omega}}; }
 
 json rate_json(const std::optional<double>& rtf) { return rtf ? json(*rtf) : json("max"); }
 
@@ -45,7 +43,9 @@ json shape_json(const planning::Shape& s) {
       out["type"] = "sphere";
       out["radius"] = s.size.x();
       break;
-    case planning::Shape::Type::plane: out["type"] = "plane"; break;
+    case planning::Shape::Type::plane:
+      out["type"] = "plane";
+      break;
   }
   return out;
 }
@@ -109,11 +109,10 @@ json state_json(const sim::StateSnapshot& s, const model::Scene& scene) {
                   {"last_stop", cmd.last_stop}};
   json odometry = pose2d_json(s.odometry);
   odometry["heading_source"] = std::string(to_string(s.odometry_heading));
-  const double target_opening =
-      layout.size() > scene.robot.claw_left_index()
-          ? s.joints[scene.robot.claw_right_index()].target -
-                s.joints[scene.robot.claw_left_index()].target
-          : 0.0;
+  const double target_opening = layout.size() > scene.robot.claw_left_index()
+                                    ? s.joints[scene.robot.claw_right_index()].target -
+                                          s.joints[scene.robot.claw_left_index()].target
+                                    : 0.0;
   return {
       {"sim_time", s.sim_time},
       {"step", s.step},
@@ -156,16 +155,16 @@ json robot_json(const model::Scene& scene) {
   }
   json wheels = json::array();
   for (const auto& w : robot.wheels()) {
-    wheels.push_back({{"name", w.name}, {"side", w.left ? "left" : "right"},
-                      {"torque_limit", w.torque_limit}});
+    wheels.push_back(
+        {{"name", w.name}, {"side", w.left ? "left" : "right"}, {"torque_limit", w.torque_limit}});
   }
   json links = json::array();
   for (int body : robot.bodies()) {
     const int parent = m.body_parentid[body];
-    links.push_back({{"name", mj_id2name(&m, mjOBJ_BODY, body)},
-                     {"parent", body == robot.base_body() ? "world"
-                                                          : mj_id2name(&m, mjOBJ_BODY, parent)},
-                     {"mass", m.body_mass[body]}});
+    links.push_back(
+        {{"name", mj_id2name(&m, mjOBJ_BODY, body)},
+         {"parent", body == robot.base_body() ? "world" : mj_id2name(&m, mjOBJ_BODY, parent)},
+         {"mass", m.body_mass[body]}});
   }
   json cameras = json::array();
   for (int c = 0; c < m.ncam; ++c) {

@@ -19,9 +19,8 @@ using http::Response;
 void add_meta_routes(http::Router& router, Context& context) {
   router.add(Method::get, "/v1/health", [&context](const Request&, Responder respond) {
     const auto snapshot = context.sim.latest();
-    const double uptime = std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                        context.started)
-                              .count();
+    const double uptime =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - context.started).count();
     respond(Response::json({{"status", "ok"},
                             {"version", PORTHOS_VERSION},
                             {"scene", context.sim.scene()->name},

@@ -14,10 +14,14 @@ using http::Response;
 namespace {
 
 nlohmann::json config_json(const perception::OctomapConfig& c) {
-  return {{"enabled", c.enabled},           {"rate_hz", c.rate_hz},
-          {"resolution", c.resolution},     {"prob_hit", c.prob_hit},
-          {"prob_miss", c.prob_miss},       {"clamping_min", c.clamping_min},
-          {"clamping_max", c.clamping_max}, {"max_range", c.max_range},
+  return {{"enabled", c.enabled},
+          {"rate_hz", c.rate_hz},
+          {"resolution", c.resolution},
+          {"prob_hit", c.prob_hit},
+          {"prob_miss", c.prob_miss},
+          {"clamping_min", c.clamping_min},
+          {"clamping_max", c.clamping_max},
+          {"max_range", c.max_range},
           {"self_filter_padding", c.self_filter_padding}};
 }
 
@@ -43,7 +47,8 @@ nlohmann::json stats_json(const perception::OctomapSnapshot& s) {
 perception::OctomapService::Done respond_stats(Responder respond) {
   return [respond](std::optional<std::string> error, perception::OctomapSnapshotPtr snapshot) {
     if (error || !snapshot) {
-      respond(Response::error(Error(ErrorCode::octomap_failed, error.value_or("octomap unavailable"))));
+      respond(
+          Response::error(Error(ErrorCode::octomap_failed, error.value_or("octomap unavailable"))));
       return;
     }
     respond(Response::json(stats_json(*snapshot)));
@@ -94,35 +99,35 @@ void add_octomap_routes(http::Router& router, Context& context) {
     respond(Response::json(config_json(context.octomap.config())));
   });
 
-  router.add(Method::put, "/v1/octomap/config",
-             [&context](const Request& request, Responder respond) {
-               const auto change = api::parse_octomap_config(json_body(request));
-               auto config = context.octomap.config();
-               config.enabled = change.enabled.value_or(config.enabled);
-               config.rate_hz = change.rate_hz.value_or(config.rate_hz);
-               config.resolution = change.resolution.value_or(config.resolution);
-               config.prob_hit = change.prob_hit.value_or(config.prob_hit);
-               config.prob_miss = change.prob_miss.value_or(config.prob_miss);
-               config.clamping_min = change.clamping_min.value_or(config.clamping_min);
-               config.clamping_max = change.clamping_max.value_or(config.clamping_max);
-               config.max_range = change.max_range.value_or(config.max_range);
-               config.self_filter_padding =
-                   change.self_filter_padding.value_or(config.self_filter_padding);
-               if (config.prob_hit <= 0.5 || config.prob_miss >= 0.5) {
-                 throw Error(ErrorCode::out_of_range, "prob_hit must be > 0.5 and prob_miss < 0.5");
-               }
-               if (config.clamping_min >= config.clamping_max) {
-                 throw Error(ErrorCode::out_of_range, "clamping_min must be below clamping_max");
-               }
-               context.octomap.configure(config, [respond](std::optional<std::string> error,
-                                                           perception::OctomapSnapshotPtr s) {
-                 if (error || !s) {
-                   respond(Response::error(Error(ErrorCode::unavailable, error.value_or("unavailable"))));
-                 } else {
-                   respond(Response::json(config_json(s->config)));
-                 }
-               });
-             });
+  router.add(
+      Method::put, "/v1/octomap/config", [&context](const Request& request, Responder respond) {
+        const auto change = api::parse_octomap_config(json_body(request));
+        auto config = context.octomap.config();
+        config.enabled = change.enabled.value_or(config.enabled);
+        config.rate_hz = change.rate_hz.value_or(config.rate_hz);
+        config.resolution = change.resolution.value_or(config.resolution);
+        config.prob_hit = change.prob_hit.value_or(config.prob_hit);
+        config.prob_miss = change.prob_miss.value_or(config.prob_miss);
+        config.clamping_min = change.clamping_min.value_or(config.clamping_min);
+        config.clamping_max = change.clamping_max.value_or(config.clamping_max);
+        config.max_range = change.max_range.value_or(config.max_range);
+        config.self_filter_padding =
+            change.self_filter_padding.value_or(config.self_filter_padding);
+        if (config.prob_hit <= 0.5 || config.prob_miss >= 0.5) {
+          throw Error(ErrorCode::out_of_range, "prob_hit must be > 0.5 and prob_miss < 0.5");
+        }
+        if (config.clamping_min >= config.clamping_max) {
+          throw Error(ErrorCode::out_of_range, "clamping_min must be below clamping_max");
+        }
+        context.octomap.configure(config, [respond](std::optional<std::string> error,
+                                                    perception::OctomapSnapshotPtr s) {
+          if (error || !s) {
+            respond(Response::error(Error(ErrorCode::unavailable, error.value_or("unavailable"))));
+          } else {
+            respond(Response::json(config_json(s->config)));
+          }
+        });
+      });
 }
 
 }  // namespace porthos::routes

@@ -32,8 +32,7 @@ void post_plan(Context& context, const Request& request, const Responder& respon
       return;
     }
     case MotionGroup::base: {
-      auto plan_request =
-          base_plan_request(spec, body, context.sim.scene()->robot.drive_limits());
+      auto plan_request = base_plan_request(spec, body, context.sim.scene()->robot.drive_limits());
       context.motion.plan_base(std::move(scene), std::move(plan_request), body,
                                respond_job(respond, spec.wait));
       return;
@@ -104,7 +103,8 @@ void post_ik(Context& context, const Request& request, const Responder& respond)
   }
   boost::asio::post(context.validation, [scene, spec, respond] {
     const auto& vars = scene->robot->group(spec.group);
-    const auto result = planning::solve_ik(*scene->robot, vars, scene->current, ik_request(spec, scene));
+    const auto result =
+        planning::solve_ik(*scene->robot, vars, scene->current, ik_request(spec, scene));
     if (result.solutions.empty()) {
       const bool collides = result.rejected > 0;
       respond(Response::error(

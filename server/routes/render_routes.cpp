@@ -22,7 +22,8 @@ render::CameraView camera_view(const model::Scene& scene, const std::string& nam
   if (name == kOverview) return view;
   view.camera_id = mj_name2id(scene.model.get(), mjOBJ_CAMERA, name.c_str());
   if (view.camera_id < 0) {
-    throw Error(ErrorCode::unknown_camera, "unknown camera '" + name + "' (use 'overview' or a model camera)");
+    throw Error(ErrorCode::unknown_camera,
+                "unknown camera '" + name + "' (use 'overview' or a model camera)");
   }
   return view;
 }
@@ -31,8 +32,8 @@ void check_size(render::RenderService& service, std::int64_t width, std::int64_t
   if (!service.wait_ready()) throw Error(ErrorCode::render_unavailable, "rendering is unavailable");
   if (width < 1 || height < 1 || width > service.max_width() || height > service.max_height()) {
     throw Error(ErrorCode::out_of_range, "width and height must be in [1, " +
-                                 std::to_string(service.max_width()) + "] x [1, " +
-                                 std::to_string(service.max_height()) + "]");
+                                             std::to_string(service.max_width()) + "] x [1, " +
+                                             std::to_string(service.max_height()) + "]");
   }
 }
 
@@ -51,8 +52,11 @@ void add_frame_headers(Response& response, const render::Frame& frame) {
 }
 
 nlohmann::json kinect_json(const render::KinectModel& k) {
-  return {{"realism", k.enabled}, {"noise", k.noise}, {"min_range", k.min_range},
-          {"max_range", k.max_range}, {"seed", k.seed}};
+  return {{"realism", k.enabled},
+          {"noise", k.noise},
+          {"min_range", k.min_range},
+          {"max_range", k.max_range},
+          {"seed", k.seed}};
 }
 
 }  // namespace
@@ -71,8 +75,8 @@ void add_render_routes(http::Router& router, Context& context) {
     job.depth = depth;
     if (job.view.camera_id < 0) {
       // The overview camera follows the robot unless told where to look.
-      job.view.lookat = query.lookat.value_or(std::array<double, 3>{
-          state->base_pose.x + 0.2, state->base_pose.y, 0.45});
+      job.view.lookat = query.lookat.value_or(
+          std::array<double, 3>{state->base_pose.x + 0.2, state->base_pose.y, 0.45});
       job.view.distance = query.distance.value_or(job.view.distance);
       job.view.azimuth = query.azimuth.value_or(job.view.azimuth);
       job.view.elevation = query.elevation.value_or(job.view.elevation);
@@ -109,7 +113,8 @@ void add_render_routes(http::Router& router, Context& context) {
     render::RenderRequest job;
     job.view = camera_view(*state->scene, query.camera);
     if (job.view.camera_id < 0) {
-      throw Error(ErrorCode::unknown_camera, "point clouds come from a model camera, not 'overview'");
+      throw Error(ErrorCode::unknown_camera,
+                  "point clouds come from a model camera, not 'overview'");
     }
     check_size(context.render, query.width, query.height);
     job.width = static_cast<int>(query.width);

@@ -30,8 +30,9 @@ world::SceneObject scene_object(const api::ObjectRequest& r, const sim::StateSna
   object.mass = r.mass;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = Eigen::Vector3d(r.position[0], r.position[1], r.position[2]);
-  pose.linear() = Eigen::Quaterniond(r.orientation[3], r.orientation[0], r.orientation[1],
-                                     r.orientation[2]).toRotationMatrix();
+  pose.linear() =
+      Eigen::Quaterniond(r.orientation[3], r.orientation[0], r.orientation[1], r.orientation[2])
+          .toRotationMatrix();
   if (r.frame == Frame::base) pose = world::base_pose(*state.scene, state) * pose;
   const Eigen::Quaterniond q(pose.linear());
   object.position = {pose.translation().x(), pose.translation().y(), pose.translation().z()};
@@ -63,19 +64,19 @@ world::SceneObject scene_object(const api::ObjectRequest& r, const sim::StateSna
 // Runs a world change on the (serialised) validation thread and answers with the scene after it.
 void change_world(Context& context, std::function<void()> change, Responder respond,
                   unsigned status = 200) {
-  boost::asio::post(context.validation, [&context, change = std::move(change),
-                                         respond = std::move(respond), status] {
-    try {
-      change();
-    } catch (const Error& error) {
-      respond(Response::error(error));
-      return;
-    } catch (const std::exception& error) {
-      respond(Response::error(Error(ErrorCode::internal, error.what())));
-      return;
-    }
-    respond(Response::json(world_json(context.world.describe()), status));
-  });
+  boost::asio::post(context.validation,
+                    [&context, change = std::move(change), respond = std::move(respond), status] {
+                      try {
+                        change();
+                      } catch (const Error& error) {
+                        respond(Response::error(error));
+                        return;
+                      } catch (const std::exception& error) {
+                        respond(Response::error(Error(ErrorCode::internal, error.what())));
+                        return;
+                      }
+                      respond(Response::json(world_json(context.world.describe()), status));
+                    });
 }
 
 }  // namespace
@@ -86,49 +87,55 @@ void add_scene_routes(http::Router& router, Context& context) {
     const auto format = in.string("format").value_or("json");
     in.finish();
     if (format == "scene") {
-      respond(Response::bytes(world::write_scene_text(context.sim.scene()->name,
-                                                      context.world.added_objects()),
-                              "text/plain"));
+      respond(Response::bytes(
+          world::write_scene_text(context.sim.scene()->name, context.world.added_objects()),
+          "text/plain"));
       return;
     }
     if (format != "json") throw Error(ErrorCode::invalid_value, "format must be 'json' or 'scene'");
     respond(Response::json(world_json(context.world.describe())));
   });
 
-  router.add(Method::post, "/v1/scene/objects", [&context](const Request& request, Responder respond) {
-    const auto spec = api::parse_object_request(json_body(request));
-    auto object = scene_object(spec, *context.sim.latest());
-    change_world(
-        context, [&context, object] { context.world.add_objects({object}, false); },
-        std::move(respond), 201);
-  });
+  router.add(Method::post, "/v1/scene/objects",
+             [&context](const Request& request, Responder respond) {
+               const auto spec = api::parse_object_request(json_body(request));
+               auto object = scene_object(spec, *context.sim.latest());
+               change_world(
+                   context, [&context, object] { context.world.add_objects({object}, false); },
+                   std::move(respond), 201);
+             });
 
   router.add(Method::del, "/v1/scene/objects/{name}",
              [&context](const Request& request, Responder respond) {
                const std::string name = request.params.at("name");
-               change_world(context, [&context, name] { context.world.remove_object(name); },
-                            std::move(respond));
+               change_world(
+                   context, [&context, name] { context.world.remove_object(name); },
+                   std::move(respond));
              });
 
-  router.add(Method::post, "/v1/scene/attach", [&context](const Request& request, Responder respond) {
-    const auto spec = api::parse_attach(json_body(request));
-    change_world(
-        context,
-        [&context, spec] { context.world.attach(spec.object, spec.link, spec.touch_links); },
-        std::move(respond));
-  });
+  router.add(
+      Method::post, "/v1/scene/attach", [&context](const Request& request, Responder respond) {
+        const auto spec = api::parse_attach(json_body(request));
+        change_world(
+            context,
+            [&context, spec] { context.world.attach(spec.object, spec.link, spec.touch_links); },
+            std::move(respond));
+      });
 
-  router.add(Method::post, "/v1/scene/detach", [&context](const Request& request, Responder respond) {
-    const auto object = api::parse_detach(json_body(request));
-    change_world(context, [&context, object] { context.world.detach(object); }, std::move(respond));
-  });
+  router.add(
+      Method::post, "/v1/scene/detach", [&context](const Request& request, Responder respond) {
+        const auto object = api::parse_detach(json_body(request));
+        change_world(
+            context, [&context, object] { context.world.detach(object); }, std::move(respond));
+      });
 
   router.add(
       Method::post, "/v1/scene/import",
       [&context](const Request& request, Responder respond) {
         const auto parsed = world::parse_scene_text(request.body);
         change_world(
-            context, [&context, objects = parsed.objects] { context.world.add_objects(objects, true); },
+            context,
+            [&context, objects = parsed.objects] { context.world.add_objects(objects, true); },
             std::move(respond));
       },
       kSceneTextLimit);

@@ -33,10 +33,11 @@ void add_sim_routes(http::Router& router, Context& context) {
   router.add(Method::post, "/v1/sim/step", [&context](const Request& request, Responder respond) {
     const auto command = api::parse_step(json_body(request));
     sim::check_steps(command.steps);
-    context.sim.step(command.steps,
-                     respond_with<sim::StepReport>(std::move(respond), [](const sim::StepReport& r) {
-                       return nlohmann::json{{"sim_time", r.sim_time}, {"step", r.step}};
-                     }));
+    context.sim.step(
+        command.steps,
+        respond_with<sim::StepReport>(std::move(respond), [](const sim::StepReport& r) {
+          return nlohmann::json{{"sim_time", r.sim_time}, {"step", r.step}};
+        }));
   });
 
   router.add(Method::post, "/v1/sim/reset", [&context](const Request& request, Responder respond) {
@@ -57,12 +58,10 @@ void add_sim_routes(http::Router& router, Context& context) {
   router.add(Method::put, "/v1/sim/rate", [&context](const Request& request, Responder respond) {
     const sim::RateSetting rate{api::parse_rate(json_body(request)).rtf};
     sim::check_rate(rate);
-    context.sim.set_rate(rate.rtf, respond_with<sim::RateSetting>(
-                                       std::move(respond), [](const sim::RateSetting& r) {
-                                         return nlohmann::json{
-                                             {"rtf", r.rtf ? nlohmann::json(*r.rtf)
-                                                           : nlohmann::json("max")}};
-                                       }));
+    context.sim.set_rate(
+        rate.rtf, respond_with<sim::RateSetting>(std::move(respond), [](const sim::RateSetting& r) {
+          return nlohmann::json{{"rtf", r.rtf ? nlohmann::json(*r.rtf) : nlohmann::json("max")}};
+        }));
   });
 }
 

@@ -31,7 +31,8 @@ void check_command(const model::Scene& scene, const BaseVelocityCommand& command
     out_of_range("omega = " + format(command.twist.omega) + " rad/s exceeds the limit of +/-" +
                  format(limits.max_omega) + " rad/s");
   }
-  if (command.duration && (*command.duration <= 0.0 || *command.duration > kMaxBaseCommandDuration)) {
+  if (command.duration &&
+      (*command.duration <= 0.0 || *command.duration > kMaxBaseCommandDuration)) {
     out_of_range("duration must be in (0, " + format(kMaxBaseCommandDuration) + "] s");
   }
 }
@@ -43,11 +44,13 @@ void check_command(const model::Scene& scene, const ArmTargetsCommand& command) 
       throw Error(ErrorCode::unknown_joint, "unknown arm joint '" + name + "'");
     }
     if (position < joint->lower || position > joint->upper) {
-      out_of_range("joint '" + name + "' target " + format(position) + " rad is outside its limits [" +
-                   format(joint->lower) + ", " + format(joint->upper) + "] rad");
+      out_of_range("joint '" + name + "' target " + format(position) +
+                   " rad is outside its limits [" + format(joint->lower) + ", " +
+                   format(joint->upper) + "] rad");
     }
   }
-  if (command.velocity_scale && !(*command.velocity_scale > 0.0 && *command.velocity_scale <= 1.0)) {
+  if (command.velocity_scale &&
+      !(*command.velocity_scale > 0.0 && *command.velocity_scale <= 1.0)) {
     out_of_range("velocity_scale must be in (0, 1]");
   }
 }

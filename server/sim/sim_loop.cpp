@@ -13,8 +13,8 @@ namespace {
 
 constexpr auto kPublishInterval = std::chrono::milliseconds(1);
 constexpr auto kRtfWindow = std::chrono::seconds(1);
-constexpr double kMaxCatchUp = 0.25;         // s of simulated time; beyond it the loop re-anchors
-constexpr std::int64_t kStepChunk = 2000;     // steps between two looks at the command queue
+constexpr double kMaxCatchUp = 0.25;       // s of simulated time; beyond it the loop re-anchors
+constexpr std::int64_t kStepChunk = 2000;  // steps between two looks at the command queue
 constexpr auto kBurst = std::chrono::milliseconds(2);  // wall time per burst at rtf max
 
 template <class... Ts>
@@ -34,7 +34,8 @@ Error stopping_error() { return Error(ErrorCode::unavailable, "server is stoppin
 }  // namespace
 
 SimLoop::SimLoop(model::ScenePtr scene, LoopOptions options)
-    : scene_(scene), simulation_(std::make_unique<Simulation>(std::move(scene))),
+    : scene_(scene),
+      simulation_(std::make_unique<Simulation>(std::move(scene))),
       paused_(options.start_paused),
       rtf_(options.rtf) {
   reanchor();
@@ -50,7 +51,9 @@ void SimLoop::start() {
 
 void SimLoop::fail(Command& command, const Error& error) {
   std::visit(Overloaded{
-                 [&](Apply& c) { if (c.fail) c.fail(error); },
+                 [&](Apply& c) {
+                   if (c.fail) c.fail(error);
+                 },
                  [&](Pause& c) { answer(c.reply, Result<RunState>(error)); },
                  [&](Resume& c) { answer(c.reply, Result<RunState>(error)); },
                  [&](Step& c) { answer(c.reply, Result<StepReport>(error)); },
@@ -197,10 +200,10 @@ SimLoop::Deferred SimLoop::execute(Command& command) {
             }
             if (pending_step_count_ + step.steps > kMaxPendingSteps) {
               return [reply = std::move(step.reply)] {
-                answer(reply, Result<StepReport>(Error(
-                                  ErrorCode::queue_full,
-                                  "too many steps are waiting to run (at most " +
-                                      std::to_string(kMaxPendingSteps) + "); retry later")));
+                answer(reply, Result<StepReport>(
+                                  Error(ErrorCode::queue_full,
+                                        "too many steps are waiting to run (at most " +
+                                            std::to_string(kMaxPendingSteps) + "); retry later")));
               };
             }
             pending_step_count_ += step.steps;

@@ -77,8 +77,12 @@ class SimLoop {
     std::function<Deferred(Simulation&)> work;
     std::function<void(const Error&)> fail;  // answers it when it never runs
   };
-  struct Pause { Reply<RunState> reply; };
-  struct Resume { Reply<RunState> reply; };
+  struct Pause {
+    Reply<RunState> reply;
+  };
+  struct Resume {
+    Reply<RunState> reply;
+  };
   struct Step {
     std::int64_t steps;
     Reply<StepReport> reply;

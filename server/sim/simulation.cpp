@@ -171,14 +171,16 @@ bool Simulation::abort_base_execution(const std::string& reason,
 
 void Simulation::apply(const BaseVelocityCommand& command) {
   if (base_execution_) {
-    throw Error(ErrorCode::base_busy, "the base is executing a plan; cancel it before driving it by hand");
+    throw Error(ErrorCode::base_busy,
+                "the base is executing a plan; cancel it before driving it by hand");
   }
   base_.command(command.twist, command.duration, data_->time);
 }
 
 void Simulation::apply(const ArmTargetsCommand& command) {
   if (arm_execution_) {
-    throw Error(ErrorCode::arm_busy, "the arm is executing a trajectory; cancel it before new targets");
+    throw Error(ErrorCode::arm_busy,
+                "the arm is executing a trajectory; cancel it before new targets");
   }
   const double scale = command.velocity_scale.value_or(1.0);
   for (const auto& [name, position] : command.positions) {
@@ -228,7 +230,7 @@ void Simulation::fill_snapshot(StateSnapshot& snapshot) {
   }
   const int ee = robot.end_effector_body();
   for (int k = 0; k < 3; ++k) snapshot.end_effector_position[k] = data.xpos[3 * ee + k];
-  const mjtNum* q = data.xquat + 4 * ee;  // MuJoCo order w x y z
+  const mjtNum* q = data.xquat + 4 * ee;        // MuJoCo order w x y z
   const double sign = q[0] < 0.0 ? -1.0 : 1.0;  // report the w >= 0 half of the double cover
   snapshot.end_effector_orientation = {sign * q[1], sign * q[2], sign * q[3], sign * q[0]};
   snapshot.gripper_opening = data.qpos[robot.joints()[robot.claw_right_index()].qpos_adr] -

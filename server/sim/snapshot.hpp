@@ -39,15 +39,15 @@ struct StateSnapshot {
   std::optional<double> requested_rtf;  // empty: as fast as possible
   bool paused = false;
 
-  planning::Pose2D base_pose;           // ground truth
+  planning::Pose2D base_pose;  // ground truth
   double base_height = 0.0;
-  planning::Twist2D base_twist;         // ground truth (forward speed, yaw rate)
+  planning::Twist2D base_twist;  // ground truth (forward speed, yaw rate)
   planning::Pose2D odometry;
   control::BaseCommandState base_command;
   double slip_factor_v = 1.0;
   double slip_factor_omega = 1.0;
 
-  std::vector<JointSnapshot> joints;    // RobotLayout::joints() order
+  std::vector<JointSnapshot> joints;  // RobotLayout::joints() order
   std::array<double, 3> end_effector_position{};
   std::array<double, 4> end_effector_orientation{0, 0, 0, 1};  // x y z w
   double gripper_opening = 0.0;
@@ -56,7 +56,7 @@ struct StateSnapshot {
   HeadingSource odometry_heading = HeadingSource::gyro;
   bool slip_compensation = true;
   double watchdog_timeout = 0.5;
-  int instability_resets = 0;           // MuJoCo's automatic resets after a divergence
+  int instability_resets = 0;  // MuJoCo's automatic resets after a divergence
 
   // Poses of the world's bodies with collision geometry (Scene::world_bodies), for planning.
   std::vector<BodyPose> world_bodies;

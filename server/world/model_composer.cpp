@@ -24,9 +24,7 @@ constexpr const char* kComposedName = "porthos_composed.xml";
 // joint name -> qpos values, per keyframe name.
 using KeyframeTable = std::map<std::string, std::map<std::string, std::vector<double>>>;
 
-int qpos_size(int type) {
-  return type == mjJNT_FREE ? 7 : type == mjJNT_BALL ? 4 : 1;
-}
+int qpos_size(int type) { return type == mjJNT_FREE ? 7 : type == mjJNT_BALL ? 4 : 1; }
 
 KeyframeTable keyframes_of(const mjModel& m) {
   KeyframeTable table;
@@ -67,8 +65,8 @@ void expand_includes(XMLDocument& doc, const std::filesystem::path& dir) {
     if (include == nullptr) return;
     const char* file = include->Attribute("file");
     if (file == nullptr) throw std::runtime_error("<include> without file");
-    const auto path = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file)
-                                                                : dir / file;
+    const auto path =
+        std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : dir / file;
     XMLDocument included;
     if (included.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
       throw std::runtime_error("cannot read include " + path.string());
@@ -123,8 +121,9 @@ XMLElement* object_body(XMLDocument& doc, const SceneObject& object, bool with_j
                        : shape.type == ObjectShape::Type::cylinder ? "cylinder"
                                                                    : "sphere";
     geom->SetAttribute("type", type);
-    const int sizes = shape.type == ObjectShape::Type::box ? 3
-                      : shape.type == ObjectShape::Type::cylinder ? 2 : 1;
+    const int sizes = shape.type == ObjectShape::Type::box        ? 3
+                      : shape.type == ObjectShape::Type::cylinder ? 2
+                                                                  : 1;
     geom->SetAttribute("size", join(shape.size.data(), sizes).c_str());
     geom->SetAttribute("pos", join(shape.position.data(), 3).c_str());
     geom->SetAttribute("quat", join(shape.quaternion.data(), 4).c_str());
@@ -158,7 +157,8 @@ mjModel* compile(const XMLDocument& doc, const std::filesystem::path& dir) {
   std::memcpy(vfs->filedata[file], text.data(), text.size());
   std::array<char, 2048> error{};
   mjModel* model = mj_loadXML((dir / kComposedName).c_str(), vfs.get(), error.data(), error.size());
-  if (model == nullptr) throw std::runtime_error(std::string("cannot compile the scene: ") + error.data());
+  if (model == nullptr)
+    throw std::runtime_error(std::string("cannot compile the scene: ") + error.data());
   return model;
 }
 
@@ -173,8 +173,9 @@ void attach_bodies(XMLDocument& doc, const Composition& composition) {
     if (link == nullptr) throw std::runtime_error("no link '" + attachment.link + "' to attach to");
     XMLElement* body = find_body(root, attachment.object);
     if (body == nullptr) {
-      const auto it = std::find_if(composition.objects.begin(), composition.objects.end(),
-                                   [&](const SceneObject& o) { return o.name == attachment.object; });
+      const auto it =
+          std::find_if(composition.objects.begin(), composition.objects.end(),
+                       [&](const SceneObject& o) { return o.name == attachment.object; });
       if (it == composition.objects.end()) {
         throw std::runtime_error("no object '" + attachment.object + "' to attach");
       }
@@ -208,8 +209,9 @@ void add_objects(XMLDocument& doc, const Composition& composition) {
   XMLElement* world = doc.NewElement("worldbody");
   doc.RootElement()->InsertEndChild(world);
   for (const auto& object : composition.objects) {
-    const bool attached = std::any_of(composition.attachments.begin(), composition.attachments.end(),
-                                      [&](const Attachment& a) { return a.object == object.name; });
+    const bool attached =
+        std::any_of(composition.attachments.begin(), composition.attachments.end(),
+                    [&](const Attachment& a) { return a.object == object.name; });
     if (!attached) world->InsertEndChild(object_body(doc, object, true));
   }
 }
@@ -256,8 +258,8 @@ void remove_keyframes(XMLDocument& doc) {
 }  // namespace
 
 model::ScenePtr compose_scene(const std::filesystem::path& scene_file,
-                              const std::filesystem::path& mjcf_dir,
-                              const Composition& composition, const model::Scene* same_robot) {
+                              const std::filesystem::path& mjcf_dir, const Composition& composition,
+                              const model::Scene* same_robot) {
   (void)mjcf_dir;
   XMLDocument doc;
   if (doc.LoadFile(scene_file.c_str()) != tinyxml2::XML_SUCCESS) {

@@ -27,7 +27,7 @@ struct Composition {
 
 // Throws std::runtime_error with MuJoCo's or the parser's message.
 model::ScenePtr compose_scene(const std::filesystem::path& scene_file,
-                            const std::filesystem::path& mjcf_dir, const Composition& composition,
-                            const model::Scene* same_robot);
+                              const std::filesystem::path& mjcf_dir, const Composition& composition,
+                              const model::Scene* same_robot);
 
 }  // namespace porthos::world

@@ -9,7 +9,8 @@ namespace {
 planning::Isometry pose_of(const mjtNum* pos, const mjtNum* quat) {
   planning::Isometry t = planning::Isometry::Identity();
   t.translation() = Eigen::Vector3d(pos[0], pos[1], pos[2]);
-  t.linear() = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
   return t;
 }
 
@@ -17,12 +18,27 @@ std::optional<planning::Shape> shape_of(const mjModel& m, int g) {
   planning::Shape shape;
   const mjtNum* s = m.geom_size + 3 * g;
   switch (m.geom_type[g]) {
-    case mjGEOM_BOX: shape.type = planning::Shape::Type::box; shape.size = {s[0], s[1], s[2]}; break;
-    case mjGEOM_CYLINDER: shape.type = planning::Shape::Type::cylinder; shape.size = {s[0], s[1], 0}; break;
-    case mjGEOM_CAPSULE: shape.type = planning::Shape::Type::capsule; shape.size = {s[0], s[1], 0}; break;
-    case mjGEOM_SPHERE: shape.type = planning::Shape::Type::sphere; shape.size = {s[0], 0, 0}; break;
-    case mjGEOM_PLANE: shape.type = planning::Shape::Type::plane; break;
-    default: return std::nullopt;  // meshes, height fields: not known to the planners
+    case mjGEOM_BOX:
+      shape.type = planning::Shape::Type::box;
+      shape.size = {s[0], s[1], s[2]};
+      break;
+    case mjGEOM_CYLINDER:
+      shape.type = planning::Shape::Type::cylinder;
+      shape.size = {s[0], s[1], 0};
+      break;
+    case mjGEOM_CAPSULE:
+      shape.type = planning::Shape::Type::capsule;
+      shape.size = {s[0], s[1], 0};
+      break;
+    case mjGEOM_SPHERE:
+      shape.type = planning::Shape::Type::sphere;
+      shape.size = {s[0], 0, 0};
+      break;
+    case mjGEOM_PLANE:
+      shape.type = planning::Shape::Type::plane;
+      break;
+    default:
+      return std::nullopt;  // meshes, height fields: not known to the planners
   }
   shape.origin = pose_of(m.geom_pos + 3 * g, m.geom_quat + 4 * g);
   const char* name = mj_id2name(&m, mjOBJ_GEOM, g);
@@ -56,8 +72,8 @@ std::vector<planning::WorldObject> world_objects(const model::Scene& scene,
       for (int g = first; g < first + count; ++g) {
         if (m.geom_contype[g] == 0 && m.geom_conaffinity[g] == 0) continue;
         if (auto shape = shape_of(m, g)) {
-          planning::WorldObject object{shape->name.empty() ? "geom" + std::to_string(g) : shape->name,
-                                       pose, {*shape}};
+          planning::WorldObject object{
+              shape->name.empty() ? "geom" + std::to_string(g) : shape->name, pose, {*shape}};
           objects.push_back(std::move(object));
         }
       }

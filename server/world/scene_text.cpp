@@ -40,7 +40,8 @@ class Lines {
     for (std::string token; in >> token;) {
       char* end = nullptr;
       const double v = std::strtod(token.c_str(), &end);
-      if (*end != '\0' || !std::isfinite(v)) fail(std::string("'") + token + "' is not a number in " + what);
+      if (*end != '\0' || !std::isfinite(v))
+        fail(std::string("'") + token + "' is not a number in " + what);
       values.push_back(v);
     }
     if (values.size() != count) {
@@ -64,7 +65,8 @@ class Lines {
   }
 
   [[noreturn]] void fail(const std::string& message) const {
-    throw Error(ErrorCode::malformed_scene, ".scene line " + std::to_string(index_) + ": " + message);
+    throw Error(ErrorCode::malformed_scene,
+                ".scene line " + std::to_string(index_) + ": " + message);
   }
 
  private:
@@ -73,7 +75,8 @@ class Lines {
 };
 
 std::array<double, 4> wxyz(const std::vector<double>& xyzw, Lines& lines) {
-  const double n = std::sqrt(xyzw[0] * xyzw[0] + xyzw[1] * xyzw[1] + xyzw[2] * xyzw[2] + xyzw[3] * xyzw[3]);
+  const double n =
+      std::sqrt(xyzw[0] * xyzw[0] + xyzw[1] * xyzw[1] + xyzw[2] * xyzw[2] + xyzw[3] * xyzw[3]);
   if (n < 1e-9) lines.fail("the orientation quaternion is zero");
   return {xyzw[3] / n, xyzw[0] / n, xyzw[1] / n, xyzw[2] / n};
 }
@@ -87,7 +90,8 @@ SceneText parse_scene_text(const std::string& text) {
   while (true) {
     const std::string header = lines.next("'* <object name>' or the final '.'");
     if (header == ".") break;
-    if (header.rfind("* ", 0) != 0 || header.size() < 3) lines.fail("expected '* <object name>', got '" + header + "'");
+    if (header.rfind("* ", 0) != 0 || header.size() < 3)
+      lines.fail("expected '* <object name>', got '" + header + "'");
     SceneObject object;
     object.name = header.substr(2);
     try {
@@ -103,7 +107,8 @@ SceneText parse_scene_text(const std::string& text) {
     const auto count_line = lines.next("the shape count");
     char* end = nullptr;
     const long count = std::strtol(count_line.c_str(), &end, 10);
-    if (*end != '\0' || count < 1 || count > 64) lines.fail("the shape count must be 1-64, got '" + count_line + "'");
+    if (*end != '\0' || count < 1 || count > 64)
+      lines.fail("the shape count must be 1-64, got '" + count_line + "'");
     for (long i = 0; i < count; ++i) {
       ObjectShape shape;
       const std::string type = lines.next("a shape type");
@@ -123,7 +128,9 @@ SceneText parse_scene_text(const std::string& text) {
         lines.fail("unsupported shape '" + type + "' (box, cylinder and sphere are)");
       }
       for (int k = 0; k < 3; ++k) {
-        if (k < (shape.type == ObjectShape::Type::box ? 3 : shape.type == ObjectShape::Type::cylinder ? 2 : 1) &&
+        if (k < (shape.type == ObjectShape::Type::box        ? 3
+                 : shape.type == ObjectShape::Type::cylinder ? 2
+                                                             : 1) &&
             !(shape.size[k] > 0.0)) {
           lines.fail("shape dimensions must be positive");
         }
@@ -151,12 +158,19 @@ std::string write_scene_text(const std::string& name, const std::vector<SceneObj
     out << object.shapes.size() << "\n";
     for (const auto& s : object.shapes) {
       switch (s.type) {
-        case ObjectShape::Type::box: out << "box\n" << 2 * s.size[0] << " " << 2 * s.size[1] << " " << 2 * s.size[2] << "\n"; break;
-        case ObjectShape::Type::cylinder: out << "cylinder\n" << s.size[0] << " " << 2 * s.size[1] << "\n"; break;
-        case ObjectShape::Type::sphere: out << "sphere\n" << s.size[0] << "\n"; break;
+        case ObjectShape::Type::box:
+          out << "box\n" << 2 * s.size[0] << " " << 2 * s.size[1] << " " << 2 * s.size[2] << "\n";
+          break;
+        case ObjectShape::Type::cylinder:
+          out << "cylinder\n" << s.size[0] << " " << 2 * s.size[1] << "\n";
+          break;
+        case ObjectShape::Type::sphere:
+          out << "sphere\n" << s.size[0] << "\n";
+          break;
       }
       out << s.position[0] << " " << s.position[1] << " " << s.position[2] << "\n";
-      out << s.quaternion[1] << " " << s.quaternion[2] << " " << s.quaternion[3] << " " << s.quaternion[0] << "\n";
+      out << s.quaternion[1] << " " << s.quaternion[2] << " " << s.quaternion[3] << " "
+          << s.quaternion[0] << "\n";
       out << s.rgba[0] << " " << s.rgba[1] << " " << s.rgba[2] << " " << s.rgba[3] << "\n";
     }
   }

@@ -5,9 +5,9 @@
 
 #include <Eigen/Geometry>
 
-#include "world/planning_scene_builder.hpp"
 #include "porthos/planning/collision_checker.hpp"
 #include "porthos/planning/kinematics.hpp"
+#include "world/planning_scene_builder.hpp"
 
 namespace porthos::world {
 
@@ -18,7 +18,8 @@ using Isometry = Eigen::Isometry3d;
 Isometry isometry(const std::array<double, 3>& p, const std::array<double, 4>& wxyz) {
   Isometry t = Isometry::Identity();
   t.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-  t.linear() = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
   return t;
 }
 
@@ -93,8 +94,9 @@ void refuse_overlap_with_robot(const sim::StateSnapshot& state, const SceneObjec
   if (contacts.empty()) return;
   const auto& c = contacts.front();
   const std::string robot_part = c.first.starts_with("object:") ? c.second : c.first;
-  throw Error(ErrorCode::overlaps_robot, "'" + object.name + "' would overlap the robot (" + robot_part +
-                          ") where it stands now; place it clear of the robot");
+  throw Error(ErrorCode::overlaps_robot, "'" + object.name + "' would overlap the robot (" +
+                                             robot_part +
+                                             ") where it stands now; place it clear of the robot");
 }
 
 bool has_object(const Composition& c, const std::string& name) {
@@ -165,8 +167,8 @@ void WorldManager::add_objects(std::vector<SceneObject> objects, bool replace_ex
   const mjModel& m = *state->scene->model;
   Composition next = *published();
   if (next.objects.size() + objects.size() > kMaxObjects * 4) {
-    throw Error(ErrorCode::out_of_range, "the world holds at most " +
-                                             std::to_string(kMaxObjects * 4) + " added objects");
+    throw Error(ErrorCode::out_of_range,
+                "the world holds at most " + std::to_string(kMaxObjects * 4) + " added objects");
   }
   for (auto& object : objects) {
     check_new_object(next, m, object, replace_existing);
@@ -203,7 +205,8 @@ void WorldManager::attach(const std::string& object, const std::string& link,
   const auto state = sim_.latest();
   const auto& scene = *state->scene;
   const mjModel& m = *scene.model;
-  if (is_held(current, object)) throw Error(ErrorCode::attached, "'" + object + "' is held already");
+  if (is_held(current, object))
+    throw Error(ErrorCode::attached, "'" + object + "' is held already");
   const int body = mj_name2id(&m, mjOBJ_BODY, object.c_str());
   if (body <= 0) throw Error(ErrorCode::unknown_object, "no object '" + object + "'");
   const auto world = body_pose(*state, body);
@@ -219,9 +222,9 @@ void WorldManager::attach(const std::string& object, const std::string& link,
   attachment.link = link;
   split(link_pose(*state, link_index).inverse() * *world, attachment.position,
         attachment.quaternion);
-  attachment.touch_links = touch_links.value_or(
-      link == "link7" ? std::vector<std::string>{"link7", "claw1", "claw2"}
-                      : std::vector<std::string>{link});
+  attachment.touch_links =
+      touch_links.value_or(link == "link7" ? std::vector<std::string>{"link7", "claw1", "claw2"}
+                                           : std::vector<std::string>{link});
   for (const auto& touch : attachment.touch_links) {
     if (scene.planning_robot->link_index(touch) < 0) {
       throw Error(ErrorCode::unknown_link, "no robot link '" + touch + "' in touch_links");

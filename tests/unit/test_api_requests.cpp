@@ -61,8 +61,9 @@ TEST(ApiRequests, InfiniteNumbersAre400) {
 }
 
 TEST(ApiRequests, NonPositiveDurationIs422) {
-  EXPECT_EQ(status_of([] { parse_base_velocity(parse_object(R"({"v":0,"omega":0,"duration":0})")); }),
-            422);
+  EXPECT_EQ(
+      status_of([] { parse_base_velocity(parse_object(R"({"v":0,"omega":0,"duration":0})")); }),
+      422);
 }
 
 TEST(ApiRequests, ArmJoints) {
@@ -93,7 +94,8 @@ TEST(ApiRequests, RateAndStep) {
 }
 
 TEST(ApiRequests, ErrorBodiesAreValidUtf8WhateverTheMessage) {
-  const auto json = nlohmann::json::parse(error_body(Error(ErrorCode::unknown_route, "no route for /\xff\xc3(")));
+  const auto json =
+      nlohmann::json::parse(error_body(Error(ErrorCode::unknown_route, "no route for /\xff\xc3(")));
   EXPECT_EQ(json["error"]["code"], "unknown_route");
   EXPECT_EQ(json["error"]["message"], "no route for /\xef\xbf\xbd\xef\xbf\xbd(");
 }

@@ -9,9 +9,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "world/planning_scene_builder.hpp"
 #include "porthos/planning/base_planner.hpp"
 #include "test_support.hpp"
+#include "world/planning_scene_builder.hpp"
 
 using namespace porthos;
 using namespace porthos::planning;
@@ -96,8 +96,7 @@ TEST_P(ControlPlanners, SolveTheThesisCylinderProblem) {
   EXPECT_EQ(result.mode, "control");
 }
 
-INSTANTIATE_TEST_SUITE_P(All, ControlPlanners,
-                         ::testing::ValuesIn(kinodynamic_planner_names()));
+INSTANTIATE_TEST_SUITE_P(All, ControlPlanners, ::testing::ValuesIn(kinodynamic_planner_names()));
 
 TEST(BasePlanner, DubinsAndReedsSheppPathsEndExactlyAtTheGoal) {
   const auto scene = planning_scene("cylinder");

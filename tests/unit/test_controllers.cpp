@@ -52,9 +52,9 @@ TEST(Controllers, StandingStillNothingDriftsFor60Seconds) {
   const auto start = test::snapshot(simulation);
   test::run(simulation, 60.0);
   const auto end = test::snapshot(simulation);
-  const double drift = std::hypot(end.base_pose.x - start.base_pose.x,
-                                  end.base_pose.y - start.base_pose.y,
-                                  end.base_height - start.base_height);
+  const double drift =
+      std::hypot(end.base_pose.x - start.base_pose.x, end.base_pose.y - start.base_pose.y,
+                 end.base_height - start.base_height);
   EXPECT_LT(drift, 1e-3);
   EXPECT_LT(std::abs(end.base_pose.theta - start.base_pose.theta), 1e-3);
   for (std::size_t i = 0; i < 7; ++i) {
@@ -91,7 +91,8 @@ TEST(Controllers, FeedforwardTracksBetterThanThesisGainsAlone) {
       simulation.step();
       const auto state = test::snapshot(simulation);
       for (std::size_t j = 0; j < 7; ++j) {
-        worst[k] = std::max(worst[k], std::abs(state.joints[j].position - state.joints[j].reference));
+        worst[k] =
+            std::max(worst[k], std::abs(state.joints[j].position - state.joints[j].reference));
       }
     }
   }
@@ -133,7 +134,8 @@ TEST(Controllers, BaseTurnsNinetyDegreesInPlace) {
 }
 
 TEST(Controllers, MeasuredTwistFollowsCommandWithinTwoPercent) {
-  const std::array<planning::Twist2D, 4> commands = {{{0.5, 0.0}, {0.0, 1.0}, {0.4, 0.4}, {0.2, -0.6}}};
+  const std::array<planning::Twist2D, 4> commands = {
+      {{0.5, 0.0}, {0.0, 1.0}, {0.4, 0.4}, {0.2, -0.6}}};
   for (const auto& command : commands) {
     sim::Simulation simulation(test::scene());
     test::run(simulation, 0.5);

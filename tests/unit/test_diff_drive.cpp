@@ -12,7 +12,8 @@ TEST(DiffDrive, ThesisKinematicsRoundTrip) {
   const Twist2D twist{0.5, 0.8};
   const auto wheels = wheel_speeds_for(drive, twist);
   // omega = r (phi_R - phi_L) / l, v = r (phi_R + phi_L) / 2
-  EXPECT_NEAR(drive.wheel_radius * (wheels.right - wheels.left) / drive.wheel_separation, 0.8, 1e-12);
+  EXPECT_NEAR(drive.wheel_radius * (wheels.right - wheels.left) / drive.wheel_separation, 0.8,
+              1e-12);
   EXPECT_NEAR(drive.wheel_radius * (wheels.right + wheels.left) / 2.0, 0.5, 1e-12);
   const auto back = twist_from_wheels(drive, wheels);
   EXPECT_NEAR(back.v, 0.5, 1e-12);

@@ -69,7 +69,8 @@ TEST(ArmExecution, FollowsTheTrajectoryToItsGoal) {
   EXPECT_THROW(simulation.start_arm_execution(std::make_unique<execution::ArmExecution>(
                    arm_move(simulation, goal), arm_indices(), nullptr)),
                Error);  // one at a time
-  run_until_done(simulation, [&] { return recorder->outcome.has_value(); }, 10.0);
+  run_until_done(
+      simulation, [&] { return recorder->outcome.has_value(); }, 10.0);
   ASSERT_TRUE(recorder->outcome);
   const auto& o = *recorder->outcome;
   EXPECT_EQ(o.status, execution::ExecutionStatus::succeeded) << o.error;
@@ -95,7 +96,8 @@ TEST(ArmExecution, CancelBrakesToAStopShortOfTheGoal) {
   test::run(simulation, 0.4);
   EXPECT_FALSE(simulation.cancel_arm_execution(execution::next_execution_id()));  // another one
   EXPECT_TRUE(simulation.cancel_arm_execution(id));
-  run_until_done(simulation, [&] { return recorder->outcome.has_value(); }, 5.0);
+  run_until_done(
+      simulation, [&] { return recorder->outcome.has_value(); }, 5.0);
   ASSERT_TRUE(recorder->outcome);
   EXPECT_EQ(recorder->outcome->status, execution::ExecutionStatus::canceled);
   test::run(simulation, 0.5);
@@ -145,7 +147,8 @@ TEST(BaseExecution, DrivesThePlanToItsGoal) {
   auto recorder = std::make_shared<BaseRecorder>();
   simulation.start_base_execution(
       std::make_unique<execution::BaseExecution>(plan, settings_for(*plan), recorder));
-  run_until_done(simulation, [&] { return recorder->outcome.has_value(); }, 60.0);
+  run_until_done(
+      simulation, [&] { return recorder->outcome.has_value(); }, 60.0);
   ASSERT_TRUE(recorder->outcome);
   const auto& o = *recorder->outcome;
   EXPECT_EQ(o.status, execution::ExecutionStatus::succeeded) << o.error;
@@ -160,15 +163,15 @@ TEST(BaseExecution, CancelStopsTheBaseAndOnlyTheExecutionItNames) {
   sim::Simulation simulation(test::scene());
   const auto plan = dubins_plan(simulation, {3.0, 0.0, 0.0});
   auto recorder = std::make_shared<BaseRecorder>();
-  auto execution =
-      std::make_unique<execution::BaseExecution>(plan, settings_for(*plan), recorder);
+  auto execution = std::make_unique<execution::BaseExecution>(plan, settings_for(*plan), recorder);
   const auto id = execution->id();
   simulation.start_base_execution(std::move(execution));
   EXPECT_THROW(simulation.apply(sim::BaseVelocityCommand{{0.1, 0.0}, 1.0}), Error);  // busy
   test::run(simulation, 1.5);
   EXPECT_FALSE(simulation.cancel_base_execution(execution::next_execution_id()));
   EXPECT_TRUE(simulation.cancel_base_execution(id));
-  run_until_done(simulation, [&] { return recorder->outcome.has_value(); }, 10.0);
+  run_until_done(
+      simulation, [&] { return recorder->outcome.has_value(); }, 10.0);
   ASSERT_TRUE(recorder->outcome);
   EXPECT_EQ(recorder->outcome->status, execution::ExecutionStatus::canceled);
   const auto state = test::snapshot(simulation);

@@ -59,11 +59,10 @@ TEST(JobManager, AJobCancelledWhileQueuedNeverRuns) {
   const auto first = manager.submit(JobKind::plan, MotionGroup::arm, {}, gate.work());
   gate.entered.get_future().wait();
   bool ran = false;
-  const auto second = manager.submit(JobKind::plan, MotionGroup::base, {},
-                                     [&ran](jobs::Job& job) {
-                                       ran = true;
-                                       job.succeed({});
-                                     });
+  const auto second = manager.submit(JobKind::plan, MotionGroup::base, {}, [&ran](jobs::Job& job) {
+    ran = true;
+    job.succeed({});
+  });
   ASSERT_TRUE(second.ok());
   second.value()->request_cancel();
   std::promise<JobState> done;
@@ -102,7 +101,7 @@ TEST(JobManager, DiscardForgetsAndFinishedJobsArePrunedOldestFirst) {
     job->succeed({});
     done.push_back(job);
   }
-  manager.add(JobKind::plan, MotionGroup::arm, {});  // registering prunes
+  manager.add(JobKind::plan, MotionGroup::arm, {});    // registering prunes
   EXPECT_NE(manager.find(unfinished->id()), nullptr);  // unfinished jobs always stay
   EXPECT_EQ(manager.find(done[0]->id()), nullptr);
   EXPECT_EQ(manager.find(done[1]->id()), nullptr);
@@ -121,7 +120,8 @@ TEST(JobManager, ListenersSeeNewJobsAndEveryChange) {
   job->set_progress(execution::ArmProgress{0.5, 0.01});
   job->fail("stopped");
   job->set_progress(execution::ArmProgress{0.9, 0.01});  // after the end: ignored
-  EXPECT_EQ(changes, (std::vector<JobState>{JobState::running, JobState::running, JobState::failed}));
+  EXPECT_EQ(changes,
+            (std::vector<JobState>{JobState::running, JobState::running, JobState::failed}));
   EXPECT_EQ(job->view().error, "stopped");
 }
 

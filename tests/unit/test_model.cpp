@@ -28,7 +28,10 @@ TEST(Model, EveryShippedSceneCompilesWithoutWarningsAndHasHome) {
 
 TEST(Model, ArmJointNamesLimitsAndServoTorques) {
   const auto s = test::scene();
-  struct Expected { const char* name; double lower, upper, effort, velocity; };
+  struct Expected {
+    const char* name;
+    double lower, upper, effort, velocity;
+  };
   const std::array<Expected, 9> expected = {{
       {"shoulder_base", -1.5708, 1.5708, 2.42, 7.48},
       {"shoulder_pitch", -1.4835, 1.4835, 5.88, 6.16},
@@ -59,9 +62,7 @@ TEST(Model, ArmJointNamesLimitsAndServoTorques) {
 TEST(Model, MassesFollowTheDataSheet) {
   const auto s = test::scene();
   const mjModel& m = model_of(s);
-  const auto mass = [&](const char* body) {
-    return m.body_mass[mj_name2id(&m, mjOBJ_BODY, body)];
-  };
+  const auto mass = [&](const char* body) { return m.body_mass[mj_name2id(&m, mjOBJ_BODY, body)]; };
   EXPECT_NEAR(mass("link0"), 0.40583, 1e-9);
   EXPECT_NEAR(mass("link7"), 0.04349, 1e-9);
   EXPECT_NEAR(mass("claw1"), 0.0052092, 1e-9);

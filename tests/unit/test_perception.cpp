@@ -35,7 +35,8 @@ sim::StateSnapshot box_state(const model::ScenePtr& scene, double face_x) {
   return state;
 }
 
-render::RenderRequest camera(const model::Scene& scene, const char* name, int w = 640, int h = 480) {
+render::RenderRequest camera(const model::Scene& scene, const char* name, int w = 640,
+                             int h = 480) {
   render::RenderRequest request;
   request.view.camera_id = mj_name2id(scene.model.get(), mjOBJ_CAMERA, name);
   request.width = w;
@@ -89,8 +90,8 @@ TEST_F(RendererTest, KinectDepthAndCloudAgreeWithAnInclinedView) {
     for (int v = 0; v < frame.height; v += 5) {
       for (int u = 0; u < frame.width; u += 5) {
         // Where this pixel's ray meets the plane x = face.
-        const auto ray = perception::camera_to_world(frame.camera,
-                                                     perception::back_project(k, u, v, 1.0));
+        const auto ray =
+            perception::camera_to_world(frame.camera, perception::back_project(k, u, v, 1.0));
         const double dx = ray[0] - frame.camera.position[0];
         if (dx <= 1e-6) continue;
         const double depth = (face - frame.camera.position[0]) / dx;
@@ -99,8 +100,8 @@ TEST_F(RendererTest, KinectDepthAndCloudAgreeWithAnInclinedView) {
         const float measured = frame.depth[static_cast<std::size_t>(v) * frame.width + u];
         if (measured < 0.6) continue;  // the lowered arm, near the camera
         ASSERT_NEAR(measured, depth, 0.01) << u << "," << v << " face " << face;
-        const auto p = perception::camera_to_world(frame.camera,
-                                                   perception::back_project(k, u, v, measured));
+        const auto p =
+            perception::camera_to_world(frame.camera, perception::back_project(k, u, v, measured));
         ASSERT_NEAR(p[0], face, 0.01);
         ++checked;
       }
@@ -248,13 +249,13 @@ TEST(Octomap, TableTopAndCanAreOccupiedAtTheRightCells) {
   octomap::OcTree tree(0.03);
   for (std::uint64_t i = 0; i < 3; ++i) {
     const auto [frame, robot] = world.sense(i);
-    const auto result = perception::integrate_frame(
-        tree, frame, perception::self_mask(frame, robot, 0.03), {4.0});
+    const auto result =
+        perception::integrate_frame(tree, frame, perception::self_mask(frame, robot, 0.03), {4.0});
     EXPECT_GT(result.occupied_cells, 1000u);
   }
   // The table top (0.38 m) in view, ahead and to both sides of the can.
-  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
-           {0.62, 0.0}, {0.7, 0.25}, {0.7, -0.25}, {0.9, 0.1}}) {
+  for (const auto& [x, y] :
+       std::vector<std::pair<double, double>>{{0.62, 0.0}, {0.7, 0.25}, {0.7, -0.25}, {0.9, 0.1}}) {
     EXPECT_TRUE(occupied(tree, x, y, 0.375)) << x << "," << y;
   }
   // The can: its face toward the camera (x = 0.45) at several heights.

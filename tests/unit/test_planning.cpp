@@ -23,8 +23,8 @@ using namespace porthos::planning;
 namespace {
 
 std::shared_ptr<const RobotModel> robot_model() {
-  static const auto model = std::make_shared<const RobotModel>(
-      robot_model_from_mujoco(*test::scene()->model));
+  static const auto model =
+      std::make_shared<const RobotModel>(robot_model_from_mujoco(*test::scene()->model));
   return model;
 }
 
@@ -121,7 +121,8 @@ TEST(Planning, ForwardKinematicsMatchesMujoco) {
     for (std::size_t l = 0; l < robot.links().size(); ++l) {
       const int body = mj_name2id(&m, mjOBJ_BODY, robot.links()[l].name.c_str());
       const Eigen::Vector3d mj(data->xpos + 3 * body);
-      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(data->xmat + 9 * body);
+      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(data->xmat +
+                                                                               9 * body);
       const Isometry ours = world_base * poses[l];
       ASSERT_LT((ours.translation() - mj).norm(), 1e-9) << robot.links()[l].name;
       ASSERT_LT((ours.linear() - rot).norm(), 1e-9) << robot.links()[l].name;
@@ -336,11 +337,15 @@ TEST(Planning, AroundTheCanWithTheOrientationConstraint) {
     }
     const auto result = plan_arm(scene, request);
     ASSERT_TRUE(result.success) << (constrained ? "constrained: " : "free: ") << result.error;
-    const Isometry end = link_pose(robot, [&] {
-      JointVector q = scene->current;
-      for (std::size_t k = 0; k < result.variables.size(); ++k) q[result.variables[k]] = result.path.back()[k];
-      return q;
-    }(), robot.end_effector());
+    const Isometry end = link_pose(
+        robot,
+        [&] {
+          JointVector q = scene->current;
+          for (std::size_t k = 0; k < result.variables.size(); ++k)
+            q[result.variables[k]] = result.path.back()[k];
+          return q;
+        }(),
+        robot.end_effector());
     EXPECT_LT((end.translation() - Eigen::Vector3d(0.45406, 0.18, 0.4447)).norm(), 1e-3);
     if (constrained) {
       EXPECT_LE(result.max_orientation_deviation, 0.1 + 1e-6);
@@ -407,7 +412,8 @@ TEST(Planning, ExportedUrdfReloadsWithTheSameKinematics) {
     const JointVector q = random_arm(rng);
     // Variables may come in another order: map by name.
     JointVector r(q.size());
-    for (std::size_t v = 0; v < q.size(); ++v) r[reloaded.variable_index(robot.variables()[v].name)] = q[v];
+    for (std::size_t v = 0; v < q.size(); ++v)
+      r[reloaded.variable_index(robot.variables()[v].name)] = q[v];
     for (std::size_t l = 0; l < robot.links().size(); ++l) {
       const int m = reloaded.link_index(robot.links()[l].name);
       ASSERT_GE(m, 0);

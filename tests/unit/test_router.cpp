@@ -30,9 +30,8 @@ TEST(Router, MatchesPathParameters) {
 
 TEST(Router, UnknownPathIs404AndWrongMethodIs405WithAllow) {
   Router router;
-  router.add(Method::get, "/v1/state", [](const Request&, Responder respond) {
-    respond(Response::json({}));
-  });
+  router.add(Method::get, "/v1/state",
+             [](const Request&, Responder respond) { respond(Response::json({})); });
   EXPECT_EQ(call(router, Method::get, "/v1/nothing").status, 404u);
   const auto response = call(router, Method::post, "/v1/state");
   EXPECT_EQ(response.status, 405u);
@@ -45,9 +44,8 @@ TEST(Router, HandlerExceptionsBecomeJsonErrors) {
   router.add(Method::post, "/v1/a", [](const Request&, Responder) {
     throw porthos::Error(porthos::ErrorCode::out_of_range, "bad");
   });
-  router.add(Method::post, "/v1/b", [](const Request&, Responder) {
-    throw std::runtime_error("boom");
-  });
+  router.add(Method::post, "/v1/b",
+             [](const Request&, Responder) { throw std::runtime_error("boom"); });
   EXPECT_EQ(call(router, Method::post, "/v1/a").status, 422u);
   const auto internal = call(router, Method::post, "/v1/b");
   EXPECT_EQ(internal.status, 500u);
@@ -56,7 +54,8 @@ TEST(Router, HandlerExceptionsBecomeJsonErrors) {
 
 TEST(Router, PerRouteBodyLimit) {
   Router router;
-  router.add(Method::post, "/v1/scene/import", [](const Request&, Responder) {}, 8 << 20);
+  router.add(
+      Method::post, "/v1/scene/import", [](const Request&, Responder) {}, 8 << 20);
   EXPECT_EQ(router.body_limit("/v1/scene/import"), 8u << 20);
   EXPECT_EQ(router.body_limit("/v1/state"), Router::kDefaultBodyLimit);
 }

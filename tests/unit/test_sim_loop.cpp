@@ -39,8 +39,7 @@ bool eventually(Predicate predicate, std::chrono::milliseconds timeout = std::ch
 TEST(SimLoop, StepNeedsPauseAndAnswersAfterTheSteps) {
   sim::SimLoop loop(test::scene(), {1.0, false});
   loop.start();
-  const auto refused =
-      await<sim::StepReport>([&](auto done) { loop.step(10, std::move(done)); });
+  const auto refused = await<sim::StepReport>([&](auto done) { loop.step(10, std::move(done)); });
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.error().code(), ErrorCode::not_paused);
 
@@ -141,9 +140,8 @@ TEST(SimLoop, StoppingAnswersQueuedCommandsAsUnavailable) {
   const auto reply = await<sim::RunState>([&](auto done) { loop->pause(std::move(done)); });
   ASSERT_FALSE(reply.ok());
   EXPECT_EQ(reply.error().code(), ErrorCode::unavailable);
-  const auto call = await<int>([&](auto done) {
-    loop->call([](sim::Simulation&) { return 1; }, std::move(done));
-  });
+  const auto call = await<int>(
+      [&](auto done) { loop->call([](sim::Simulation&) { return 1; }, std::move(done)); });
   ASSERT_FALSE(call.ok());
   EXPECT_EQ(call.error().code(), ErrorCode::unavailable);
 }

@@ -3,8 +3,8 @@
 
 #include <cmath>
 #include <map>
-#include <string>
 #include <numbers>
+#include <string>
 
 #include "model/scene.hpp"
 #include "sim/simulation.hpp"
@@ -32,6 +32,8 @@ inline sim::StateSnapshot snapshot(sim::Simulation& simulation) {
   return s;
 }
 
-inline double angle_difference(double a, double b) { return std::remainder(a - b, 2 * std::numbers::pi); }
+inline double angle_difference(double a, double b) {
+  return std::remainder(a - b, 2 * std::numbers::pi);
+}
 
 }  // namespace porthos::test

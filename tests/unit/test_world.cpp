@@ -29,7 +29,8 @@ int home_key(const mjModel& m) { return mj_name2id(&m, mjOBJ_KEY, "home"); }
 TEST(ComposeScene, AddedObjectsBecomeBodiesAndKeyframesKeepTheirJoints) {
   const auto base = test::scene("table_can");
   world::Composition composition;
-  composition.objects = {box("crate", {1.5, 0.5, 0.03}, true), box("post", {-1.0, 0.0, 0.5}, false)};
+  composition.objects = {box("crate", {1.5, 0.5, 0.03}, true),
+                         box("post", {-1.0, 0.0, 0.5}, false)};
   const auto scene = world::compose_scene(base->path, PORTHOS_MJCF_DIR, composition, base.get());
   const mjModel& m = *scene->model;
   const int crate = mj_name2id(&m, mjOBJ_BODY, "crate");

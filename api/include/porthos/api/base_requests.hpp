@@ -16,13 +16,13 @@ struct Bounds2DSpec {
 
 struct BasePlanOptions {
   std::optional<BasePlanMode> mode;
-  std::optional<Pose2DSpec> start;          // default: where the base stands
+  std::optional<Pose2DSpec> start;  // default: where the base stands
   std::optional<Bounds2DSpec> bounds;
   std::optional<double> margin;
   std::optional<double> max_v;
   std::optional<double> max_omega;
   std::optional<bool> reverse;
-  std::optional<std::string> integrator;    // euler | rk4
+  std::optional<std::string> integrator;  // euler | rk4
   std::optional<double> integration_step;
   std::optional<double> propagation_step;
   std::optional<std::int64_t> min_control_steps;

@@ -19,12 +19,12 @@ struct PoseSpec {
   Frame frame = Frame::base;
   double position_tolerance = 1e-3;
   double orientation_tolerance = 0.01;
-  bool orientation_given = true;                 // false: position only
+  bool orientation_given = true;  // false: position only
 };
 
 struct CollisionSpec {
   CollisionSources sources = CollisionSources::both;
-  double padding = 0.01;         // m around the robot's links
+  double padding = 0.01;  // m around the robot's links
 };
 
 struct OrientationConstraintSpec {
@@ -43,9 +43,9 @@ struct Pose2DSpec {
 struct PlanRequest {
   MotionGroup group = MotionGroup::arm;
   std::optional<std::map<std::string, double>> joints;  // arm goal: joint targets
-  std::optional<PoseSpec> pose;                          // arm goal: gripper pose
-  std::optional<Pose2DSpec> pose2d;                      // base goal (issue 5)
-  std::string planner;                                   // default depends on the group
+  std::optional<PoseSpec> pose;                         // arm goal: gripper pose
+  std::optional<Pose2DSpec> pose2d;                     // base goal (issue 5)
+  std::string planner;                                  // default depends on the group
   std::map<std::string, std::string> params;
   double timeout = 5.0;
   std::optional<std::uint64_t> seed;
@@ -87,10 +87,10 @@ struct TrajectorySpec {
   std::vector<std::vector<double>> velocities;  // empty: estimated
 };
 struct ExecuteRequest {
-  std::optional<std::string> plan;             // a plan job id
-  std::optional<TrajectorySpec> trajectory;    // or an explicit arm trajectory
-  std::optional<MotionGroup> group;            // when given, the plan must be of this group
-  std::optional<BaseController> controller;    // base executions
+  std::optional<std::string> plan;           // a plan job id
+  std::optional<TrajectorySpec> trajectory;  // or an explicit arm trajectory
+  std::optional<MotionGroup> group;          // when given, the plan must be of this group
+  std::optional<BaseController> controller;  // base executions
   bool wait = false;
   Json base_options = Json::object();
 };

@@ -14,16 +14,16 @@ namespace porthos::api {
 
 // POST /v1/base/velocity
 struct BaseVelocityRequest {
-  double v = 0.0;                   // m/s, forward
-  double omega = 0.0;               // rad/s, counter-clockwise
-  std::optional<double> duration;   // s of simulated time; without it the watchdog applies
+  double v = 0.0;                  // m/s, forward
+  double omega = 0.0;              // rad/s, counter-clockwise
+  std::optional<double> duration;  // s of simulated time; without it the watchdog applies
 };
 BaseVelocityRequest parse_base_velocity(const Json& body);
 
 // POST /v1/arm/joints
 struct ArmJointsRequest {
   std::map<std::string, double> positions;  // joint name -> hold target (rad or m)
-  std::optional<double> velocity_scale;      // fraction of each joint's velocity limit, (0, 1]
+  std::optional<double> velocity_scale;     // fraction of each joint's velocity limit, (0, 1]
 };
 ArmJointsRequest parse_arm_joints(const Json& body);
 
@@ -56,7 +56,7 @@ RateRequest parse_rate(const Json& body);
 struct ControlConfigRequest {
   std::optional<ArmMode> arm_mode;
   std::optional<bool> slip_compensation;
-  std::optional<double> watchdog_timeout;     // s of simulated time
+  std::optional<double> watchdog_timeout;  // s of simulated time
   std::optional<HeadingSource> odometry_heading;
 };
 ControlConfigRequest parse_control_config(const Json& body);

@@ -11,11 +11,11 @@
 namespace porthos::api {
 
 struct ShapeSpec {
-  std::string type;                        // box | cylinder | sphere
-  std::array<double, 3> size{};            // box: full lengths x y z
-  double radius = 0.0;                     // cylinder, sphere
-  double length = 0.0;                     // cylinder, along its z axis
-  std::array<double, 3> position{0, 0, 0}; // in the object's frame
+  std::string type;                               // box | cylinder | sphere
+  std::array<double, 3> size{};                   // box: full lengths x y z
+  double radius = 0.0;                            // cylinder, sphere
+  double length = 0.0;                            // cylinder, along its z axis
+  std::array<double, 3> position{0, 0, 0};        // in the object's frame
   std::array<double, 4> orientation{0, 0, 0, 1};  // x y z w
   std::optional<std::array<double, 4>> rgba;
 };

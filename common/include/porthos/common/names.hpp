@@ -31,10 +31,10 @@ struct EnumNames;  // static constexpr std::array<std::pair<E, std::string_view>
 
 template <>
 struct EnumNames<MotionGroup> {
-  static constexpr std::array values = {std::pair{MotionGroup::arm, std::string_view("arm")},
-                                        std::pair{MotionGroup::base, std::string_view("base")},
-                                        std::pair{MotionGroup::whole_body,
-                                                  std::string_view("whole_body")}};
+  static constexpr std::array values = {
+      std::pair{MotionGroup::arm, std::string_view("arm")},
+      std::pair{MotionGroup::base, std::string_view("base")},
+      std::pair{MotionGroup::whole_body, std::string_view("whole_body")}};
 };
 template <>
 struct EnumNames<ArmMode> {
@@ -75,8 +75,9 @@ struct EnumNames<Frame> {
 };
 
 template <class E>
-constexpr std::string_view to_string(E value)
-  requires requires { EnumNames<E>::values; }
+constexpr std::string_view to_string(E value) requires requires {
+  EnumNames<E>::values;
+}
 {
   for (const auto& [v, name] : EnumNames<E>::values) {
     if (v == value) return name;

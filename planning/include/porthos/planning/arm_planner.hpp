@@ -18,8 +18,8 @@
 
 #include <Eigen/Geometry>
 
-#include "porthos/planning/plan_request_error.hpp"
 #include "porthos/planning/collision_checker.hpp"
+#include "porthos/planning/plan_request_error.hpp"
 #include "porthos/planning/planners.hpp"
 #include "porthos/planning/planning_scene.hpp"
 #include "porthos/planning/trajectory.hpp"
@@ -35,8 +35,8 @@ struct JointGoal {
 };
 
 struct PoseGoal {
-  Isometry target;                    // the end effector's pose in the robot's root frame
-  double position_tolerance = 1e-3;   // m
+  Isometry target;                      // the end effector's pose in the robot's root frame
+  double position_tolerance = 1e-3;     // m
   double orientation_tolerance = 0.01;  // rad
   bool orientation = true;
 };
@@ -53,39 +53,39 @@ struct ArmPlanRequest {
   std::variant<JointGoal, PoseGoal> goal;
   std::string planner = "RRTConnect";
   PlannerParams params;
-  double timeout = 5.0;                    // s of planning
-  std::optional<std::uint64_t> seed;       // reproducible runs
-  CollisionOptions collision;              // sources and padding (moving joints are the group's)
+  double timeout = 5.0;               // s of planning
+  std::optional<std::uint64_t> seed;  // reproducible runs
+  CollisionOptions collision;         // sources and padding (moving joints are the group's)
   std::optional<OrientationConstraint> path_constraint;
   double velocity_scale = 1.0;
   double acceleration_scale = 1.0;
   // Corner blending follows any of them.
   SimplifyMode simplify = SimplifyMode::full;
-  double simplify_timeout = 0.5;           // s
+  double simplify_timeout = 0.5;  // s
   // The planner checks motions every `resolution` x the joint space's extent (7.6 rad for the
   // arm), with the robot padded; the final path is then re-checked without padding every
   // `validation_step` rad, and refused if it collides.
   double resolution = 0.01;
   double validation_step = 0.03;
-  int goal_samples = 4;                    // IK solutions offered to the planner for a pose goal
+  int goal_samples = 4;  // IK solutions offered to the planner for a pose goal
 };
 
 struct ArmPlanResult {
   bool success = false;
   std::string error;
   std::string planner;
-  double planning_time = 0.0;   // s
-  double simplify_time = 0.0;   // s
+  double planning_time = 0.0;  // s
+  double simplify_time = 0.0;  // s
   std::size_t states_sampled = 0;
   std::size_t validity_checks = 0;
-  std::vector<int> variables;                 // the group's variables
+  std::vector<int> variables;  // the group's variables
   std::vector<std::string> joint_names;
-  std::vector<std::vector<double>> path;      // waypoints, group order
+  std::vector<std::vector<double>> path;  // waypoints, group order
   Trajectory trajectory;
-  double path_length = 0.0;                   // joint space (rad)
-  double ee_path_length = 0.0;                // m, the end effector's origin
-  bool valid = false;                         // the timed path re-checked against collisions
-  double max_orientation_deviation = 0.0;     // rad, when path constrained
+  double path_length = 0.0;                // joint space (rad)
+  double ee_path_length = 0.0;             // m, the end effector's origin
+  bool valid = false;                      // the timed path re-checked against collisions
+  double max_orientation_deviation = 0.0;  // rad, when path constrained
 };
 
 struct ArmPlanProblem;  // opaque: the validated problem

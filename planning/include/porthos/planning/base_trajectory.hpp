@@ -23,11 +23,11 @@ struct BaseMotionLimits {
   double max_alpha = 1.5;    // rad/s^2
   // A jump of the twist between two path segments (a kink in curvature) is allowed when the
   // drive's acceleration limits absorb it within this time; the speed is reduced until it does.
-  double blend_time = 0.1;   // s
+  double blend_time = 0.1;  // s
 };
 
 struct BaseTrajectory {
-  std::vector<double> time;     // s, from 0
+  std::vector<double> time;  // s, from 0
   std::vector<Pose2D> poses;
   std::vector<Twist2D> twists;  // body frame (v along the heading)
 

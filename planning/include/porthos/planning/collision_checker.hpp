@@ -18,9 +18,9 @@
 namespace porthos::planning {
 
 struct CollisionOptions {
-  bool objects = true;     // check the known objects
-  bool octomap = true;     // check the OctoMap
-  bool self = true;        // check self-collision
+  bool objects = true;  // check the known objects
+  bool octomap = true;  // check the OctoMap
+  bool self = true;     // check self-collision
   // m added around the robot's shapes when checked against the world (not between its own links,
   // which touch by design, nor around attached objects).
   double padding = 0.0;
@@ -30,7 +30,7 @@ struct CollisionOptions {
 };
 
 struct Contact {
-  std::string first;    // "link7", "object:can", "octomap", "attached:cup"
+  std::string first;  // "link7", "object:can", "octomap", "attached:cup"
   std::string second;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world
   double depth = 0.0;

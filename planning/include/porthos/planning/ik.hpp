@@ -14,14 +14,14 @@
 namespace porthos::planning {
 
 struct IkRequest {
-  int link = -1;                     // -1: the model's end effector
-  Isometry target;                   // in the robot's root frame
-  double position_tolerance = 1e-3;  // m
+  int link = -1;                        // -1: the model's end effector
+  Isometry target;                      // in the robot's root frame
+  double position_tolerance = 1e-3;     // m
   double orientation_tolerance = 0.01;  // rad
-  bool orientation = true;           // false: position only
-  int max_attempts = 200;            // restarts (the first from the seed)
-  double timeout = 0.2;              // s
-  int max_solutions = 1;             // distinct solutions wanted
+  bool orientation = true;              // false: position only
+  int max_attempts = 200;               // restarts (the first from the seed)
+  double timeout = 0.2;                 // s
+  int max_solutions = 1;                // distinct solutions wanted
   std::uint64_t seed = 1;
   // Accepts or rejects a full joint vector (e.g. collision-free); empty: accept all.
   std::function<bool(const JointVector&)> accept;
@@ -33,7 +33,7 @@ struct IkResult {
   double position_error = 0.0;
   double orientation_error = 0.0;
   int attempts = 0;
-  int rejected = 0;                    // converged but refused by `accept`
+  int rejected = 0;  // converged but refused by `accept`
 };
 
 // `seed` is a full joint vector; only `group`'s variables change.

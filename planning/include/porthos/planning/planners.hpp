@@ -1,5 +1,6 @@
 #pragma once
-// OMPL's geometric and control (kinodynamic) planners by name, with their parameters passed through as strings.
+// OMPL's geometric and control (kinodynamic) planners by name, with their parameters passed through
+// as strings.
 
 #include <map>
 #include <string>

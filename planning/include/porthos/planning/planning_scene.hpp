@@ -34,9 +34,9 @@ struct AttachedObject {
 
 struct PlanningScene {
   std::shared_ptr<const RobotModel> robot;
-  Isometry base_pose = Isometry::Identity();  // the robot's root link in the world
-  JointVector current;                        // joint positions now
-  std::vector<WorldObject> objects;           // known geometry
+  Isometry base_pose = Isometry::Identity();      // the robot's root link in the world
+  JointVector current;                            // joint positions now
+  std::vector<WorldObject> objects;               // known geometry
   std::shared_ptr<const octomap::OcTree> octree;  // may be null
   std::vector<AttachedObject> attached;
   std::shared_ptr<const AllowedCollisionMatrix> acm;

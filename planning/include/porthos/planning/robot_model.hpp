@@ -30,18 +30,18 @@ enum class JointType { fixed, revolute, continuous, prismatic };
 
 struct Inertial {
   double mass = 0.0;
-  Isometry origin = Isometry::Identity();          // centre of mass and principal axes
+  Isometry origin = Isometry::Identity();               // centre of mass and principal axes
   Eigen::Vector3d principal = Eigen::Vector3d::Zero();  // principal moments
 };
 
 struct Link {
   std::string name;
-  int parent = -1;                 // link index, -1 for the root
-  std::string joint_name;          // the joint connecting it to its parent
+  int parent = -1;         // link index, -1 for the root
+  std::string joint_name;  // the joint connecting it to its parent
   JointType joint_type = JointType::fixed;
   Isometry origin = Isometry::Identity();  // parent link frame -> this link's frame at q = 0
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // joint axis in this link's frame
-  int variable = -1;               // index of its variable, -1 when fixed
+  int variable = -1;                                // index of its variable, -1 when fixed
   std::vector<Shape> shapes;
   Inertial inertial;
 };
@@ -52,12 +52,12 @@ struct Limits {
   double velocity = 1.0;
   double acceleration = 1.0;
   double effort = 0.0;
-  bool bounded = true;             // false for continuous joints
+  bool bounded = true;  // false for continuous joints
 };
 
 struct Variable {
-  std::string name;                // the joint's name
-  int link = -1;                   // the link it moves
+  std::string name;  // the joint's name
+  int link = -1;     // the link it moves
   Limits limits;
 };
 
@@ -72,8 +72,8 @@ class RobotModel {
   const std::vector<Variable>& variables() const { return variables_; }
   const std::map<std::string, std::vector<int>>& groups() const { return groups_; }
 
-  int link_index(std::string_view name) const;     // -1 when unknown
-  int variable_index(std::string_view name) const; // -1 when unknown
+  int link_index(std::string_view name) const;                 // -1 when unknown
+  int variable_index(std::string_view name) const;             // -1 when unknown
   const std::vector<int>& group(std::string_view name) const;  // throws when unknown
   int end_effector() const { return end_effector_; }
 

@@ -12,8 +12,8 @@
 namespace porthos::planning {
 
 struct Trajectory {
-  std::vector<double> time;                     // s, from 0
-  std::vector<std::vector<double>> positions;   // one vector per sample (the path's joints)
+  std::vector<double> time;                    // s, from 0
+  std::vector<std::vector<double>> positions;  // one vector per sample (the path's joints)
   std::vector<std::vector<double>> velocities;
   std::vector<std::vector<double>> accelerations;
 
