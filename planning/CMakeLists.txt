@@ -8,6 +8,7 @@ add_library(porthos_planning
   src/base_trajectory.cpp
   src/collision_checker.cpp
   src/diff_drive.cpp
+  src/dubins_space.cpp
   src/fcl_geometry.cpp
   src/ik.cpp
   src/kinematics.cpp

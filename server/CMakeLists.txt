@@ -55,7 +55,7 @@ porthos_layer(motion
   SOURCES motion/base_path_monitor.cpp motion/motion_service.cpp
   DEPENDS porthos_jobs porthos_world porthos_perception Boost::headers)
 porthos_layer(http
-  SOURCES http/message.cpp http/router.cpp http/server.cpp
+  SOURCES http/access_policy.cpp http/framing.cpp http/message.cpp http/router.cpp http/server.cpp
   DEPENDS porthos_api Boost::headers spdlog::spdlog Threads::Threads)
 porthos_layer(routes
   SOURCES routes/arm_requests.cpp routes/base_requests.cpp routes/command_routes.cpp

@@ -20,6 +20,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 
+#include "porthos/planning/dubins_space.hpp"
 #include "porthos/planning/ompl_support.hpp"
 
 namespace porthos::planning {
@@ -121,8 +122,8 @@ void append_curve_controls(const ob::SE2StateSpace& space, const BasePlanRequest
     out.push_back({{direction * v, turn * direction * v / rho}, distance / v});
   };
   if (!reeds_shepp) {
-    const auto& dubins = static_cast<const ob::DubinsStateSpace&>(space);
-    const auto curve = dubins.dubins(from, to);
+    const auto& dubins = static_cast<const SafeDubinsStateSpace&>(space);
+    const auto curve = dubins.curve(from, to);
     for (int k = 0; k < 3; ++k) {
       const int turn = curve.type_[k] == ob::DubinsStateSpace::DUBINS_LEFT    ? 1
                        : curve.type_[k] == ob::DubinsStateSpace::DUBINS_RIGHT ? -1
@@ -225,7 +226,7 @@ std::shared_ptr<ob::SE2StateSpace> make_space(const BasePlanRequest& r) {
       space = std::make_shared<ob::SE2StateSpace>();
       break;
     case BasePlanRequest::Mode::dubins:
-      space = std::make_shared<ob::DubinsStateSpace>(r.turning_radius);
+      space = std::make_shared<SafeDubinsStateSpace>(r.turning_radius);
       break;
     case BasePlanRequest::Mode::reeds_shepp:
       space = std::make_shared<ob::ReedsSheppStateSpace>(r.turning_radius);
@@ -336,7 +337,7 @@ void solve_control(const BasePlanProblem& problem, const ob::PlannerTerminationC
     if (r.reverse)
       connector = std::make_shared<ob::ReedsSheppStateSpace>(r.turning_radius);
     else
-      connector = std::make_shared<ob::DubinsStateSpace>(r.turning_radius);
+      connector = std::make_shared<SafeDubinsStateSpace>(r.turning_radius);
     goal->connect_with(connector, r.connect_radius);
   }
   const auto status =

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -201,13 +202,29 @@ void check_geometric_planner(const std::string& name, const PlannerParams& param
     planner = known->second(std::make_shared<ob::SpaceInformation>(space));
     defaults = planner_parameters(planner);
   }
+  if (params.empty()) return;
+  std::optional<PlanRequestError> refused;
   try {
     apply_params(planner, name, params);
   } catch (const std::invalid_argument& error) {
-    apply_params(planner, name, defaults);
-    throw PlanRequestError(ErrorCode::invalid_parameter, error.what());
+    refused.emplace(ErrorCode::invalid_parameter, error.what());
   }
-  apply_params(planner, name, defaults);
+  // Put the defaults back; some (e.g. BiTRRT's cost_threshold "inf") do not read back from their
+  // own text, and then the prototype is made anew next time.
+  for (const auto& [key, value] : params) {
+    const auto it = defaults.find(key);
+    bool restored = false;
+    try {
+      restored = it != defaults.end() && planner->params().setParam(key, it->second);
+    } catch (const std::exception&) {
+      restored = false;
+    }
+    if (!restored) {
+      planner.reset();
+      break;
+    }
+  }
+  if (refused) throw *refused;
 }
 
 const std::vector<std::string>& kinodynamic_planner_names() {

@@ -1,5 +1,7 @@
 #include "http/router.hpp"
 
+#include <algorithm>
+
 #include <spdlog/spdlog.h>
 
 namespace porthos::http {
@@ -17,8 +19,9 @@ std::vector<std::string> split_path(std::string_view path) {
   return segments;
 }
 
-void Router::add(Method method, std::string pattern, Handler handler, std::size_t body_limit) {
-  routes_.push_back({method, split_path(pattern), std::move(handler), body_limit});
+void Router::add(Method method, const std::string& pattern, Handler handler,
+                 RouteOptions options) {
+  routes_.push_back({method, split_path(pattern), std::move(handler), std::move(options)});
 }
 
 bool Router::match(const Route& route, const std::vector<std::string>& segments,
@@ -35,43 +38,69 @@ bool Router::match(const Route& route, const std::vector<std::string>& segments,
   return true;
 }
 
-std::size_t Router::body_limit(std::string_view path) const {
-  const auto segments = split_path(path);
-  std::size_t limit = 0;
+const RouteOptions* Router::options(Method method, const std::vector<std::string>& segments) const {
   for (const auto& route : routes_) {
-    if (match(route, segments, nullptr)) limit = std::max(limit, route.body_limit);
+    if (route.method == method && match(route, segments, nullptr)) return &route.options;
   }
-  return limit == 0 ? kDefaultBodyLimit : limit;
+  return nullptr;
 }
 
-void Router::dispatch(Request request, Responder respond) const {
-  const auto segments = split_path(request.path);
+std::size_t Router::max_body_limit() const {
+  std::size_t limit = RouteOptions::kDefaultBodyLimit;
+  for (const auto& route : routes_) limit = std::max(limit, route.options.body_limit);
+  return limit;
+}
+
+void Router::run(const Route& route, Request request, const Responder& respond) {
+  if (!request.body.empty() && request.content_type != route.options.body_type) {
+    respond(Response::error(Error(
+        ErrorCode::unsupported_media_type,
+        "this route takes a body of type " + route.options.body_type + ", not '" +
+            (request.content_type.empty() ? std::string("none") : request.content_type) +
+            "' (curl: --json '{...}' or -H 'Content-Type: " + route.options.body_type + "')")));
+    return;
+  }
+  try {
+    route.handler(request, respond);
+  } catch (const Error& error) {
+    respond(Response::error(error));
+  } catch (const std::exception& error) {
+    spdlog::error("{} {} failed: {}", to_string(request.method), request.path, error.what());
+    respond(Response::error(Error(ErrorCode::internal, error.what())));
+  } catch (...) {
+    spdlog::error("{} {} failed with an unknown exception", to_string(request.method),
+                  request.path);
+    respond(Response::error(Error(ErrorCode::internal, "unknown failure")));
+  }
+}
+
+void Router::dispatch(const Request& request, const Responder& respond) const {
   std::string allowed;
   for (const auto& route : routes_) {
     std::map<std::string, std::string> params;
-    if (!match(route, segments, &params)) continue;
+    if (!match(route, request.segments, &params)) continue;
     if (route.method != request.method) {
       if (!allowed.empty()) allowed += ", ";
       allowed += to_string(route.method);
       continue;
     }
-    request.params = std::move(params);
-    try {
-      route.handler(request, respond);
-    } catch (const Error& error) {
-      respond(Response::error(error));
-    } catch (const std::exception& error) {
-      spdlog::error("{} {} failed: {}", to_string(request.method), request.path, error.what());
-      respond(Response::error(Error(ErrorCode::internal, error.what())));
-    }
+    Request matched = request;
+    matched.params = std::move(params);
+    run(route, std::move(matched), respond);
     return;
   }
   if (!allowed.empty()) {
-    Response response =
-        Response::error(Error(ErrorCode::method_not_allowed,
-                              std::string(to_string(request.method)) + " is not allowed on " +
-                                  request.path + " (allowed: " + allowed + ")"));
-    response.headers.emplace_back("Allow", allowed);
+    Response response;
+    if (request.method == Method::options) {
+      response.status = 204;
+      response.content_type.clear();
+    } else {
+      response = Response::error(Error(ErrorCode::method_not_allowed,
+                                       std::string(to_string(request.method)) +
+                                           " is not allowed on " + request.path +
+                                           " (allowed: " + allowed + ")"));
+    }
+    response.headers.emplace_back("Allow", allowed + ", OPTIONS");
     respond(std::move(response));
     return;
   }

@@ -1,7 +1,10 @@
 #pragma once
-// Maps (method, path) to handlers. Paths are patterns like "/v1/jobs/{id}"; an unknown path is a
-// 404, a known path with another method a 405 naming the allowed ones. Handler exceptions become
-// JSON errors (Error keeps its status; anything else is a 500), never a dropped request.
+// Maps (method, path) to handlers. Paths are patterns like "/v1/jobs/{id}", matched segment by
+// segment on the request's decoded segments (so an encoded '/' stays inside its segment). An
+// unknown path is a 404, a known path with another method a 405 naming the allowed ones, OPTIONS a
+// 204 with them; a body of another media type than the route's is a 415. Handler exceptions
+// become JSON errors (porthos::Error keeps its code; anything else is a 500), never a dropped
+// request.
 
 #include <cstddef>
 #include <string>
@@ -12,26 +15,35 @@
 
 namespace porthos::http {
 
+struct RouteOptions {
+  static constexpr std::size_t kDefaultBodyLimit = 1 << 20;  // 1 MiB
+  std::size_t body_limit = kDefaultBodyLimit;
+  // The media type a non-empty body must have.
+  std::string body_type = "application/json";
+  bool public_route = false;  // answered without the bearer token (health)
+};
+
 class Router {
  public:
-  static constexpr std::size_t kDefaultBodyLimit = 1 << 20;  // 1 MiB
+  void add(Method method, const std::string& pattern, Handler handler, RouteOptions options = {});
 
-  void add(Method method, std::string pattern, Handler handler,
-           std::size_t body_limit = kDefaultBodyLimit);
+  void dispatch(const Request& request, const Responder& respond) const;
 
-  void dispatch(Request request, Responder respond) const;
-  // The largest body accepted for `path` (before the body is read).
-  std::size_t body_limit(std::string_view path) const;
+  // The options of the route `segments` name with `method`, or nullptr.
+  const RouteOptions* options(Method method, const std::vector<std::string>& segments) const;
+  // The largest body any route accepts (the parser's limit until the route is known).
+  std::size_t max_body_limit() const;
 
  private:
   struct Route {
     Method method;
     std::vector<std::string> segments;  // "{name}" segments capture
     Handler handler;
-    std::size_t body_limit;
+    RouteOptions options;
   };
   static bool match(const Route& route, const std::vector<std::string>& segments,
                     std::map<std::string, std::string>* params);
+  static void run(const Route& route, Request request, const Responder& respond);
 
   std::vector<Route> routes_;
 };

@@ -1,17 +1,22 @@
 #include "http/server.hpp"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
-#include <chrono>
+#include <map>
+#include <mutex>
 #include <optional>
 
-#include <spdlog/spdlog.h>
 #include <boost/asio/dispatch.hpp>
+#include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/post.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
-#include <boost/beast/version.hpp>
+#include <spdlog/spdlog.h>
+
+#include "http/framing.hpp"
 
 namespace porthos::http {
 
@@ -22,187 +27,310 @@ using tcp = asio::ip::tcp;
 
 namespace {
 
-constexpr auto kIdleTimeout = std::chrono::seconds(60);
+constexpr std::size_t kHeaderLimit = 16 * 1024;
+constexpr std::size_t kLargeResponse = 64 * 1024;  // smaller answers always go out
+constexpr auto kDrainTime = std::chrono::seconds(2);
+constexpr std::size_t kDrainBytes = 1 << 20;
+constexpr auto kAcceptBackoff = std::chrono::milliseconds(100);
 
 std::string_view to_std(beast::string_view view) { return {view.data(), view.size()}; }
 
 Method to_method(bhttp::verb verb) {
   switch (verb) {
-    case bhttp::verb::get:
-      return Method::get;
-    case bhttp::verb::post:
-      return Method::post;
-    case bhttp::verb::put:
-      return Method::put;
-    case bhttp::verb::delete_:
-      return Method::del;
-    default:
-      return Method::other;
+    case bhttp::verb::get: return Method::get;
+    case bhttp::verb::post: return Method::post;
+    case bhttp::verb::put: return Method::put;
+    case bhttp::verb::delete_: return Method::del;
+    case bhttp::verb::options: return Method::options;
+    default: return Method::other;
   }
 }
 
+std::string lower(std::string_view text) {
+  std::string out(text);
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return out;
+}
+
+// "application/json; charset=utf-8" -> "application/json".
+std::string media_type(std::string_view value) {
+  std::string out = lower(value.substr(0, value.find(';')));
+  while (!out.empty() && (out.back() == ' ' || out.back() == '\t')) out.pop_back();
+  while (!out.empty() && (out.front() == ' ' || out.front() == '\t')) out.erase(out.begin());
+  return out;
+}
+
+}  // namespace
+
+// What the listener and its sessions share.
+struct Shared {
+  Shared(const Router& r, ServerOptions o) : router(r), options(std::move(o)) {}
+  const Router& router;
+  ServerOptions options;
+  std::atomic<bool> stopping{false};
+  std::atomic<std::size_t> in_flight{0};  // response bytes being written
+  std::atomic<std::size_t> sessions{0};
+  std::atomic<std::size_t> refused{0};
+  std::atomic<std::size_t> accept_errors{0};
+  std::atomic<std::size_t> overloaded{0};
+  std::mutex clients_mutex;
+  std::map<std::string, std::size_t> per_client;  // open connections by remote address
+};
+
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  Session(tcp::socket socket, const Router& router, std::shared_ptr<std::atomic<bool>> stopping)
-      : stream_(std::move(socket)), router_(router), stopping_(std::move(stopping)) {}
+  Session(tcp::socket socket, std::shared_ptr<Shared> shared, std::string remote)
+      : stream_(std::move(socket)), shared_(std::move(shared)), remote_(std::move(remote)) {}
+
+  ~Session() {
+    --shared_->sessions;
+    std::lock_guard lock(shared_->clients_mutex);
+    if (--shared_->per_client[remote_] == 0) shared_->per_client.erase(remote_);
+  }
 
   void start() {
-    asio::dispatch(stream_.get_executor(), [self = shared_from_this()] { self->read_header(); });
+    asio::dispatch(stream_.get_executor(), [self = shared_from_this()] { self->read_request(); });
+  }
+
+  // Closes the connection if it waits for a request (server shutdown).
+  void close_if_idle() {
+    asio::post(stream_.get_executor(), [self = shared_from_this()] {
+      if (self->idle_) self->close();
+    });
+  }
+
+  // The answer to the current request; from any thread.
+  void answer(Response response) {
+    asio::post(stream_.get_executor(), [self = shared_from_this(),
+                                        response = std::move(response)]() mutable {
+      self->send(std::move(response));
+    });
   }
 
  private:
-  void read_header() {
-    parser_.emplace();
-    parser_->header_limit(16 * 1024);
-    parser_->body_limit(Router::kDefaultBodyLimit);
-    stream_.expires_after(kIdleTimeout);
-    bhttp::async_read_header(
-        stream_, buffer_, *parser_,
-        [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_header(ec); });
+  // Waits for a whole header block in the buffer, then checks it before Beast parses it.
+  void read_request() {
+    idle_ = true;
+    stream_.expires_after(shared_->options.idle_timeout);
+    scan_header();
   }
 
-  void on_header(beast::error_code ec) {
-    if (ec) return fail_read(ec);
+  void scan_header() {
+    const auto data = static_cast<const char*>(buffer_.data().data());
+    const std::string_view buffered(data, buffer_.size());
+    if (const auto end = buffered.find("\r\n\r\n"); end != std::string_view::npos) {
+      return on_header_block(buffered.substr(0, end + 4));
+    }
+    if (buffer_.size() > kHeaderLimit) {
+      return refuse(Error(ErrorCode::headers_too_large, "request headers exceed 16 KiB"));
+    }
+    stream_.async_read_some(buffer_.prepare(4096), [self = shared_from_this()](
+                                                       beast::error_code ec, std::size_t n) {
+      if (ec) return self->close();
+      self->buffer_.commit(n);
+      if (self->idle_) {  // the first bytes of a request: from now on it must arrive in time
+        self->idle_ = false;
+        self->stream_.expires_after(self->shared_->options.request_timeout);
+      }
+      self->scan_header();
+    });
+  }
+
+  void on_header_block(std::string_view block) {
+    idle_ = false;
+    if (auto error = check_framing(block)) return refuse(*error);
+    parser_.emplace();
+    parser_->header_limit(kHeaderLimit);
+    parser_->body_limit(shared_->router.max_body_limit());
+    beast::error_code ec;
+    while (!parser_->is_header_done() && !ec && buffer_.size() > 0) {
+      buffer_.consume(parser_->put(buffer_.data(), ec));
+    }
+    if (ec || !parser_->is_header_done()) {
+      return refuse(Error(ErrorCode::malformed_http,
+                          "malformed HTTP request: " + (ec ? ec.message() : "incomplete header")));
+    }
+    on_header();
+  }
+
+  void on_header() {
     const auto& header = parser_->get();
-    std::string path;
-    std::map<std::string, std::string> query;
-    const std::size_t limit = parse_target(to_std(header.target()), path, query)
-                                  ? router_.body_limit(path)
-                                  : Router::kDefaultBodyLimit;
+    request_ = Request{};
+    request_.method = to_method(header.method());
+    request_.target = std::string(to_std(header.target()));
+    request_.remote_address = remote_;
+    for (const auto& field : header) {
+      request_.headers.emplace_back(lower(to_std(field.name_string())),
+                                    std::string(to_std(field.value())));
+    }
+    request_.content_type = media_type(to_std(header[bhttp::field::content_type]));
+    keep_alive_ = header.keep_alive() && !shared_->stopping.load();
+    version_ = header.version();
+    try {
+      parse_target(request_.target, request_);
+    } catch (const Error& error) {
+      return refuse(error);
+    }
+    const RouteOptions* route = shared_->router.options(request_.method, request_.segments);
+    if (auto error = check_access(shared_->options.access, request_, route && route->public_route)) {
+      return refuse(*error);
+    }
+    const std::size_t limit = route ? route->body_limit : RouteOptions::kDefaultBodyLimit;
     parser_->body_limit(limit);
     if (const auto length = parser_->content_length(); length && *length > limit) {
-      return fail_read(bhttp::error::body_limit);
+      return refuse(Error(ErrorCode::payload_too_large,
+                          "request body exceeds the limit for this route (" +
+                              std::to_string(limit) + " bytes)"));
     }
     if (beast::iequals(header[bhttp::field::expect], "100-continue")) {
       // curl waits for this before sending bodies over 1 KiB.
       auto continue_response =
           std::make_shared<bhttp::response<bhttp::empty_body>>(bhttp::status::continue_, 11);
-      bhttp::async_write(
-          stream_, *continue_response,
-          [self = shared_from_this(), continue_response](beast::error_code ec, std::size_t) {
-            if (ec) return self->close();
-            self->read_body();
-          });
+      bhttp::async_write(stream_, *continue_response,
+                         [self = shared_from_this(), continue_response](beast::error_code ec,
+                                                                        std::size_t) {
+                           if (ec) return self->close();
+                           self->read_body();
+                         });
       return;
     }
     read_body();
   }
 
   void read_body() {
-    bhttp::async_read(
-        stream_, buffer_, *parser_,
-        [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_request(ec); });
+    bhttp::async_read(stream_, buffer_, *parser_,
+                      [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                        self->on_body(ec);
+                      });
   }
 
-  void fail_read(beast::error_code ec) {
-    if (ec == bhttp::error::end_of_stream || ec == beast::error::timeout ||
-        ec == asio::error::operation_aborted || ec == asio::error::connection_reset) {
-      return close();
-    }
+  void on_body(beast::error_code ec) {
     if (ec == bhttp::error::body_limit) {
-      return send_and_close(Response::error(
-          Error(ErrorCode::payload_too_large, "request body exceeds the limit for this route")));
+      return refuse(Error(ErrorCode::payload_too_large, "request body exceeds the limit for this route"));
     }
-    if (ec == bhttp::error::header_limit) {
-      return send_and_close(
-          Response::error(Error(ErrorCode::headers_too_large, "request headers exceed 16 KiB")));
-    }
-    send_and_close(Response::error(
-        Error(ErrorCode::malformed_http, "malformed HTTP request: " + ec.message())));
+    if (ec) return close();
+    request_.body = std::move(parser_->get().body());
+    parser_.reset();
+    dispatch();
   }
 
-  void on_request(beast::error_code ec) {
-    if (ec) return fail_read(ec);
-    auto request = parser_->release();
-    keep_alive_ = request.keep_alive() && !stopping_->load();
-    version_ = request.version();
-
-    Request converted;
-    converted.method = to_method(request.method());
-    if (!parse_target(to_std(request.target()), converted.path, converted.query)) {
-      return send(Response::error(
-          Error(ErrorCode::malformed_http, "bad percent-encoding in the request target")));
-    }
-    converted.content_type = std::string(request[bhttp::field::content_type]);
-    converted.body = std::move(request.body());
-
-    // The responder may run on any thread, possibly after this call returns; only the first call
-    // counts.
-    auto answered = std::make_shared<std::atomic<bool>>(false);
-    router_.dispatch(std::move(converted), [self = shared_from_this(),
-                                            answered](Response response) {
-      if (answered->exchange(true)) return;
-      asio::post(self->stream_.get_executor(), [self, response = std::move(response)]() mutable {
-        self->send(std::move(response));
-      });
-    });
+  // Hands the request to the router with a responder that answers exactly once: a responder
+  // dropped without an answer answers 500 itself.
+  void dispatch() {
+    struct Answer {
+      std::shared_ptr<Session> session;
+      std::atomic<bool> done{false};
+      ~Answer() {
+        if (!done.exchange(true)) {
+          session->answer(Response::error(
+              Error(ErrorCode::internal, "the request was dropped without an answer")));
+        }
+      }
+    };
+    auto answer = std::make_shared<Answer>();
+    answer->session = shared_from_this();
+    const Responder respond = [answer](Response response) {
+      if (answer->done.exchange(true)) return;
+      answer->session->answer(std::move(response));
+    };
+    shared_->router.dispatch(request_, respond);
   }
 
   void send(Response response) {
+    const std::size_t size = response.body.size();
+    if (size > kLargeResponse && shared_->in_flight.load() + size > shared_->options.response_budget) {
+      ++shared_->overloaded;
+      response = Response::error(Error(ErrorCode::overloaded,
+                                       "the server is sending too much to slow clients; retry"));
+      response.headers.emplace_back("Retry-After", "1");
+    }
     auto message = std::make_shared<bhttp::response<bhttp::string_body>>(
         static_cast<bhttp::status>(response.status), version_);
     message->set(bhttp::field::server, "porthos");
-    message->set(bhttp::field::content_type, response.content_type);
+    if (!response.content_type.empty()) {
+      message->set(bhttp::field::content_type, response.content_type);
+    }
+    message->set("X-Content-Type-Options", "nosniff");
     for (const auto& [name, value] : response.headers) message->set(name, value);
     message->body() = std::move(response.body);
-    message->keep_alive(keep_alive_);
+    message->keep_alive(keep_alive_ && !shared_->stopping.load());
     message->prepare_payload();
-    stream_.expires_after(kIdleTimeout);
-    bhttp::async_write(stream_, *message,
-                       [self = shared_from_this(), message](beast::error_code ec, std::size_t) {
-                         if (ec || !self->keep_alive_) return self->close();
-                         self->read_header();
-                       });
+    const std::size_t counted = message->body().size();
+    shared_->in_flight += counted;
+    stream_.expires_after(shared_->options.request_timeout);
+    bhttp::async_write(stream_, *message, [self = shared_from_this(), message, counted](
+                                              beast::error_code ec, std::size_t) {
+      self->shared_->in_flight -= counted;
+      if (ec || !message->keep_alive()) return self->close();
+      self->read_request();
+    });
   }
 
-  void send_and_close(Response response) {
+  // Answers an error and closes: the rest of the stream cannot be trusted to be framed.
+  void refuse(const Error& error) {
     keep_alive_ = false;
     lingering_ = true;
-    send(std::move(response));
+    send(Response::error(error));
   }
 
   void close() {
     beast::error_code ignored;
     stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
-    if (lingering_) return drain();
+    if (lingering_) {
+      lingering_ = false;
+      drain_deadline_ = std::chrono::steady_clock::now() + kDrainTime;
+      return drain();
+    }
     stream_.close();
   }
 
-  // After refusing a request mid-body, read and discard what the client still sends (for a few
-  // seconds) so closing does not reset the connection before it has read the error.
+  // After refusing a request, read and discard what the client still sends, for a bounded time
+  // and number of bytes, so closing does not reset the connection before it has read the error.
   void drain() {
-    stream_.expires_after(std::chrono::seconds(3));
+    if (drained_ > kDrainBytes || std::chrono::steady_clock::now() >= drain_deadline_) {
+      stream_.close();
+      return;
+    }
+    stream_.expires_at(drain_deadline_);
     stream_.async_read_some(asio::buffer(drain_buffer_),
-                            [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                            [self = shared_from_this()](beast::error_code ec, std::size_t n) {
                               if (ec) return self->stream_.close();
+                              self->drained_ += n;
                               self->drain();
                             });
   }
 
   beast::tcp_stream stream_;
-  beast::flat_buffer buffer_;
+  beast::flat_buffer buffer_{kHeaderLimit + 4096 + (std::size_t{1} << 20)};
   std::optional<bhttp::request_parser<bhttp::string_body>> parser_;
-  const Router& router_;
-  std::shared_ptr<std::atomic<bool>> stopping_;
+  std::shared_ptr<Shared> shared_;
+  std::string remote_;
+  Request request_;
+  bool idle_ = true;
   bool keep_alive_ = true;
   bool lingering_ = false;
+  std::chrono::steady_clock::time_point drain_deadline_;
+  std::size_t drained_ = 0;
   std::array<char, 16384> drain_buffer_{};
   unsigned version_ = 11;
 };
 
-}  // namespace
-
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
-  Listener(asio::io_context& io, const tcp::endpoint& endpoint, const Router& router)
-      : io_(io),
-        acceptor_(asio::make_strand(io)),
-        router_(router),
-        stopping_(std::make_shared<std::atomic<bool>>(false)) {
+  Listener(asio::io_context& io, ServerOptions options, const Router& router)
+      : io_(io), acceptor_(asio::make_strand(io)), backoff_(io),
+        shared_(std::make_shared<Shared>(router, std::move(options))) {
+    const tcp::endpoint endpoint(asio::ip::make_address(shared_->options.host),
+                                 shared_->options.port);
     acceptor_.open(endpoint.protocol());
     acceptor_.set_option(asio::socket_base::reuse_address(true));
     acceptor_.bind(endpoint);
     acceptor_.listen(asio::socket_base::max_listen_connections);
+    auto& access = shared_->options.access;
+    if (access.hosts.empty()) {
+      access.hosts = default_hosts(shared_->options.host, port(), shared_->options.extra_hosts);
+    }
   }
 
   unsigned short port() const { return acceptor_.local_endpoint().port(); }
@@ -210,11 +338,21 @@ class Listener : public std::enable_shared_from_this<Listener> {
   void start() { accept(); }
 
   void stop() {
-    stopping_->store(true);
+    shared_->stopping.store(true);
     asio::post(acceptor_.get_executor(), [self = shared_from_this()] {
       beast::error_code ignored;
       self->acceptor_.close(ignored);
+      self->backoff_.cancel();
+      std::lock_guard lock(self->sessions_mutex_);
+      for (auto& weak : self->sessions_) {
+        if (auto session = weak.lock()) session->close_if_idle();
+      }
     });
+  }
+
+  ServerStats stats() const {
+    return {shared_->sessions.load(), shared_->refused.load(), shared_->accept_errors.load(),
+            shared_->overloaded.load()};
   }
 
  private:
@@ -226,32 +364,92 @@ class Listener : public std::enable_shared_from_this<Listener> {
   }
 
   void on_accept(beast::error_code ec, tcp::socket socket) {
-    if (ec == asio::error::operation_aborted || stopping_->load()) return;
-    if (ec) {
-      spdlog::warn("accept failed: {}", ec.message());
+    if (ec == asio::error::operation_aborted || shared_->stopping.load()) return;
+    if (ec) return back_off(ec);
+    beast::error_code ignored;
+    socket.set_option(tcp::no_delay(true), ignored);
+    const auto remote = socket.remote_endpoint(ignored).address().to_string();
+    if (!admit(remote)) {
+      ++shared_->refused;
+      refuse_connection(std::move(socket));
     } else {
-      beast::error_code ignored;
-      socket.set_option(tcp::no_delay(true), ignored);
-      std::make_shared<Session>(std::move(socket), router_, stopping_)->start();
+      auto session = std::make_shared<Session>(std::move(socket), shared_, remote);
+      remember(session);
+      session->start();
     }
     accept();
   }
 
+  // Out of file descriptors (or another accept failure): wait a little instead of spinning, and
+  // say so at most once a second.
+  void back_off(const beast::error_code& ec) {
+    ++shared_->accept_errors;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_warning_ > std::chrono::seconds(1)) {
+      spdlog::warn("accept failed: {} ({} failures so far); backing off", ec.message(),
+                   shared_->accept_errors.load());
+      last_warning_ = now;
+    }
+    backoff_.expires_after(kAcceptBackoff);
+    backoff_.async_wait([self = shared_from_this()](const beast::error_code& error) {
+      if (!error && !self->shared_->stopping.load()) self->accept();
+    });
+  }
+
+  bool admit(const std::string& remote) {
+    std::lock_guard lock(shared_->clients_mutex);
+    auto& count = shared_->per_client[remote];
+    if (shared_->sessions.load() >= shared_->options.max_sessions ||
+        count >= shared_->options.max_sessions_per_client) {
+      if (count == 0) shared_->per_client.erase(remote);
+      return false;
+    }
+    ++count;
+    ++shared_->sessions;
+    return true;
+  }
+
+  void remember(const std::shared_ptr<Session>& session) {
+    std::lock_guard lock(sessions_mutex_);
+    std::erase_if(sessions_, [](const std::weak_ptr<Session>& s) { return s.expired(); });
+    sessions_.push_back(session);
+  }
+
+  // Over a connection limit: a short 503 and close, without reading the request.
+  static void refuse_connection(tcp::socket socket) {
+    static const std::string kRefusal = [] {
+      const std::string body = api::error_body(
+          Error(ErrorCode::too_many_connections, "too many open connections; retry later"));
+      return "HTTP/1.1 429 Too Many Requests\r\nContent-Type: application/json\r\n"
+             "Retry-After: 1\r\nConnection: close\r\nContent-Length: " +
+             std::to_string(body.size()) + "\r\n\r\n" + body;
+    }();
+    auto shared_socket = std::make_shared<tcp::socket>(std::move(socket));
+    asio::async_write(*shared_socket, asio::buffer(kRefusal),
+                      [shared_socket](beast::error_code, std::size_t) {
+                        beast::error_code ignored;
+                        shared_socket->shutdown(tcp::socket::shutdown_both, ignored);
+                        shared_socket->close(ignored);
+                      });
+  }
+
   asio::io_context& io_;
   tcp::acceptor acceptor_;
-  const Router& router_;
-  std::shared_ptr<std::atomic<bool>> stopping_;
+  asio::steady_timer backoff_;
+  std::shared_ptr<Shared> shared_;
+  std::chrono::steady_clock::time_point last_warning_;
+  std::mutex sessions_mutex_;
+  std::vector<std::weak_ptr<Session>> sessions_;
 };
 
-HttpServer::HttpServer(asio::io_context& io, const std::string& host, unsigned short port,
-                       const Router& router)
-    : listener_(std::make_shared<Listener>(io, tcp::endpoint(asio::ip::make_address(host), port),
-                                           router)) {}
+HttpServer::HttpServer(asio::io_context& io, ServerOptions options, const Router& router)
+    : listener_(std::make_shared<Listener>(io, std::move(options), router)) {}
 
 HttpServer::~HttpServer() = default;
 
 unsigned short HttpServer::port() const { return listener_->port(); }
 void HttpServer::start() { listener_->start(); }
 void HttpServer::stop() { listener_->stop(); }
+ServerStats HttpServer::stats() const { return listener_->stats(); }
 
 }  // namespace porthos::http

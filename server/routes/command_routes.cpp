@@ -36,7 +36,7 @@ struct BaseReply {
 
 void add_command_routes(http::Router& router, Context& context) {
   router.add(Method::post, "/v1/base/velocity",
-             [&context](const Request& request, Responder respond) {
+             [&context](const Request& request, const Responder& respond) {
                const auto command = base_command(api::parse_base_velocity(json_body(request)));
                sim::check_command(*context.sim.scene(), command);
                context.sim.call(
@@ -44,7 +44,7 @@ void add_command_routes(http::Router& router, Context& context) {
                      simulation.apply(command);
                      return BaseReply{command.twist, simulation.base().state()};
                    },
-                   respond_with<BaseReply>(std::move(respond), [](const BaseReply& r) {
+                   respond_with<BaseReply>(respond, [](const BaseReply& r) {
                      return nlohmann::json{{"v", r.twist.v},
                                            {"omega", r.twist.omega},
                                            {"has_duration", r.state.has_duration},
@@ -52,7 +52,7 @@ void add_command_routes(http::Router& router, Context& context) {
                    }));
              });
 
-  router.add(Method::post, "/v1/arm/joints", [&context](const Request& request, Responder respond) {
+  router.add(Method::post, "/v1/arm/joints", [&context](const Request& request, const Responder& respond) {
     const auto parsed = api::parse_arm_joints(json_body(request));
     const sim::ArmTargetsCommand command{parsed.positions, parsed.velocity_scale};
     sim::check_command(*context.sim.scene(), command);
@@ -61,12 +61,12 @@ void add_command_routes(http::Router& router, Context& context) {
           simulation.apply(command);
           return Done{};
         },
-        respond_with<Done>(std::move(respond), [command](const Done&) {
+        respond_with<Done>(respond, [command](const Done&) {
           return nlohmann::json{{"targets", command.positions}};
         }));
   });
 
-  router.add(Method::post, "/v1/gripper", [&context](const Request& request, Responder respond) {
+  router.add(Method::post, "/v1/gripper", [&context](const Request& request, const Responder& respond) {
     const auto scene = context.sim.scene();
     const auto command = gripper_command(api::parse_gripper(json_body(request)), scene->robot);
     sim::check_command(*scene, command);
@@ -77,7 +77,7 @@ void add_command_routes(http::Router& router, Context& context) {
           return simulation.arm().goal(robot.claw_right_index()) -
                  simulation.arm().goal(robot.claw_left_index());
         },
-        respond_with<double>(std::move(respond), [](double opening) {
+        respond_with<double>(respond, [](double opening) {
           return nlohmann::json{{"target_opening", opening}};
         }));
   });

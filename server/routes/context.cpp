@@ -2,11 +2,12 @@
 
 #include "porthos/api/json_input.hpp"
 #include "routes/job_views.hpp"
+#include "routes/routes.hpp"
 
 namespace porthos::routes {
 
 motion::MotionService::Accepted respond_job(http::Responder respond, bool wait) {
-  return [respond = std::move(respond), wait](Result<jobs::JobPtr> accepted) {
+  return [respond = respond, wait](Result<jobs::JobPtr> accepted) {
     if (!accepted.ok()) {
       respond(http::Response::error(accepted.error()));
       return;
@@ -31,5 +32,17 @@ jobs::JobPtr find_job(const Context& context, const std::string& id) {
 }
 
 api::Json json_body(const http::Request& request) { return api::parse_object(request.body); }
+
+void add_all_routes(http::Router& router, Context& context) {
+  add_meta_routes(router, context);
+  add_state_routes(router, context);
+  add_command_routes(router, context);
+  add_sim_routes(router, context);
+  add_render_routes(router, context);
+  add_octomap_routes(router, context);
+  add_plan_routes(router, context);
+  add_execute_routes(router, context);
+  add_scene_routes(router, context);
+}
 
 }  // namespace porthos::routes

@@ -107,12 +107,12 @@ void post_execute(Context& context, const Request& request, const Responder& res
 }  // namespace
 
 void add_execute_routes(http::Router& router, Context& context) {
-  router.add(Method::post, "/v1/execute", [&context](const Request& request, Responder respond) {
+  router.add(Method::post, "/v1/execute", [&context](const Request& request, const Responder& respond) {
     post_execute(context, request, respond);
   });
 
   router.add(Method::get, "/v1/jobs/{id}/trace",
-             [&context](const Request& request, Responder respond) {
+             [&context](const Request& request, const Responder& respond) {
                const auto job = find_job(context, request.params.at("id"));
                if (job->kind() != jobs::JobKind::execute) {
                  throw Error(ErrorCode::no_trace, "job " + job->id() + " is a " +

@@ -17,7 +17,7 @@ using http::Responder;
 using http::Response;
 
 void add_meta_routes(http::Router& router, Context& context) {
-  router.add(Method::get, "/v1/health", [&context](const Request&, Responder respond) {
+  router.add(Method::get, "/v1/health", [&context](const Request&, const Responder& respond) {
     const auto snapshot = context.sim.latest();
     const double uptime =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - context.started).count();
@@ -26,18 +26,18 @@ void add_meta_routes(http::Router& router, Context& context) {
                             {"scene", context.sim.scene()->name},
                             {"sim_time", snapshot->sim_time},
                             {"uptime", uptime}}));
-  });
+  }, http::RouteOptions{.public_route = true});
 
-  router.add(Method::get, "/v1/robot", [&context](const Request&, Responder respond) {
+  router.add(Method::get, "/v1/robot", [&context](const Request&, const Responder& respond) {
     respond(Response::json(robot_json(*context.sim.scene())));
   });
 
-  router.add(Method::get, "/v1/robot/urdf", [&context](const Request&, Responder respond) {
+  router.add(Method::get, "/v1/robot/urdf", [&context](const Request&, const Responder& respond) {
     respond(Response::bytes(planning::to_urdf(*context.sim.scene()->planning_robot),
                             "application/xml"));
   });
 
-  router.add(Method::get, "/openapi.yaml", [](const Request&, Responder respond) {
+  router.add(Method::get, "/openapi.yaml", [](const Request&, const Responder& respond) {
     respond(Response::bytes(std::string(embedded::openapi_yaml), "application/yaml"));
   });
 }

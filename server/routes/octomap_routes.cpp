@@ -58,7 +58,7 @@ perception::OctomapService::Done respond_stats(Responder respond) {
 }  // namespace
 
 void add_octomap_routes(http::Router& router, Context& context) {
-  router.add(Method::get, "/v1/octomap", [&context](const Request& request, Responder respond) {
+  router.add(Method::get, "/v1/octomap", [&context](const Request& request, const Responder& respond) {
     api::QueryReader in(request.query);
     const std::string format = in.string("format").value_or("bt");
     in.finish();
@@ -79,28 +79,28 @@ void add_octomap_routes(http::Router& router, Context& context) {
     respond(std::move(response));
   });
 
-  router.add(Method::get, "/v1/octomap/stats", [&context](const Request&, Responder respond) {
+  router.add(Method::get, "/v1/octomap/stats", [&context](const Request&, const Responder& respond) {
     respond(Response::json(stats_json(*context.octomap.latest())));
   });
 
   router.add(Method::post, "/v1/octomap/reset",
-             [&context](const Request& request, Responder respond) {
+             [&context](const Request& request, const Responder& respond) {
                api::ObjectReader(json_body(request)).finish();
-               context.octomap.reset(respond_stats(std::move(respond)));
+               context.octomap.reset(respond_stats(respond));
              });
 
   router.add(Method::post, "/v1/octomap/integrate",
-             [&context](const Request& request, Responder respond) {
+             [&context](const Request& request, const Responder& respond) {
                api::ObjectReader(json_body(request)).finish();
-               context.octomap.integrate_now(respond_stats(std::move(respond)));
+               context.octomap.integrate_now(respond_stats(respond));
              });
 
-  router.add(Method::get, "/v1/octomap/config", [&context](const Request&, Responder respond) {
+  router.add(Method::get, "/v1/octomap/config", [&context](const Request&, const Responder& respond) {
     respond(Response::json(config_json(context.octomap.config())));
   });
 
   router.add(
-      Method::put, "/v1/octomap/config", [&context](const Request& request, Responder respond) {
+      Method::put, "/v1/octomap/config", [&context](const Request& request, const Responder& respond) {
         const auto change = api::parse_octomap_config(json_body(request));
         auto config = context.octomap.config();
         config.enabled = change.enabled.value_or(config.enabled);

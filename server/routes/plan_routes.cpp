@@ -152,17 +152,17 @@ void post_collision_check(Context& context, const Request& request, const Respon
 
 void add_plan_routes(http::Router& router, Context& context) {
   const auto with_context = [&context](auto handler) {
-    return [&context, handler](const Request& request, Responder respond) {
+    return [&context, handler](const Request& request, const Responder& respond) {
       handler(context, request, respond);
     };
   };
   router.add(Method::post, "/v1/plan", with_context(post_plan));
   router.add(Method::get, "/v1/jobs", with_context(get_jobs));
-  router.add(Method::get, "/v1/jobs/{id}", [&context](const Request& request, Responder respond) {
+  router.add(Method::get, "/v1/jobs/{id}", [&context](const Request& request, const Responder& respond) {
     respond(Response::json(job_json(find_job(context, request.params.at("id"))->view())));
   });
   router.add(Method::del, "/v1/jobs/{id}", with_context(cancel_job));
-  router.add(Method::get, "/v1/planners", [](const Request&, Responder respond) {
+  router.add(Method::get, "/v1/planners", [](const Request&, const Responder& respond) {
     respond(Response::json({{"arm", planning::geometric_planner_names()},
                             {"base", planning::kinodynamic_planner_names()},
                             {"base_geometric", planning::geometric_planner_names()},

@@ -62,7 +62,7 @@ nlohmann::json kinect_json(const render::KinectModel& k) {
 }  // namespace
 
 void add_render_routes(http::Router& router, Context& context) {
-  router.add(Method::get, "/v1/render", [&context](const Request& request, Responder respond) {
+  router.add(Method::get, "/v1/render", [&context](const Request& request, const Responder& respond) {
     const auto query = api::parse_render_query(request.query);
     const auto state = context.sim.latest();
     render::RenderRequest job;
@@ -107,7 +107,7 @@ void add_render_routes(http::Router& router, Context& context) {
         respond);
   });
 
-  router.add(Method::get, "/v1/pointcloud", [&context](const Request& request, Responder respond) {
+  router.add(Method::get, "/v1/pointcloud", [&context](const Request& request, const Responder& respond) {
     const auto query = api::parse_pointcloud_query(request.query);
     const auto state = context.sim.latest();
     render::RenderRequest job;
@@ -143,12 +143,12 @@ void add_render_routes(http::Router& router, Context& context) {
         respond);
   });
 
-  router.add(Method::get, "/v1/kinect/config", [&context](const Request&, Responder respond) {
+  router.add(Method::get, "/v1/kinect/config", [&context](const Request&, const Responder& respond) {
     respond(Response::json(kinect_json(context.kinect.get())));
   });
 
   router.add(Method::put, "/v1/kinect/config",
-             [&context](const Request& request, Responder respond) {
+             [&context](const Request& request, const Responder& respond) {
                const auto change = api::parse_kinect_config(json_body(request));
                auto model = context.kinect.get();
                model.enabled = change.realism.value_or(model.enabled);

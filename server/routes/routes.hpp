@@ -16,4 +16,7 @@ void add_plan_routes(http::Router& router, Context& context);     // plan, jobs,
 void add_execute_routes(http::Router& router, Context& context);  // execute, traces
 void add_scene_routes(http::Router& router, Context& context);    // planning scene objects
 
+// Every route family above.
+void add_all_routes(http::Router& router, Context& context);
+
 }  // namespace porthos::routes

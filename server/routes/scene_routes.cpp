@@ -65,7 +65,7 @@ world::SceneObject scene_object(const api::ObjectRequest& r, const sim::StateSna
 void change_world(Context& context, std::function<void()> change, Responder respond,
                   unsigned status = 200) {
   boost::asio::post(context.validation,
-                    [&context, change = std::move(change), respond = std::move(respond), status] {
+                    [&context, change = std::move(change), respond = respond, status] {
                       try {
                         change();
                       } catch (const Error& error) {
@@ -82,7 +82,7 @@ void change_world(Context& context, std::function<void()> change, Responder resp
 }  // namespace
 
 void add_scene_routes(http::Router& router, Context& context) {
-  router.add(Method::get, "/v1/scene", [&context](const Request& request, Responder respond) {
+  router.add(Method::get, "/v1/scene", [&context](const Request& request, const Responder& respond) {
     api::QueryReader in(request.query);
     const auto format = in.string("format").value_or("json");
     in.finish();
@@ -97,48 +97,48 @@ void add_scene_routes(http::Router& router, Context& context) {
   });
 
   router.add(Method::post, "/v1/scene/objects",
-             [&context](const Request& request, Responder respond) {
+             [&context](const Request& request, const Responder& respond) {
                const auto spec = api::parse_object_request(json_body(request));
                auto object = scene_object(spec, *context.sim.latest());
                change_world(
                    context, [&context, object] { context.world.add_objects({object}, false); },
-                   std::move(respond), 201);
+                   respond, 201);
              });
 
   router.add(Method::del, "/v1/scene/objects/{name}",
-             [&context](const Request& request, Responder respond) {
+             [&context](const Request& request, const Responder& respond) {
                const std::string name = request.params.at("name");
                change_world(
                    context, [&context, name] { context.world.remove_object(name); },
-                   std::move(respond));
+                   respond);
              });
 
   router.add(
-      Method::post, "/v1/scene/attach", [&context](const Request& request, Responder respond) {
+      Method::post, "/v1/scene/attach", [&context](const Request& request, const Responder& respond) {
         const auto spec = api::parse_attach(json_body(request));
         change_world(
             context,
             [&context, spec] { context.world.attach(spec.object, spec.link, spec.touch_links); },
-            std::move(respond));
+            respond);
       });
 
   router.add(
-      Method::post, "/v1/scene/detach", [&context](const Request& request, Responder respond) {
+      Method::post, "/v1/scene/detach", [&context](const Request& request, const Responder& respond) {
         const auto object = api::parse_detach(json_body(request));
         change_world(
-            context, [&context, object] { context.world.detach(object); }, std::move(respond));
+            context, [&context, object] { context.world.detach(object); }, respond);
       });
 
   router.add(
       Method::post, "/v1/scene/import",
-      [&context](const Request& request, Responder respond) {
+      [&context](const Request& request, const Responder& respond) {
         const auto parsed = world::parse_scene_text(request.body);
         change_world(
             context,
             [&context, objects = parsed.objects] { context.world.add_objects(objects, true); },
-            std::move(respond));
+            respond);
       },
-      kSceneTextLimit);
+      {kSceneTextLimit, "text/plain"});
 }
 
 }  // namespace porthos::routes

@@ -20,27 +20,27 @@ struct ResetReport {
 }  // namespace
 
 void add_sim_routes(http::Router& router, Context& context) {
-  router.add(Method::post, "/v1/sim/pause", [&context](const Request& request, Responder respond) {
+  router.add(Method::post, "/v1/sim/pause", [&context](const Request& request, const Responder& respond) {
     api::ObjectReader(json_body(request)).finish();
-    context.sim.pause(respond_with<sim::RunState>(std::move(respond), run_state_json));
+    context.sim.pause(respond_with<sim::RunState>(respond, run_state_json));
   });
 
-  router.add(Method::post, "/v1/sim/resume", [&context](const Request& request, Responder respond) {
+  router.add(Method::post, "/v1/sim/resume", [&context](const Request& request, const Responder& respond) {
     api::ObjectReader(json_body(request)).finish();
-    context.sim.resume(respond_with<sim::RunState>(std::move(respond), run_state_json));
+    context.sim.resume(respond_with<sim::RunState>(respond, run_state_json));
   });
 
-  router.add(Method::post, "/v1/sim/step", [&context](const Request& request, Responder respond) {
+  router.add(Method::post, "/v1/sim/step", [&context](const Request& request, const Responder& respond) {
     const auto command = api::parse_step(json_body(request));
     sim::check_steps(command.steps);
     context.sim.step(
         command.steps,
-        respond_with<sim::StepReport>(std::move(respond), [](const sim::StepReport& r) {
+        respond_with<sim::StepReport>(respond, [](const sim::StepReport& r) {
           return nlohmann::json{{"sim_time", r.sim_time}, {"step", r.step}};
         }));
   });
 
-  router.add(Method::post, "/v1/sim/reset", [&context](const Request& request, Responder respond) {
+  router.add(Method::post, "/v1/sim/reset", [&context](const Request& request, const Responder& respond) {
     const auto command = api::parse_reset(json_body(request));
     sim::check_keyframe(*context.sim.scene(), command.keyframe);
     context.sim.call(
@@ -50,16 +50,16 @@ void add_sim_routes(http::Router& router, Context& context) {
           const bool found = model::find_keyframe(*simulation.scene().model, keyframe) >= 0;
           return ResetReport{simulation.time(), found ? keyframe : std::string("qpos0")};
         },
-        respond_with<ResetReport>(std::move(respond), [](const ResetReport& r) {
+        respond_with<ResetReport>(respond, [](const ResetReport& r) {
           return nlohmann::json{{"sim_time", r.sim_time}, {"keyframe", r.keyframe}};
         }));
   });
 
-  router.add(Method::put, "/v1/sim/rate", [&context](const Request& request, Responder respond) {
+  router.add(Method::put, "/v1/sim/rate", [&context](const Request& request, const Responder& respond) {
     const sim::RateSetting rate{api::parse_rate(json_body(request)).rtf};
     sim::check_rate(rate);
     context.sim.set_rate(
-        rate.rtf, respond_with<sim::RateSetting>(std::move(respond), [](const sim::RateSetting& r) {
+        rate.rtf, respond_with<sim::RateSetting>(respond, [](const sim::RateSetting& r) {
           return nlohmann::json{{"rtf", r.rtf ? nlohmann::json(*r.rtf) : nlohmann::json("max")}};
         }));
   });

@@ -11,16 +11,16 @@ using http::Responder;
 using http::Response;
 
 void add_state_routes(http::Router& router, Context& context) {
-  router.add(Method::get, "/v1/state", [&context](const Request&, Responder respond) {
+  router.add(Method::get, "/v1/state", [&context](const Request&, const Responder& respond) {
     const auto snapshot = context.sim.latest();
     respond(Response::json(state_json(*snapshot, *snapshot->scene)));
   });
 
-  router.add(Method::get, "/v1/control", [&context](const Request&, Responder respond) {
+  router.add(Method::get, "/v1/control", [&context](const Request&, const Responder& respond) {
     respond(Response::json(control_json(*context.sim.latest())));
   });
 
-  router.add(Method::put, "/v1/control", [&context](const Request& request, Responder respond) {
+  router.add(Method::put, "/v1/control", [&context](const Request& request, const Responder& respond) {
     const auto config = api::parse_control_config(json_body(request));
     const sim::ControlSettings settings{config.arm_mode, config.slip_compensation,
                                         config.watchdog_timeout, config.odometry_heading};
@@ -32,7 +32,7 @@ void add_state_routes(http::Router& router, Context& context) {
           simulation.fill_snapshot(snapshot);
           return snapshot;
         },
-        respond_with<sim::StateSnapshot>(std::move(respond), control_json));
+        respond_with<sim::StateSnapshot>(respond, control_json));
   });
 }
 

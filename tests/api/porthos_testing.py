@@ -19,7 +19,9 @@ SPEC_PATH = REPO / "api" / "openapi.yaml"
 
 
 # Errors of the HTTP layer itself, which any route may answer.
-PROTOCOL_ERRORS = {"malformed_http", "payload_too_large", "headers_too_large"}
+PROTOCOL_ERRORS = {"malformed_http", "payload_too_large", "headers_too_large", "missing_host",
+                   "bad_host", "unauthorized", "forbidden_origin", "unsupported_media_type",
+                   "too_many_connections", "overloaded"}
 
 
 class Spec:

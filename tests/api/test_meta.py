@@ -44,10 +44,10 @@ def test_unknown_route_is_404(client):
 def test_wrong_method_is_405_with_allow(client):
     response = client.post("/v1/state", {})
     assert response.status == 405
-    assert response.headers["allow"] == "GET"
+    assert response.headers["allow"] == "GET, OPTIONS"
     response = client.delete("/v1/base/velocity")
     assert response.status == 405
-    assert response.headers["allow"] == "POST"
+    assert response.headers["allow"] == "POST, OPTIONS"
 
 
 def test_keep_alive_serves_many_requests_on_one_connection(client):

@@ -115,7 +115,12 @@ def test_import_moveit_scene(world):
     exported = world.get("/v1/scene?format=scene").body.decode()
     assert "* middle_wall" in exported and exported.strip().endswith(".")
     # Importing again replaces the objects rather than failing.
-    assert world.request("POST", "/v1/scene/import", raw=TUNNEL).status == 200
+    assert world.request("POST", "/v1/scene/import", raw=TUNNEL,
+                         headers={"Content-Type": "text/plain"}).status == 200
+    # The .scene text is text/plain (or MoveIt's own type), never read as JSON.
+    refused = world.request("POST", "/v1/scene/import", raw=TUNNEL)
+    assert refused.status == 415
+    assert refused.json()["error"]["code"] == "unsupported_media_type"
     for name in ("bottom_wall", "top_wall", "middle_wall"):
         assert world.delete(f"/v1/scene/objects/{name}").status == 200
 
@@ -129,7 +134,8 @@ def test_import_moveit_scene(world):
 ])
 def test_malformed_scene_text_names_the_line(world, text, line):
     before = names(world)
-    response = world.request("POST", "/v1/scene/import", raw=text)
+    response = world.request("POST", "/v1/scene/import", raw=text,
+                             headers={"Content-Type": "text/plain"})
     assert response.status == 400
     error = response.json()["error"]
     assert error["code"] == "malformed_scene"

@@ -52,7 +52,9 @@ def test_sixteen_concurrent_clients(binary, spec):
     (["--rtf", "fast"], "--rtf"),
     (["--rtf", "-2"], "--rtf"),
     (["--scene", "atlantis"], "atlantis"),
-    (["--scene", "/nonexistent/scene.xml"], "not found"),
+    (["--scene", "/nonexistent/scene.xml"], "outside --mjcf-dir"),
+    (["--scene", "/nonexistent/scene.xml", "--scene-dir", "/nonexistent"], "not found"),
+    (["--host", "0.0.0.0"], "needs a token"),
     (["--host", "not-an-address"], "cannot listen"),
 ])
 def test_bad_command_line_exits_with_a_message(binary, args, message):

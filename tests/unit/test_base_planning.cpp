@@ -8,8 +8,12 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
+
+#include <ompl/base/ScopedState.h>
 
 #include "porthos/planning/base_planner.hpp"
+#include "porthos/planning/dubins_space.hpp"
 #include "test_support.hpp"
 #include "world/planning_scene_builder.hpp"
 
@@ -222,4 +226,58 @@ TEST(BaseCollision, TheOctoMapIsProjectedToTheFloor) {
   EXPECT_EQ(seeing.contacts(over), std::vector<std::string>{"octomap"});
   EXPECT_TRUE(seeing.valid({0.0, 0.0, 0.0}));
   EXPECT_TRUE(seeing.valid({1.0, 1.0, 0.0}));
+}
+
+TEST(SafeDubins, MatchesOmplWhereOmplWorksAndNeverAborts) {
+  auto space = std::make_shared<SafeDubinsStateSpace>(0.5);
+  auto& safe = *space;
+  ompl::base::DubinsStateSpace reference(0.5);
+  ompl::base::ScopedState<ompl::base::SE2StateSpace> a(space), b(space);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> xy(-5.0, 5.0), yaw(-3.14, 3.14);
+  for (int i = 0; i < 2000; ++i) {
+    a->setXY(xy(rng), xy(rng));
+    a->setYaw(yaw(rng));
+    b->setXY(xy(rng), xy(rng));
+    b->setYaw(yaw(rng));
+    EXPECT_NEAR(safe.distance(a.get(), b.get()), reference.distance(a.get(), b.get()), 1e-7);
+  }
+  // The reproducer: headings 1e-7 rad off the line between the states made OMPL abort.
+  a->setXY(1, 1);
+  a->setYaw(0.7853985);
+  b->setXY(4, 4);
+  b->setYaw(0.7853985);
+  EXPECT_NEAR(safe.distance(a.get(), b.get()), 3 * std::sqrt(2.0), 1e-5);
+  for (double offset : {1e-8, 1e-7, 3e-7, 5e-7, 1e-6}) {
+    a->setXY(0.3, 0);
+    a->setYaw(offset);
+    b->setXY(20.3, 0);
+    b->setYaw(-offset);
+    ompl::base::ScopedState<ompl::base::SE2StateSpace> mid(space);
+    safe.interpolate(a.get(), b.get(), 1.0 - 1e-9, mid.get());
+    EXPECT_NEAR(mid->getX(), 20.3, 1e-5) << offset;
+    EXPECT_NEAR(mid->getY(), 0.0, 1e-5) << offset;
+  }
+}
+
+TEST(BasePlanner, DubinsPlansFromAnywhere) {
+  // Starts a little off the origin made OMPL 1.5.2 abort (an assertion in dubinsLSL/RSR).
+  const auto cylinder = planning_scene("cylinder");
+  const auto empty = planning_scene("empty");
+  for (const Pose2D start : {Pose2D{0.2, 0, 0}, Pose2D{0.3, 0, 0}, Pose2D{0.2, 0.0, 1e-7}}) {
+    BasePlanRequest r;
+    r.mode = BasePlanRequest::Mode::dubins;
+    r.goal = {1.8, 0.55, std::numbers::pi / 2};
+    r.start = start;
+    r.seed = 1;
+    r.timeout = 2;
+    // The cylinder leaves a forward-only base no room to turn from here: a clear failure.
+    const auto blocked = plan_base(cylinder, r);
+    EXPECT_FALSE(blocked.success);
+    EXPECT_FALSE(blocked.error.empty());
+    r.goal = {4.0, 4.0, 0.7853985};
+    const auto result = plan_base(empty, r);
+    EXPECT_TRUE(result.success) << result.error << " from " << start.x << " " << start.theta;
+    EXPECT_LT(result.goal_position_error, 1e-3);
+  }
 }

@@ -1,18 +1,45 @@
+// The HTTP layer's pure parts: routing, request targets, header framing, the access policy.
+
 #include <gtest/gtest.h>
 
+#include "http/access_policy.hpp"
+#include "http/framing.hpp"
 #include "http/router.hpp"
 
 using namespace porthos::http;
+using porthos::ErrorCode;
 
 namespace {
 
-Response call(const Router& router, Method method, const std::string& path) {
+Request make_request(Method method, const std::string& target, std::string body = "",
+                     std::string content_type = "") {
   Request request;
   request.method = method;
-  request.path = path;
+  request.target = target;
+  parse_target(target, request);
+  request.body = std::move(body);
+  request.content_type = std::move(content_type);
+  return request;
+}
+
+Response call(const Router& router, const Request& request) {
   Response out;
+  out.status = 0;
   router.dispatch(request, [&](Response response) { out = std::move(response); });
   return out;
+}
+
+Response call(const Router& router, Method method, const std::string& target) {
+  return call(router, make_request(method, target));
+}
+
+ErrorCode code_of(const std::function<void()>& fn) {
+  try {
+    fn();
+  } catch (const porthos::Error& error) {
+    return error.code();
+  }
+  return ErrorCode::unprocessable;  // "no error" for these tests
 }
 
 }  // namespace
@@ -20,53 +47,135 @@ Response call(const Router& router, Method method, const std::string& path) {
 TEST(Router, MatchesPathParameters) {
   Router router;
   std::string seen;
-  router.add(Method::get, "/v1/jobs/{id}", [&](const Request& request, Responder respond) {
+  router.add(Method::get, "/v1/jobs/{id}", [&](const Request& request, const Responder& respond) {
     seen = request.params.at("id");
     respond(Response::json({{"ok", true}}));
   });
   EXPECT_EQ(call(router, Method::get, "/v1/jobs/42").status, 200u);
   EXPECT_EQ(seen, "42");
+  // An encoded slash stays inside its segment: it names a job "a/b", not a path /a/b.
+  EXPECT_EQ(call(router, Method::get, "/v1/jobs/a%2Fb").status, 200u);
+  EXPECT_EQ(seen, "a/b");
+  EXPECT_EQ(call(router, Method::get, "/v1/jobs/a/b").status, 404u);
 }
 
-TEST(Router, UnknownPathIs404AndWrongMethodIs405WithAllow) {
+TEST(Router, UnknownPathIs404WrongMethodIs405AndOptionsListsTheMethods) {
   Router router;
   router.add(Method::get, "/v1/state",
-             [](const Request&, Responder respond) { respond(Response::json({})); });
+             [](const Request&, const Responder& respond) { respond(Response::json({})); });
   EXPECT_EQ(call(router, Method::get, "/v1/nothing").status, 404u);
   const auto response = call(router, Method::post, "/v1/state");
   EXPECT_EQ(response.status, 405u);
   ASSERT_EQ(response.headers.size(), 1u);
-  EXPECT_EQ(response.headers[0].second, "GET");
+  EXPECT_EQ(response.headers[0].second, "GET, OPTIONS");
+  const auto options = call(router, Method::options, "/v1/state");
+  EXPECT_EQ(options.status, 204u);
+  EXPECT_TRUE(options.body.empty());
 }
 
 TEST(Router, HandlerExceptionsBecomeJsonErrors) {
   Router router;
-  router.add(Method::post, "/v1/a", [](const Request&, Responder) {
+  router.add(Method::post, "/v1/a", [](const Request&, const Responder&) {
     throw porthos::Error(porthos::ErrorCode::out_of_range, "bad");
   });
   router.add(Method::post, "/v1/b",
-             [](const Request&, Responder) { throw std::runtime_error("boom"); });
+             [](const Request&, const Responder&) { throw std::runtime_error("boom"); });
+  router.add(Method::post, "/v1/c", [](const Request&, const Responder&) { throw 42; });
   EXPECT_EQ(call(router, Method::post, "/v1/a").status, 422u);
   const auto internal = call(router, Method::post, "/v1/b");
   EXPECT_EQ(internal.status, 500u);
   EXPECT_NE(internal.body.find("internal"), std::string::npos);
+  EXPECT_EQ(call(router, Method::post, "/v1/c").status, 500u);
 }
 
-TEST(Router, PerRouteBodyLimit) {
+TEST(Router, BodiesMustHaveTheRoutesMediaType) {
   Router router;
+  router.add(Method::post, "/v1/json",
+             [](const Request&, const Responder& respond) { respond(Response::json({})); });
   router.add(
-      Method::post, "/v1/scene/import", [](const Request&, Responder) {}, 8 << 20);
-  EXPECT_EQ(router.body_limit("/v1/scene/import"), 8u << 20);
-  EXPECT_EQ(router.body_limit("/v1/state"), Router::kDefaultBodyLimit);
+      Method::post, "/v1/scene/import",
+      [](const Request&, const Responder& respond) { respond(Response::json({})); },
+      {8 << 20, "text/plain"});
+  EXPECT_EQ(call(router, make_request(Method::post, "/v1/json", "{}", "application/json")).status,
+            200u);
+  EXPECT_EQ(call(router, make_request(Method::post, "/v1/json", "{}", "text/plain")).status, 415u);
+  EXPECT_EQ(call(router, make_request(Method::post, "/v1/json", "{}", "")).status, 415u);
+  EXPECT_EQ(call(router, make_request(Method::post, "/v1/json")).status, 200u);  // no body
+  EXPECT_EQ(call(router, make_request(Method::post, "/v1/scene/import", "x", "text/plain")).status,
+            200u);
+  EXPECT_EQ(router.options(Method::post, {"v1", "scene", "import"})->body_limit, 8u << 20);
+  EXPECT_EQ(router.max_body_limit(), 8u << 20);
 }
 
-TEST(ParseTarget, DecodesPathAndQuery) {
-  std::string path;
-  std::map<std::string, std::string> query;
-  ASSERT_TRUE(parse_target("/v1/render?camera=kinect&kind=depth&x=a%20b+c", path, query));
-  EXPECT_EQ(path, "/v1/render");
-  EXPECT_EQ(query["camera"], "kinect");
-  EXPECT_EQ(query["x"], "a b c");
-  EXPECT_FALSE(parse_target("/v1/%zz", path, query));
-  EXPECT_FALSE(parse_target("/v1/%4", path, query));
+TEST(ParseTarget, DecodesPathAndQueryStrictly) {
+  auto request = make_request(Method::get, "/v1/render?camera=kinect&kind=depth&x=a%20b+c");
+  EXPECT_EQ(request.path, "/v1/render");
+  EXPECT_EQ(request.query["camera"], "kinect");
+  EXPECT_EQ(request.query["x"], "a b c");
+  for (const char* bad : {"/v1/%zz", "/v1/%4", "/%FF", "/v1/jobs/%C3%28", "/v1/render?%FF=1",
+                          "/v1/render?camera=%FF", "/v1/render?width=16%00zzz",
+                          "/v1/render?width=1&width=2", "/v1/\x01"}) {
+    EXPECT_EQ(code_of([&] { make_request(Method::get, bad); }), ErrorCode::malformed_http) << bad;
+  }
+  EXPECT_TRUE(is_clean_utf8("caf\xc3\xa9 \xe2\x82\xac"));
+  EXPECT_FALSE(is_clean_utf8("\xc0\xaf"));          // overlong
+  EXPECT_FALSE(is_clean_utf8("\xed\xa0\x80"));      // a surrogate
+  EXPECT_FALSE(is_clean_utf8("\xf4\x90\x80\x80"));  // beyond U+10FFFF
+}
+
+TEST(Framing, RefusesWhatTwoParsersCouldSplitDifferently) {
+  const std::string start = "POST /v1/sim/pause HTTP/1.1\r\nHost: 127.0.0.1:8080\r\n";
+  EXPECT_FALSE(check_framing(start + "Content-Length: 2\r\n\r\n"));
+  EXPECT_FALSE(check_framing(start + "Transfer-Encoding: chunked\r\n\r\n"));
+  for (const char* bad : {"Transfer-Encoding: gzip\r\n", "Transfer-Encoding: chunked, identity\r\n",
+                          "Transfer-Encoding: xchunked\r\n",
+                          "Transfer-Encoding: chunked\r\nTransfer-Encoding: chunked\r\n",
+                          "Content-Length: 2\r\nContent-Length: 2\r\n", "Content-Length: 2, 2\r\n",
+                          "Content-Length: +2\r\n",
+                          "Content-Length: 2\r\nTransfer-Encoding: chunked\r\n",
+                          "X-Long: a\r\n b\r\n"}) {
+    const auto error = check_framing(start + bad + "\r\n");
+    ASSERT_TRUE(error) << bad;
+    EXPECT_EQ(error->code(), ErrorCode::malformed_http) << bad;
+  }
+  EXPECT_EQ(check_framing("GET / HTTP/1.1\r\n\r\n")->code(), ErrorCode::missing_host);
+  EXPECT_EQ(check_framing("GET / HTTP/1.1\r\nHost: a\r\nHost: b\r\n\r\n")->code(),
+            ErrorCode::bad_host);
+}
+
+TEST(AccessPolicy, HostOriginAndToken) {
+  AccessPolicy policy;
+  policy.hosts = default_hosts("127.0.0.1", 8080, {"robot.lab"});
+  policy.origins = {"https://dashboard.lab"};
+  auto request = make_request(Method::post, "/v1/sim/pause");
+  request.headers = {{"host", "127.0.0.1:8080"}};
+  EXPECT_FALSE(check_access(policy, request, false));
+  request.headers = {{"host", "robot.lab:8080"}};
+  EXPECT_FALSE(check_access(policy, request, false));
+  request.headers = {{"host", "attacker.example:8080"}};
+  EXPECT_EQ(check_access(policy, request, false)->code(), ErrorCode::bad_host);
+  request.headers = {{"host", "localhost:8080"}, {"origin", "http://evil.example"}};
+  EXPECT_EQ(check_access(policy, request, false)->code(), ErrorCode::forbidden_origin);
+  request.headers = {{"host", "localhost:8080"}, {"origin", "http://localhost:8080"}};
+  EXPECT_FALSE(check_access(policy, request, false));  // the server's own page
+  request.headers = {{"host", "localhost:8080"}, {"origin", "https://dashboard.lab"}};
+  EXPECT_FALSE(check_access(policy, request, false));
+  request.headers = {{"host", "localhost:8080"}, {"sec-fetch-site", "cross-site"}};
+  EXPECT_EQ(check_access(policy, request, false)->code(), ErrorCode::forbidden_origin);
+
+  policy.token = "s3cret";
+  request.headers = {{"host", "localhost:8080"}};
+  EXPECT_EQ(check_access(policy, request, false)->code(), ErrorCode::unauthorized);
+  EXPECT_FALSE(check_access(policy, request, true));  // a public route
+  request.headers = {{"host", "localhost:8080"}, {"authorization", "Bearer s3cret"}};
+  EXPECT_FALSE(check_access(policy, request, false));
+  request.headers = {{"host", "localhost:8080"}, {"authorization", "Bearer s3cre"}};
+  EXPECT_EQ(check_access(policy, request, false)->code(), ErrorCode::unauthorized);
+  auto ws = make_request(Method::get, "/v1/stream?token=s3cret");
+  ws.headers = {{"host", "localhost:8080"}};
+  EXPECT_EQ(check_access(policy, ws, false)->code(), ErrorCode::unauthorized);
+  EXPECT_FALSE(check_access(policy, ws, false, true));
+  EXPECT_TRUE(constant_time_equal("abc", "abc"));
+  EXPECT_FALSE(constant_time_equal("abc", "abd"));
+  EXPECT_FALSE(constant_time_equal("abc", "abcd"));
 }
