@@ -7,6 +7,6 @@ file(WRITE "${OUTPUT}"
   "// Generated from ${INPUT}; do not edit.\n"
   "#include <string_view>\n"
   "namespace porthos::embedded {\n"
-  "static const char ${SYMBOL}_bytes[] = {${bytes} 0};\n"
-  "extern const std::string_view ${SYMBOL}(${SYMBOL}_bytes, ${size});\n"
+  "static const unsigned char ${SYMBOL}_bytes[] = {${bytes} 0};\n"
+  "extern const std::string_view ${SYMBOL}(reinterpret_cast<const char*>(${SYMBOL}_bytes), ${size});\n"
   "}\n")

@@ -7,7 +7,7 @@ PACKAGES=(
   libmujoco-dev libompl-dev libfcl-dev liboctomap-dev liburdfdom-dev libtinyxml2-dev
   libeigen3-dev nlohmann-json3-dev libboost-dev libosmesa6-dev libpng-dev
   libspdlog-dev libcli11-dev libgtest-dev
-  python3-pytest python3-jsonschema python3-yaml python3-numpy
+  python3-pytest python3-pytest-timeout python3-hypothesis python3-jsonschema python3-yaml python3-numpy
   octomap-tools ompl-demos liburdfdom-tools curl
 )
 

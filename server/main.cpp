@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/address.hpp>
 #include <boost/asio/signal_set.hpp>
@@ -55,6 +56,9 @@ struct Options {
   std::string token;
   std::vector<std::string> allow_hosts;
   std::vector<std::string> allow_origins;
+  std::size_t max_connections = 256;
+  std::size_t max_connections_per_client = 64;
+  std::size_t response_budget_mb = 256;
 };
 
 // Parses the command line; exits with CLI11's message on bad options.
@@ -92,6 +96,17 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   app.add_option("--allow-host", o.allow_hosts, "another Host name to answer to; repeatable");
   app.add_option("--allow-origin", o.allow_origins,
                  "an origin (https://example.org) whose pages may call; repeatable");
+  app.add_option("--max-connections", o.max_connections, "open connections at most")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--max-connections-per-client", o.max_connections_per_client,
+                 "open connections from one address at most")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--response-budget-mb", o.response_budget_mb,
+                 "MiB of answers being written at once (slow readers get 503 beyond)")
+      ->check(CLI::Range(1, 65536))
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -178,6 +193,9 @@ class App {
     server.access.token = options.token;
     server.access.origins = options.allow_origins;
     server.extra_hosts = options.allow_hosts;
+    server.max_sessions = options.max_connections;
+    server.max_sessions_per_client = options.max_connections_per_client;
+    server.response_budget = options.response_budget_mb << 20;
     try {
       server_ = std::make_unique<http::HttpServer>(io_, server, router_);
     } catch (const std::exception& error) {
@@ -201,6 +219,9 @@ class App {
     std::cout << "listening on http://" << options_.host << ":" << server_->port() << std::endl;
     spdlog::info("scene '{}' ({}), rtf {}{}", scene_->name, scene_->path.string(), options_.rtf,
                  options_.token.empty() ? "" : ", token required");
+    // Keeps the I/O threads up while no socket has an operation pending (a request waiting for
+    // its job, the acceptor closed at shutdown): their answers still have to be written.
+    auto work = boost::asio::make_work_guard(io_);
     std::vector<std::thread> threads;
     for (int i = 0; i < options_.http_threads; ++i) threads.emplace_back([this] { io_.run(); });
     {
@@ -208,6 +229,7 @@ class App {
       stop_cv_.wait(lock, [this] { return stop_requested_; });
     }
     shutdown();
+    work.reset();
     io_.stop();
     for (auto& thread : threads) thread.join();
     spdlog::info("stopped");

@@ -9,9 +9,7 @@ BasePlanOptions parse_base_plan_options(const Json& base) {
   BasePlanOptions o;
   o.mode = in.optional_enum<BasePlanMode>("mode");
   if (const Json* start = in.optional_object("start")) {
-    ObjectReader p(*start, "base.start");
-    o.start = Pose2DSpec{p.number("x"), p.number("y"), p.number("theta")};
-    p.finish();
+    o.start = parse_pose2d(*start, "base.start");
   }
   if (const Json* bounds = in.optional_object("bounds")) {
     ObjectReader b(*bounds, "base.bounds");

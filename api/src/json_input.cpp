@@ -1,6 +1,7 @@
 #include "porthos/api/json_input.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "porthos/api/error.hpp"
 
@@ -19,6 +20,10 @@ Error wrong_type(const std::string& field, const char* expected, const Json& val
 
 Json parse_object(std::string_view body) {
   if (body.find_first_not_of(" \t\r\n") == std::string_view::npos) return Json::object();
+  // nlohmann's lexer reads a NUL byte as the end of its input: what follows would be ignored.
+  if (body.find('\0') != std::string_view::npos) {
+    throw Error(ErrorCode::malformed_json, "malformed JSON: the body holds a NUL byte");
+  }
   Json parsed;
   try {
     parsed = Json::parse(body);
@@ -157,6 +162,29 @@ const Json* ObjectReader::optional_array(std::string_view key) {
 }
 
 const Json* ObjectReader::optional_value(std::string_view key) { return find(key); }
+
+namespace {
+
+double checked_angle(double value, const std::string& field) {
+  constexpr double kTurn = 6.283185307179586;
+  if (std::abs(value) <= kTurn + 1e-9) return value;
+  std::ostringstream message;
+  message << field << " = " << value << " is more than a turn: angles are in radians";
+  if (std::abs(value) <= 360.0) {
+    message << " (" << value << " degrees would be " << value * kTurn / 360.0 << " rad)";
+  }
+  throw Error(ErrorCode::out_of_range, message.str());
+}
+
+}  // namespace
+
+double ObjectReader::angle(std::string_view key) { return checked_angle(number(key), field(key)); }
+
+std::optional<double> ObjectReader::optional_angle(std::string_view key) {
+  const auto value = optional_number(key);
+  if (!value) return std::nullopt;
+  return checked_angle(*value, field(key));
+}
 
 void ObjectReader::finish() const {
   for (const auto& [key, value] : object_.items()) {

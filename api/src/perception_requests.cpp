@@ -104,15 +104,17 @@ OctomapConfigRequest parse_octomap_config(const Json& body) {
   if (r.rate_hz && !(*r.rate_hz > 0.0 && *r.rate_hz <= 30.0)) {
     throw Error(ErrorCode::out_of_range, "rate_hz must be in (0, 30]");
   }
-  if (r.resolution && !(*r.resolution >= 0.005 && *r.resolution <= 1.0)) {
-    throw Error(ErrorCode::out_of_range, "resolution must be in [0.005, 1] m");
+  if (r.resolution && !(*r.resolution >= kMinOctomapResolution && *r.resolution <= 1.0)) {
+    throw Error(ErrorCode::out_of_range, "resolution must be in [" +
+                                             std::to_string(kMinOctomapResolution) + ", 1] m");
   }
   if (r.prob_hit) require_probability(*r.prob_hit, "prob_hit");
   if (r.prob_miss) require_probability(*r.prob_miss, "prob_miss");
   if (r.clamping_min) require_probability(*r.clamping_min, "clamping_min");
   if (r.clamping_max) require_probability(*r.clamping_max, "clamping_max");
-  if (r.max_range && !(*r.max_range > 0.0 && *r.max_range <= 20.0)) {
-    throw Error(ErrorCode::out_of_range, "max_range must be in (0, 20] m");
+  if (r.max_range && !(*r.max_range > 0.0 && *r.max_range <= kMaxOctomapRange)) {
+    throw Error(ErrorCode::out_of_range,
+                "max_range must be in (0, " + std::to_string(kMaxOctomapRange) + "] m");
   }
   if (r.self_filter_padding && !(*r.self_filter_padding >= 0.0 && *r.self_filter_padding <= 0.2)) {
     throw Error(ErrorCode::out_of_range, "self_filter_padding must be in [0, 0.2] m");

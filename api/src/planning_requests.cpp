@@ -49,6 +49,22 @@ std::optional<std::uint64_t> seed(ObjectReader& in) {
 
 }  // namespace
 
+Pose2DSpec parse_pose2d(const Json& value, const std::string& field) {
+  ObjectReader in(value, field);
+  Pose2DSpec pose{in.number("x"), in.number("y"), in.angle("theta")};
+  in.finish();
+  for (const double coordinate : {pose.x, pose.y}) {
+    if (std::abs(coordinate) > kMaxPlaneCoordinate) {
+      throw Error(ErrorCode::out_of_range,
+                  field + ": " + std::to_string(coordinate) + " m is " +
+                      std::to_string(static_cast<int>(std::abs(coordinate) / 1000)) +
+                      " km away; positions are in metres (at most " +
+                      std::to_string(static_cast<int>(kMaxPlaneCoordinate)) + " m)");
+    }
+  }
+  return pose;
+}
+
 PoseSpec parse_pose(const Json& value, const std::string& field) {
   ObjectReader in(value, field);
   PoseSpec pose;
@@ -92,9 +108,7 @@ PlanRequest parse_plan(const Json& body) {
     r.joints = joint_map(*joints, "goal.joints");
   if (const Json* pose = goal.optional_object("pose")) r.pose = parse_pose(*pose, "goal.pose");
   if (const Json* pose2d = goal.optional_object("pose2d")) {
-    ObjectReader p(*pose2d, "goal.pose2d");
-    r.pose2d = Pose2DSpec{p.number("x"), p.number("y"), p.number("theta")};
-    p.finish();
+    r.pose2d = parse_pose2d(*pose2d, "goal.pose2d");
   }
   goal.finish();
   const int goals = r.joints.has_value() + r.pose.has_value() + r.pose2d.has_value();

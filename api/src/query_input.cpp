@@ -2,10 +2,22 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <regex>
 
 #include "porthos/api/error.hpp"
 
 namespace porthos::api {
+
+namespace {
+
+// JSON's number grammar: no sign but '-', no leading zeros, no spaces, no hex or "inf".
+bool is_json_number(const std::string& text, bool integer) {
+  static const std::regex kNumber(R"(-?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?)");
+  static const std::regex kInteger(R"(-?(0|[1-9][0-9]*))");
+  return std::regex_match(text, integer ? kInteger : kNumber);
+}
+
+}  // namespace
 
 const std::string* QueryReader::find(const std::string& key) {
   const auto it = query_.find(key);
@@ -25,7 +37,7 @@ std::optional<std::int64_t> QueryReader::integer(const std::string& key) {
   char* end = nullptr;
   errno = 0;
   const long long parsed = std::strtoll(value->c_str(), &end, 10);
-  if (value->empty() || *end != '\0' || errno == ERANGE) {
+  if (!is_json_number(*value, true) || *end != '\0' || errno == ERANGE) {
     throw Error(ErrorCode::invalid_type,
                 "query parameter '" + key + "' must be an integer, got '" + *value + "'");
   }
@@ -35,7 +47,7 @@ std::optional<std::int64_t> QueryReader::integer(const std::string& key) {
 double parse_query_number(const std::string& text, const std::string& name) {
   char* end = nullptr;
   const double parsed = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') {
+  if (!is_json_number(text, false) || *end != '\0') {
     throw Error(ErrorCode::invalid_type,
                 "query parameter '" + name + "' must be a number, got '" + text + "'");
   }

@@ -145,7 +145,7 @@ struct BaseCollisionChecker::Impl {
       manager.registerObjects(registered);
       manager.setup();
     }
-    if (options.octomap && scene->octree) {
+    if (options.octomap && scene->octree && scene->octree->getRoot() != nullptr) {
       const double top = root_height + hull_top + options.padding;
       const auto tree = projected_columns(*scene->octree, options.floor_clearance, top);
       columns = std::make_shared<const VoxelGrid>(*tree);

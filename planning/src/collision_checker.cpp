@@ -180,7 +180,9 @@ struct CollisionChecker::Impl {
         }
       }
     }
-    if (options.octomap && scene->octree) {
+    // An empty tree (no root: just after start-up or a reset) is left out: FCL dereferences its
+    // missing root in distance queries.
+    if (options.octomap && scene->octree && scene->octree->getRoot() != nullptr) {
       // The tree itself serves contacts and distances; the hot path uses its occupancy grid.
       octree_entry = std::make_unique<WorldEntry>(WorldEntry{
           "octomap",

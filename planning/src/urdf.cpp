@@ -124,9 +124,40 @@ std::string to_urdf(const RobotModel& model) {
   return out.str();
 }
 
+namespace {
+
+constexpr std::size_t kMaxUrdfBytes = 4 << 20;
+constexpr int kMaxXmlDepth = 64;
+constexpr std::size_t kMaxLinks = 1000;
+
+// Refuses what would make the parsers recurse without bound (deeply nested elements, a chain of
+// thousands of links) before they see it.
+void check_urdf_size(const std::string& text) {
+  if (text.size() > kMaxUrdfBytes) throw std::runtime_error("the URDF is larger than 4 MiB");
+  int depth = 0;
+  std::size_t links = 0;
+  for (std::size_t i = 0; i + 1 < text.size(); ++i) {
+    if (text[i] != '<') continue;
+    const char next = text[i + 1];
+    if (next == '/') {
+      --depth;
+    } else if (next != '?' && next != '!') {
+      ++depth;
+      if (text.compare(i + 1, 5, "link ") == 0 || text.compare(i + 1, 5, "link>") == 0) ++links;
+      const auto close = text.find('>', i);
+      if (close != std::string::npos && close > 0 && text[close - 1] == '/') --depth;
+    }
+    if (depth > kMaxXmlDepth) throw std::runtime_error("the URDF nests elements too deeply");
+    if (links > kMaxLinks) throw std::runtime_error("the URDF has more than 1000 links");
+  }
+}
+
+}  // namespace
+
 RobotModel robot_model_from_urdf(const std::string& text,
                                  const std::map<std::string, std::vector<std::string>>& group_names,
                                  const std::string& end_effector) {
+  check_urdf_size(text);
   const auto urdf = urdf::parseURDF(text);
   if (!urdf) throw std::runtime_error("the URDF does not parse");
   std::vector<Link> links;

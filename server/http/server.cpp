@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -142,7 +143,10 @@ class Session : public std::enable_shared_from_this<Session> {
     if (auto error = check_framing(block)) return refuse(*error);
     parser_.emplace();
     parser_->header_limit(kHeaderLimit);
-    parser_->body_limit(shared_->router.max_body_limit());
+    // No limit while the header is parsed (Beast would check Content-Length against it before
+    // the route is known); the route's limit is set as soon as it is.
+    parser_->body_limit(std::numeric_limits<std::uint64_t>::max());  // not boost::none: Beast 1.74
+    // compares lengths with the optional itself, and any length is greater than none.
     beast::error_code ec;
     while (!parser_->is_header_done() && !ec && buffer_.size() > 0) {
       buffer_.consume(parser_->put(buffer_.data(), ec));
@@ -271,7 +275,11 @@ class Session : public std::enable_shared_from_this<Session> {
   void refuse(const Error& error) {
     keep_alive_ = false;
     lingering_ = true;
-    send(Response::error(error));
+    auto response = Response::error(error);
+    if (error.code() == ErrorCode::unauthorized) {
+      response.headers.emplace_back("WWW-Authenticate", "Bearer realm=\"porthos\"");
+    }
+    send(std::move(response));
   }
 
   void close() {

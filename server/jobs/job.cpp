@@ -152,9 +152,21 @@ void Job::set_trace_columns(std::vector<std::string> columns) {
 
 void Job::add_trace(double t, std::vector<double> desired, std::vector<double> actual) {
   std::lock_guard lock(mutex_);
+  if (trace_offered_++ % trace_stride_ != 0) return;
   trace_.time.push_back(t);
   trace_.desired.push_back(std::move(desired));
   trace_.actual.push_back(std::move(actual));
+  if (trace_.time.size() < kMaxTraceSamples) return;
+  // Full: keep every other sample, and from now on take half as many.
+  const auto halve = [](auto& v) {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < v.size(); i += 2) v[kept++] = std::move(v[i]);
+    v.resize(kept);
+  };
+  halve(trace_.time);
+  halve(trace_.desired);
+  halve(trace_.actual);
+  trace_stride_ *= 2;
 }
 
 Trace Job::trace() const {

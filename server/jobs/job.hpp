@@ -94,6 +94,12 @@ struct JobView {
 
 class Job {
  public:
+  // A request echo over this many bytes shows only its size.
+  static constexpr std::size_t kMaxRequestEcho = 64 * 1024;
+  // A trace keeps at most this many samples (10 min at 50 Hz); a longer execution's trace is
+  // thinned to half its rate each time it fills.
+  static constexpr std::size_t kMaxTraceSamples = 30000;
+
   Job(std::string id, JobKind kind, MotionGroup group, nlohmann::json request);
 
   const std::string& id() const { return id_; }
@@ -144,6 +150,8 @@ class Job {
   std::vector<std::function<void(const Job&)>> on_finished_;
   std::vector<std::function<void(const Job&)>> on_change_;
   Trace trace_;
+  std::size_t trace_stride_ = 1;   // keep one sample in this many
+  std::size_t trace_offered_ = 0;
   std::atomic<bool> cancel_{false};
 };
 

@@ -16,7 +16,13 @@ class Monitor : public std::enable_shared_from_this<Monitor> {
   void schedule() {
     timer_.expires_after(setup_.period);
     timer_.async_wait([self = shared_from_this()](const boost::system::error_code& error) {
-      if (!error) self->check();
+      if (error) return;
+      try {
+        self->check();
+      } catch (const std::exception& failure) {
+        // A monitor that cannot check can no longer vouch for the path: stop the base.
+        self->setup_.blocked(std::string("the path monitor failed: ") + failure.what());
+      }
     });
   }
 

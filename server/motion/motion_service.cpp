@@ -82,28 +82,31 @@ planning::PlanningScenePtr MotionService::planning_scene() const {
   return world::build_planning_scene(*sim_.latest(), octomap_.latest()->tree);
 }
 
-void MotionService::validate(std::function<void()> check, const Accepted& accepted) {
+void MotionService::post_checked(std::function<void()> work,
+                                 std::function<void(const Error&)> failed) {
   if (pending_validations_->fetch_add(1) >= kMaxPendingValidations) {
     pending_validations_->fetch_sub(1);
-    accepted(Error(ErrorCode::queue_full, "too many requests are being validated; retry later"));
+    failed(Error(ErrorCode::queue_full, "too many requests are waiting to be checked; retry later"));
     return;
   }
-  boost::asio::post(validation_,
-                    [check = std::move(check), accepted, pending = pending_validations_] {
-                      try {
-                        check();
-                      } catch (const Error& error) {
-                        accepted(error);
-                      } catch (const std::exception& error) {
-                        accepted(Error(ErrorCode::internal, error.what()));
-                      }
-                      pending->fetch_sub(1);
-                    });
+  boost::asio::post(validation_, [work = std::move(work), failed = std::move(failed),
+                                  pending = pending_validations_] {
+    try {
+      work();
+    } catch (const Error& error) {
+      failed(error);
+    } catch (const std::exception& error) {
+      failed(Error(ErrorCode::internal, error.what()));
+    } catch (...) {
+      failed(Error(ErrorCode::internal, "unknown failure"));
+    }
+    pending->fetch_sub(1);
+  });
 }
 
 void MotionService::plan_arm(planning::PlanningScenePtr scene, planning::ArmPlanRequest request,
                              nlohmann::json echo, Accepted accepted) {
-  validate(
+  post_checked(
       [this, scene = std::move(scene), request = std::move(request), echo = std::move(echo),
        accepted] {
         const auto problem = planning::prepare_arm_plan(scene, request);
@@ -120,12 +123,12 @@ void MotionService::plan_arm(planning::PlanningScenePtr scene, planning::ArmPlan
               }
             }));
       },
-      accepted);
+      [accepted](const Error& error) { accepted(error); });
 }
 
 void MotionService::plan_base(planning::PlanningScenePtr scene, planning::BasePlanRequest request,
                               nlohmann::json echo, Accepted accepted) {
-  validate(
+  post_checked(
       [this, scene = std::move(scene), request = std::move(request), echo = std::move(echo),
        accepted] {
         const auto problem = planning::prepare_base_plan(scene, request);
@@ -142,7 +145,7 @@ void MotionService::plan_base(planning::PlanningScenePtr scene, planning::BasePl
               }
             }));
       },
-      accepted);
+      [accepted](const Error& error) { accepted(error); });
 }
 
 void MotionService::execute_arm(ArmExecutionRequest request, nlohmann::json echo,

@@ -57,6 +57,10 @@ class MotionService {
   void execute_arm(ArmExecutionRequest request, nlohmann::json echo, Accepted accepted);
   void execute_base(BaseExecutionRequest request, nlohmann::json echo, Accepted accepted);
 
+  // Runs `work` on the validation pool, at most kMaxPendingValidations waiting (Error queue_full
+  // at once beyond); an Error (or any exception, as internal) `work` throws goes to `failed`.
+  void post_checked(std::function<void()> work, std::function<void(const Error&)> failed);
+
   jobs::JobManager& jobs() { return jobs_; }
   sim::SimLoop& sim() { return sim_; }
 
@@ -68,8 +72,6 @@ class MotionService {
   static constexpr int kMaxPendingValidations = 64;
 
  private:
-  // Runs `check` on the validation pool, bounded; Error queue_full at once when full.
-  void validate(std::function<void()> check, const Accepted& accepted);
   void start_base_monitor(const jobs::JobPtr& job, const BaseExecutionRequest& request,
                           execution::ExecutionId id,
                           std::shared_ptr<std::atomic<std::size_t>> path_index);

@@ -140,6 +140,11 @@ std::optional<std::string> OctomapService::integrate_once() {
     return std::string("render failed: ") + error.what();
   }
 
+  if (tree_->memoryUsage() > kMaxTreeBytes) {
+    return "the OctoMap holds " + std::to_string(tree_->memoryUsage() >> 20) +
+           " MiB, over its limit of " + std::to_string(kMaxTreeBytes >> 20) +
+           " MiB: reset it or choose a coarser resolution";
+  }
   const auto mask = self_mask(sensor.frame, sensor.robot, config.self_filter_padding);
   last_ = integrate_frame(*tree_, sensor.frame, mask, {config.max_range});
   ++frames_;
@@ -205,7 +210,14 @@ void OctomapService::run() {
     const auto period = std::chrono::duration<double>(1.0 / std::max(config().rate_hz, 1e-3));
     next = Clock::now() + std::chrono::duration_cast<Clock::duration>(period);
     if (sim_.latest()->step == last_step_) continue;
-    if (auto error = integrate_once()) spdlog::warn("octomap frame skipped: {}", *error);
+    if (auto error = integrate_once()) {
+      // Said once a minute at most: a full map would otherwise log every frame.
+      const auto now = Clock::now();
+      if (now - last_warning_ > std::chrono::minutes(1)) {
+        spdlog::warn("octomap frame skipped: {}", *error);
+        last_warning_ = now;
+      }
+    }
   }
 }
 

@@ -53,6 +53,9 @@ using OctomapSnapshotPtr = std::shared_ptr<const OctomapSnapshot>;
 
 class OctomapService {
  public:
+  // Past this size the tree takes no more frames until it is reset (or made coarser).
+  static constexpr std::size_t kMaxTreeBytes = std::size_t{256} << 20;
+
   OctomapService(sim::SimLoop& sim, render::RenderService& renderer, KinectSettings& kinect,
                  OctomapConfig config = {});
   ~OctomapService();
@@ -104,6 +107,7 @@ class OctomapService {
   double last_sim_time_ = -1.0;
   std::uint64_t last_step_ = UINT64_MAX;
   IntegrationResult last_;
+  std::chrono::steady_clock::time_point last_warning_;
 
   std::thread thread_;
 };

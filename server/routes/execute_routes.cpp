@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "porthos/api/planning_requests.hpp"
+#include "porthos/api/query_input.hpp"
 #include "routes/base_requests.hpp"
 #include "routes/job_views.hpp"
 #include "routes/routes.hpp"
@@ -14,6 +15,8 @@ using http::Responder;
 using http::Response;
 
 namespace {
+
+constexpr std::int64_t kMaxTracePage = 10000;  // samples per GET /v1/jobs/{id}/trace
 
 // An explicit trajectory from the request, velocities and accelerations estimated when missing.
 planning::Trajectory trajectory_of(const api::TrajectorySpec& spec) {
@@ -119,7 +122,17 @@ void add_execute_routes(http::Router& router, Context& context) {
                                                       std::string(to_string(job->kind())) +
                                                       " job: only executions have traces");
                }
-               respond(Response::json(trace_json(job->id(), job->trace())));
+               api::QueryReader in(request.query);
+               const auto offset = in.integer("offset").value_or(0);
+               const auto limit = in.integer("limit").value_or(kMaxTracePage);
+               in.finish();
+               if (offset < 0 || limit < 1 || limit > kMaxTracePage) {
+                 throw Error(ErrorCode::out_of_range, "offset must be >= 0 and limit in [1, " +
+                                                          std::to_string(kMaxTracePage) + "]");
+               }
+               respond(Response::json(trace_json(job->id(), job->trace(),
+                                                 static_cast<std::size_t>(offset),
+                                                 static_cast<std::size_t>(limit))));
              });
 }
 

@@ -14,7 +14,9 @@ namespace porthos::routes {
 nlohmann::json job_json(const jobs::JobView& job);
 // The job without its request and result (GET /v1/jobs).
 nlohmann::json job_summary_json(const jobs::JobView& job);
-nlohmann::json trace_json(const std::string& id, const jobs::Trace& trace);
+// Samples [offset, offset + limit) of a trace, with the total count.
+nlohmann::json trace_json(const std::string& id, const jobs::Trace& trace, std::size_t offset,
+                          std::size_t limit);
 
 nlohmann::json arm_plan_json(const planning::ArmPlanResult& result);
 nlohmann::json base_plan_json(const planning::BasePlanResult& result);

@@ -2,6 +2,7 @@
 #include <string_view>
 
 #include "porthos/planning/urdf.hpp"
+#include "porthos/api/query_input.hpp"
 #include "routes/json_views.hpp"
 #include "routes/routes.hpp"
 
@@ -25,8 +26,25 @@ void add_meta_routes(http::Router& router, Context& context) {
                             {"version", PORTHOS_VERSION},
                             {"scene", context.sim.scene()->name},
                             {"sim_time", snapshot->sim_time},
-                            {"uptime", uptime}}));
+                            {"uptime", uptime},
+                            {"events", snapshot->event_count},
+                            {"instability_resets", snapshot->instability_resets}}));
   }, http::RouteOptions{.public_route = true});
+
+  router.add(Method::get, "/v1/events", [&context](const Request& request,
+                                                   const Responder& respond) {
+    api::QueryReader in(request.query);
+    const auto since = in.integer("since").value_or(0);
+    in.finish();
+    const auto snapshot = context.sim.latest();
+    nlohmann::json events = nlohmann::json::array();
+    for (const auto& e : *snapshot->events) {
+      if (static_cast<std::int64_t>(e.id) <= since) continue;
+      events.push_back(
+          {{"id", e.id}, {"sim_time", e.sim_time}, {"kind", e.kind}, {"message", e.message}});
+    }
+    respond(Response::json({{"count", snapshot->event_count}, {"events", events}}));
+  });
 
   router.add(Method::get, "/v1/robot", [&context](const Request&, const Responder& respond) {
     respond(Response::json(robot_json(*context.sim.scene())));

@@ -17,9 +17,28 @@ using http::Response;
 
 namespace {
 
+// Fields of POST /v1/plan that only one group reads: given for the other, they would be ignored
+// silently (and a job would keep them), so they are refused.
+void refuse_fields_of_other_groups(const api::Json& body, MotionGroup group) {
+  static const std::vector<std::pair<const char*, MotionGroup>> kOwnFields = {
+      {"base", MotionGroup::base},
+      {"path_constraint", MotionGroup::arm},
+      {"velocity_scale", MotionGroup::arm},
+      {"acceleration_scale", MotionGroup::arm},
+      {"simplify_timeout", MotionGroup::arm}};
+  for (const auto& [field, owner] : kOwnFields) {
+    if (body.contains(field) && owner != group) {
+      throw Error(ErrorCode::wrong_group, "'" + std::string(field) + "' applies to " +
+                                              std::string(to_string(owner)) + " plans, not " +
+                                              std::string(to_string(group)) + " plans");
+    }
+  }
+}
+
 void post_plan(Context& context, const Request& request, const Responder& respond) {
   const auto body = json_body(request);
   const auto spec = api::parse_plan(body);
+  refuse_fields_of_other_groups(body, spec.group);
   auto scene = context.motion.planning_scene();
   switch (spec.group) {
     case MotionGroup::arm: {
@@ -101,7 +120,7 @@ void post_ik(Context& context, const Request& request, const Responder& respond)
   if (!scene->robot->groups().count(spec.group)) {
     throw Error(ErrorCode::unknown_group, "unknown group '" + spec.group + "'");
   }
-  boost::asio::post(context.validation, [scene, spec, respond] {
+  context.motion.post_checked([scene, spec, respond] {
     const auto& vars = scene->robot->group(spec.group);
     const auto result =
         planning::solve_ik(*scene->robot, vars, scene->current, ik_request(spec, scene));
@@ -116,7 +135,7 @@ void post_ik(Context& context, const Request& request, const Responder& respond)
       return;
     }
     respond(Response::json(ik_json(result, *scene, vars)));
-  });
+  }, [respond](const Error& error) { respond(Response::error(error)); });
 }
 
 void post_collision_check(Context& context, const Request& request, const Responder& respond) {

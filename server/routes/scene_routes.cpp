@@ -62,21 +62,14 @@ world::SceneObject scene_object(const api::ObjectRequest& r, const sim::StateSna
 }
 
 // Runs a world change on the (serialised) validation thread and answers with the scene after it.
-void change_world(Context& context, std::function<void()> change, Responder respond,
+void change_world(Context& context, std::function<void()> change, const Responder& respond,
                   unsigned status = 200) {
-  boost::asio::post(context.validation,
-                    [&context, change = std::move(change), respond = respond, status] {
-                      try {
-                        change();
-                      } catch (const Error& error) {
-                        respond(Response::error(error));
-                        return;
-                      } catch (const std::exception& error) {
-                        respond(Response::error(Error(ErrorCode::internal, error.what())));
-                        return;
-                      }
-                      respond(Response::json(world_json(context.world.describe()), status));
-                    });
+  context.motion.post_checked(
+      [&context, change = std::move(change), respond, status] {
+        change();
+        respond(Response::json(world_json(context.world.describe()), status));
+      },
+      [respond](const Error& error) { respond(Response::error(error)); });
 }
 
 }  // namespace

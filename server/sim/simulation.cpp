@@ -42,8 +42,9 @@ std::unique_ptr<Simulation> Simulation::continuing(
   data.time = old.time;
   next->steps_ = previous.steps_;
   next->instability_resets_ = previous.instability_resets_;
+  next->events_ = previous.events_;
   mj_forward(&to, &data);
-  next->seen_bad_qacc_ = data.warning[mjWARN_BADQACC].number;
+  next->guard_.reset(to, data);
   next->restart_controllers();
   next->odometry_.reset(data, previous.odometry_.pose());
   next->arm_.set_mode(previous.arm_.mode());
@@ -64,15 +65,19 @@ void Simulation::restart_controllers() {
   odometry_.reset(*data_, {base[0], base[1], heading});
 }
 
-void Simulation::reset(const std::optional<std::string>& keyframe) {
+void Simulation::abort_executions(const std::string& reason) {
   if (base_execution_) {
-    base_execution_->abort_now("the simulation was reset");
+    base_execution_->abort_now(reason);
     base_execution_.reset();
   }
   if (arm_execution_) {
-    arm_execution_->abort("the simulation was reset");
+    arm_execution_->abort(reason);
     arm_execution_.reset();
   }
+}
+
+void Simulation::reset(const std::optional<std::string>& keyframe) {
+  abort_executions("the simulation was reset");
   const mjModel& model = *scene_->model;
   const int key = model::find_keyframe(model, keyframe.value_or("home"));
   if (key >= 0) {
@@ -81,7 +86,7 @@ void Simulation::reset(const std::optional<std::string>& keyframe) {
     mj_resetData(&model, data_.get());
   }
   mj_forward(&model, data_.get());
-  seen_bad_qacc_ = data_->warning[mjWARN_BADQACC].number;
+  guard_.reset(model, *data_);
   steps_ = 0;
   restart_controllers();
 }
@@ -109,12 +114,14 @@ void Simulation::teleport(const std::optional<planning::Pose2D>& base,
   }
   mju_zero(data.qvel, model.nv);
   mj_forward(&model, &data);
+  guard_.reset(model, data);
   restart_controllers();
 }
 
 void Simulation::step() {
   const mjModel& model = *scene_->model;
   mjData& data = *data_;
+  const double time_before = data.time;
   mj_step1(&model, &data);
   if (arm_execution_ && !arm_execution_->update(model, arm_, data, scene_->robot)) {
     arm_execution_.reset();
@@ -128,12 +135,41 @@ void Simulation::step() {
   odometry_.update(data, model.opt.timestep);
   ++steps_;
 
-  if (data.warning[mjWARN_BADQACC].number != seen_bad_qacc_) {
-    // MuJoCo reset the state itself after a divergence; bring the controllers back in line.
-    ++instability_resets_;
-    spdlog::error("simulation diverged at t = {:.3f} s; reset to the start state", data.time);
-    reset();
+  if (auto problem = guard_.check(model, data)) {
+    recover(*problem, time_before);
+  } else if (auto full = guard_.overflow(data)) {
+    events_.add(data.time, "overflow", *full);
   }
+}
+
+void Simulation::recover(const std::string& problem, double time_before) {
+  const mjModel& model = *scene_->model;
+  mjData& data = *data_;
+  ++instability_resets_;
+  const double time = time_before + model.opt.timestep;
+  const std::string what = "the simulation diverged at t = " + std::to_string(time_before) +
+                           " s (" + problem + ")";
+  abort_executions(what);
+  std::string outcome;
+  if (guard_.restore(model, data, time)) {
+    outcome = "; restored the state of t = " + std::to_string(guard_.saved_time()) + " s at rest";
+  } else {
+    // It diverged again soon after a restore (or there was no good state): start over, at rest.
+    const int key = model::find_keyframe(model, "home");
+    if (key >= 0) {
+      mj_resetDataKeyframe(&model, &data, key);
+    } else {
+      mj_resetData(&model, &data);
+    }
+    mju_zero(data.qvel, model.nv);
+    data.time = time;
+    outcome = "; reset to the start state at rest";
+  }
+  mj_forward(&model, &data);
+  guard_.reset(model, data);
+  restart_controllers();
+  spdlog::error("{}{}", what, outcome);
+  events_.add(time, "diverged", what + outcome);
 }
 
 void Simulation::start_arm_execution(std::unique_ptr<execution::ArmExecution> execution) {
@@ -241,6 +277,8 @@ void Simulation::fill_snapshot(StateSnapshot& snapshot) {
   snapshot.slip_compensation = base_.slip_compensation();
   snapshot.watchdog_timeout = base_.watchdog_timeout();
   snapshot.instability_resets = instability_resets_;
+  snapshot.event_count = events_.count();
+  snapshot.events = events_.list();
   snapshot.world_bodies.clear();
   for (int body : scene_->world_bodies) {
     BodyPose pose;

@@ -21,6 +21,8 @@
 #include "model/mujoco_ptr.hpp"
 #include "model/scene.hpp"
 #include "sim/commands.hpp"
+#include "sim/divergence_guard.hpp"
+#include "sim/events.hpp"
 #include "sim/snapshot.hpp"
 
 namespace porthos::sim {
@@ -84,8 +86,15 @@ class Simulation {
   // Physical and controller state; the loop adds its pacing fields.
   void fill_snapshot(StateSnapshot& snapshot);
 
+  const EventLog& events() const { return events_; }
+
  private:
   void restart_controllers();
+  // A step went numerically bad: executions stop, the last good state (or the keyframe) comes
+  // back at rest, and the event is logged.
+  void recover(const std::string& problem, double time_before);
+  // Ends the executions that run, as failed with `reason`.
+  void abort_executions(const std::string& reason);
 
   model::ScenePtr scene_;
   model::DataPtr data_;  // owned by this Simulation's thread
@@ -96,7 +105,8 @@ class Simulation {
   std::unique_ptr<execution::BaseExecution> base_execution_;
   std::uint64_t steps_ = 0;
   int instability_resets_ = 0;
-  int seen_bad_qacc_ = 0;
+  DivergenceGuard guard_;
+  EventLog events_;
 };
 
 }  // namespace porthos::sim

@@ -11,6 +11,7 @@
 
 #include "control/base_controller.hpp"
 #include "model/scene.hpp"
+#include "sim/events.hpp"
 #include "porthos/common/names.hpp"
 #include "porthos/planning/diff_drive.hpp"
 
@@ -56,7 +57,9 @@ struct StateSnapshot {
   HeadingSource odometry_heading = HeadingSource::gyro;
   bool slip_compensation = true;
   double watchdog_timeout = 0.5;
-  int instability_resets = 0;  // MuJoCo's automatic resets after a divergence
+  int instability_resets = 0;     // divergences survived (restored or reset)
+  std::uint64_t event_count = 0;  // events logged since the start
+  EventList events;               // the latest of them (sim/events.hpp)
 
   // Poses of the world's bodies with collision geometry (Scene::world_bodies), for planning.
   std::vector<BodyPose> world_bodies;

@@ -22,6 +22,10 @@
 
 namespace porthos::world {
 
+// Objects one import (or change) brings at most: each costs a model rebuild's share and a
+// collision check, and MuJoCo gives up near 2,500 bodies.
+constexpr std::size_t kMaxSceneObjects = 256;
+
 struct SceneText {
   std::string name;
   std::vector<SceneObject> objects;

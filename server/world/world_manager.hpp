@@ -17,6 +17,7 @@
 #include "porthos/planning/planning_scene.hpp"
 #include "sim/sim_loop.hpp"
 #include "world/model_composer.hpp"
+#include "world/scene_text.hpp"
 
 namespace porthos::world {
 
@@ -48,8 +49,8 @@ class WorldManager {
   WorldDescription describe() const;
   std::vector<SceneObject> added_objects() const;
 
-  // Objects a single import or change may bring at most.
-  static constexpr std::size_t kMaxObjects = 256;
+  // Objects a single import or change may bring at most, and the world may hold.
+  static constexpr std::size_t kMaxObjects = kMaxSceneObjects;
 
  private:
   using CompositionPtr = std::shared_ptr<const Composition>;

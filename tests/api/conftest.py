@@ -3,6 +3,28 @@ import pytest
 from porthos_testing import Server, Spec, server_binary
 
 
+@pytest.fixture(autouse=True)
+def stop_leftover_servers():
+    """Servers a test started and did not stop (it failed first) are killed after it."""
+    before = len(Server.all_started)
+    yield
+    for server in Server.all_started[before:]:
+        if server.alive():
+            server.process.kill()
+            server.process.wait()
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    """A failed test shows the tail of the stderr of every server started so far."""
+    outcome = yield
+    report = outcome.get_result()
+    if report.when == "call" and report.failed:
+        for server in Server.all_started[-3:]:
+            tail = "\n".join(server.stderr_text().splitlines()[-30:])
+            report.sections.append((f"server {server.args[1:]} stderr (tail)", tail))
+
+
 def pytest_addoption(parser):
     parser.addoption("--server", default=None, help="path to porthos-server")
 

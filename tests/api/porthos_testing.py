@@ -8,6 +8,7 @@ import re
 import select
 import signal
 import subprocess
+import tempfile
 import time
 from pathlib import Path
 
@@ -44,6 +45,22 @@ class Spec:
 
     def validate(self, instance, schema):
         jsonschema.Draft4Validator(schema, resolver=self.resolver).validate(instance)
+
+    def check_request(self, method, path, body):
+        """Raises AssertionError when an accepted JSON request body is not what the spec
+        documents for the operation."""
+        template, operation = self.operation(method, path)
+        assert operation is not None, f"{method} {path}: not in the spec"
+        request_body = operation.get("requestBody")
+        assert request_body is not None, f"{method} {template}: the spec documents no body"
+        if "$ref" in request_body:
+            request_body = self.resolver.resolve(request_body["$ref"])[1]
+        schema = request_body["content"]["application/json"]["schema"]
+        try:
+            self.validate(body, schema)
+        except jsonschema.ValidationError as error:
+            raise AssertionError(f"{method} {template}: the request body does not match the "
+                                 f"spec: {error.message}") from error
 
     def check_response(self, method, path, status, content_type, body):
         """Raises AssertionError when the response is not what the spec documents."""
@@ -86,14 +103,27 @@ class Response:
         return json.loads(self.body)
 
 
-class Client:
-    """One keep-alive connection; every exchange is checked against the spec."""
+# The server closes a keep-alive connection after 15 s without a request; a client that was quiet
+# longer opens a new one first (as browsers and requests' pools do) rather than send into a
+# connection the server is closing. This is not a retry: no request is ever sent twice.
+IDLE_RECONNECT = 10.0
 
-    def __init__(self, port, spec, timeout=60):
+
+class Client:
+    """One keep-alive connection; every exchange is checked against the spec. Requests are never
+    retried: a dropped connection fails the test that saw it."""
+
+    def __init__(self, port, spec, timeout=60, token=None):
         self.port = port
         self.spec = spec
         self.timeout = timeout
-        self.connection = http.client.HTTPConnection("127.0.0.1", port, timeout=timeout)
+        self.token = token
+        self.connection = self._connect()
+        self.last_used = time.monotonic()
+        self.sent_bodies = []  # (method, path, body) of every JSON request, for spec checks
+
+    def _connect(self):
+        return http.client.HTTPConnection("127.0.0.1", self.port, timeout=self.timeout)
 
     def close(self):
         self.connection.close()
@@ -103,25 +133,23 @@ class Client:
         if isinstance(data, str):
             data = data.encode()
         all_headers = {"Content-Type": "application/json"} if data is not None else {}
+        if self.token:
+            all_headers["Authorization"] = f"Bearer {self.token}"
         all_headers.update(headers or {})
-        for attempt in range(2):
-            try:
-                self.connection.request(method, path, body=data, headers=all_headers)
-                reply = self.connection.getresponse()
-                payload = reply.read()
-                break
-            except (http.client.RemoteDisconnected, ConnectionResetError, BrokenPipeError):
-                # A connection the server closed (413, shutdown): reconnect once.
-                self.connection.close()
-                self.connection = http.client.HTTPConnection("127.0.0.1", self.port,
-                                                             timeout=self.timeout)
-                if attempt:
-                    raise
+        if time.monotonic() - self.last_used > IDLE_RECONNECT:
+            self.connection.close()
+            self.connection = self._connect()
+        self.connection.request(method, path, body=data, headers=all_headers)
+        reply = self.connection.getresponse()
+        payload = reply.read()
+        self.last_used = time.monotonic()
         response = Response(reply.status, {k.lower(): v for k, v in reply.getheaders()}, payload)
         if reply.getheader("connection", "").lower() == "close":
             self.connection.close()
-            self.connection = http.client.HTTPConnection("127.0.0.1", self.port,
-                                                         timeout=self.timeout)
+            self.connection = self._connect()
+        if body is not None and check and response.status < 300:
+            # A body the server accepted must be one the spec describes.
+            self.spec.check_request(method, path.split("?")[0], body)
         if check:
             self.spec.check_response(method, path.split("?")[0], response.status,
                                      response.content_type, payload)
@@ -158,13 +186,20 @@ class Client:
 
 
 class Server:
-    """A porthos-server process on a free port."""
+    """A porthos-server process on a free port. Its stderr goes to a file (a pipe nobody reads
+    could block a chatty server); stderr_text() reads it at any time."""
 
-    def __init__(self, binary, scene="empty", rtf="1", extra=()):
+    all_started = []
+
+    def __init__(self, binary, scene="empty", rtf="1", extra=(), env=None, preexec_fn=None):
         self.binary = binary
-        self.args = [binary, "--port", "0", "--scene", scene, "--rtf", rtf, *extra]
-        self.process = subprocess.Popen(self.args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                        text=True)
+        self.args = [binary, "--port", "0", "--scene", scene, "--rtf", rtf,
+                     "--scene-dir", str(REPO / "tests" / "scenes"), *extra]
+        self.stderr_file = tempfile.NamedTemporaryFile(prefix="porthos-server-", suffix=".log",
+                                                       delete=False)
+        self.process = subprocess.Popen(self.args, stdout=subprocess.PIPE, stderr=self.stderr_file,
+                                        text=True, env=env, preexec_fn=preexec_fn)
+        Server.all_started.append(self)
         self.first_line = self._read_line(timeout=30)
         match = re.fullmatch(r"listening on http://127\.0\.0\.1:(\d+)", self.first_line)
         if not match:
@@ -178,13 +213,15 @@ class Server:
             return ""
         return self.process.stdout.readline().rstrip("\n")
 
-    def client(self, spec):
-        return Client(self.port, spec)
+    def client(self, spec, token=None):
+        return Client(self.port, spec, token=token)
 
     def stderr_text(self):
-        if self.process.poll() is None:
-            return ""
-        return self.process.stderr.read()
+        self.stderr_file.flush()
+        return Path(self.stderr_file.name).read_text(errors="replace")
+
+    def alive(self):
+        return self.process.poll() is None
 
     def stop(self, sig=signal.SIGTERM, timeout=15):
         if self.process.poll() is None:

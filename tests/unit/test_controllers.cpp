@@ -215,3 +215,25 @@ TEST(Controllers, OdometryFollowsGroundTruthOnAStraightRun) {
   EXPECT_NEAR(state.odometry.x, state.base_pose.x, 0.01);
   EXPECT_NEAR(state.odometry.y, state.base_pose.y, 0.01);
 }
+
+TEST(Simulation, ADivergenceIsSurvivedAndLogged) {
+  static bool handlers = (model::install_mujoco_handlers(), true);
+  (void)handlers;
+  const auto scene = model::load_scene(std::string(PORTHOS_TEST_SCENES) + "/unstable.xml",
+                                       PORTHOS_MJCF_DIR);
+  sim::Simulation simulation(scene);
+  simulation.step();  // 1e11 m/s: MuJoCo flags the velocity at once
+  auto state = test::snapshot(simulation);
+  EXPECT_EQ(state.instability_resets, 1);
+  ASSERT_EQ(state.event_count, 1u);
+  EXPECT_EQ(state.events->back().kind, "diverged");
+  EXPECT_NE(state.events->back().message.find("restored"), std::string::npos);
+  EXPECT_GT(state.sim_time, 0.0);  // time goes on
+  for (double v : state.qvel) EXPECT_TRUE(std::isfinite(v));
+  // It runs on: the box rests where it was, and the robot holds.
+  test::run(simulation, 1.0);
+  state = test::snapshot(simulation);
+  EXPECT_EQ(state.instability_resets, 1);
+  EXPECT_NEAR(state.base_pose.x, 0.0, 0.01);
+  for (double q : state.qpos) EXPECT_TRUE(std::isfinite(q));
+}

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "porthos/planning/arm_planner.hpp"
+#include "porthos/planning/base_collision.hpp"
 #include "porthos/planning/ik.hpp"
 #include "porthos/planning/kinematics.hpp"
 #include "porthos/planning/planners.hpp"
@@ -243,6 +244,26 @@ TEST(Planning, CollisionsAgainstAnOctomap) {
   objects_only.octomap = false;
   CollisionChecker blind(scene, objects_only);
   EXPECT_TRUE(blind.valid(down));  // the source selection really selects
+}
+
+TEST(Planning, AnEmptyOctomapIsNoObstacleAndNoCrash) {
+  // FCL dereferences the missing root of an empty tree in distance queries (a SIGSEGV that
+  // POST /v1/collision/check reached in the first second after start-up).
+  auto scene = std::make_shared<PlanningScene>();
+  scene->robot = robot_model();
+  scene->acm = acm();
+  scene->current = robot_model()->default_positions();
+  scene->octree = std::make_shared<octomap::OcTree>(0.03);
+  CollisionOptions options;
+  options.moving_variables = robot_model()->group("arm");
+  CollisionChecker checker(scene, options);
+  EXPECT_TRUE(checker.valid(scene->current));
+  EXPECT_TRUE(checker.contacts(scene->current).empty());
+  EXPECT_GT(checker.clearance(scene->current).distance, 0.0);
+  BaseCollisionOptions base_options;
+  base_options.octomap = true;
+  BaseCollisionChecker base(scene, base_options);
+  EXPECT_TRUE(base.valid({0, 0, 0}));
 }
 
 TEST(Planning, IkSolvesRandomReachablePoses) {

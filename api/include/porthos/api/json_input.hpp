@@ -41,6 +41,10 @@ class ObjectReader {
   const Json* optional_object(std::string_view key);
   const Json& array(std::string_view key);
   const Json* optional_array(std::string_view key);
+  // An angle in radians within a turn either way; a value past it (a degree given by mistake)
+  // is Error out_of_range saying so.
+  double angle(std::string_view key);
+  std::optional<double> optional_angle(std::string_view key);
   // A name of enum E (porthos/common/names.hpp); `code` (invalid_value by default) with the
   // valid names when it is none of them.
   template <class E>

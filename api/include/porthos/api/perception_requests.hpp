@@ -49,7 +49,10 @@ struct KinectConfigRequest {
 };
 KinectConfigRequest parse_kinect_config(const Json& body);
 
-// PUT /v1/octomap/config
+// PUT /v1/octomap/config. Bounded so one frame's integration stays well under a second and the
+// tree within memory: rays are at most max_range / resolution cells long.
+constexpr double kMinOctomapResolution = 0.02;  // m
+constexpr double kMaxOctomapRange = 6.0;        // m (a Kinect sees 4)
 struct OctomapConfigRequest {
   std::optional<bool> enabled;
   std::optional<double> rate_hz;

@@ -98,6 +98,9 @@ ExecuteRequest parse_execute(const Json& body);
 
 // Shared pieces.
 PoseSpec parse_pose(const Json& value, const std::string& field);
+// {x, y, theta}: theta within a turn (radians), x and y within kMaxPlaneCoordinate.
+Pose2DSpec parse_pose2d(const Json& value, const std::string& field);
+constexpr double kMaxPlaneCoordinate = 1000.0;  // m
 CollisionSpec parse_collision(const Json& value, const std::string& field);
 
 }  // namespace porthos::api
