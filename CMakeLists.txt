@@ -12,6 +12,19 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Sanitizer builds (scripts/sanitize.sh): PORTHOS_SANITIZE=address,undefined or thread.
+set(PORTHOS_SANITIZE "" CACHE STRING "sanitizers to build with (address,undefined | thread)")
+if(PORTHOS_SANITIZE)
+  add_compile_options(-fsanitize=${PORTHOS_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${PORTHOS_SANITIZE})
+endif()
+# Fuzz targets (scripts/fuzz.sh, clang): the libraries get libFuzzer's coverage instrumentation.
+option(PORTHOS_FUZZ "build the libFuzzer targets (clang)" OFF)
+if(PORTHOS_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 include(cmake/Dependencies.cmake)
 include(cmake/Embed.cmake)
 
@@ -27,4 +40,7 @@ add_subdirectory(bench)
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(PORTHOS_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

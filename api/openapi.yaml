@@ -14,20 +14,61 @@ info:
       400 malformed JSON, wrong types, NaN/infinite numbers, unknown fields; 404 unknown route or
       resource; 405 method not allowed on a known route; 409 conflict with the current state;
       413 body over the route's limit; 422 well-formed but out of limits or unknown names;
-      503 shutting down. Errors never change the simulation.
-    - Any route may also answer the HTTP layer's own errors: 400 `malformed_http` (not HTTP, or a
-      bad percent-encoding), 413 `payload_too_large`, 431 `headers_too_large` (over 16 KiB).
-    - Request bodies are JSON objects whatever the Content-Type (so plain `curl -d` works).
+      429 a bounded queue is full (retry later); 503 shutting down. Errors never change the
+      simulation. `code` is one of the values listed in the `Error` schema.
+    - Request bodies must be sent as `Content-Type: application/json` (`curl --json '{...}'`),
+      except POST /v1/scene/import, whose body is `text/plain`. A body-less POST may omit the body.
+    - Authentication: when the server was started with `--token` (or `PORTHOS_TOKEN`), every
+      request except GET /v1/health needs `Authorization: Bearer <token>`; without it, or with a
+      wrong token, the answer is 401 `unauthorized` with `WWW-Authenticate: Bearer realm="porthos"`.
+      Without a token configured no request needs one.
+    - OPTIONS on any known path answers 204 with an `Allow` header listing its methods. A 405
+      carries `Allow: <methods>, OPTIONS`. No CORS headers are ever sent.
+    - A 202 that accepts a new job (POST /v1/plan, POST /v1/execute) carries
+      `Location: /v1/jobs/<id>`.
+    - POST /v1/plan, POST /v1/ik and the routes that change the scene (POST /v1/scene/objects,
+      DELETE /v1/scene/objects/{name}, POST /v1/scene/attach, /detach and /import) are checked on
+      one validation thread: 429 `queue_full` when more than 64 requests are waiting for it.
+
+    Errors of the HTTP layer, which any route may answer (components/responses has each; GET
+    /v1/health lists them all):
+    - 400 `malformed_http`: not HTTP, or bad framing: a Transfer-Encoding other than exactly
+      `chunked`, a repeated or listed Content-Length, obsolete line folding, a bad
+      percent-encoding, non-UTF-8 or control characters in the target, a query key given twice.
+    - 400 `missing_host` / `bad_host`: no Host header, several, or a Host that is not 127.0.0.1,
+      localhost, [::1] or the bound address with the server's port, nor one given with
+      `--allow-host`.
+    - 401 `unauthorized`: see Authentication above.
+    - 403 `forbidden_origin`: a request from a page of another origin: an `Origin` header that is
+      not the server's own nor one given with `--allow-origin`, or `Sec-Fetch-Site: cross-site`
+      or `same-site` without an allowed Origin. Top-level GET navigations (a link followed) pass.
+    - 413 `payload_too_large`: the body is over the route's limit (1 MiB unless stated).
+    - 415 `unsupported_media_type`: a non-empty body whose Content-Type is not
+      `application/json` (for POST /v1/scene/import: not `text/plain`).
+    - 429 `too_many_connections`: over `--max-connections` open connections, or over
+      `--max-connections-per-client` from one address (has `Retry-After`).
+    - 431 `headers_too_large`: the request's headers are over 16 KiB.
+    - 503 `overloaded`: too many response bytes are waiting on slow clients
+      (`--response-budget-mb`); has `Retry-After`.
 servers:
   - url: http://127.0.0.1:8080
+security:
+  - bearer: []
 tags:
   - name: meta
+    description: Health, events, the robot's description and this document.
   - name: state
+    description: The simulation's state and the controllers' configuration.
   - name: commands
+    description: Direct commands to the base, the arm and the gripper.
   - name: simulation
+    description: Pausing, stepping, resetting and pacing the simulation.
   - name: perception
+    description: Rendered images, point clouds, the Kinect model and the OctoMap.
   - name: planning
+    description: Motion planning, execution and their jobs; inverse kinematics, collision checks.
   - name: scene
+    description: The planning scene's objects, attaching and importing them.
 
 paths:
   /openapi.yaml:
@@ -41,19 +82,54 @@ paths:
           content:
             application/yaml:
               schema: {type: string}
+        '401': {$ref: '#/components/responses/Unauthorized'}
 
   /v1/health:
     get:
       tags: [meta]
-      summary: Liveness and version.
+      summary: Liveness, version and counters (needs no token).
+      description: |
+        Answered without the bearer token, so monitors need none. Its error responses are those of
+        the HTTP layer, which every route may answer as well (see the API's description).
       operationId: getHealth
+      security: []
       responses:
         '200':
           description: The server is up.
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Health'}
+        '400': {$ref: '#/components/responses/MalformedHttp'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
         '405': {$ref: '#/components/responses/MethodNotAllowed'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '429': {$ref: '#/components/responses/TooManyConnections'}
+        '431': {$ref: '#/components/responses/HeadersTooLarge'}
+        '503': {$ref: '#/components/responses/Overloaded'}
+
+  /v1/events:
+    get:
+      tags: [meta]
+      summary: What happened to the simulation (divergences survived, buffers that overflowed).
+      description: |
+        The events with an `id` greater than `since`, oldest first; the server keeps the last 100.
+        `count` is the number of events logged since the start (the newest event's id), so
+        `?since=<count>` of one answer asks for what came after it.
+      operationId: getEvents
+      parameters:
+        - name: since
+          in: query
+          description: only events with a greater id
+          schema: {type: integer, default: 0}
+      responses:
+        '200':
+          description: The events.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Events'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
 
   /v1/robot:
     get:
@@ -66,6 +142,7 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Robot'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '405': {$ref: '#/components/responses/MethodNotAllowed'}
 
   /v1/state:
@@ -79,6 +156,7 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/State'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '405': {$ref: '#/components/responses/MethodNotAllowed'}
 
   /v1/control:
@@ -92,6 +170,7 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/ControlConfig'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
     put:
       tags: [state]
       summary: Change controller configuration (fields not given stay as they are).
@@ -99,7 +178,8 @@ paths:
         `arm_mode`: `feedforward` (default; PID with the thesis gains plus MuJoCo inverse-dynamics
         feedforward) or `thesis` (the thesis's PIDs alone). Switching clears the integrators.
         `slip_compensation`: adapt the wheel speeds so the measured twist follows the command.
-        `watchdog_timeout`: seconds of simulated time a velocity command without duration lasts.
+        `watchdog_timeout`: seconds of simulated time a velocity command without duration lasts,
+        in (0, 60].
         `odometry_heading`: `gyro` (default) or `wheels`.
       operationId: putControl
       requestBody:
@@ -114,7 +194,9 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/ControlConfig'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
 
   /v1/base/velocity:
@@ -141,9 +223,11 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/BaseVelocityResponse'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '405': {$ref: '#/components/responses/MethodNotAllowed'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '409': {$ref: '#/components/responses/Conflict'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
 
   /v1/arm/joints:
@@ -168,7 +252,9 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/ArmJointsResponse'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
 
   /v1/gripper:
@@ -191,7 +277,9 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/GripperResponse'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
 
   /v1/sim/pause:
@@ -211,6 +299,8 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/PausedResponse'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
 
   /v1/sim/resume:
     post:
@@ -229,11 +319,16 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/PausedResponse'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
 
   /v1/sim/step:
     post:
       tags: [simulation]
       summary: Advance a paused simulation by N steps; answers when they have run.
+      description: |
+        At most 50000 steps a request (422 out_of_range beyond); 429 queue_full when more than
+        100000 steps are already waiting to run. 409 not_paused while the simulation runs.
       operationId: postSimStep
       requestBody:
         required: false
@@ -247,8 +342,11 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/StepResponse'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '409': {$ref: '#/components/responses/Conflict'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '429': {$ref: '#/components/responses/Busy'}
 
   /v1/sim/reset:
     post:
@@ -267,6 +365,8 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/ResetResponse'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
 
   /v1/sim/rate:
@@ -286,6 +386,8 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/RateResponse'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
 
   /v1/render:
@@ -318,6 +420,7 @@ paths:
             image/png:
               schema: {type: string, format: binary}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '422': {$ref: '#/components/responses/Unprocessable'}
         '429': {$ref: '#/components/responses/Busy'}
         '503': {$ref: '#/components/responses/Unavailable'}
@@ -347,6 +450,7 @@ paths:
             application/x-pcd:
               schema: {type: string, format: binary}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '422': {$ref: '#/components/responses/Unprocessable'}
         '429': {$ref: '#/components/responses/Busy'}
         '503': {$ref: '#/components/responses/Unavailable'}
@@ -362,6 +466,7 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/KinectConfig'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
     put:
       tags: [perception]
       summary: Change the Kinect depth model (fields not given stay).
@@ -378,6 +483,8 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/KinectConfig'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
 
   /v1/octomap:
@@ -395,6 +502,7 @@ paths:
             application/octet-stream:
               schema: {type: string, format: binary}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '422': {$ref: '#/components/responses/Unprocessable'}
 
   /v1/octomap/stats:
@@ -408,6 +516,7 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/OctomapStats'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
 
   /v1/octomap/reset:
     post:
@@ -426,6 +535,8 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/OctomapStats'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '503': {$ref: '#/components/responses/Unavailable'}
 
   /v1/octomap/integrate:
@@ -445,6 +556,8 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/OctomapStats'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '503': {$ref: '#/components/responses/Unavailable'}
 
   /v1/octomap/config:
@@ -458,6 +571,7 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/OctomapConfig'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
     put:
       tags: [perception]
       summary: Change OctoMap integration settings (fields not given stay; a new resolution empties the map).
@@ -474,6 +588,8 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/OctomapConfig'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
         '503': {$ref: '#/components/responses/Unavailable'}
 
@@ -488,6 +604,7 @@ paths:
           content:
             application/xml:
               schema: {type: string}
+        '401': {$ref: '#/components/responses/Unauthorized'}
 
   /v1/planners:
     get:
@@ -505,10 +622,25 @@ paths:
             application/json:
               schema:
                 type: object
+                additionalProperties: false
                 required: [arm, base, base_geometric, base_modes, base_controllers]
-                additionalProperties:
-                  type: array
-                  items: {type: string}
+                properties:
+                  arm:
+                    type: array
+                    items: {type: string}
+                  base:
+                    type: array
+                    items: {type: string}
+                  base_geometric:
+                    type: array
+                    items: {type: string}
+                  base_modes:
+                    type: array
+                    items: {type: string, enum: [control, dubins, reeds_shepp]}
+                  base_controllers:
+                    type: array
+                    items: {type: string, enum: [smooth, waypoint]}
+        '401': {$ref: '#/components/responses/Unauthorized'}
 
   /v1/plan:
     post:
@@ -518,8 +650,18 @@ paths:
         The goal is validated before any planning starts (limits, IK reachability, start and goal
         collisions) and refused at once with 422 and the reason. Otherwise a job is created:
         202 with the job, or, with `"wait": true`, 200 with the finished job (its `status` may be
-        `failed` with an `error`; the job id is always returned). 429 when the planning queue is
-        full.
+        `failed` with an `error`; the job id is always returned). 429 `queue_full` when the
+        planning queue is full or more than 64 requests are waiting for validation.
+
+        `group` is `arm` (default), `base` or `whole_body` (not plannable yet: 422 unknown_group).
+        `base` is read only for group base, and `path_constraint`, `velocity_scale`,
+        `acceleration_scale` and `simplify_timeout` only for group arm: given for the other
+        group they are refused with 422 wrong_group. Angles are in radians: `goal.pose2d.theta`
+        and `base.start.theta` beyond ±2π are 422 out_of_range ("angles are in radians"), and
+        `x`, `y` beyond ±1000 m too. `timeout` is at most 300 s (422).
+
+        A job's `request` echoes the request, or is `{"omitted": true, "bytes": N}` when it was
+        over 64 KiB.
       operationId: postPlan
       requestBody:
         required: true
@@ -546,11 +688,15 @@ paths:
               schema: {$ref: '#/components/schemas/Job'}
         '202':
           description: The job, queued.
+          headers:
+            Location: {$ref: '#/components/headers/JobLocation'}
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Job'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
         '429': {$ref: '#/components/responses/Busy'}
         '503': {$ref: '#/components/responses/Unavailable'}
@@ -576,6 +722,7 @@ paths:
                   workers: {type: integer}
                   queued: {type: integer}
                   queue_capacity: {type: integer}
+        '401': {$ref: '#/components/responses/Unauthorized'}
 
   /v1/jobs/{id}:
     parameters:
@@ -590,6 +737,7 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Job'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
     delete:
       tags: [planning]
@@ -601,6 +749,7 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Job'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
         '409': {$ref: '#/components/responses/Conflict'}
 
@@ -609,15 +758,32 @@ paths:
       - {name: id, in: path, required: true, schema: {type: string}}
     get:
       tags: [planning]
-      summary: Desired and actual joint positions over an execution (50 Hz).
+      summary: Desired and actual joint positions over an execution (50 Hz), a page at a time.
+      description: |
+        A trace keeps at most 30000 samples: a longer execution's trace is thinned (to half its
+        rate each time it fills). `total` is the number of samples recorded; `time`, `desired` and
+        `actual` hold the page of at most `limit` samples from `offset`. 404 no_trace for a plan
+        job; 422 out_of_range for an `offset` below 0 or a `limit` outside [1, 10000].
       operationId: getJobTrace
+      parameters:
+        - name: offset
+          in: query
+          description: index of the first sample of the page
+          schema: {type: integer, minimum: 0, default: 0}
+        - name: limit
+          in: query
+          description: samples in the page at most
+          schema: {type: integer, minimum: 1, maximum: 10000, default: 10000}
       responses:
         '200':
-          description: The trace.
+          description: The trace's page.
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Trace'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
 
   /v1/execute:
     post:
@@ -651,13 +817,17 @@ paths:
               schema: {$ref: '#/components/schemas/Job'}
         '202':
           description: The execution job, started.
+          headers:
+            Location: {$ref: '#/components/headers/JobLocation'}
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Job'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
         '409': {$ref: '#/components/responses/Conflict'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
         '503': {$ref: '#/components/responses/Unavailable'}
 
@@ -678,7 +848,10 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/IkResponse'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '429': {$ref: '#/components/responses/Busy'}
 
   /v1/collision/check:
     post:
@@ -697,6 +870,8 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/CollisionCheckResponse'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
 
   /v1/scene:
@@ -715,6 +890,7 @@ paths:
             text/plain:
               schema: {type: string}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '422': {$ref: '#/components/responses/Unprocessable'}
 
   /v1/scene/objects:
@@ -739,8 +915,11 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/SceneDescription'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '409': {$ref: '#/components/responses/Conflict'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '429': {$ref: '#/components/responses/Busy'}
 
   /v1/scene/objects/{name}:
     parameters:
@@ -755,9 +934,11 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/SceneDescription'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
         '409': {$ref: '#/components/responses/Conflict'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '429': {$ref: '#/components/responses/Busy'}
 
   /v1/scene/attach:
     post:
@@ -785,9 +966,12 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/SceneDescription'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
         '409': {$ref: '#/components/responses/Conflict'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '429': {$ref: '#/components/responses/Busy'}
 
   /v1/scene/detach:
     post:
@@ -811,13 +995,19 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/SceneDescription'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '409': {$ref: '#/components/responses/Conflict'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '429': {$ref: '#/components/responses/Busy'}
 
   /v1/scene/import:
     post:
       tags: [scene]
       summary: Add (or replace) objects from MoveIt's text .scene format.
-      description: The body is the .scene text (up to 8 MiB); a malformed one is a 400 naming the line.
+      description: |
+        The body is the .scene text, sent as `Content-Type: text/plain` (any other type is 415),
+        up to 8 MiB; a malformed one is a 400 malformed_scene naming the line. At most 256 objects
+        (422 out_of_range beyond, refused before any work).
       operationId: postSceneImport
       requestBody:
         required: true
@@ -831,11 +1021,31 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/SceneDescription'}
         '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '409': {$ref: '#/components/responses/Conflict'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '429': {$ref: '#/components/responses/Busy'}
 
 components:
+  securitySchemes:
+    bearer:
+      type: http
+      scheme: bearer
+      description: >
+        Needed only when the server was started with `--token` (or `PORTHOS_TOKEN`): then every
+        request but GET /v1/health sends `Authorization: Bearer <token>` (401 unauthorized
+        otherwise). A server without a token ignores the header.
+
+  headers:
+    JobLocation:
+      description: The job's URL, `/v1/jobs/<id>`.
+      schema: {type: string, example: /v1/jobs/job-1}
+    RetryAfter:
+      description: Seconds to wait before trying again.
+      schema: {type: integer, minimum: 0}
+
   responses:
     BadRequest:
       description: Malformed JSON, wrong types, non-finite numbers or unknown fields.
@@ -849,6 +1059,10 @@ components:
           schema: {$ref: '#/components/schemas/Error'}
     MethodNotAllowed:
       description: The route exists but not with this method (see the Allow header).
+      headers:
+        Allow:
+          description: The path's methods and OPTIONS, e.g. `GET, OPTIONS`.
+          schema: {type: string}
       content:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
@@ -868,12 +1082,72 @@ components:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
     Busy:
-      description: A bounded queue is full; retry later.
+      description: >
+        A bounded queue is full (`queue_full`, `render_busy`); retry later. (The HTTP layer's
+        429 `too_many_connections` may answer any route too.)
       content:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
     Unavailable:
       description: The service needed cannot run now (rendering failed, shutting down).
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+
+    # The HTTP layer's own errors, which any route may answer (info.description).
+    MalformedHttp:
+      description: >
+        `malformed_http` (bad framing, a bad target or query), `missing_host` or `bad_host` (no
+        Host, several, or one the server does not answer to).
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    Unauthorized:
+      description: >
+        `unauthorized`: the server was started with a token and the request has no
+        `Authorization: Bearer <token>`, or a wrong one.
+      headers:
+        WWW-Authenticate:
+          description: Always `Bearer realm="porthos"`.
+          schema: {type: string, enum: ['Bearer realm="porthos"']}
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    ForbiddenOrigin:
+      description: >
+        `forbidden_origin`: the request came from a page of another origin (its Origin is not the
+        server's own nor allowed with --allow-origin, or Sec-Fetch-Site says cross-site or
+        same-site without an allowed Origin).
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    UnsupportedMediaType:
+      description: >
+        `unsupported_media_type`: a non-empty body whose Content-Type is not the route's
+        (application/json; text/plain for POST /v1/scene/import).
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    TooManyConnections:
+      description: >
+        `too_many_connections`: over --max-connections open connections, or over
+        --max-connections-per-client from this address.
+      headers:
+        Retry-After: {$ref: '#/components/headers/RetryAfter'}
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    HeadersTooLarge:
+      description: '`headers_too_large`: the request headers are over 16 KiB.'
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    Overloaded:
+      description: >
+        `overloaded`: too many response bytes are waiting on slow clients (--response-budget-mb);
+        or the server is shutting down.
+      headers:
+        Retry-After: {$ref: '#/components/headers/RetryAfter'}
       content:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
@@ -889,8 +1163,96 @@ components:
           additionalProperties: false
           required: [code, message]
           properties:
-            code: {type: string, example: out_of_range}
-            message: {type: string}
+            code:
+              type: string
+              description: >
+                What went wrong, for programs (the status says which kind). The one list is
+                common/include/porthos/common/error.hpp; tests/api/test_spec.py keeps this enum
+                equal to it.
+              example: out_of_range
+              enum:
+                - bad_request
+                - malformed_http
+                - malformed_json
+                - malformed_scene
+                - malformed_urdf
+                - invalid_type
+                - invalid_number
+                - invalid_request
+                - missing_field
+                - unknown_field
+                - unknown_parameter
+                - missing_host
+                - bad_host
+                - unauthorized
+                - forbidden_origin
+                - not_found
+                - unknown_route
+                - unknown_job
+                - unknown_plan
+                - unknown_object
+                - no_trace
+                - method_not_allowed
+                - conflict
+                - arm_busy
+                - base_busy
+                - gripper_busy
+                - not_paused
+                - attached
+                - not_attached
+                - not_between_fingers
+                - holding
+                - name_taken
+                - job_finished
+                - plan_not_ready
+                - plan_stale
+                - start_mismatch
+                - overlaps_robot
+                - payload_too_large
+                - unsupported_media_type
+                - unprocessable
+                - out_of_range
+                - invalid_value
+                - invalid_goal
+                - invalid_name
+                - invalid_scene
+                - invalid_bounds
+                - invalid_parameter
+                - empty
+                - wrong_group
+                - unknown_joint
+                - unknown_group
+                - unknown_link
+                - unknown_camera
+                - unknown_controller
+                - unknown_keyframe
+                - unknown_planner
+                - unknown_scene
+                - unsupported_planner
+                - not_attachable
+                - not_graspable
+                - not_removable
+                - plan_failed
+                - start_in_collision
+                - start_out_of_bounds
+                - start_out_of_limits
+                - start_violates_constraint
+                - goal_in_collision
+                - goal_out_of_bounds
+                - goal_unreachable
+                - goal_violates_constraint
+                - place_unsupported
+                - queue_full
+                - render_busy
+                - too_many_connections
+                - headers_too_large
+                - internal
+                - unavailable
+                - render_unavailable
+                - render_failed
+                - octomap_failed
+                - overloaded
+            message: {type: string, description: 'what went wrong, for people'}
 
     EmptyObject:
       type: object
@@ -915,6 +1277,17 @@ components:
         x: {type: number}
         y: {type: number}
         theta: {type: number, description: 'heading, rad in (-pi, pi]'}
+    Pose2DRequest:
+      description: >
+        A pose in the plane given in a request: x and y within 1000 m, theta in radians within a
+        turn either way (beyond is 422 out_of_range; degrees given by mistake are caught so).
+      type: object
+      additionalProperties: false
+      required: [x, y, theta]
+      properties:
+        x: {type: number, minimum: -1000, maximum: 1000, description: m}
+        y: {type: number, minimum: -1000, maximum: 1000, description: m}
+        theta: {type: number, minimum: -6.283185307179586, maximum: 6.283185307179586, description: 'heading, rad in [-2 pi, 2 pi]'}
     Twist2D:
       type: object
       additionalProperties: false
@@ -925,19 +1298,45 @@ components:
     Rate:
       description: A real-time factor, or "max" for as fast as possible.
       oneOf:
-        - {type: number, exclusiveMinimum: true, minimum: 0}
+        - {type: number, exclusiveMinimum: true, minimum: 0, maximum: 1000}
         - {type: string, enum: [max]}
 
     Health:
       type: object
       additionalProperties: false
-      required: [status, version, scene, sim_time, uptime]
+      required: [status, version, scene, sim_time, uptime, events, instability_resets]
       properties:
         status: {type: string, enum: [ok]}
         version: {type: string}
         scene: {type: string}
         sim_time: {type: number}
         uptime: {type: number, description: seconds since start (wall clock)}
+        events: {type: integer, minimum: 0, description: events logged since start (GET /v1/events)}
+        instability_resets: {type: integer, minimum: 0, description: numerical divergences survived}
+
+    Events:
+      type: object
+      additionalProperties: false
+      required: [count, events]
+      properties:
+        count: {type: integer, minimum: 0, description: events logged since start (the newest id)}
+        events:
+          type: array
+          description: the kept events (the last 100) with an id greater than `since`, oldest first
+          items:
+            type: object
+            additionalProperties: false
+            required: [id, sim_time, kind, message]
+            properties:
+              id: {type: integer, minimum: 1, description: '1, 2, ... since the start'}
+              sim_time: {type: number}
+              kind:
+                type: string
+                enum: [diverged, overflow]
+                description: >
+                  diverged - the physics diverged and the simulation restored itself; overflow - a
+                  buffer overflowed
+              message: {type: string}
 
     Robot:
       type: object
@@ -1121,7 +1520,7 @@ components:
       properties:
         arm_mode: {type: string, enum: [feedforward, thesis]}
         slip_compensation: {type: boolean}
-        watchdog_timeout: {type: number, exclusiveMinimum: true, minimum: 0}
+        watchdog_timeout: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 60, description: s}
         odometry_heading: {type: string, enum: [gyro, wheels]}
 
     BaseVelocityRequest:
@@ -1185,7 +1584,7 @@ components:
       type: object
       additionalProperties: false
       properties:
-        steps: {type: integer, minimum: 1, maximum: 1000000, default: 1}
+        steps: {type: integer, minimum: 1, maximum: 50000, default: 1}
     StepResponse:
       type: object
       additionalProperties: false
@@ -1223,7 +1622,7 @@ components:
       additionalProperties: false
       required: [realism, noise, min_range, max_range, seed]
       properties:
-        realism: {type: boolean, description: range limits, quantisation and noise}
+        realism: {type: boolean, description: 'range limits, quantisation and noise'}
         noise: {type: boolean}
         min_range: {type: number}
         max_range: {type: number}
@@ -1259,12 +1658,12 @@ components:
       properties:
         enabled: {type: boolean}
         rate_hz: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 30}
-        resolution: {type: number, minimum: 0.005, maximum: 1}
+        resolution: {type: number, minimum: 0.02, maximum: 1, description: m}
         prob_hit: {type: number, exclusiveMinimum: true, minimum: 0.5, exclusiveMaximum: true, maximum: 1}
         prob_miss: {type: number, exclusiveMinimum: true, minimum: 0, exclusiveMaximum: true, maximum: 0.5}
         clamping_min: {type: number, exclusiveMinimum: true, minimum: 0, exclusiveMaximum: true, maximum: 1}
         clamping_max: {type: number, exclusiveMinimum: true, minimum: 0, exclusiveMaximum: true, maximum: 1}
-        max_range: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 20}
+        max_range: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 6, description: m}
         self_filter_padding: {type: number, minimum: 0, maximum: 0.2}
     OctomapStats:
       type: object
@@ -1320,7 +1719,11 @@ components:
       additionalProperties: false
       required: [goal]
       properties:
-        group: {type: string, enum: [arm, base], default: arm}
+        group:
+          type: string
+          enum: [arm, base, whole_body]
+          default: arm
+          description: whole_body is refused for now (422 unknown_group)
         goal:
           type: object
           additionalProperties: false
@@ -1330,20 +1733,21 @@ components:
               type: object
               additionalProperties: {type: number}
             pose: {$ref: '#/components/schemas/PoseGoal'}
-            pose2d: {$ref: '#/components/schemas/Pose2D'}
+            pose2d: {$ref: '#/components/schemas/Pose2DRequest'}
         planner: {type: string, description: 'arm default RRTConnect, base RRT (control) or RRTConnect (dubins, reeds_shepp); GET /v1/planners'}
         params:
           type: object
           description: Planner parameters, passed through to OMPL.
           additionalProperties:
             oneOf: [{type: string}, {type: number}, {type: boolean}]
-        timeout: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 300, default: 5}
+        timeout: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 300, default: 5, description: 's (the base defaults to 30)'}
         seed: {type: integer, minimum: 0}
         wait: {type: boolean, default: false}
         collision: {$ref: '#/components/schemas/CollisionSpec'}
         path_constraint:
           type: object
           additionalProperties: false
+          description: group arm only (422 wrong_group otherwise)
           required: [orientation]
           properties:
             orientation: {$ref: '#/components/schemas/Quaternion'}
@@ -1352,15 +1756,16 @@ components:
               oneOf:
                 - {type: number}
                 - {type: array, items: {type: number}, minItems: 3, maxItems: 3}
-        velocity_scale: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 1, default: 1}
-        acceleration_scale: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 1, default: 1}
-        simplify_timeout: {type: number, minimum: 0, maximum: 60, default: 0.5}
+        velocity_scale: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 1, default: 1, description: group arm only}
+        acceleration_scale: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 1, default: 1, description: group arm only}
+        simplify_timeout: {type: number, minimum: 0, maximum: 60, default: 0.5, description: 's, group arm only'}
         base: {$ref: '#/components/schemas/BasePlanOptions'}
     BasePlanOptions:
       type: object
       additionalProperties: false
       description: >
-        Base planning options (group base). For the base `timeout` defaults to 30 s and
+        Base planning options (group base only: 422 wrong_group otherwise). For the base
+        `timeout` defaults to 30 s and
         `collision` to the known objects only (`{"sources": "objects", "padding": 0.02}`); with
         sources octomap or both the OctoMap is projected to the floor (occupied voxels above 5 cm
         block their column). The whole robot, arm in its current posture, is checked.
@@ -1373,7 +1778,7 @@ components:
             control: OMPL control planners (RRT, EST, KPIECE1, SST, PDST) over SE(2) with (v, omega)
             controls. dubins / reeds_shepp: a geometric planner (default RRTConnect) in OMPL's
             Dubins or Reeds-Shepp space, shortcut, read back as arcs and lines.
-        start: {$ref: '#/components/schemas/Pose2D'}
+        start: {$ref: '#/components/schemas/Pose2DRequest'}
         bounds:
           type: object
           additionalProperties: false
@@ -1394,7 +1799,7 @@ components:
         min_control_steps: {type: integer, default: 1}
         max_control_steps: {type: integer, default: 30, maximum: 10000}
         control_samples: {type: integer, default: 10, minimum: 1, maximum: 1000, description: 'random controls tried when steering towards a sample (OMPL default 1)'}
-        turning_radius: {type: number, default: 0.5, description: m (dubins, reeds_shepp, and the goal connection)}
+        turning_radius: {type: number, default: 0.5, description: 'm (dubins, reeds_shepp, and the goal connection)'}
         connect_radius:
           type: number
           default: 1.0
@@ -1404,7 +1809,7 @@ components:
             control mode - a state this close (m) to the goal ends the search when a Dubins curve
             (Reeds-Shepp with reverse) from it to the goal is collision-free; the path then ends
             exactly at the goal. 0 - only states within the tolerances end it.
-        position_tolerance: {type: number, default: 0.05, description: m, the path's end from the goal}
+        position_tolerance: {type: number, default: 0.05, description: "m, the path's end from the goal"}
         yaw_tolerance: {type: number, default: 0.1, description: rad}
     BasePlanResult:
       type: object
@@ -1436,7 +1841,7 @@ components:
         path_states: {type: integer}
         connected: {type: boolean, description: the last controls are the Dubins / Reeds-Shepp goal connection}
         path_length: {type: number, description: m in the plane}
-        path_duration: {type: number, description: s, the controls' durations summed}
+        path_duration: {type: number, description: "s, the controls' durations summed"}
         goal: {$ref: '#/components/schemas/Pose2D'}
         goal_position_error: {type: number}
         goal_yaw_error: {type: number}
@@ -1546,12 +1951,18 @@ components:
     ArmExecutionResult:
       type: object
       additionalProperties: false
-      required: [duration, trajectory_duration, goal_error, max_tracking_error, rms_tracking_error,
-                 contacts, started_at_sim_time]
+      required: [duration, trajectory_duration, goal_error, goal_reached, max_tracking_error,
+                 rms_tracking_error, contacts, started_at_sim_time]
       properties:
         duration: {type: number}
         trajectory_duration: {type: number}
         goal_error: {type: number, description: largest joint error at the end (rad)}
+        goal_reached:
+          type: boolean
+          description: >-
+            The arm settled at the goal: every joint within 0.01 rad of it and slower than
+            0.02 rad/s for 0.1 s, within 2 s of the trajectory's end. A succeeded execution always
+            has it; a failed one (it did not settle) does not.
         max_tracking_error: {type: number}
         rms_tracking_error: {type: number}
         contacts:
@@ -1601,7 +2012,14 @@ components:
             tracking_error: {type: number}
             cross_track_error: {type: number}
             phase: {type: string, enum: [following, correcting, stopping, done]}
-        request: {type: object}
+        request:
+          type: object
+          description: >
+            The request that created the job, or `{"omitted": true, "bytes": N}` when it was over
+            64 KiB.
+          properties:
+            omitted: {type: boolean, enum: [true]}
+            bytes: {type: integer, minimum: 0}
         result:
           anyOf:
             - {$ref: '#/components/schemas/ArmPlanResult'}
@@ -1612,14 +2030,17 @@ components:
     Trace:
       type: object
       additionalProperties: false
-      required: [id, joints, time, desired, actual]
+      required: [id, joints, total, offset, time, desired, actual]
       properties:
         id: {type: string}
         joints:
           type: array
           items: {type: string}
+        total: {type: integer, minimum: 0, description: samples recorded (at most 30000)}
+        offset: {type: integer, minimum: 0, description: index of the page's first sample}
         time:
           type: array
+          description: the page's samples (sim time, s); desired and actual are its rows
           items: {type: number}
         desired:
           type: array
@@ -1638,7 +2059,7 @@ components:
       properties:
         plan: {type: string, description: a plan job id}
         trajectory: {$ref: '#/components/schemas/TrajectoryPoints'}
-        group: {type: string, enum: [arm, base], description: when given, the plan must be of this group (422 wrong_group)}
+        group: {type: string, enum: [arm, base], description: 'when given, the plan must be of this group (422 wrong_group)'}
         controller:
           type: string
           enum: [smooth, waypoint]

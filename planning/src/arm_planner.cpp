@@ -191,7 +191,6 @@ std::vector<JointVector> pose_goals(const ArmPlanProblem& problem, const PoseGoa
   ik.orientation_tolerance = pose.orientation_tolerance;
   ik.orientation = pose.orientation;
   ik.max_solutions = std::max(1, request.goal_samples);
-  ik.timeout = 0.3;
   ik.seed = request.seed.value_or(1);
   ik.accept = [&](const JointVector& q) {
     return within_constraint(scene, q, request.path_constraint) && checker.valid(q);

@@ -153,8 +153,8 @@ struct BaseCollisionChecker::Impl {
     }
   }
 
-  void add_part(const Isometry& pose, std::shared_ptr<fcl::CollisionGeometryd> geometry) {
-    Part part{pose, std::make_unique<fcl::CollisionObjectd>(std::move(geometry))};
+  void add_part(const Isometry& pose, const std::shared_ptr<fcl::CollisionGeometryd>& geometry) {
+    Part part{pose, std::make_unique<fcl::CollisionObjectd>(geometry)};
     parts.push_back(std::move(part));
   }
 

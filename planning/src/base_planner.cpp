@@ -415,12 +415,10 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
-BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene,
-                                     const BasePlanRequest& request) {
-  auto problem = std::make_shared<BasePlanProblem>();
-  problem->scene = scene;
-  auto& r = problem->request;
-  r = request;
+namespace {
+
+// The planner's name and the request's numbers: what needs no geometry.
+void check_base_request(BasePlanRequest& r) {
   const bool control = r.mode == BasePlanRequest::Mode::control;
   if (r.planner.empty()) r.planner = control ? "RRT" : "RRTConnect";
   const auto& names = control ? kinodynamic_planner_names() : geometric_planner_names();
@@ -447,40 +445,52 @@ BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene,
   require(r.connect_radius >= 0.0 && r.connect_radius <= 10.0,
           "connect_radius must be in [0, 10] m");
   require(r.limits.max_accel > 0.0 && r.limits.max_alpha > 0.0, "acceleration limits must be > 0");
-  if (!control && r.mode == BasePlanRequest::Mode::dubins && r.reverse) {
+  if (r.mode == BasePlanRequest::Mode::dubins && r.reverse) {
     throw PlanRequestError(ErrorCode::invalid_value,
                            "dubins paths drive forward only: use reeds_shepp");
   }
-  if (!control && r.mode == BasePlanRequest::Mode::reeds_shepp && !r.reverse) {
+  if (r.mode == BasePlanRequest::Mode::reeds_shepp && !r.reverse) {
     throw PlanRequestError(ErrorCode::invalid_value, "reeds_shepp paths reverse: set reverse true");
   }
-  problem->start = r.start.value_or(base_pose_2d(*scene));
-  problem->checker = std::make_shared<BaseCollisionChecker>(scene, r.collision);
-  const auto walls = problem->checker->world_extent();
+}
+
+// The plane the base may use: as requested, the scene's walls when they enclose start and goal,
+// or start and goal with the margin around them.
+void choose_bounds(BasePlanProblem& problem) {
+  auto& r = problem.request;
+  const auto walls = problem.checker->world_extent();
   if (r.bounds) {
     if (!(r.bounds->x_low < r.bounds->x_high) || !(r.bounds->y_low < r.bounds->y_high)) {
       throw PlanRequestError(ErrorCode::invalid_bounds, "bounds need low < high in x and y");
     }
-  } else if (walls && inside(*walls, problem->start) && inside(*walls, r.goal)) {
-    r.bounds = walls;  // the scene's walls enclose start and goal
+  } else if (walls && inside(*walls, problem.start) && inside(*walls, r.goal)) {
+    r.bounds = walls;
   } else {
-    r.bounds = Bounds2D{std::min(problem->start.x, r.goal.x) - r.margin,
-                        std::max(problem->start.x, r.goal.x) + r.margin,
-                        std::min(problem->start.y, r.goal.y) - r.margin,
-                        std::max(problem->start.y, r.goal.y) + r.margin};
+    r.bounds = Bounds2D{std::min(problem.start.x, r.goal.x) - r.margin,
+                        std::max(problem.start.x, r.goal.x) + r.margin,
+                        std::min(problem.start.y, r.goal.y) - r.margin,
+                        std::max(problem.start.y, r.goal.y) + r.margin};
   }
-  if (!inside(*r.bounds, problem->start)) {
+  if (!inside(*r.bounds, problem.start)) {
     throw PlanRequestError(ErrorCode::start_out_of_bounds,
-                           "the start " + describe(problem->start) + " is outside the bounds");
+                           "the start " + describe(problem.start) + " is outside the bounds");
   }
   if (!inside(*r.bounds, r.goal)) {
     throw PlanRequestError(ErrorCode::goal_out_of_bounds,
                            "the goal " + describe(r.goal) + " is outside the bounds");
   }
-  // Parameters are checked on a throwaway planner, so a typo fails now.
+}
+
+// Parameters are tried on a throwaway planner, so a typo fails now. Only when there are any:
+// making a planner draws seeds from OMPL's global generator, which a seeded run owns (the shared
+// lock keeps this out of such a run).
+void check_planner_params(const BasePlanProblem& problem) {
+  const auto& r = problem.request;
+  if (r.params.empty()) return;
+  OmplRun run(std::nullopt);
   try {
-    if (control) {
-      make_control_planner(r.planner, control_space_information(*problem), r.params);
+    if (r.mode == BasePlanRequest::Mode::control) {
+      make_control_planner(r.planner, control_space_information(problem), r.params);
     } else {
       make_geometric_planner(r.planner, std::make_shared<ob::SpaceInformation>(make_space(r)),
                              r.params);
@@ -488,16 +498,36 @@ BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene,
   } catch (const std::invalid_argument& error) {
     throw PlanRequestError(ErrorCode::invalid_parameter, error.what());
   }
-  if (!problem->checker->valid(problem->start)) {
+}
+
+void check_start_and_goal(const BasePlanProblem& problem) {
+  auto& checker = *problem.checker;
+  if (!checker.valid(problem.start)) {
     throw PlanRequestError(ErrorCode::start_in_collision,
-                           "the base collides where it starts " + describe(problem->start) +
-                               " with " + joined(problem->checker->contacts(problem->start)));
+                           "the base collides where it starts " + describe(problem.start) +
+                               " with " + joined(checker.contacts(problem.start)));
   }
-  if (!problem->checker->valid(r.goal)) {
-    throw PlanRequestError(ErrorCode::goal_in_collision,
-                           "the base would collide at the goal " + describe(r.goal) + " with " +
-                               joined(problem->checker->contacts(r.goal)));
+  const auto& goal = problem.request.goal;
+  if (!checker.valid(goal)) {
+    throw PlanRequestError(ErrorCode::goal_in_collision, "the base would collide at the goal " +
+                                                             describe(goal) + " with " +
+                                                             joined(checker.contacts(goal)));
   }
+}
+
+}  // namespace
+
+BasePlanProblemPtr prepare_base_plan(const PlanningScenePtr& scene,
+                                     const BasePlanRequest& request) {
+  auto problem = std::make_shared<BasePlanProblem>();
+  problem->scene = scene;
+  problem->request = request;
+  check_base_request(problem->request);
+  problem->start = problem->request.start.value_or(base_pose_2d(*scene));
+  problem->checker = std::make_shared<BaseCollisionChecker>(scene, problem->request.collision);
+  choose_bounds(*problem);
+  check_planner_params(*problem);
+  check_start_and_goal(*problem);
   return problem;
 }
 

@@ -67,6 +67,25 @@ bool descend(const RobotModel& model, const std::vector<int>& group, JointVector
          last.orientation <= request.orientation_tolerance;
 }
 
+// Where attempt `attempt` starts: the seed itself, then alternately near it (most goals are close
+// to where the arm is; the spread grows with the attempts) and anywhere within the limits.
+JointVector restart(const RobotModel& model, const std::vector<int>& group, const JointVector& seed,
+                    int attempt, std::mt19937_64& rng) {
+  JointVector q = seed;
+  if (attempt == 0) return q;
+  const double spread = std::min(1.5, 0.1 * attempt);
+  for (int v : group) {
+    const auto& limits = model.variables()[v].limits;
+    if (attempt % 2 == 1) {
+      q[v] = std::clamp(seed[v] + std::normal_distribution<double>(0.0, spread)(rng), limits.lower,
+                        limits.upper);
+    } else {
+      q[v] = std::uniform_real_distribution<double>(limits.lower, limits.upper)(rng);
+    }
+  }
+  return q;
+}
+
 double distance(const JointVector& a, const JointVector& b, const std::vector<int>& group) {
   double sum = 0.0;
   for (int v : group) sum += (a[v] - b[v]) * (a[v] - b[v]);
@@ -78,22 +97,18 @@ double distance(const JointVector& a, const JointVector& b, const std::vector<in
 IkResult solve_ik(const RobotModel& model, const std::vector<int>& group, const JointVector& seed,
                   const IkRequest& request) {
   const int link = request.link >= 0 ? request.link : model.end_effector();
+  // The attempt budget decides the answer, so a seed gives the same one whatever the load; the
+  // wall-clock limit only guards against a pathological request.
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                            std::chrono::duration<double>(request.timeout));
+                            std::chrono::duration<double>(request.hard_timeout));
   std::mt19937_64 rng(request.seed);
   IkResult result;
   double best = std::numeric_limits<double>::infinity();
   for (int attempt = 0; attempt < request.max_attempts; ++attempt) {
     if (attempt > 0 && std::chrono::steady_clock::now() > deadline) break;
     ++result.attempts;
-    JointVector q = seed;
-    if (attempt > 0) {
-      for (int v : group) {
-        const auto& limits = model.variables()[v].limits;
-        q[v] = std::uniform_real_distribution<double>(limits.lower, limits.upper)(rng);
-      }
-    }
+    JointVector q = restart(model, group, seed, attempt, rng);
     Errors last;
     if (descend(model, group, q, link, request, last)) {
       if (request.accept && !request.accept(q)) {

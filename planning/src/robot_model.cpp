@@ -6,7 +6,8 @@
 namespace porthos::planning {
 
 RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Variable> variables,
-                       std::map<std::string, std::vector<int>> groups, std::string end_effector)
+                       std::map<std::string, std::vector<int>> groups,
+                       const std::string& end_effector)
     : name_(std::move(name)),
       links_(std::move(links)),
       variables_(std::move(variables)),

@@ -90,6 +90,140 @@ std::vector<std::vector<double>> round_corners(
   return out;
 }
 
+namespace {
+
+// The discretised path of the phase-plane method: at each vertex the unit tangent u and the
+// curvature kappa = du/ds (per joint), and the length of each segment.
+struct PathGeometry {
+  std::vector<Vec> u;      // per vertex
+  std::vector<Vec> kappa;  // per vertex
+  Vec length;              // per segment
+};
+
+PathGeometry geometry_of(const std::vector<Vec>& p) {
+  const std::size_t n = p.size() - 1;
+  const std::size_t dof = p.front().size();
+  std::vector<Vec> segment(n, Vec(dof));
+  PathGeometry g;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < dof; ++j) segment[i][j] = p[i + 1][j] - p[i][j];
+    const double length = norm(segment[i]);
+    for (double& x : segment[i]) x /= length;
+    g.length.push_back(length);
+  }
+  g.u.assign(n + 1, Vec(dof, 0.0));
+  g.kappa.assign(n + 1, Vec(dof, 0.0));
+  g.u.front() = segment.front();
+  g.u.back() = segment.back();
+  for (std::size_t k = 1; k < n; ++k) {
+    Vec mean(dof);
+    for (std::size_t j = 0; j < dof; ++j) mean[j] = segment[k - 1][j] + segment[k][j];
+    const double m = norm(mean);
+    const double span = 0.5 * (g.length[k - 1] + g.length[k]);
+    for (std::size_t j = 0; j < dof; ++j) {
+      g.u[k][j] = m > 1e-12 ? mean[j] / m : segment[k][j];
+      g.kappa[k][j] = (segment[k][j] - segment[k - 1][j]) / span;
+    }
+  }
+  return g;
+}
+
+// The path accelerations a that keep every joint within its acceleration limit at a vertex
+// where the squared path speed is x: |kappa_j x + u_j a| <= A_j. Empty (lo > hi) when no a does.
+struct Interval {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+};
+
+Interval admissible(const PathGeometry& g, std::size_t k, double x, const TimingLimits& limits) {
+  Interval out;
+  for (std::size_t j = 0; j < limits.acceleration.size(); ++j) {
+    const double u = g.u[k][j];
+    const double base = g.kappa[k][j] * x;
+    const double a_max = limits.acceleration[j];
+    if (std::abs(u) < 1e-12) {
+      if (std::abs(base) > a_max) return {1.0, -1.0};
+      continue;
+    }
+    const double first = (-a_max - base) / u;
+    const double second = (a_max - base) / u;
+    out.lo = std::max(out.lo, std::min(first, second));
+    out.hi = std::min(out.hi, std::max(first, second));
+  }
+  return out;
+}
+
+// The largest squared path speed at vertex k the velocity limits allow.
+double velocity_bound(const PathGeometry& g, std::size_t k, const TimingLimits& limits) {
+  double bound = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < limits.velocity.size(); ++j) {
+    const double c = std::abs(g.u[k][j]);
+    if (c > 1e-12) bound = std::min(bound, (limits.velocity[j] / c) * (limits.velocity[j] / c));
+  }
+  return bound;
+}
+
+// Backward pass: the largest squared speed at each vertex from which the rest of the path can
+// still be followed to a stop (the controllable sets of TOPP-RA, on the discretised path).
+Vec controllable(const PathGeometry& g, const TimingLimits& limits) {
+  const std::size_t n = g.length.size();
+  Vec k_max(n + 1, 0.0);
+  for (std::size_t k = n; k-- > 0;) {
+    const double h = g.length[k];
+    const auto feasible = [&](double x) {
+      const auto a = admissible(g, k, x, limits);
+      return a.lo <= a.hi && x + 2 * a.lo * h <= k_max[k + 1] && x + 2 * a.hi * h >= 0.0;
+    };
+    double lo = 0.0;
+    double hi = std::min(velocity_bound(g, k, limits), 1e6);
+    if (feasible(hi)) {
+      lo = hi;
+    } else {
+      for (int i = 0; i < 60 && hi - lo > 1e-12 * (1 + hi); ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (feasible(mid) ? lo : hi) = mid;
+      }
+    }
+    k_max[k] = lo;
+  }
+  return k_max;
+}
+
+// Forward pass: as fast as the controllable sets allow. Returns the squared speeds at the
+// vertices and the path acceleration on each segment.
+std::pair<Vec, Vec> fastest_profile(const PathGeometry& g, const TimingLimits& limits) {
+  const std::size_t n = g.length.size();
+  const Vec k_max = controllable(g, limits);
+  Vec x(n + 1, 0.0), a(n, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto range = admissible(g, k, x[k], limits);
+    const double h = g.length[k];
+    a[k] = std::min(range.hi, (k_max[k + 1] - x[k]) / (2 * h));
+    a[k] = std::max(a[k], std::min(range.lo, range.hi));
+    x[k + 1] = std::clamp(x[k] + 2 * a[k] * h, 0.0, k_max[k + 1]);
+    a[k] = (x[k + 1] - x[k]) / (2 * h);
+  }
+  return {x, a};
+}
+
+// The worst ratio of a sample's velocity, or of a forward difference of velocity between two
+// samples, to its limit.
+double worst_ratio(const Trajectory& t, const TimingLimits& limits) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < t.time.size(); ++k) {
+    for (std::size_t j = 0; j < limits.velocity.size(); ++j) {
+      worst = std::max(worst, std::abs(t.velocities[k][j]) / limits.velocity[j]);
+      if (k + 1 == t.time.size()) continue;
+      const double dv = t.velocities[k + 1][j] - t.velocities[k][j];
+      const double accel = std::abs(dv) / (t.time[k + 1] - t.time[k]);
+      worst = std::max(worst, std::sqrt(accel / limits.acceleration[j]));
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
 Trajectory time_parameterize(const std::vector<std::vector<double>>& path,
                              const TimingLimits& limits, const TimingOptions& options) {
   if (path.empty()) throw std::invalid_argument("empty path");
@@ -102,81 +236,37 @@ Trajectory time_parameterize(const std::vector<std::vector<double>>& path,
     out.accelerations = {Vec(dof, 0.0)};
     return out;
   }
-  const auto p = resample(path, options.resolution);
-  const std::size_t n = p.size() - 1;  // segments
-
-  // Half of each joint's acceleration goes to speeding up and slowing down along the path, half to
-  // turning at the samples, so their sum stays within the limit.
-  std::vector<Vec> u(n, Vec(dof));
-  Vec length(n), speed_limit(n), accel_limit(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < dof; ++j) u[i][j] = p[i + 1][j] - p[i][j];
-    length[i] = norm(u[i]);
-    for (double& x : u[i]) x /= length[i];
-    speed_limit[i] = accel_limit[i] = std::numeric_limits<double>::infinity();
+  auto p = resample(path, options.resolution);
+  p.back() = path.back();
+  const auto g = geometry_of(p);
+  const auto [x, a] = fastest_profile(g, limits);
+  const std::size_t n = g.length.size();
+  out.time.assign(n + 1, 0.0);
+  out.velocities.assign(n + 1, Vec(dof, 0.0));
+  out.accelerations.assign(n + 1, Vec(dof, 0.0));
+  for (std::size_t k = 0; k <= n; ++k) {
+    const double speed = std::sqrt(x[k]);
+    if (k > 0) {
+      out.time[k] = out.time[k - 1] +
+                    2 * g.length[k - 1] / std::max(std::sqrt(x[k - 1]) + speed, 1e-12);
+    }
+    const double path_acceleration = k < n ? a[k] : a[n - 1];
     for (std::size_t j = 0; j < dof; ++j) {
-      const double c = std::abs(u[i][j]);
-      if (c < 1e-12) continue;
-      speed_limit[i] = std::min(speed_limit[i], limits.velocity[j] / c);
-      accel_limit[i] = std::min(accel_limit[i], 0.5 * limits.acceleration[j] / c);
+      out.velocities[k][j] = g.u[k][j] * speed;
+      out.accelerations[k][j] = g.kappa[k][j] * x[k] + g.u[k][j] * path_acceleration;
     }
   }
-  // Bound on the squared path speed at each sample.
-  Vec b(n + 1, 0.0);
-  for (std::size_t k = 1; k < n; ++k) {
-    double bound = std::min(speed_limit[k - 1], speed_limit[k]);
-    bound *= bound;
-    const double span = 0.5 * (length[k - 1] + length[k]);
-    for (std::size_t j = 0; j < dof; ++j) {
-      const double turn = std::abs(u[k][j] - u[k - 1][j]);
-      if (turn < 1e-12) continue;
-      // Turning over the span of the neighbouring segments...
-      bound = std::min(bound, 0.5 * limits.acceleration[j] * span / turn);
-      // ...and within one output sample, where a sharp corner's velocity change lands.
-      const double within_sample = limits.acceleration[j] * options.dt / turn;
-      bound = std::min(bound, within_sample * within_sample);
+  out.positions = std::move(p);
+  // The samples are what a controller steps through: where the discretisation leaves one a
+  // little over a limit, the whole trajectory slows by that little (velocities by c, their
+  // differences by c^2).
+  if (const double c = worst_ratio(out, limits); c > 1.0) {
+    for (double& t : out.time) t *= c * 1.0005;
+    for (auto& v : out.velocities) {
+      for (double& q : v) q /= c * 1.0005;
     }
-    b[k] = bound;
-  }
-  for (std::size_t k = 0; k < n; ++k)
-    b[k + 1] = std::min(b[k + 1], b[k] + 2 * accel_limit[k] * length[k]);
-  for (std::size_t k = n; k > 0; --k)
-    b[k - 1] = std::min(b[k - 1], b[k] + 2 * accel_limit[k - 1] * length[k - 1]);
-
-  Vec speed(n + 1), start(n + 1, 0.0);
-  for (std::size_t k = 0; k <= n; ++k) speed[k] = std::sqrt(std::max(b[k], 0.0));
-  for (std::size_t i = 0; i < n; ++i)
-    start[i + 1] = start[i] + 2 * length[i] / (speed[i] + speed[i + 1]);
-
-  // Sample at dt: constant path acceleration within a segment.
-  const double total = start[n];
-  const int samples = std::max(2, static_cast<int>(std::ceil(total / options.dt)) + 1);
-  std::size_t i = 0;
-  for (int s = 0; s < samples; ++s) {
-    const double t = std::min(total, s * options.dt);
-    while (i + 1 < n && start[i + 1] <= t) ++i;
-    const double tau = t - start[i];
-    const double a = (speed[i + 1] * speed[i + 1] - speed[i] * speed[i]) / (2 * length[i]);
-    const double along = std::min(length[i], speed[i] * tau + 0.5 * a * tau * tau);
-    const double v = speed[i] + a * tau;
-    Vec q(dof), qd(dof);
-    for (std::size_t j = 0; j < dof; ++j) {
-      q[j] = p[i][j] + u[i][j] * along;
-      qd[j] = u[i][j] * v;
-    }
-    out.time.push_back(t);
-    out.positions.push_back(std::move(q));
-    out.velocities.push_back(std::move(qd));
-  }
-  out.positions.back() = path.back();
-  out.velocities.back().assign(dof, 0.0);
-  out.velocities.front().assign(dof, 0.0);
-  // Accelerations by central differences of the sampled velocities (turning included).
-  out.accelerations.assign(out.time.size(), Vec(dof, 0.0));
-  for (std::size_t k = 1; k + 1 < out.time.size(); ++k) {
-    const double span = out.time[k + 1] - out.time[k - 1];
-    for (std::size_t j = 0; j < dof; ++j) {
-      out.accelerations[k][j] = (out.velocities[k + 1][j] - out.velocities[k - 1][j]) / span;
+    for (auto& acc : out.accelerations) {
+      for (double& q : acc) q /= (c * 1.0005) * (c * 1.0005);
     }
   }
   return out;

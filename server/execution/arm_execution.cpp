@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "execution/contacts.hpp"
 
@@ -26,6 +27,7 @@ void ArmExecution::finish(ExecutionStatus status, const std::string& error) {
   outcome.duration = start_time_ >= 0.0 ? now_ - start_time_ : 0.0;
   outcome.trajectory_duration = trajectory_.duration();
   outcome.goal_error = goal_error_;
+  outcome.goal_reached = goal_reached_;
   outcome.max_tracking_error = max_error_;
   outcome.rms_tracking_error =
       error_samples_ > 0 ? std::sqrt(sum_squared_error_ / error_samples_) : 0.0;
@@ -87,22 +89,30 @@ void ArmExecution::follow(control::ArmController& arm, const mjData& data,
 void ArmExecution::settle(const mjData& data, const model::RobotLayout& layout, double t) {
   const auto now = actual(data, layout);
   goal_error_ = 0.0;
+  double speed = 0.0;
   for (std::size_t k = 0; k < joints_.size(); ++k) {
     goal_error_ = std::max(goal_error_, std::abs(now[k] - trajectory_.positions.back()[k]));
+    speed = std::max(speed, std::abs(data.qvel[layout.joints()[joints_[k]].dof_adr]));
   }
   if (steps_ % kTraceEvery == 0 && listener_) {
     listener_->sample(t, trajectory_.positions.back(), now);
     listener_->progress({1.0, goal_error_});
   }
-  if (goal_error_ <= kSettleTolerance) {
-    finish(ExecutionStatus::succeeded, "");
-  } else if (t - settle_start_ > kSettleTimeout) {
-    if (goal_error_ <= kGoalTolerance) {
+  if (goal_error_ <= kSettleTolerance && speed <= kSettleVelocity) {
+    if (settled_since_ < 0.0) settled_since_ = t;
+    if (t - settled_since_ >= kSettleTime) {
+      goal_reached_ = true;
       finish(ExecutionStatus::succeeded, "");
-    } else {
-      finish(ExecutionStatus::failed, "the arm did not reach the goal within tolerance (error " +
-                                          std::to_string(goal_error_) + " rad)");
     }
+    return;
+  }
+  settled_since_ = -1.0;
+  if (t - settle_start_ > kSettleTimeout) {
+    std::ostringstream why;
+    why << "the arm did not settle within " << kSettleTolerance << " rad of the goal in "
+        << kSettleTimeout << " s (error " << goal_error_ << " rad, moving at " << speed
+        << " rad/s)";
+    finish(ExecutionStatus::failed, why.str());
   }
 }
 

@@ -33,6 +33,7 @@ struct ArmExecutionOutcome {
   double duration = 0.0;             // s of simulated time, start to settled
   double trajectory_duration = 0.0;  // s
   double goal_error = 0.0;           // rad, largest joint error at the end
+  bool goal_reached = false;  // settled within the tolerance (see ArmExecution)
   double max_tracking_error = 0.0;   // rad, largest joint error while following
   double rms_tracking_error = 0.0;   // rad
   // What the moving arm touched outside the robot (MuJoCo contacts), as "arm body/other".
@@ -44,8 +45,13 @@ using ArmExecutionListener =
 
 class ArmExecution {
  public:
-  static constexpr double kGoalTolerance = 0.1;     // rad (the thesis's controllers)
+  // Success means settled: every joint within kSettleTolerance of the goal and slower than
+  // kSettleVelocity for kSettleTime, within kSettleTimeout after the trajectory's end. (A joint
+  // that merely passes through the goal while it still swings, as the light wrist does with
+  // the thesis gains, is not there yet.) Otherwise the execution fails with the error it had.
   static constexpr double kSettleTolerance = 0.01;  // rad
+  static constexpr double kSettleVelocity = 0.02;   // rad/s
+  static constexpr double kSettleTime = 0.1;        // s
   static constexpr double kSettleTimeout = 2.0;     // s
 
   // `joints`: RobotLayout joint indices, one per trajectory column.
@@ -80,6 +86,8 @@ class ArmExecution {
   bool cancel_requested_ = false;
   double start_time_ = -1.0;
   double settle_start_ = 0.0;
+  double settled_since_ = -1.0;  // s, since when the arm has been settled
+  bool goal_reached_ = false;
   double max_error_ = 0.0;
   double sum_squared_error_ = 0.0;
   std::size_t error_samples_ = 0;

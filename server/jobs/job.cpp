@@ -34,11 +34,22 @@ bool finished(JobState state) {
   return state == JobState::succeeded || state == JobState::failed || state == JobState::canceled;
 }
 
+namespace {
+
+// A request as its job shows it: large ones (explicit trajectories) by their size only.
+nlohmann::json bounded_echo(nlohmann::json request) {
+  const auto size = request.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).size();
+  if (size <= Job::kMaxRequestEcho) return request;
+  return {{"omitted", true}, {"bytes", size}};
+}
+
+}  // namespace
+
 Job::Job(std::string id, JobKind kind, MotionGroup group, nlohmann::json request)
     : id_(std::move(id)),
       kind_(kind),
       group_(group),
-      request_(std::make_shared<const nlohmann::json>(std::move(request))),
+      request_(std::make_shared<const nlohmann::json>(bounded_echo(std::move(request)))),
       created_(Clock::now()) {}
 
 JobState Job::state() const {

@@ -8,8 +8,50 @@ namespace porthos::jobs {
 
 JobManager::JobManager(std::size_t workers, std::size_t queue, std::size_t keep)
     : queue_capacity_(queue), keep_(keep) {
-  for (std::size_t i = 0; i < std::max<std::size_t>(workers, 1); ++i) {
-    threads_.emplace_back([this] { worker(); });
+  std::lock_guard lock(mutex_);
+  for (std::size_t i = 0; i < std::max<std::size_t>(workers, 1); ++i) start_worker();
+  watchdog_ = std::thread([this] { watchdog(); });
+}
+
+void JobManager::start_worker() {
+  auto worker = std::make_shared<Worker>();
+  worker->thread = std::thread([this, worker] { this->worker(worker); });
+  workers_.push_back(std::move(worker));
+}
+
+std::size_t JobManager::workers() const {
+  std::lock_guard lock(mutex_);
+  return workers_.size();
+}
+
+std::size_t JobManager::abandoned() const {
+  std::lock_guard lock(mutex_);
+  return abandoned_;
+}
+
+void JobManager::watchdog() {
+  std::unique_lock lock(mutex_);
+  while (!stopping_) {
+    watchdog_cv_.wait_for(lock, std::chrono::milliseconds(100));
+    const auto now = std::chrono::steady_clock::now();
+    std::vector<JobPtr> overdue;
+    for (std::size_t i = 0; i < workers_.size(); ++i) {
+      const auto worker = workers_[i];
+      if (!worker->job || worker->abandoned || now < worker->deadline) continue;
+      worker->abandoned = true;
+      worker->thread.detach();  // it exits by itself once its planner returns
+      overdue.push_back(worker->job);
+      workers_.erase(workers_.begin() + static_cast<std::ptrdiff_t>(i--));
+      ++abandoned_;
+      start_worker();
+    }
+    lock.unlock();
+    for (const auto& job : overdue) {
+      spdlog::error("job {} ran past its budget; its worker is abandoned and replaced", job->id());
+      job->request_cancel();
+      job->fail("the planner did not stop within its budget and was abandoned");
+    }
+    lock.lock();
   }
 }
 
@@ -25,8 +67,15 @@ void JobManager::stop() {
     if (!finished(job->state())) job->request_cancel();
   }
   cv_.notify_all();
-  for (auto& thread : threads_) {
-    if (thread.joinable()) thread.join();
+  watchdog_cv_.notify_all();
+  if (watchdog_.joinable()) watchdog_.join();
+  std::vector<std::shared_ptr<Worker>> workers;
+  {
+    std::lock_guard lock(mutex_);
+    workers = workers_;
+  }
+  for (auto& worker : workers) {
+    if (worker->thread.joinable()) worker->thread.join();
   }
   std::deque<Task> left;
   {
@@ -58,7 +107,8 @@ JobPtr JobManager::add(JobKind kind, MotionGroup group, nlohmann::json request) 
 }
 
 Result<JobPtr> JobManager::submit(JobKind kind, MotionGroup group, nlohmann::json request,
-                                  std::function<void(Job&)> work) {
+                                  std::function<void(Job&)> work,
+                                  std::chrono::milliseconds budget) {
   JobPtr job;
   std::vector<std::function<void(const JobPtr&)>> listeners;
   {
@@ -70,7 +120,7 @@ Result<JobPtr> JobManager::submit(JobKind kind, MotionGroup group, nlohmann::jso
           "the planning queue is full (" + std::to_string(queue_capacity_) + " jobs); retry later");
     }
     job = register_job(kind, group, std::move(request));
-    queue_.push_back({job, std::move(work)});
+    queue_.push_back({job, std::move(work), budget});
     listeners = on_new_job_;
   }
   cv_.notify_one();
@@ -122,7 +172,7 @@ void JobManager::prune() {
   }
 }
 
-void JobManager::worker() {
+void JobManager::worker(const std::shared_ptr<Worker>& self) {
   while (true) {
     Task task;
     {
@@ -131,19 +181,24 @@ void JobManager::worker() {
       if (stopping_) return;
       task = std::move(queue_.front());
       queue_.pop_front();
+      self->job = task.job;
+      self->deadline = std::chrono::steady_clock::now() + task.budget;
     }
     if (task.job->cancel_requested()) {
       task.job->cancelled("canceled before it started");
-      continue;
+    } else {
+      task.job->start();
+      try {
+        task.work(*task.job);
+      } catch (const std::exception& error) {
+        spdlog::error("job {} failed: {}", task.job->id(), error.what());
+        task.job->fail(error.what());
+      }
+      if (!finished(task.job->state())) task.job->fail("the job ended without a result");
     }
-    task.job->start();
-    try {
-      task.work(*task.job);
-    } catch (const std::exception& error) {
-      spdlog::error("job {} failed: {}", task.job->id(), error.what());
-      task.job->fail(error.what());
-    }
-    if (!finished(task.job->state())) task.job->fail("the job ended without a result");
+    std::lock_guard lock(mutex_);
+    if (self->abandoned) return;  // replaced while it ran: leave the pool
+    self->job = nullptr;
   }
 }
 

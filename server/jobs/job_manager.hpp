@@ -1,7 +1,12 @@
 #pragma once
 // Jobs by id, and a bounded pool of planning workers with a bounded queue. Executions and tasks are
 // jobs too, but their work runs elsewhere (the simulation thread, stage by stage).
+//
+// A planner that ignores its termination condition (OMPL 1.5's BiTRRT can) must not take a
+// worker for good: a watchdog fails a job that runs past its budget, abandons its thread (it exits
+// when the planner finally returns) and starts another worker in its place.
 
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
@@ -25,10 +30,12 @@ class JobManager {
   JobManager(const JobManager&) = delete;
   JobManager& operator=(const JobManager&) = delete;
 
-  // A job whose `work` runs on a planning worker. Error queue_full when the queue is full, and
-  // unavailable once stopping; either way nothing is registered.
+  // A job whose `work` runs on a planning worker, for at most `budget` of wall time from its
+  // start. Error queue_full when the queue is full, and unavailable once stopping; either way
+  // nothing is registered.
   Result<JobPtr> submit(JobKind kind, MotionGroup group, nlohmann::json request,
-                        std::function<void(Job&)> work);
+                        std::function<void(Job&)> work,
+                        std::chrono::milliseconds budget = std::chrono::minutes(10));
   // A job whose work runs elsewhere (an execution, a task).
   JobPtr add(JobKind kind, MotionGroup group, nlohmann::json request);
   // Forgets a job that never became visible (refused before it ran).
@@ -40,7 +47,9 @@ class JobManager {
   // Called for every job registered from now on (stream subscribers).
   void on_new_job(std::function<void(const JobPtr&)> callback);
 
-  std::size_t workers() const { return threads_.size(); }
+  std::size_t workers() const;
+  // Workers given up on since the start (their planners ran past the budget).
+  std::size_t abandoned() const;
   std::size_t queue_capacity() const { return queue_capacity_; }
   std::size_t queued() const;
 
@@ -51,22 +60,35 @@ class JobManager {
   struct Task {
     JobPtr job;
     std::function<void(Job&)> work;
+    std::chrono::milliseconds budget;
+  };
+  // A planning thread and what it runs now (all under mutex_ but the thread object).
+  struct Worker {
+    std::thread thread;
+    JobPtr job;
+    std::chrono::steady_clock::time_point deadline;
+    bool abandoned = false;
   };
   JobPtr register_job(JobKind kind, MotionGroup group, nlohmann::json request);  // mutex_ held
-  void worker();
+  void start_worker();                                                           // mutex_ held
+  void worker(const std::shared_ptr<Worker>& self);
+  void watchdog();
   void prune();
 
   const std::size_t queue_capacity_;
   const std::size_t keep_;
   mutable std::mutex mutex_;
-  std::condition_variable cv_;
+  std::condition_variable cv_;           // workers wait on it
+  std::condition_variable watchdog_cv_;  // the watchdog sleeps on it
   std::deque<Task> queue_;
   std::map<std::string, JobPtr> jobs_;
   std::vector<std::string> order_;
   std::uint64_t next_id_ = 1;
   bool stopping_ = false;
   std::vector<std::function<void(const JobPtr&)>> on_new_job_;
-  std::vector<std::thread> threads_;
+  std::vector<std::shared_ptr<Worker>> workers_;
+  std::size_t abandoned_ = 0;
+  std::thread watchdog_;
 };
 
 }  // namespace porthos::jobs

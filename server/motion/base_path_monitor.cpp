@@ -10,8 +10,8 @@ namespace {
 
 class Monitor : public std::enable_shared_from_this<Monitor> {
  public:
-  Monitor(boost::asio::any_io_executor executor, BasePathMonitorSetup setup)
-      : timer_(std::move(executor)), setup_(std::move(setup)) {}
+  Monitor(const boost::asio::any_io_executor& executor, BasePathMonitorSetup setup)
+      : timer_(executor), setup_(std::move(setup)) {}
 
   void schedule() {
     timer_.expires_after(setup_.period);

@@ -15,6 +15,13 @@ namespace porthos::motion {
 
 namespace {
 
+// Beyond its own timeout a planner gets this long before the watchdog gives up on it.
+constexpr std::chrono::milliseconds kWatchdogSlack{15000};
+
+std::chrono::milliseconds seconds(double s) {
+  return std::chrono::milliseconds(static_cast<std::int64_t>(s * 1000.0));
+}
+
 std::string format(double value) {
   std::ostringstream out;
   out << value;
@@ -86,7 +93,8 @@ void MotionService::post_checked(std::function<void()> work,
                                  std::function<void(const Error&)> failed) {
   if (pending_validations_->fetch_add(1) >= kMaxPendingValidations) {
     pending_validations_->fetch_sub(1);
-    failed(Error(ErrorCode::queue_full, "too many requests are waiting to be checked; retry later"));
+    failed(
+        Error(ErrorCode::queue_full, "too many requests are waiting to be checked; retry later"));
     return;
   }
   boost::asio::post(validation_, [work = std::move(work), failed = std::move(failed),
@@ -104,52 +112,60 @@ void MotionService::post_checked(std::function<void()> work,
   });
 }
 
+namespace {
+
+// A plan job ends with its typed result whatever happened.
+template <class PlanResult>
+void finish_plan_job(jobs::Job& job, std::shared_ptr<const PlanResult> result) {
+  if (result->success) {
+    job.succeed(result);
+  } else if (job.cancel_requested()) {
+    job.cancelled("canceled while planning", result);
+  } else {
+    job.fail(result->error, result);
+  }
+}
+
+}  // namespace
+
 void MotionService::plan_arm(planning::PlanningScenePtr scene, planning::ArmPlanRequest request,
-                             nlohmann::json echo, Accepted accepted) {
+                             nlohmann::json echo, const Accepted& accepted) {
   post_checked(
       [this, scene = std::move(scene), request = std::move(request), echo = std::move(echo),
        accepted] {
         const auto problem = planning::prepare_arm_plan(scene, request);
-        accepted(
-            jobs_.submit(jobs::JobKind::plan, MotionGroup::arm, echo, [problem](jobs::Job& job) {
-              auto result = std::make_shared<const planning::ArmPlanResult>(
-                  planning::solve_arm_plan(problem, [&job] { return job.cancel_requested(); }));
-              if (result->success) {
-                job.succeed(result);
-              } else if (job.cancel_requested()) {
-                job.cancelled("canceled while planning", result);
-              } else {
-                job.fail(result->error, result);
-              }
-            }));
+        // Two attempts (the second with finer checks), each planning and simplifying.
+        const auto budget =
+            kWatchdogSlack + 2 * seconds(request.timeout + request.simplify_timeout);
+        const auto work = [problem](jobs::Job& job) {
+          finish_plan_job(job,
+                          std::make_shared<const planning::ArmPlanResult>(planning::solve_arm_plan(
+                              problem, [&job] { return job.cancel_requested(); })));
+        };
+        accepted(jobs_.submit(jobs::JobKind::plan, MotionGroup::arm, echo, work, budget));
       },
       [accepted](const Error& error) { accepted(error); });
 }
 
 void MotionService::plan_base(planning::PlanningScenePtr scene, planning::BasePlanRequest request,
-                              nlohmann::json echo, Accepted accepted) {
+                              nlohmann::json echo, const Accepted& accepted) {
   post_checked(
       [this, scene = std::move(scene), request = std::move(request), echo = std::move(echo),
        accepted] {
         const auto problem = planning::prepare_base_plan(scene, request);
-        accepted(
-            jobs_.submit(jobs::JobKind::plan, MotionGroup::base, echo, [problem](jobs::Job& job) {
-              auto result = std::make_shared<const planning::BasePlanResult>(
-                  planning::solve_base_plan(problem, [&job] { return job.cancel_requested(); }));
-              if (result->success) {
-                job.succeed(result);
-              } else if (job.cancel_requested()) {
-                job.cancelled("canceled while planning", result);
-              } else {
-                job.fail(result->error, result);
-              }
-            }));
+        const auto budget = kWatchdogSlack + 2 * seconds(request.timeout);
+        const auto work = [problem](jobs::Job& job) {
+          finish_plan_job(
+              job, std::make_shared<const planning::BasePlanResult>(planning::solve_base_plan(
+                       problem, [&job] { return job.cancel_requested(); })));
+        };
+        accepted(jobs_.submit(jobs::JobKind::plan, MotionGroup::base, echo, work, budget));
       },
       [accepted](const Error& error) { accepted(error); });
 }
 
 void MotionService::execute_arm(ArmExecutionRequest request, nlohmann::json echo,
-                                Accepted accepted) {
+                                const Accepted& accepted) {
   const auto state = sim_.latest();
   std::vector<std::size_t> joints;
   try {
@@ -170,7 +186,7 @@ void MotionService::execute_arm(ArmExecutionRequest request, nlohmann::json echo
         simulation.start_arm_execution(std::move(*execution));
         return Done{};
       },
-      [this, job, id, accepted](Result<Done> started) {
+      [this, job, id, accepted](const Result<Done>& started) {
         if (!started.ok()) {
           jobs_.discard(job->id());
           accepted(started.error());
@@ -201,7 +217,7 @@ void MotionService::start_base_monitor(const jobs::JobPtr& job, const BaseExecut
 }
 
 void MotionService::execute_base(BaseExecutionRequest request, nlohmann::json echo,
-                                 Accepted accepted) {
+                                 const Accepted& accepted) {
   const auto state = sim_.latest();
   const auto& start = request.plan->path.front();
   const double offset = std::hypot(state->base_pose.x - start.x, state->base_pose.y - start.y);
@@ -223,7 +239,7 @@ void MotionService::execute_base(BaseExecutionRequest request, nlohmann::json ec
         simulation.start_base_execution(std::move(*execution));
         return Done{};
       },
-      [this, job, id, path_index, request, accepted](Result<Done> started) {
+      [this, job, id, path_index, request, accepted](const Result<Done>& started) {
         if (!started.ok()) {
           jobs_.discard(job->id());
           accepted(started.error());

@@ -48,14 +48,14 @@ class MotionService {
   // Validates on the validation pool (Error 422 when refused), then queues a plan job. `echo` is
   // the request as the job shows it.
   void plan_arm(planning::PlanningScenePtr scene, planning::ArmPlanRequest request,
-                nlohmann::json echo, Accepted accepted);
+                nlohmann::json echo, const Accepted& accepted);
   void plan_base(planning::PlanningScenePtr scene, planning::BasePlanRequest request,
-                 nlohmann::json echo, Accepted accepted);
+                 nlohmann::json echo, const Accepted& accepted);
 
   // Starts an execution in the simulation thread. Refused with Error start_mismatch when the
   // robot is not where the motion starts, arm_busy / base_busy when one runs already.
-  void execute_arm(ArmExecutionRequest request, nlohmann::json echo, Accepted accepted);
-  void execute_base(BaseExecutionRequest request, nlohmann::json echo, Accepted accepted);
+  void execute_arm(ArmExecutionRequest request, nlohmann::json echo, const Accepted& accepted);
+  void execute_base(BaseExecutionRequest request, nlohmann::json echo, const Accepted& accepted);
 
   // Runs `work` on the validation pool, at most kMaxPendingValidations waiting (Error queue_full
   // at once beyond); an Error (or any exception, as internal) `work` throws goes to `failed`.

@@ -82,81 +82,62 @@ const mjData& Renderer::pose(const sim::StateSnapshot& state) {
   return *data;
 }
 
-Frame Renderer::render(const sim::StateSnapshot& state, const RenderRequest& request) {
-  const auto start = std::chrono::steady_clock::now();
-  pose(state);
-  const mjModel* model = scene_->model.get();
-  if (request.width < 1 || request.height < 1 || request.width > max_width_ ||
-      request.height > max_height_) {
-    throw std::invalid_argument("image size outside the off-screen buffer");
-  }
+namespace {
 
+mjvCamera camera_for(const CameraView& view) {
   mjvCamera camera;
   mjv_defaultCamera(&camera);
-  if (request.view.camera_id >= 0) {
+  if (view.camera_id >= 0) {
     camera.type = mjCAMERA_FIXED;
-    camera.fixedcamid = request.view.camera_id;
+    camera.fixedcamid = view.camera_id;
   } else {
     camera.type = mjCAMERA_FREE;
-    for (int k = 0; k < 3; ++k) camera.lookat[k] = request.view.lookat[k];
-    camera.distance = request.view.distance;
-    camera.azimuth = request.view.azimuth;
-    camera.elevation = request.view.elevation;
+    for (int k = 0; k < 3; ++k) camera.lookat[k] = view.lookat[k];
+    camera.distance = view.distance;
+    camera.azimuth = view.azimuth;
+    camera.elevation = view.elevation;
   }
-  gl_->make_current();
-  mjv_updateScene(model, data_.get(), &option_, nullptr, &camera, mjCAT_ALL, &vscene_);
-  const mjrRect viewport{0, 0, request.width, request.height};
-  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-  mjr_render(viewport, &vscene_, &context_);
+  return camera;
+}
 
-  Frame frame;
-  frame.width = request.width;
-  frame.height = request.height;
-  frame.sim_time = state.sim_time;
-  frame.step = state.step;
-  const std::size_t pixels = static_cast<std::size_t>(request.width) * request.height;
-  std::vector<std::uint8_t> rgb(request.rgb ? pixels * 3 : 0);
-  std::vector<float> depth(request.depth ? pixels : 0);
-  mjr_readPixels(request.rgb ? rgb.data() : nullptr, request.depth ? depth.data() : nullptr,
-                 viewport, &context_);
-  if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
-    lose_context();  // rebuilt on the next render
-    throw std::runtime_error("OpenGL error " + std::to_string(error) + " while rendering");
-  }
-
-  // The GL camera MuJoCo used: without stereo it renders from the average of its two eye cameras
-  // (each offset by half the inter-pupillary distance). Left/right follow the viewport's aspect.
-  const mjvGLCamera gl_camera = mjv_averageCamera(&vscene_.camera[0], &vscene_.camera[1]);
-  frame.near = gl_camera.frustum_near;
-  frame.far = gl_camera.frustum_far;
-  const double tan_half_v = (gl_camera.frustum_top - gl_camera.frustum_bottom) / (2.0 * frame.near);
-  frame.intrinsics.fy = request.height / (2.0 * tan_half_v);
+// The GL camera MuJoCo used, as the frame's pinhole model and pose. Without stereo it renders
+// from the average of its two eye cameras (each offset by half the inter-pupillary distance).
+void set_geometry(Frame& frame, const mjvScene& scene) {
+  const mjvGLCamera gl = mjv_averageCamera(&scene.camera[0], &scene.camera[1]);
+  frame.near = gl.frustum_near;
+  frame.far = gl.frustum_far;
+  const double tan_half_v = (gl.frustum_top - gl.frustum_bottom) / (2.0 * frame.near);
+  frame.intrinsics.fy = frame.height / (2.0 * tan_half_v);
   frame.intrinsics.fx = frame.intrinsics.fy;
-  frame.intrinsics.cx = request.width / 2.0;
-  frame.intrinsics.cy = request.height / 2.0 + (gl_camera.frustum_top + gl_camera.frustum_bottom) /
-                                                   2.0 / frame.near * frame.intrinsics.fy;
-  const double f[3] = {gl_camera.forward[0], gl_camera.forward[1], gl_camera.forward[2]};
-  const double u[3] = {gl_camera.up[0], gl_camera.up[1], gl_camera.up[2]};
+  frame.intrinsics.cx = frame.width / 2.0;
+  frame.intrinsics.cy = frame.height / 2.0 + (gl.frustum_top + gl.frustum_bottom) / 2.0 /
+                                                 frame.near * frame.intrinsics.fy;
+  const double f[3] = {gl.forward[0], gl.forward[1], gl.forward[2]};
+  const double u[3] = {gl.up[0], gl.up[1], gl.up[2]};
   const double r[3] = {f[1] * u[2] - f[2] * u[1], f[2] * u[0] - f[0] * u[2],
                        f[0] * u[1] - f[1] * u[0]};
   for (int k = 0; k < 3; ++k) {
-    frame.camera.position[k] = gl_camera.pos[k];
+    frame.camera.position[k] = gl.pos[k];
     frame.camera.rotation[3 * k + 0] = r[k];   // x: right
     frame.camera.rotation[3 * k + 1] = -u[k];  // y: down
     frame.camera.rotation[3 * k + 2] = f[k];   // z: forward
   }
+}
 
-  // Flip rows (OpenGL reads bottom-up) and make depth metric.
-  const int w = request.width;
-  const int h = request.height;
-  if (request.rgb) {
+// Rows flipped (OpenGL reads bottom-up) and depth made metric along the optical axis.
+void store_pixels(Frame& frame, const std::vector<std::uint8_t>& rgb,
+                  const std::vector<float>& depth) {
+  const int w = frame.width;
+  const int h = frame.height;
+  const std::size_t pixels = static_cast<std::size_t>(w) * h;
+  if (!rgb.empty()) {
     frame.rgb.resize(pixels * 3);
     for (int y = 0; y < h; ++y) {
       std::copy_n(rgb.data() + static_cast<std::size_t>(h - 1 - y) * w * 3, w * 3,
                   frame.rgb.data() + static_cast<std::size_t>(y) * w * 3);
     }
   }
-  if (request.depth) {
+  if (!depth.empty()) {
     frame.depth.resize(pixels);
     const double ratio = 1.0 - frame.near / frame.far;
     for (int y = 0; y < h; ++y) {
@@ -168,6 +149,40 @@ Frame Renderer::render(const sim::StateSnapshot& state, const RenderRequest& req
       }
     }
   }
+}
+
+}  // namespace
+
+Frame Renderer::render(const sim::StateSnapshot& state, const RenderRequest& request) {
+  const auto start = std::chrono::steady_clock::now();
+  pose(state);
+  if (request.width < 1 || request.height < 1 || request.width > max_width_ ||
+      request.height > max_height_) {
+    throw std::invalid_argument("image size outside the off-screen buffer");
+  }
+  mjvCamera camera = camera_for(request.view);
+  gl_->make_current();
+  mjv_updateScene(scene_->model.get(), data_.get(), &option_, nullptr, &camera, mjCAT_ALL,
+                  &vscene_);
+  const mjrRect viewport{0, 0, request.width, request.height};
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  mjr_render(viewport, &vscene_, &context_);
+  const std::size_t pixels = static_cast<std::size_t>(request.width) * request.height;
+  std::vector<std::uint8_t> rgb(request.rgb ? pixels * 3 : 0);
+  std::vector<float> depth(request.depth ? pixels : 0);
+  mjr_readPixels(request.rgb ? rgb.data() : nullptr, request.depth ? depth.data() : nullptr,
+                 viewport, &context_);
+  if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
+    lose_context();  // rebuilt on the next render
+    throw std::runtime_error("OpenGL error " + std::to_string(error) + " while rendering");
+  }
+  Frame frame;
+  frame.width = request.width;
+  frame.height = request.height;
+  frame.sim_time = state.sim_time;
+  frame.step = state.step;
+  set_geometry(frame, vscene_);
+  store_pixels(frame, rgb, depth);
   frame.render_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return frame;

@@ -45,6 +45,14 @@ sim::Reply<T> respond_with(http::Responder respond, Render render, unsigned ok_s
   };
 }
 
+// A route handler made of a function of (context, request, respond).
+template <class Fn>
+http::Handler with_context(Context& context, Fn fn) {
+  return [&context, fn](const http::Request& request, const http::Responder& respond) {
+    fn(context, request, respond);
+  };
+}
+
 // Answers a job that was accepted (202 with the job, or the finished job when `wait`), or the
 // error that refused it.
 motion::MotionService::Accepted respond_job(http::Responder respond, bool wait);

@@ -47,7 +47,7 @@ planning::Trajectory trajectory_of(const api::TrajectorySpec& spec) {
 
 // The finished, successful plan job `id` names (Error unknown_plan, plan_not_ready, plan_failed).
 jobs::JobPtr finished_plan(const Context& context, const std::string& id) {
-  const auto plan = context.jobs.find(id);
+  auto plan = context.jobs.find(id);
   if (!plan || plan->kind() != jobs::JobKind::plan) {
     throw Error(ErrorCode::unknown_plan, "no plan job '" + id + "'");
   }
@@ -110,30 +110,31 @@ void post_execute(Context& context, const Request& request, const Responder& res
 }  // namespace
 
 void add_execute_routes(http::Router& router, Context& context) {
-  router.add(Method::post, "/v1/execute", [&context](const Request& request, const Responder& respond) {
-    post_execute(context, request, respond);
-  });
-
-  router.add(Method::get, "/v1/jobs/{id}/trace",
+  router.add(Method::post, "/v1/execute",
              [&context](const Request& request, const Responder& respond) {
-               const auto job = find_job(context, request.params.at("id"));
-               if (job->kind() != jobs::JobKind::execute) {
-                 throw Error(ErrorCode::no_trace, "job " + job->id() + " is a " +
-                                                      std::string(to_string(job->kind())) +
-                                                      " job: only executions have traces");
-               }
-               api::QueryReader in(request.query);
-               const auto offset = in.integer("offset").value_or(0);
-               const auto limit = in.integer("limit").value_or(kMaxTracePage);
-               in.finish();
-               if (offset < 0 || limit < 1 || limit > kMaxTracePage) {
-                 throw Error(ErrorCode::out_of_range, "offset must be >= 0 and limit in [1, " +
-                                                          std::to_string(kMaxTracePage) + "]");
-               }
-               respond(Response::json(trace_json(job->id(), job->trace(),
-                                                 static_cast<std::size_t>(offset),
-                                                 static_cast<std::size_t>(limit))));
+               post_execute(context, request, respond);
              });
+
+  router.add(
+      Method::get, "/v1/jobs/{id}/trace",
+      [&context](const Request& request, const Responder& respond) {
+        const auto job = find_job(context, request.params.at("id"));
+        if (job->kind() != jobs::JobKind::execute) {
+          throw Error(ErrorCode::no_trace, "job " + job->id() + " is a " +
+                                               std::string(to_string(job->kind())) +
+                                               " job: only executions have traces");
+        }
+        api::QueryReader in(request.query);
+        const auto offset = in.integer("offset").value_or(0);
+        const auto limit = in.integer("limit").value_or(kMaxTracePage);
+        in.finish();
+        if (offset < 0 || limit < 1 || limit > kMaxTracePage) {
+          throw Error(ErrorCode::out_of_range, "offset must be >= 0 and limit in [1, " +
+                                                   std::to_string(kMaxTracePage) + "]");
+        }
+        respond(Response::json(trace_json(job->id(), job->trace(), static_cast<std::size_t>(offset),
+                                          static_cast<std::size_t>(limit))));
+      });
 }
 
 }  // namespace porthos::routes

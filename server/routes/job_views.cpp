@@ -23,6 +23,7 @@ json arm_execution_json(const execution::ArmExecutionOutcome& o) {
   return {{"duration", o.duration},
           {"trajectory_duration", o.trajectory_duration},
           {"goal_error", o.goal_error},
+          {"goal_reached", o.goal_reached},
           {"max_tracking_error", o.max_tracking_error},
           {"rms_tracking_error", o.rms_tracking_error},
           {"contacts", o.contacts},

@@ -44,8 +44,9 @@ nlohmann::json stats_json(const perception::OctomapSnapshot& s) {
 }
 
 // Answers a service call with the stats it produced (or a 503 when it could not run).
-perception::OctomapService::Done respond_stats(Responder respond) {
-  return [respond](std::optional<std::string> error, perception::OctomapSnapshotPtr snapshot) {
+perception::OctomapService::Done respond_stats(const Responder& respond) {
+  return [respond](const std::optional<std::string>& error,
+                   const perception::OctomapSnapshotPtr& snapshot) {
     if (error || !snapshot) {
       respond(
           Response::error(Error(ErrorCode::octomap_failed, error.value_or("octomap unavailable"))));
@@ -58,30 +59,32 @@ perception::OctomapService::Done respond_stats(Responder respond) {
 }  // namespace
 
 void add_octomap_routes(http::Router& router, Context& context) {
-  router.add(Method::get, "/v1/octomap", [&context](const Request& request, const Responder& respond) {
-    api::QueryReader in(request.query);
-    const std::string format = in.string("format").value_or("bt");
-    in.finish();
-    if (format != "bt" && format != "ot") {
-      throw Error(ErrorCode::invalid_value, "format must be 'bt' (binary) or 'ot' (full)");
-    }
-    const auto snapshot = context.octomap.latest();
-    std::ostringstream out;
-    if (format == "bt") {
-      snapshot->tree->writeBinaryConst(out);
-    } else {
-      snapshot->tree->write(out);
-    }
-    Response response = Response::bytes(out.str(), "application/octet-stream");
-    response.headers.emplace_back("X-Octomap-Version", std::to_string(snapshot->version));
-    response.headers.emplace_back("Content-Disposition",
-                                  "attachment; filename=\"porthos." + format + "\"");
-    respond(std::move(response));
-  });
+  router.add(
+      Method::get, "/v1/octomap", [&context](const Request& request, const Responder& respond) {
+        api::QueryReader in(request.query);
+        const std::string format = in.string("format").value_or("bt");
+        in.finish();
+        if (format != "bt" && format != "ot") {
+          throw Error(ErrorCode::invalid_value, "format must be 'bt' (binary) or 'ot' (full)");
+        }
+        const auto snapshot = context.octomap.latest();
+        std::ostringstream out;
+        if (format == "bt") {
+          snapshot->tree->writeBinaryConst(out);
+        } else {
+          snapshot->tree->write(out);
+        }
+        Response response = Response::bytes(out.str(), "application/octet-stream");
+        response.headers.emplace_back("X-Octomap-Version", std::to_string(snapshot->version));
+        response.headers.emplace_back("Content-Disposition",
+                                      "attachment; filename=\"porthos." + format + "\"");
+        respond(std::move(response));
+      });
 
-  router.add(Method::get, "/v1/octomap/stats", [&context](const Request&, const Responder& respond) {
-    respond(Response::json(stats_json(*context.octomap.latest())));
-  });
+  router.add(Method::get, "/v1/octomap/stats",
+             [&context](const Request&, const Responder& respond) {
+               respond(Response::json(stats_json(*context.octomap.latest())));
+             });
 
   router.add(Method::post, "/v1/octomap/reset",
              [&context](const Request& request, const Responder& respond) {
@@ -95,12 +98,14 @@ void add_octomap_routes(http::Router& router, Context& context) {
                context.octomap.integrate_now(respond_stats(respond));
              });
 
-  router.add(Method::get, "/v1/octomap/config", [&context](const Request&, const Responder& respond) {
-    respond(Response::json(config_json(context.octomap.config())));
-  });
+  router.add(Method::get, "/v1/octomap/config",
+             [&context](const Request&, const Responder& respond) {
+               respond(Response::json(config_json(context.octomap.config())));
+             });
 
   router.add(
-      Method::put, "/v1/octomap/config", [&context](const Request& request, const Responder& respond) {
+      Method::put, "/v1/octomap/config",
+      [&context](const Request& request, const Responder& respond) {
         const auto change = api::parse_octomap_config(json_body(request));
         auto config = context.octomap.config();
         config.enabled = change.enabled.value_or(config.enabled);
@@ -119,8 +124,8 @@ void add_octomap_routes(http::Router& router, Context& context) {
         if (config.clamping_min >= config.clamping_max) {
           throw Error(ErrorCode::out_of_range, "clamping_min must be below clamping_max");
         }
-        context.octomap.configure(config, [respond](std::optional<std::string> error,
-                                                    perception::OctomapSnapshotPtr s) {
+        context.octomap.configure(config, [respond](const std::optional<std::string>& error,
+                                                    const perception::OctomapSnapshotPtr& s) {
           if (error || !s) {
             respond(Response::error(Error(ErrorCode::unavailable, error.value_or("unavailable"))));
           } else {

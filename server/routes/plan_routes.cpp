@@ -78,7 +78,9 @@ void cancel_job(Context& context, const Request& request, const Responder& respo
                 "job " + job->id() + " has already " + std::string(to_string(state)));
   }
   job->request_cancel();
-  respond(Response::json(job_json(job->view()), 202));
+  auto response = Response::json(job_json(job->view()), 202);
+  response.headers.emplace_back("Location", "/v1/jobs/" + job->id());
+  respond(std::move(response));
 }
 
 planning::IkRequest ik_request(const api::IkRequestSpec& spec,
@@ -89,7 +91,7 @@ planning::IkRequest ik_request(const api::IkRequestSpec& spec,
   ik.orientation_tolerance = spec.pose.orientation_tolerance;
   ik.orientation = spec.pose.orientation_given;
   ik.max_solutions = spec.max_solutions;
-  ik.timeout = spec.timeout;
+  ik.hard_timeout = spec.timeout;
   ik.seed = spec.seed.value_or(1);
   if (spec.check_collisions) {
     auto options = collision_options(spec.collision.value_or(api::CollisionSpec{}));
@@ -120,22 +122,25 @@ void post_ik(Context& context, const Request& request, const Responder& respond)
   if (!scene->robot->groups().count(spec.group)) {
     throw Error(ErrorCode::unknown_group, "unknown group '" + spec.group + "'");
   }
-  context.motion.post_checked([scene, spec, respond] {
-    const auto& vars = scene->robot->group(spec.group);
-    const auto result =
-        planning::solve_ik(*scene->robot, vars, scene->current, ik_request(spec, scene));
-    if (result.solutions.empty()) {
-      const bool collides = result.rejected > 0;
-      respond(Response::error(
-          collides ? Error(ErrorCode::goal_in_collision, "the pose is reachable only in collision")
-                   : Error(ErrorCode::goal_unreachable,
-                           "the pose is unreachable (closest " +
-                               std::to_string(result.position_error * 1000.0) + " mm, " +
-                               std::to_string(result.orientation_error) + " rad off)")));
-      return;
-    }
-    respond(Response::json(ik_json(result, *scene, vars)));
-  }, [respond](const Error& error) { respond(Response::error(error)); });
+  context.motion.post_checked(
+      [scene, spec, respond] {
+        const auto& vars = scene->robot->group(spec.group);
+        const auto result =
+            planning::solve_ik(*scene->robot, vars, scene->current, ik_request(spec, scene));
+        if (result.solutions.empty()) {
+          const bool collides = result.rejected > 0;
+          respond(Response::error(
+              collides
+                  ? Error(ErrorCode::goal_in_collision, "the pose is reachable only in collision")
+                  : Error(ErrorCode::goal_unreachable,
+                          "the pose is unreachable (closest " +
+                              std::to_string(result.position_error * 1000.0) + " mm, " +
+                              std::to_string(result.orientation_error) + " rad off)")));
+          return;
+        }
+        respond(Response::json(ik_json(result, *scene, vars)));
+      },
+      [respond](const Error& error) { respond(Response::error(error)); });
 }
 
 void post_collision_check(Context& context, const Request& request, const Responder& respond) {
@@ -170,17 +175,13 @@ void post_collision_check(Context& context, const Request& request, const Respon
 }  // namespace
 
 void add_plan_routes(http::Router& router, Context& context) {
-  const auto with_context = [&context](auto handler) {
-    return [&context, handler](const Request& request, const Responder& respond) {
-      handler(context, request, respond);
-    };
-  };
-  router.add(Method::post, "/v1/plan", with_context(post_plan));
-  router.add(Method::get, "/v1/jobs", with_context(get_jobs));
-  router.add(Method::get, "/v1/jobs/{id}", [&context](const Request& request, const Responder& respond) {
-    respond(Response::json(job_json(find_job(context, request.params.at("id"))->view())));
-  });
-  router.add(Method::del, "/v1/jobs/{id}", with_context(cancel_job));
+  router.add(Method::post, "/v1/plan", with_context(context, post_plan));
+  router.add(Method::get, "/v1/jobs", with_context(context, get_jobs));
+  router.add(
+      Method::get, "/v1/jobs/{id}", [&context](const Request& request, const Responder& respond) {
+        respond(Response::json(job_json(find_job(context, request.params.at("id"))->view())));
+      });
+  router.add(Method::del, "/v1/jobs/{id}", with_context(context, cancel_job));
   router.add(Method::get, "/v1/planners", [](const Request&, const Responder& respond) {
     respond(Response::json({{"arm", planning::geometric_planner_names()},
                             {"base", planning::kinodynamic_planner_names()},
@@ -188,8 +189,8 @@ void add_plan_routes(http::Router& router, Context& context) {
                             {"base_modes", {"control", "dubins", "reeds_shepp"}},
                             {"base_controllers", {"smooth", "waypoint"}}}));
   });
-  router.add(Method::post, "/v1/ik", with_context(post_ik));
-  router.add(Method::post, "/v1/collision/check", with_context(post_collision_check));
+  router.add(Method::post, "/v1/ik", with_context(context, post_ik));
+  router.add(Method::post, "/v1/collision/check", with_context(context, post_collision_check));
 }
 
 }  // namespace porthos::routes

@@ -99,7 +99,7 @@ void SimLoop::tell(std::function<void(Simulation&)> work) {
         work(simulation);
         return Done{};
       },
-      [](Result<Done> result) {
+      [](const Result<Done>& result) {
         if (!result.ok()) spdlog::warn("simulation command failed: {}", result.error().what());
       });
 }

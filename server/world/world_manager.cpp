@@ -199,7 +199,7 @@ void WorldManager::remove_object(const std::string& name) {
 }
 
 void WorldManager::attach(const std::string& object, const std::string& link,
-                          std::optional<std::vector<std::string>> touch_links) {
+                          const std::optional<std::vector<std::string>>& touch_links) {
   std::lock_guard lock(change_mutex_);
   const Composition& current = *published();
   const auto state = sim_.latest();

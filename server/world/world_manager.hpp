@@ -41,7 +41,7 @@ class WorldManager {
   void add_objects(std::vector<SceneObject> objects, bool replace_existing);
   void remove_object(const std::string& name);
   void attach(const std::string& object, const std::string& link,
-              std::optional<std::vector<std::string>> touch_links);
+              const std::optional<std::vector<std::string>>& touch_links);
   void detach(const std::string& object);
 
   // Objects known now: scene geometry, added objects, held objects. Reads published snapshots

@@ -142,3 +142,27 @@ TEST(JobManager, StopCancelsWhatIsQueuedAndRefusesNewWork) {
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.error().code(), ErrorCode::unavailable);
 }
+
+TEST(JobManager, APlannerPastItsBudgetIsAbandonedAndItsWorkerReplaced) {
+  JobManager manager(1, 4);
+  std::promise<void> release;
+  auto released = release.get_future().share();
+  // Work that ignores cancel and runs far past its 200 ms budget.
+  const auto stuck = manager.submit(
+      JobKind::plan, MotionGroup::arm, {}, [released](jobs::Job&) { released.wait(); },
+      std::chrono::milliseconds(200));
+  ASSERT_TRUE(stuck.ok());
+  std::promise<JobState> next_state;
+  const auto next = manager.submit(JobKind::plan, MotionGroup::arm, {}, succeed());
+  next.value()->on_finished(
+      [&next_state](const jobs::Job& job) { next_state.set_value(job.state()); });
+  auto next_done = next_state.get_future();
+  // The next job runs on the replacement worker while the stuck one is still stuck.
+  ASSERT_EQ(next_done.wait_for(std::chrono::seconds(5)), std::future_status::ready);
+  EXPECT_EQ(next_done.get(), JobState::succeeded);
+  EXPECT_EQ(stuck.value()->state(), JobState::failed);
+  EXPECT_NE(stuck.value()->view().error.find("budget"), std::string::npos);
+  EXPECT_EQ(manager.abandoned(), 1u);
+  EXPECT_EQ(manager.workers(), 1u);
+  release.set_value();  // the abandoned thread ends by itself
+}

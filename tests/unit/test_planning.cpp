@@ -6,7 +6,9 @@
 #include <octomap/OcTree.h>
 
 #include <cmath>
+#include <atomic>
 #include <random>
+#include <thread>
 
 #include "porthos/planning/arm_planner.hpp"
 #include "porthos/planning/base_collision.hpp"
@@ -294,11 +296,59 @@ TEST(Planning, IkReportsUnreachablePoses) {
   const auto& robot = *robot_model();
   IkRequest request;
   request.target = thesis_pose(1.5, 0.0, 0.5);  // 1.3 m from a 0.6 m arm
-  request.timeout = 0.05;
+  request.max_attempts = 50;
   const auto result = solve_ik(robot, robot.group("arm"), robot.default_positions(), request);
   EXPECT_TRUE(result.solutions.empty());
   EXPECT_GT(result.position_error, 0.5);
+  EXPECT_EQ(result.attempts, 50);
 }
+
+TEST(Planning, IkAnswersDependOnTheSeedNotOnTheLoad) {
+  // The attempt budget decides, never the clock: the same seed gives the same solution even
+  // while other threads keep both cores busy.
+  const auto& robot = *robot_model();
+  IkRequest request;
+  request.target = thesis_pose(0.45406, 0.18, 0.4447);
+  request.max_solutions = 3;
+  request.seed = 7;
+  const auto quiet = solve_ik(robot, robot.group("arm"), robot.default_positions(), request);
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> load;
+  for (int i = 0; i < 4; ++i) {
+    load.emplace_back([&stop] {
+      volatile double x = 0;
+      while (!stop) x = x + std::sqrt(x + 1.0);
+    });
+  }
+  const auto busy = solve_ik(robot, robot.group("arm"), robot.default_positions(), request);
+  stop = true;
+  for (auto& t : load) t.join();
+  ASSERT_FALSE(quiet.solutions.empty());
+  EXPECT_EQ(quiet.attempts, busy.attempts);
+  EXPECT_EQ(quiet.solutions, busy.solutions);
+}
+
+namespace {
+
+// The largest ratio, over samples and joints, of a forward difference of velocity (or of a
+// velocity) to its limit: what a controller stepping through the samples sees.
+double worst_ratio(const Trajectory& t, const TimingLimits& limits, bool accelerations) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < t.time.size(); ++k) {
+    for (std::size_t j = 0; j < limits.velocity.size(); ++j) {
+      if (!accelerations) {
+        worst = std::max(worst, std::abs(t.velocities[k][j]) / limits.velocity[j]);
+      } else if (k + 1 < t.time.size()) {
+        const double dv = t.velocities[k + 1][j] - t.velocities[k][j];
+        worst =
+            std::max(worst, std::abs(dv) / (t.time[k + 1] - t.time[k]) / limits.acceleration[j]);
+      }
+    }
+  }
+  return worst;
+}
+
+}  // namespace
 
 TEST(Planning, TimeParameterisationRespectsLimits) {
   const std::vector<std::vector<double>> path = {{0, 0}, {1.0, 0.5}, {1.2, -0.8}, {0.2, -0.2}};
@@ -307,10 +357,11 @@ TEST(Planning, TimeParameterisationRespectsLimits) {
   ASSERT_GT(trajectory.time.size(), 10u);
   EXPECT_EQ(trajectory.positions.front(), path.front());
   EXPECT_EQ(trajectory.positions.back(), path.back());
+  EXPECT_LE(worst_ratio(trajectory, limits, false), 1.0 + 1e-6);
+  EXPECT_LE(worst_ratio(trajectory, limits, true), 1.0 + 1e-6);
   for (std::size_t k = 0; k < trajectory.time.size(); ++k) {
     for (std::size_t j = 0; j < 2; ++j) {
-      EXPECT_LE(std::abs(trajectory.velocities[k][j]), limits.velocity[j] * 1.001);
-      EXPECT_LE(std::abs(trajectory.accelerations[k][j]), limits.acceleration[j] * 1.05);
+      EXPECT_LE(std::abs(trajectory.accelerations[k][j]), limits.acceleration[j] * (1 + 1e-6));
     }
   }
   EXPECT_EQ(trajectory.velocities.back(), (std::vector<double>{0.0, 0.0}));
@@ -319,6 +370,40 @@ TEST(Planning, TimeParameterisationRespectsLimits) {
   std::vector<double> q, qd, qdd;
   trajectory.sample(trajectory.duration() / 2, q, qd, qdd);
   EXPECT_EQ(q.size(), 2u);
+}
+
+TEST(Planning, TimeParameterisationKeepsTheLimitsOnRandomPathsWithCorners) {
+  // Forward differences of the sampled velocities: a velocity jump at a corner on top of the
+  // acceleration budget once reached 1.5x the limit (central differences hid it).
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> joint(-2.0, 2.0);
+  const TimingLimits limits{{1.0, 1.0, 3.74, 1.0, 1.0, 1.0, 1.0},
+                            {3.0, 2.0, 4.0, 3.0, 5.0, 5.0, 5.0}};
+  double worst_velocity = 0.0, worst_acceleration = 0.0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<std::vector<double>> path;
+    const int points = 2 + trial % 5;
+    for (int k = 0; k < points; ++k) {
+      std::vector<double> q(7);
+      for (double& x : q) x = joint(rng);
+      path.push_back(q);
+    }
+    const auto t = time_parameterize(path, limits);
+    worst_velocity = std::max(worst_velocity, worst_ratio(t, limits, false));
+    worst_acceleration = std::max(worst_acceleration, worst_ratio(t, limits, true));
+  }
+  EXPECT_LE(worst_velocity, 1.0 + 1e-6);
+  EXPECT_LE(worst_acceleration, 1.0 + 1e-6);
+}
+
+TEST(Planning, AStraightMoveUsesTheWholeAccelerationLimit) {
+  // 1 rad at 4 rad/s^2 with no velocity limit in the way: bang-bang takes 2 sqrt(1/4) = 1.0 s
+  // (the old timing spent half its budget on turns that are not there: 1.41 s).
+  const TimingLimits limits{{100.0}, {4.0}};
+  const auto t = time_parameterize({{0.0}, {1.0}}, limits);
+  EXPECT_LT(t.duration(), 1.05);
+  EXPECT_GE(t.duration(), 0.999);
+  EXPECT_LE(worst_ratio(t, limits, true), 1.0 + 1e-6);
 }
 
 TEST(Planning, EveryPlannerSolvesAnEasyProblem) {

@@ -19,8 +19,8 @@ struct IkRequest {
   double position_tolerance = 1e-3;     // m
   double orientation_tolerance = 0.01;  // rad
   bool orientation = true;              // false: position only
-  int max_attempts = 200;               // restarts (the first from the seed)
-  double timeout = 0.2;                 // s
+  int max_attempts = 200;               // restarts (the first from the seed): the budget
+  double hard_timeout = 2.0;            // s, a guard only: answers never depend on load below it
   int max_solutions = 1;                // distinct solutions wanted
   std::uint64_t seed = 1;
   // Accepts or rejects a full joint vector (e.g. collision-free); empty: accept all.

@@ -64,7 +64,7 @@ struct Variable {
 class RobotModel {
  public:
   RobotModel(std::string name, std::vector<Link> links, std::vector<Variable> variables,
-             std::map<std::string, std::vector<int>> groups, std::string end_effector);
+             std::map<std::string, std::vector<int>> groups, const std::string& end_effector);
 
   const std::string& name() const { return name_; }
   // Parents always come before their children.

@@ -1,10 +1,13 @@
 #pragma once
 // Time parameterisation: a joint-space path becomes a trajectory of (t, q, qdot, qddot) samples
-// within each joint's velocity and acceleration limits, as fast as they allow along the path.
+// within each joint's velocity and acceleration limits, nearly as fast as they allow.
 //
-// The path is resampled finely; every sample's path speed is bounded by the velocity limits and
-// by how sharply the path turns there (the acceleration limits), then a forward and a backward
-// pass bound the path acceleration: the classic phase-plane integration on a discrete path.
+// The path is resampled finely (the samples are its vertices). A phase-plane pass (forward and
+// backward, the velocity limits and the turns bounding the speed at each vertex) gives the
+// first vertex times; they are then stretched locally until the samples themselves keep the
+// limits: every sample's velocity within the velocity limits, and every forward difference of
+// velocity between consecutive samples within the acceleration limits (what a controller that
+// steps through the samples sees).
 
 #include <functional>
 #include <vector>
@@ -30,8 +33,7 @@ struct TimingLimits {
 };
 
 struct TimingOptions {
-  double resolution = 0.01;  // rad, path resampling step
-  double dt = 0.01;          // s, output sample period
+  double resolution = 0.01;  // rad, path resampling step (the spacing of the samples)
 };
 
 // `path` has at least one waypoint; the trajectory starts and ends at rest.

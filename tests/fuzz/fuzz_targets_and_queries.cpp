@@ -1,0 +1,30 @@
+// Request targets (path and query) and the query parsers of the GET routes.
+
+#include "fuzz_support.hpp"
+#include "http/message.hpp"
+#include "porthos/api/perception_requests.hpp"
+#include "porthos/api/query_input.hpp"
+
+using namespace porthos;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  fuzz::expect_only_errors([&] {
+    http::Request request;
+    http::parse_target(fuzz::text(data, size), request);
+    // What parse_target lets through is clean UTF-8, so every message built from it renders.
+    if (!http::is_clean_utf8(request.path)) std::abort();
+    for (const auto& [key, value] : request.query) {
+      if (!http::is_clean_utf8(key) || !http::is_clean_utf8(value)) std::abort();
+    }
+    fuzz::expect_only_errors([&] { api::parse_render_query(request.query); });
+    fuzz::expect_only_errors([&] { api::parse_pointcloud_query(request.query); });
+    fuzz::expect_only_errors([&] {
+      api::QueryReader in(request.query);
+      in.integer("offset");
+      in.number("distance");
+      in.boolean("realism");
+      in.finish();
+    });
+  });
+  return 0;
+}
