@@ -94,13 +94,16 @@ int main(int argc, char** argv) {
 
   const long steps = static_cast<long>(seconds * 40000);
   const auto controls = record_controls(scene, steps);
+  // All three measured the same way: interleaved, three rounds, the best of each (the machine's
+  // noise only ever slows a run down).
   double bare = 0.0;
   double controlled = 0.0;
-  for (int round = 0; round < 3; ++round) {  // interleaved, best of three
+  double loop = 0.0;
+  for (int round = 0; round < 3; ++round) {
     bare = std::max(bare, bare_mj_step(*scene, controls, steps));
     controlled = std::max(controlled, simulation_steps(scene, steps));
+    loop = std::max(loop, loop_steps(scene, seconds));
   }
-  const double loop = loop_steps(scene, seconds);
   std::printf("bare mj_step                 %9.0f steps/s  (%6.1fx real time)\n", bare, bare * dt);
   std::printf("Simulation::step (controls)  %9.0f steps/s  ratio %.3f\n", controlled,
               controlled / bare);

@@ -4,25 +4,33 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh >/dev/null
 
-# Starts a server (extra args), waits for its port; sets $port and $server.
+# Starts a server (extra args), waits for its port; sets $port and $server. Every server started
+# is stopped on exit (stop_server stops the current one).
+servers=()
 start_server() {
   log=$(mktemp)
   build/bin/porthos-server --port 0 "$@" >"$log" 2>/dev/null &
   server=$!
+  servers+=("$server")
   for _ in $(seq 100); do grep -q listening "$log" && break; sleep 0.1; done
   port=$(sed -n 's/.*:\([0-9]*\)$/\1/p' "$log")
   rm -f "$log"
 }
-trap 'kill ${server:-} 2>/dev/null || true' EXIT
+stop_server() { kill "$server" 2>/dev/null || true; wait "$server" 2>/dev/null || true; }
+trap 'for s in "${servers[@]}"; do kill "$s" 2>/dev/null || true; done' EXIT
 
 echo "== simulation loop (issue 2)"
 build/bin/porthos-bench-sim empty 3
 
-echo "== /v1/state under load, server at rtf 1 (issue 2)"
-start_server --no-octomap
+echo "== /v1/state under load, server at rtf 1, default configuration (OctoMap on)"
+start_server
 build/bin/porthos-bench-http "$port" 16 10 /v1/state
 build/bin/porthos-bench-http "$port" 1 5 /v1/state
-kill $server; wait $server 2>/dev/null || true
+stop_server
+echo "== /v1/state under load with --no-octomap (for comparison)"
+start_server --no-octomap
+build/bin/porthos-bench-http "$port" 16 10 /v1/state
+stop_server
 
 echo "== perception in the render thread (issue 3)"
 build/bin/porthos-bench-perception
@@ -30,27 +38,31 @@ build/bin/porthos-bench-perception
 echo "== perception through the server: table_can, OctoMap at its default rate (issue 3)"
 start_server --scene table_can
 curl -s -X POST "localhost:$port/v1/arm/joints" \
-  -d '{"positions":{"shoulder_base":-1.2,"shoulder_pitch":0.9,"elbow_pitch":0.9}}' >/dev/null
+  --json '{"positions":{"shoulder_base":-1.2,"shoulder_pitch":0.9,"elbow_pitch":0.9}}' >/dev/null
 build/bin/porthos-bench-http "$port" 0 20
 curl -s "localhost:$port/v1/octomap/stats"; echo
 build/bin/porthos-bench-http "$port" 1 10 "/v1/render?kind=depth&width=320&height=240"
 build/bin/porthos-bench-http "$port" 4 10 "/v1/render?kind=depth&width=320&height=240"
 build/bin/porthos-bench-http "$port" 4 10 "/v1/render?kind=rgb&width=640&height=480"
+stop_server
 
 echo "== arm planning, thesis table 4.2 (issue 4)"
 build/bin/porthos-bench-arm-planning 20 build/arm_benchmark
 
 echo "== real-time factor while the planning worker is busy: table_can at rtf 1 (issue 4)"
 start_server --scene table_can
+# PRMstar plans for its whole 2 s budget: twelve back to back keep the worker busy throughout.
 ( for _ in $(seq 12); do
-    curl -s -X POST "localhost:$port/v1/plan" -d '{"goal":{"joints":{"elbow_pitch":0.8}},
-      "planner":"PRMstar","timeout":2,"wait":true}' >/dev/null
-  done ) &
+    curl -s -X POST "localhost:$port/v1/plan" --json '{"goal":{"joints":{"elbow_pitch":0.8}},
+      "planner":"PRMstar","timeout":2,"wait":true}' | grep -o '"planning_time":[0-9.]*'
+  done ) > build/planning_busy.log &
 planning=$!
 sleep 1
 build/bin/porthos-bench-http "$port" 0 20
 wait $planning || true
-kill $server; wait $server 2>/dev/null || true
+echo "planning times of the twelve plans (s; the worker was busy for their sum):"
+tr '\n' ' ' < build/planning_busy.log; echo
+stop_server
 
 echo "== base planning, thesis table 4.1 in narrow_passage (issue 5)"
 build/bin/porthos-bench-base-planning 20 build/base_benchmark

@@ -9,6 +9,7 @@ PACKAGES=(
   libspdlog-dev libcli11-dev libgtest-dev
   python3-pytest python3-pytest-timeout python3-hypothesis python3-jsonschema python3-yaml python3-numpy
   octomap-tools ompl-demos liburdfdom-tools curl
+  clang-14 libclang-rt-14-dev llvm-14 clang-format-14 clang-tidy-14 wrk
 )
 
 missing=()

@@ -2,7 +2,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include <ompl/base/ConstrainedSpaceInformation.h>
 #include <ompl/base/Constraint.h>
@@ -283,6 +285,51 @@ ArmSpace make_space(const ArmPlanProblem& problem, double refinement) {
   return space;
 }
 
+// One collision checker per thread that asks: OMPL's PRM and PRMstar grow their roadmap in a
+// second thread, and a checker poses its FCL objects in place.
+class PerThreadCheckers {
+ public:
+  PerThreadCheckers(const ArmPlanProblem& problem, CollisionOptions options)
+      : problem_(problem), options_(std::move(options)) {}
+
+  bool valid(const double* x) {
+    Entry& entry = mine();
+    const auto& vars = problem_.variables;
+    for (std::size_t k = 0; k < vars.size(); ++k) entry.scratch[vars[k]] = x[k];
+    return entry.checker->valid(entry.scratch);
+  }
+
+  std::size_t checks() const {
+    std::lock_guard lock(mutex_);
+    std::size_t total = 0;
+    for (const auto& entry : entries_) total += entry->checker->checks();
+    return total;
+  }
+
+ private:
+  struct Entry {
+    std::thread::id thread;
+    std::unique_ptr<CollisionChecker> checker;
+    JointVector scratch;
+  };
+
+  Entry& mine() {
+    const auto id = std::this_thread::get_id();
+    std::lock_guard lock(mutex_);
+    for (auto& entry : entries_) {
+      if (entry->thread == id) return *entry;
+    }
+    entries_.push_back(std::make_unique<Entry>(
+        Entry{id, std::make_unique<CollisionChecker>(problem_.scene, options_), problem_.start}));
+    return *entries_.back();
+  }
+
+  const ArmPlanProblem& problem_;
+  const CollisionOptions options_;
+  mutable std::mutex mutex_;
+  std::vector<std::unique_ptr<Entry>> entries_;
+};
+
 // Motion checks against the real geometry (no padding) every `step` rad: the final word on a
 // path, finer than the planner's checks, whose padding covers what they cannot see.
 class ExactPathChecker {
@@ -425,16 +472,15 @@ ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double refinement, do
   result.variables = vars;
   for (int v : vars) result.joint_names.push_back(robot.variables()[v].name);
 
-  OmplRun run(request.seed);
+  OmplRun run(request.seed, cancelled);
+  if (!run.acquired()) {
+    result.error = "canceled";
+    return result;
+  }
   const ArmSpace space = make_space(*problem, refinement);
-  auto checker =
-      std::make_shared<CollisionChecker>(problem->scene, collision_options(request, vars));
-  JointVector scratch = problem->start;  // the full vector checked, reused (this thread only)
-  space.si->setStateValidityChecker([&](const ob::State* state) {
-    if (!space.si->satisfiesBounds(state)) return false;
-    const double* x = space.values(state);
-    for (unsigned k = 0; k < space.dim; ++k) scratch[vars[k]] = x[k];
-    return checker->valid(scratch);
+  auto checker = std::make_shared<PerThreadCheckers>(*problem, collision_options(request, vars));
+  space.si->setStateValidityChecker([&space, checker](const ob::State* state) {
+    return space.si->satisfiesBounds(state) && checker->valid(space.values(state));
   });
   space.si->setStateValidityCheckingResolution(resolution);
   og::SimpleSetup setup(space.si);

@@ -542,7 +542,11 @@ BasePlanResult solve_base_plan(const BasePlanProblemPtr& problem,
   result.goal = r.goal;
   result.bounds = *r.bounds;
   result.collision = r.collision;
-  OmplRun run(r.seed);
+  OmplRun run(r.seed, cancelled);
+  if (!run.acquired()) {
+    result.error = "canceled";
+    return result;
+  }
   const auto checks_before = problem->checker->checks();
   const auto stop = ob::plannerOrTerminationCondition(
       ob::timedPlannerTerminationCondition(r.timeout),

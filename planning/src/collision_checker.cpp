@@ -158,7 +158,9 @@ struct CollisionChecker::Impl {
         part.label = "attached:" + held.name;
         part.local = held.link_to_object * shape.origin;
         part.moving = moved[held.link];
-        part.object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0));
+        // What the robot holds keeps the same margin from the world as the robot itself.
+        part.object =
+            std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, options.padding));
         part.object->setUserData(nullptr);
         part.self_object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0));
         parts.push_back(std::move(part));
@@ -360,6 +362,23 @@ std::vector<Contact> CollisionChecker::contacts(const JointVector& q, int max_co
                      contact.penetration_depth});
     }
   }
+  return out;
+}
+
+std::vector<std::pair<int, int>> CollisionChecker::self_near(
+    const JointVector& q, const std::function<bool(int, int)>& wanted) {
+  auto& s = *impl_;
+  s.pose(q, true);
+  std::vector<std::pair<int, int>> out;
+  fcl::CollisionRequestd request;
+  s.for_each_self_pair([&](int i, int j) {
+    if (wanted && !wanted(s.parts[i].link, s.parts[j].link)) return;
+    auto* a = s.parts[i].object.get();  // padded
+    auto* b = s.parts[j].object.get();
+    if (!a->getAABB().overlap(b->getAABB())) return;
+    fcl::CollisionResultd result;
+    if (fcl::collide(a, b, request, result) > 0) out.emplace_back(s.parts[i].link, s.parts[j].link);
+  });
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "porthos/planning/ompl_support.hpp"
 
+#include <chrono>
+#include <condition_variable>
 #include <iostream>
 
 #include <ompl/util/Console.h>
@@ -9,9 +11,18 @@ namespace porthos::planning {
 
 namespace {
 
-std::shared_mutex& seed_mutex() {
-  static std::shared_mutex mutex;
-  return mutex;
+// Who runs OMPL now: several unseeded runs, or one seeded run.
+struct RunState {
+  std::mutex mutex;
+  std::condition_variable changed;
+  int shared = 0;
+  bool exclusive = false;
+  int exclusive_waiting = 0;
+};
+
+RunState& runs() {
+  static RunState state;
+  return state;
 }
 
 std::mutex& sink_mutex() {
@@ -49,15 +60,47 @@ void install_handler() {
 
 }  // namespace
 
-OmplRun::OmplRun(std::optional<std::uint64_t> seed) {
+OmplRun::OmplRun(std::optional<std::uint64_t> seed, const std::function<bool()>& cancelled)
+    : exclusive_(seed.has_value()) {
   install_handler();
-  if (seed) {
-    lock_ = std::unique_lock<std::shared_mutex>(seed_mutex());
+  auto& state = runs();
+  std::unique_lock lock(state.mutex);
+  const auto free = [&] {
+    return exclusive_ ? !state.exclusive && state.shared == 0
+                      : !state.exclusive && state.exclusive_waiting == 0;
+  };
+  if (exclusive_) ++state.exclusive_waiting;
+  while (!free()) {
+    if (cancelled && cancelled()) break;
+    state.changed.wait_for(lock, std::chrono::milliseconds(10));
+  }
+  if (exclusive_) --state.exclusive_waiting;
+  if (!free()) {
+    state.changed.notify_all();
+    return;  // cancelled while it waited
+  }
+  acquired_ = true;
+  if (exclusive_) {
+    state.exclusive = true;
     // OMPL refuses seed 0; keep every caller seed distinct from it.
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(*seed % 0xFFFFFFF0ULL) + 1);
   } else {
-    lock_ = std::shared_lock<std::shared_mutex>(seed_mutex());
+    ++state.shared;
   }
+}
+
+OmplRun::~OmplRun() {
+  if (!acquired_) return;
+  auto& state = runs();
+  {
+    std::lock_guard lock(state.mutex);
+    if (exclusive_) {
+      state.exclusive = false;
+    } else {
+      --state.shared;
+    }
+  }
+  state.changed.notify_all();
 }
 
 void set_ompl_log_sink(std::function<void(bool, const std::string&)> new_sink) {

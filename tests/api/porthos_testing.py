@@ -16,6 +16,9 @@ import jsonschema
 import yaml
 
 REPO = Path(__file__).resolve().parents[2]
+# How much slower than a release build on an idle machine this run may be (scripts/sanitize.sh
+# sets it): waits scale by it, never the bounds a test asserts.
+SLOWDOWN = max(1.0, float(os.environ.get("PORTHOS_TEST_SLOWDOWN", "1")))
 SPEC_PATH = REPO / "api" / "openapi.yaml"
 
 
@@ -113,7 +116,7 @@ class Client:
     """One keep-alive connection; every exchange is checked against the spec. Requests are never
     retried: a dropped connection fails the test that saw it."""
 
-    def __init__(self, port, spec, timeout=60, token=None):
+    def __init__(self, port, spec, timeout=60 * SLOWDOWN, token=None):
         self.port = port
         self.spec = spec
         self.timeout = timeout
@@ -200,7 +203,7 @@ class Server:
         self.process = subprocess.Popen(self.args, stdout=subprocess.PIPE, stderr=self.stderr_file,
                                         text=True, env=env, preexec_fn=preexec_fn)
         Server.all_started.append(self)
-        self.first_line = self._read_line(timeout=30)
+        self.first_line = self._read_line(timeout=30 * SLOWDOWN)
         match = re.fullmatch(r"listening on http://127\.0\.0\.1:(\d+)", self.first_line)
         if not match:
             self.stop()
@@ -236,7 +239,7 @@ class Server:
 
 
 def wait_until(predicate, timeout=10.0, interval=0.02):
-    deadline = time.monotonic() + timeout
+    deadline = time.monotonic() + timeout * SLOWDOWN
     while time.monotonic() < deadline:
         value = predicate()
         if value:

@@ -2,6 +2,8 @@
 
 import pytest
 
+from raw_http import read_response
+
 BAD_REQUESTS = [
     # (method, path, raw body, status, error code)
     ("POST", "/v1/base/velocity", '{"v": 0.2,', 400, "malformed_json"),
@@ -82,14 +84,26 @@ def test_body_over_the_limit_is_413(paused_server):
 
 
 def test_bad_percent_encoding_is_400(paused_server):
+    before = paused_server.get("/v1/state").body
     response = paused_server.request("GET", "/v1/st%zzate")
     assert response.status == 400
+    assert response.json()["error"]["code"] == "malformed_http"
+    assert paused_server.get("/v1/state").body == before
 
 
-def test_server_survives_garbage_on_the_socket(paused_server):
+@pytest.mark.parametrize("host", [False, True], ids=["no_host", "with_host"])
+def test_garbage_on_the_socket_is_400_malformed_http(paused_server, host):
+    """The spec: 400 malformed_http for what is "not HTTP". Without a Host line the garbage is
+    still not HTTP (a missing Host is a complaint about an HTTP request)."""
     import socket
-    with socket.create_connection(("127.0.0.1", paused_server.port)) as sock:
-        sock.sendall(b"\x00\x01 NOT HTTP AT ALL\r\n\r\n")
-        reply = sock.recv(4096)
-    assert reply.startswith(b"HTTP/1.1 400")
+    before = paused_server.get("/v1/state").body
+    garbage = b"\x00\x01 NOT HTTP AT ALL\r\n"
+    if host:
+        garbage += f"Host: 127.0.0.1:{paused_server.port}\r\n".encode()
+    with socket.create_connection(("127.0.0.1", paused_server.port), timeout=10) as sock:
+        sock.sendall(garbage + b"\r\n")
+        response = read_response(sock)
+    assert response.status == 400
+    assert response.error_code() == "malformed_http", response.body
     assert paused_server.get("/v1/health").status == 200
+    assert paused_server.get("/v1/state").body == before

@@ -21,7 +21,7 @@ def plan(client, **extra):
 
 def back_home(client):
     assert client.post("/v1/sim/reset").status == 200
-    wait_until(lambda: abs(client.state()["base"]["twist"]["v"]) < 1e-3)
+    assert wait_until(lambda: abs(client.state()["base"]["twist"]["v"]) < 1e-3)
 
 
 @pytest.fixture(scope="module")
@@ -89,22 +89,23 @@ def test_dubins_paths_end_at_the_goal(cylinder):
 def test_cancel_brakes_the_base_to_a_stop(cylinder):
     back_home(cylinder)
     job = plan(cylinder)
-    cylinder.put("/v1/sim/rate", {"rtf": 1})
+    assert cylinder.put("/v1/sim/rate", {"rtf": 1}).status == 200
     try:
         started = cylinder.post("/v1/execute", {"plan": job["id"]})
         assert started.status == 202
         run_id = started.json()["id"]
-        wait_until(lambda: cylinder.get(f"/v1/jobs/{run_id}").json().get("progress", {})
-                   .get("fraction", 0) > 0.1, timeout=30)
+        assert wait_until(lambda: cylinder.get(f"/v1/jobs/{run_id}").json().get("progress", {})
+                          .get("fraction", 0) > 0.1, timeout=30)
         # One base execution at a time, and no manual driving meanwhile.
         busy = cylinder.post("/v1/execute", {"plan": job["id"]}, check=False)
         assert busy.status == 409
+        assert busy.json()["error"]["code"] in ("base_busy", "start_mismatch")
         manual = cylinder.post("/v1/base/velocity", {"v": 0.1, "omega": 0})
         assert manual.status == 409 and manual.json()["error"]["code"] == "base_busy"
         assert cylinder.delete(f"/v1/jobs/{run_id}").status == 202
         done = wait_job(cylinder, run_id, timeout=120)
     finally:
-        cylinder.put("/v1/sim/rate", {"rtf": "max"})
+        assert cylinder.put("/v1/sim/rate", {"rtf": "max"}).status == 200
     assert done["status"] == "canceled"
     twist = cylinder.state()["base"]["twist"]
     assert abs(twist["v"]) < 0.02 and abs(twist["omega"]) < 0.05
@@ -116,19 +117,19 @@ def test_an_object_on_the_path_stops_the_base(cylinder):
     job = plan(cylinder)
     points = job["result"]["trajectory"]["points"]
     ahead = points[int(len(points) * 0.8)]
-    cylinder.put("/v1/sim/rate", {"rtf": 1})
+    assert cylinder.put("/v1/sim/rate", {"rtf": 1}).status == 200
     try:
         started = cylinder.post("/v1/execute", {"plan": job["id"]})
         assert started.status == 202
         run_id = started.json()["id"]
-        wait_until(lambda: cylinder.get(f"/v1/jobs/{run_id}").json()["status"] == "running")
+        assert wait_until(lambda: cylinder.get(f"/v1/jobs/{run_id}").json()["status"] == "running")
         added = cylinder.post("/v1/scene/objects", {
             "name": "crate", "shape": {"type": "box", "size": [0.3, 0.3, 0.4]},
             "pose": {"position": [ahead["x"], ahead["y"], 0.2]}})
         assert added.status == 201, added.body
         done = wait_job(cylinder, run_id, timeout=120)
     finally:
-        cylinder.put("/v1/sim/rate", {"rtf": "max"})
+        assert cylinder.put("/v1/sim/rate", {"rtf": "max"}).status == 200
     try:
         assert done["status"] == "failed", done
         assert "blocked" in done["error"] and "crate" in done["error"], done["error"]
@@ -139,53 +140,89 @@ def test_an_object_on_the_path_stops_the_base(cylinder):
         assert cylinder.delete("/v1/scene/objects/crate").status == 200
 
 
-def test_bad_base_requests_are_refused_at_once(cylinder):
+def base_body(goal=GOAL, **extra):
+    body = {"group": "base", "goal": {"pose2d": goal}}
+    body.update(extra)
+    return body
+
+
+def jobs_and_pose(client):
+    """What a refused request must leave alone: the job list and the base."""
+    state = client.state()
+    return [j["id"] for j in client.get("/v1/jobs").json()["jobs"]], state["base"]["pose"]
+
+
+def assert_unchanged(client, before):
+    jobs, pose = jobs_and_pose(client)
+    assert jobs == before[0]
+    assert math.hypot(pose["x"] - before[1]["x"], pose["y"] - before[1]["y"]) < 1e-3
+
+
+BAD_BASE_PLANS = [
+    (base_body(planner="Dijkstra"), 422, "unknown_planner"),
+    (base_body(planner="PRM"), 422, "unknown_planner"),  # geometric: only with a dubins mode
+    (base_body({"x": 1.0, "y": 0.0, "theta": 0}), 422, "goal_in_collision"),
+    (base_body(base={"start": {"x": 1.0, "y": 0.1, "theta": 0}}), 422, "start_in_collision"),
+    (base_body(base={"bounds": {"x_low": -1, "x_high": 1, "y_low": -1, "y_high": 1}}), 422,
+     "goal_out_of_bounds"),
+    (base_body(base={"bounds": {"x_low": 1, "x_high": -1, "y_low": -1, "y_high": 1}}), 422,
+     "invalid_bounds"),
+    (base_body(base={"max_v": 5.0}), 422, "out_of_range"),
+    (base_body(base={"mode": "astar"}), 422, "invalid_value"),
+    (base_body(base={"integrator": "leapfrog"}), 422, "invalid_value"),
+    (base_body(base={"mode": "dubins", "reverse": True}), 422, "invalid_value"),
+    (base_body(base={"speed": 1}), 400, "unknown_field"),
+    (base_body(params={"no_such": 1}), 422, "invalid_parameter"),
+    (base_body(timeout=0), 422, "out_of_range"),
+    ({"group": "base", "goal": {"joints": {"elbow_pitch": 0.1}}}, 422, "invalid_goal"),
+    ({"goal": {"pose2d": GOAL}}, 422, "invalid_goal"),  # the arm takes no pose2d
+]
+
+
+@pytest.mark.parametrize("body,status,code", BAD_BASE_PLANS,
+                         ids=[f"{b[2]}-{i}" for i, b in enumerate(BAD_BASE_PLANS)])
+def test_bad_base_plans_are_refused_at_once_and_change_nothing(cylinder, body, status, code):
     back_home(cylinder)
+    before = jobs_and_pose(cylinder)
+    began = time.monotonic()
+    response = cylinder.post("/v1/plan", body)
+    assert response.status == status, response.body
+    assert response.json()["error"]["code"] == code, response.body
+    assert time.monotonic() - began < 2.0  # refused before planning
+    assert_unchanged(cylinder, before)
 
-    def refuse(body, status, code, path="/v1/plan"):
-        began = time.monotonic()
-        response = cylinder.post(path, body)
-        assert response.status == status, response.body
-        assert response.json()["error"]["code"] == code, response.body
-        assert time.monotonic() - began < 2.0
 
-    def base(goal=GOAL, **extra):
-        body = {"group": "base", "goal": {"pose2d": goal}}
-        body.update(extra)
-        return body
-
-    refuse(base(planner="Dijkstra"), 422, "unknown_planner")
-    refuse(base(planner="PRM"), 422, "unknown_planner")  # geometric: only with a dubins mode
-    refuse(base({"x": 1.0, "y": 0.0, "theta": 0}), 422, "goal_in_collision")
-    refuse(base(base={"start": {"x": 1.0, "y": 0.1, "theta": 0}}), 422, "start_in_collision")
-    refuse(base(base={"bounds": {"x_low": -1, "x_high": 1, "y_low": -1, "y_high": 1}}), 422,
-           "goal_out_of_bounds")
-    refuse(base(base={"bounds": {"x_low": 1, "x_high": -1, "y_low": -1, "y_high": 1}}), 422,
-           "invalid_bounds")
-    refuse(base(base={"max_v": 5.0}), 422, "out_of_range")
-    refuse(base(base={"mode": "astar"}), 422, "invalid_value")
-    refuse(base(base={"integrator": "leapfrog"}), 422, "invalid_value")
-    refuse(base(base={"mode": "dubins", "reverse": True}), 422, "invalid_value")
-    refuse(base(base={"speed": 1}), 400, "unknown_field")
-    refuse(base(params={"no_such": 1}), 422, "invalid_parameter")
-    refuse(base(timeout=0), 422, "out_of_range")
-    refuse({"group": "base", "goal": {"joints": {"elbow_pitch": 0.1}}}, 422, "invalid_goal")
-    refuse({"goal": {"pose2d": GOAL}}, 422, "invalid_goal")  # the arm takes no pose2d
+def test_a_non_finite_base_goal_is_400(cylinder):
+    before = jobs_and_pose(cylinder)
     raw = cylinder.request("POST", "/v1/plan",
                            raw='{"group": "base", "goal": {"pose2d": {"x": NaN, "y": 0, "theta": 0}}}')
     assert raw.status == 400
+    assert raw.json()["error"]["code"] == "malformed_json"
+    assert_unchanged(cylinder, before)
 
-    # Plans of one group do not execute on the other.
+
+@pytest.fixture(scope="module")
+def plans_of_both_groups(cylinder):
     base_plan = plan(cylinder)
     arm_plan = cylinder.post("/v1/plan", {"goal": {"joints": {"elbow_pitch": 0.3}}, "wait": True,
                                           "seed": 1}).json()
     assert arm_plan["status"] == "succeeded", arm_plan
-    refuse({"plan": arm_plan["id"], "controller": "smooth"}, 422, "wrong_group", "/v1/execute")
-    refuse({"plan": arm_plan["id"], "group": "base"}, 422, "wrong_group", "/v1/execute")
-    refuse({"plan": base_plan["id"], "group": "arm"}, 422, "wrong_group", "/v1/execute")
-    refuse({"plan": base_plan["id"], "controller": "pid"}, 422, "unknown_controller", "/v1/execute")
-    refuse({"plan": base_plan["id"], "base": {"position_tolerance": -1}}, 422, "out_of_range",
-           "/v1/execute")
-    # Nothing moved and the simulation is fine.
-    pose = cylinder.state()["base"]["pose"]
-    assert math.hypot(pose["x"], pose["y"]) < 0.01
+    return {"base": base_plan["id"], "arm": arm_plan["id"]}
+
+
+@pytest.mark.parametrize("group,extra,code", [
+    ("arm", {"controller": "smooth"}, "wrong_group"),
+    ("arm", {"group": "base"}, "wrong_group"),
+    ("base", {"group": "arm"}, "wrong_group"),
+    ("base", {"controller": "pid"}, "unknown_controller"),
+    ("base", {"base": {"position_tolerance": -1}}, "out_of_range"),
+])
+def test_plans_of_one_group_do_not_execute_on_the_other(cylinder, plans_of_both_groups, group,
+                                                        extra, code):
+    back_home(cylinder)
+    before = jobs_and_pose(cylinder)
+    response = cylinder.post("/v1/execute", {"plan": plans_of_both_groups[group], **extra})
+    assert response.status == 422, response.body
+    assert response.json()["error"]["code"] == code
+    assert_unchanged(cylinder, before)
+    assert cylinder.state()["base"]["command"]["active"] is False

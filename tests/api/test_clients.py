@@ -4,20 +4,33 @@ import os
 import subprocess
 import sys
 
+import numpy as np
+import pytest
+
 from porthos_testing import REPO
+from readers import read_png
 
 sys.path.insert(0, str(REPO / "clients"))
 from porthos_client import Porthos, PorthosError  # noqa: E402
 
 
+@pytest.fixture(autouse=True)
+def at_home(client):
+    """The module's server is shared: each test starts with the robot at home and no objects."""
+    for obj in client.get("/v1/scene").json()["objects"]:
+        if obj["source"] == "added":
+            assert client.delete(f"/v1/scene/objects/{obj['name']}").status == 200
+    client.reset()
+
+
 def test_python_client_drives_the_robot(server):
     robot = Porthos(f"http://127.0.0.1:{server.port}")
-    robot.reset()
     robot.drive(0.3, 0.0, duration=1.0)
     state = robot.wait_until(lambda s: s["base"]["command"]["last_stop"] == "duration", timeout=10)
     assert state["base"]["pose"]["x"] > 0.2
+    assert state["base"]["pose"]["x"] < 0.4  # 1 s at 0.3 m/s, with the ramps
     robot.arm({"elbow_pitch": 0.4})
-    robot.wait_until(lambda s: abs(s["joints"]["elbow_pitch"]["position"] - 0.4) < 0.02)
+    robot.wait_until(lambda s: abs(s["joints"]["elbow_pitch"]["position"] - 0.4) < 0.02)  # raises
     try:
         robot.drive(10.0, 0.0)
     except PorthosError as error:
@@ -56,10 +69,24 @@ def test_python_client_plans_executes_and_edits_the_scene(server, tmp_path):
     assert done["status"] == "succeeded" and done["result"]["goal_error"] < 0.01
     assert len(robot.trace(done["id"])["time"]) > 2
     robot.add_object("crate", {"type": "box", "size": [0.2, 0.2, 0.2]}, [1.5, 0.8, 0.1])
-    assert "* crate" in robot.scene_text()
+    text = robot.scene_text()
+    assert "* crate" in text
     robot.remove_object("crate")
-    robot.import_scene(robot.scene_text().replace("empty", "again"))
-    assert robot.render(kind="depth", width=160, height=120)[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "crate" not in [o["name"] for o in robot.scene()["objects"]]
+    # The exported text brings the crate back where it was.
+    scene = robot.import_scene(text)
+    crate = next(o for o in scene["objects"] if o["name"] == "crate")
+    assert crate["source"] == "added"
+    assert crate["pose"]["position"] == pytest.approx([1.5, 0.8, 0.1], abs=1e-6)
+    assert crate["shapes"][0]["size"] == pytest.approx([0.2, 0.2, 0.2])
+    robot.remove_object("crate")
+    # A depth image of the empty scene from the Kinect: the floor, nearer at the bottom rows.
+    depth = read_png(robot.render(kind="depth", width=160, height=120, realism="false"))
+    assert depth.shape == (120, 160)
+    assert (depth > 0).mean() > 0.9  # the floor fills the view
+    rows = depth.astype(float).mean(axis=1)
+    assert rows[-10:].mean() < rows[60:70].mean()  # not blank: the floor comes closer below
+    assert np.ptp(depth) > 100  # mm
     robot.close()
 
 
@@ -74,7 +101,9 @@ def test_python_client_command_line_plans_and_renders(server, tmp_path):
     image = tmp_path / "rgb.png"
     out = run("render", "--width", "160", "--height", "120", "--out", str(image))
     assert out.returncode == 0, out.stderr
-    assert image.read_bytes()[:4] == b"\x89PNG"
+    rgb = read_png(image.read_bytes())
+    assert rgb.shape == (120, 160, 3)
+    assert rgb.std() > 5  # a picture, not a blank
     out = run("plan", "elbow_pitch=9")
     assert out.returncode == 1 and "422 out_of_range" in out.stderr
 
@@ -90,5 +119,5 @@ def test_python_client_plans_and_drives_the_base(server):
     robot = Porthos(url)
     pose = robot.state()["base"]["pose"]
     assert abs(pose["x"] - 0.6) < 0.02 and abs(pose["y"] - 0.3) < 0.02
-    robot.reset()
+    assert abs(pose["theta"] - 0.5) < 0.02
     robot.close()

@@ -1,5 +1,6 @@
 """Rendering, point clouds and the OctoMap through the API, read back by independent readers."""
 
+import math
 import re
 import subprocess
 import tempfile
@@ -9,7 +10,7 @@ import numpy as np
 import pytest
 
 from porthos_testing import Server, wait_until
-from readers import read_pcd, read_png
+from readers import read_octomap_bt, read_octomap_ot, read_pcd, read_png
 
 CLEAR_VIEW = {"shoulder_base": -1.2, "shoulder_pitch": 0.9, "elbow_pitch": 0.9}
 
@@ -19,8 +20,8 @@ def table(binary, spec):
     """table_can, paused after moving the arm out of the Kinect's view; OctoMap driven by hand."""
     process = Server(binary, scene="table_can", rtf="max", extra=("--no-octomap",))
     client = process.client(spec)
-    client.post("/v1/arm/joints", {"positions": CLEAR_VIEW})
-    wait_until(lambda: abs(client.state()["joints"]["elbow_pitch"]["position"] - 0.9) < 0.01)
+    assert client.post("/v1/arm/joints", {"positions": CLEAR_VIEW}).status == 200
+    assert wait_until(lambda: abs(client.state()["joints"]["elbow_pitch"]["position"] - 0.9) < 0.01)
     client.pause()
     yield client
     client.close()
@@ -98,8 +99,18 @@ def test_pointcloud_camera_frame_and_rgb(table):
     assert len(np.unique(colours)) > 10
 
 
-def test_octomap_integration_and_binary_file(table, tmp_path):
-    table.post("/v1/octomap/reset")
+def fresh_octomap(table, frames=2):
+    """Empties the map and integrates `frames` Kinect frames of the (paused) state."""
+    assert table.post("/v1/octomap/reset").json()["leaf_count"] == 0
+    for _ in range(frames):
+        stats = table.post("/v1/octomap/integrate")
+        assert stats.status == 200, stats.body
+    return stats.json()
+
+
+def test_octomap_integration_counts_frames(table):
+    stats = table.post("/v1/octomap/reset").json()
+    assert stats["leaf_count"] == 0 and stats["occupied_count"] == 0
     stats = table.post("/v1/octomap/integrate").json()
     assert stats["frames_integrated"] == 1
     assert stats["occupied_count"] > 1000
@@ -107,58 +118,109 @@ def test_octomap_integration_and_binary_file(table, tmp_path):
     assert stats["resolution"] == 0.03
     again = table.post("/v1/octomap/integrate").json()
     assert again["frames_integrated"] == 2 and again["version"] > stats["version"]
+    assert table.get("/v1/octomap/stats").json()["version"] == again["version"]
 
+
+def test_octomap_binary_file_has_the_counts_of_the_stats(table):
+    """The .bt download, decoded by readers.read_octomap_bt, holds the tree the stats describe."""
+    stats = fresh_octomap(table)
     response = table.get("/v1/octomap")
     assert response.status == 200
-    assert response.body.startswith(b"# Octomap OcTree binary file")
+    assert int(response.headers["x-octomap-version"]) == stats["version"]
+    tree = read_octomap_bt(response.body)
+    assert tree.resolution == stats["resolution"] == 0.03
+    assert tree.leaf_count == stats["leaf_count"]
+    assert tree.occupied_count == stats["occupied_count"]
+    assert (tree.sizes == 0.03).all()  # updates are at the finest level, nothing pruned
+
+
+def test_octomap_occupied_voxels_are_the_floor_the_table_and_the_can(table):
+    """Every occupied 3 cm voxel is one the scene's geometry explains (the Kinect's noise is
+    millimetres at these ranges): the floor (z = 0), the table top (z = 0.38, in the voxel
+    [0.36, 0.39]) and its near face (x = 0.325), or the can (radius 0.03 at (0.48, 0), up to
+    z = 0.50). Above the table top nothing but the can is occupied."""
+    fresh_octomap(table)
+    tree = read_octomap_bt(table.get("/v1/octomap").body)
+    x, y, z = tree.centers[tree.occupied].T
+    floor = np.isclose(np.abs(z), 0.015)
+    on_table = (x > 0.30) & (x < 1.08) & (np.abs(y) < 1.0)
+    table_top = on_table & np.isclose(z, 0.375)
+    near_face = np.isclose(x, 0.315) & (z < 0.39)
+    can = (np.hypot(x - 0.48, y) < 0.06) & (z > 0.36) & (z < 0.51)
+    explained = floor | table_top | near_face | can
+    assert explained.all(), tree.centers[tree.occupied][~explained][:10]
+    assert table_top.sum() > 300 and floor.sum() > 1000 and can.sum() > 10
+    assert not ((z > 0.40) & ~can).any()
+
+
+def test_octomap_full_format_matches_the_binary_one_and_octomaps_update(table):
+    """The .ot download (log-odds per node, readers.read_octomap_ot) has the same leaves as the
+    .bt, and its numbers are OctoMap's: after 2 frames each leaf holds a hits of
+    logit(prob_hit) and b misses of logit(prob_miss), 1 <= a + b <= 2, within the clamping
+    bounds, and each inner node the maximum of its children (updateInnerOccupancy)."""
+    stats = fresh_octomap(table, frames=2)
+    config = stats["config"]
+    full = read_octomap_ot(table.get("/v1/octomap?format=ot").body)
+    binary = read_octomap_bt(table.get("/v1/octomap").body)
+    assert full.leaf_count == binary.leaf_count == stats["leaf_count"]
+    assert np.array_equal(full.centers, binary.centers)
+    assert np.array_equal(full.occupied, binary.occupied)
+    logit = lambda p: math.log(p / (1 - p))  # noqa: E731
+    hit, miss = logit(config["prob_hit"]), logit(config["prob_miss"])
+    allowed = [a * hit + b * miss for a in range(3) for b in range(3) if 1 <= a + b <= 2]
+    nearest = np.min(np.abs(full.log_odds[:, None] - np.array(allowed)[None, :]), axis=1)
+    assert nearest.max() < 1e-4, sorted(set(np.round(full.log_odds, 4)))
+    assert (full.log_odds >= logit(config["clamping_min"]) - 1e-6).all()
+    assert (full.log_odds <= logit(config["clamping_max"]) + 1e-6).all()
+    assert full.inner and all(abs(value - top) < 1e-6 for value, top in full.inner)
+
+
+def test_octomap_binary_file_reads_back_in_octomap_tools(table, tmp_path):
+    """octomap-tools (Debian) read the .bt too: the same number of occupied voxels."""
+    stats = fresh_octomap(table, frames=1)
     path = tmp_path / "map.bt"
-    path.write_bytes(response.body)
-    # octomap-tools (Debian) reads it back: the same number of occupied voxels.
+    path.write_bytes(table.get("/v1/octomap").body)
     out = subprocess.run(["bt2vrml", str(path)], capture_output=True, text=True, timeout=60)
     assert out.returncode == 0, out.stderr
     voxels = int(re.search(r"Finished writing (\d+) voxels", out.stdout).group(1))
-    assert voxels == again["occupied_count"]
-
-
-def test_octomap_full_format_compares_equal_to_itself(table, tmp_path):
-    table.post("/v1/octomap/integrate")
-    a = tmp_path / "a.ot"
-    a.write_bytes(table.get("/v1/octomap?format=ot").body)
-    out = subprocess.run(["compare_octrees", str(a), str(a)], capture_output=True, text=True,
-                         timeout=60)
-    assert out.returncode == 0, out.stdout + out.stderr
-    assert "Error" not in out.stdout
+    assert voxels == stats["occupied_count"]
 
 
 def test_octomap_config_and_reset(table):
-    config = table.put("/v1/octomap/config", {"resolution": 0.05, "prob_hit": 0.8}).json()
-    assert config["resolution"] == 0.05 and config["prob_hit"] == 0.8
-    stats = table.get("/v1/octomap/stats").json()
-    assert stats["leaf_count"] == 0 and stats["resolution"] == 0.05  # a new resolution: a new map
-    table.post("/v1/octomap/integrate")
-    assert table.get("/v1/octomap/stats").json()["leaf_count"] > 0
-    assert table.post("/v1/octomap/reset").json()["leaf_count"] == 0
-    table.put("/v1/octomap/config", {"resolution": 0.03, "prob_hit": 0.7})
+    try:
+        config = table.put("/v1/octomap/config", {"resolution": 0.05, "prob_hit": 0.8}).json()
+        assert config["resolution"] == 0.05 and config["prob_hit"] == 0.8
+        stats = table.get("/v1/octomap/stats").json()
+        assert stats["leaf_count"] == 0 and stats["resolution"] == 0.05  # a new resolution: a new map
+        assert table.post("/v1/octomap/integrate").status == 200
+        stats = table.get("/v1/octomap/stats").json()
+        assert stats["leaf_count"] > 0
+        assert read_octomap_bt(table.get("/v1/octomap").body).resolution == 0.05
+        assert table.post("/v1/octomap/reset").json()["leaf_count"] == 0
+    finally:
+        assert table.put("/v1/octomap/config", {"resolution": 0.03, "prob_hit": 0.7}).status == 200
 
 
 def test_kinect_config_round_trip(table):
     original = table.get("/v1/kinect/config").json()
-    changed = table.put("/v1/kinect/config", {"max_range": 3.0, "seed": 9}).json()
-    assert changed["max_range"] == 3.0 and changed["seed"] == 9
-    table.put("/v1/kinect/config", {"max_range": original["max_range"],
-                                    "seed": original["seed"]})
+    try:
+        changed = table.put("/v1/kinect/config", {"max_range": 3.0, "seed": 9}).json()
+        assert changed["max_range"] == 3.0 and changed["seed"] == 9
+        assert table.get("/v1/kinect/config").json() == changed
+    finally:
+        assert table.put("/v1/kinect/config", {"max_range": original["max_range"],
+                                               "seed": original["seed"]}).json() == original
 
 
-def test_live_octomap_fills_while_the_simulation_runs(binary, spec):
-    process = Server(binary, scene="table_can", extra=("--octomap-rate", "5"))
-    client = process.client(spec)
-    wait_until(lambda: client.get("/v1/octomap/stats").json()["frames_integrated"] >= 3,
-               timeout=20)
-    stats = client.get("/v1/octomap/stats").json()
-    assert stats["frames_integrated"] >= 3
+def test_live_octomap_fills_while_the_simulation_runs(start_server):
+    _, client = start_server(scene="table_can", extra=("--octomap-rate", "5"))
+
+    def three_frames():
+        stats = client.get("/v1/octomap/stats").json()
+        return stats if stats["frames_integrated"] >= 3 else None
+    stats = wait_until(three_frames, timeout=20)
+    assert stats, "fewer than 3 frames integrated in 20 s at 5 Hz"
     assert stats["occupied_count"] > 500
-    client.close()
-    assert process.stop() == 0
 
 
 BAD = [
@@ -188,19 +250,30 @@ def test_bad_perception_queries(table, path, status, code):
     assert table.get("/v1/state").body == before
 
 
-@pytest.mark.parametrize("body,status", [
-    ({"resolution": 0}, 422), ({"prob_hit": 0.3}, 422), ({"rate_hz": 100}, 422),
-    ({"clamping_min": 0.9, "clamping_max": 0.5}, 422), ({"enabled": "yes"}, 400),
-    ({"voxel": 1}, 400)])
-def test_bad_octomap_config(table, body, status):
-    assert table.put("/v1/octomap/config", body).status == status
+@pytest.mark.parametrize("body,status,code", [
+    ({"resolution": 0}, 422, "out_of_range"), ({"prob_hit": 0.3}, 422, "out_of_range"),
+    ({"rate_hz": 100}, 422, "out_of_range"),
+    ({"clamping_min": 0.9, "clamping_max": 0.5}, 422, "out_of_range"),
+    ({"enabled": "yes"}, 400, "invalid_type"), ({"voxel": 1}, 400, "unknown_field")])
+def test_bad_octomap_config_is_refused_and_changes_nothing(table, body, status, code):
+    before = table.get("/v1/octomap/config").json()
+    stats = table.get("/v1/octomap/stats").json()
+    response = table.put("/v1/octomap/config", body)
+    assert response.status == status, response.body
+    assert response.json()["error"]["code"] == code
+    assert table.get("/v1/octomap/config").json() == before
+    assert table.get("/v1/octomap/stats").json()["version"] == stats["version"]  # map kept
 
 
-@pytest.mark.parametrize("body,status", [
-    ({"min_range": 5.0}, 422), ({"max_range": -1}, 422), ({"seed": -3}, 422),
-    ({"noise": 1}, 400)])
-def test_bad_kinect_config(table, body, status):
-    assert table.put("/v1/kinect/config", body).status == status
+@pytest.mark.parametrize("body,status,code", [
+    ({"min_range": 5.0}, 422, "out_of_range"), ({"max_range": -1}, 422, "out_of_range"),
+    ({"seed": -3}, 422, "out_of_range"), ({"noise": 1}, 400, "invalid_type")])
+def test_bad_kinect_config_is_refused_and_changes_nothing(table, body, status, code):
+    before = table.get("/v1/kinect/config").json()
+    response = table.put("/v1/kinect/config", body)
+    assert response.status == status, response.body
+    assert response.json()["error"]["code"] == code
+    assert table.get("/v1/kinect/config").json() == before
 
 
 def test_snapshot_tool_writes_pngs(binary):

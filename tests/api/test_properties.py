@@ -53,6 +53,7 @@ def live(request, binary, spec):
     elif state == "executing":
         plan = client.post("/v1/plan", {"goal": {"joints": {"shoulder_base": 1.5}}, "seed": 1,
                                         "velocity_scale": 0.1, "wait": True}).json()
+        assert plan["status"] == "succeeded", plan
         assert client.post("/v1/execute", {"plan": plan["id"]}).status == 202
     elif state == "rebuilding":
         def rebuild():

@@ -344,16 +344,22 @@ def test_shutdown_with_work_in_flight_answers_everyone(binary, spec):
     def wait_execution():
         c = process.client(spec)
         answers["execution"] = c.post("/v1/execute", {"plan": plan["id"], "wait": True})
+        c.close()
 
     def wait_plan():
         c = process.client(spec)
         answers["plan"] = c.post("/v1/plan", {"goal": {"joints": {"elbow_pitch": 0.2}},
                                               "planner": "PRMstar", "timeout": 30, "wait": True})
+        c.close()
 
     threads = [threading.Thread(target=wait_execution), threading.Thread(target=wait_plan)]
     for t in threads:
         t.start()
-    time.sleep(0.5)
+
+    def both_running():  # both requests are in flight: their jobs exist and run
+        jobs = client.get("/v1/jobs").json()["jobs"]
+        return {j["kind"] for j in jobs if j["status"] == "running"} >= {"plan", "execute"}
+    assert wait_until(both_running, timeout=10), client.get("/v1/jobs").json()
     started = time.monotonic()
     process.process.send_signal(signal.SIGTERM)
     assert process.process.wait(timeout=10) == 0
@@ -362,4 +368,9 @@ def test_shutdown_with_work_in_flight_answers_everyone(binary, spec):
         t.join(timeout=5)
     for name in ("execution", "plan"):
         assert answers[name].status == 200, answers
-        assert answers[name].json()["status"] in ("canceled", "failed", "succeeded")
+    # The execution was stopped midway; the optimising planner was stopped long before its
+    # 30 s (it answers with the best path it had, or none).
+    assert answers["execution"].json()["status"] == "canceled", answers["execution"].json()
+    plan_job = answers["plan"].json()
+    assert plan_job["status"] in ("canceled", "succeeded"), plan_job
+    assert plan_job["result"]["planning_time"] < 5

@@ -1,12 +1,13 @@
 """The process: command line, the ready line, concurrency, graceful shutdown."""
 
+import shutil
 import signal
 import subprocess
 import threading
 
 import pytest
 
-from porthos_testing import Server
+from porthos_testing import REPO, Server
 
 
 def test_ready_line_and_sigint_shutdown(binary):
@@ -43,7 +44,8 @@ def test_sixteen_concurrent_clients(binary, spec):
     for t in threads:
         t.start()
     for t in threads:
-        t.join()
+        t.join(timeout=60)
+    assert not any(t.is_alive() for t in threads)
     assert failures == []
     assert process.stop() == 0
 
@@ -85,3 +87,59 @@ def test_every_scene_serves(binary, spec, scene):
     assert abs(state["base"]["pose"]["y"] - expected[1]) < 1e-3
     c.close()
     assert process.stop() == 0
+
+
+MARKED_SCENE = """<mujoco model="porthos_marked">
+  <include file="../porthos.xml"/>
+  <include file="../world_common.xml"/>
+  <worldbody>
+    <body name="marker" pos="3 0 0.1">
+      <geom name="marker" type="box" size="0.1 0.1 0.1"/>
+    </body>
+  </worldbody>
+  <keyframe>
+    <key name="home" qpos="0 0 0 1 0 0 0  0 0 0 0  0 0 0 0 0 0 0  0 0"/>
+  </keyframe>
+</mujoco>
+"""
+
+
+@pytest.fixture
+def own_mjcf_dir(tmp_path):
+    """A copy of mjcf/ with one scene of its own (a marker box) and without `cylinder`."""
+    directory = tmp_path / "mjcf"
+    shutil.copytree(REPO / "mjcf", directory)
+    (directory / "scenes" / "marked.xml").write_text(MARKED_SCENE)
+    (directory / "scenes" / "cylinder.xml").unlink()
+    return directory
+
+
+def test_mjcf_dir_is_where_scenes_come_from(binary, spec, own_mjcf_dir):
+    process = Server(binary, scene="marked", rtf="max", extra=("--mjcf-dir", str(own_mjcf_dir)))
+    client = process.client(spec)
+    assert client.get("/v1/health").json()["scene"] == "marked"
+    assert "marker" in [o["name"] for o in client.get("/v1/scene").json()["objects"]]
+    # A world change recomposes the model from the same directory: the marker stays.
+    added = client.post("/v1/scene/objects", {"name": "crate", "shape": {"type": "box",
+                        "size": [0.2, 0.2, 0.2]}, "pose": {"position": [-2, 0, 0.1]}})
+    assert added.status == 201, added.body
+    assert {"marker", "crate"} <= {o["name"] for o in added.json()["objects"]}
+    client.close()
+    assert process.stop() == 0
+
+
+def test_a_scene_missing_from_the_mjcf_dir_is_not_taken_from_elsewhere(binary, own_mjcf_dir):
+    result = subprocess.run([binary, "--port", "0", "--mjcf-dir", str(own_mjcf_dir),
+                             "--scene", "cylinder"], capture_output=True, text=True, timeout=30)
+    assert result.returncode != 0
+    assert "cylinder" in result.stderr
+    assert "listening" not in result.stdout
+
+
+@pytest.mark.parametrize("value", ["0", "65", "two"])
+def test_bad_http_threads_exit_with_a_message(binary, value):
+    result = subprocess.run([binary, "--port", "0", "--http-threads", value], capture_output=True,
+                            text=True, timeout=30)
+    assert result.returncode != 0
+    assert "--http-threads" in result.stderr
+    assert "listening" not in result.stdout

@@ -34,15 +34,16 @@ def test_step_while_running_is_409(client):
 def test_resume_runs_again(paused):
     t0 = paused.state()["sim_time"]
     assert paused.post("/v1/sim/resume").json() == {"paused": False}
-    wait_until(lambda: paused.state()["sim_time"] > t0 + 1.0)
-    assert paused.state()["sim_time"] > t0 + 1.0
+    assert wait_until(lambda: paused.state()["sim_time"] > t0 + 1.0)
+    assert paused.state()["paused"] is False
 
 
 def test_reset_restores_home_and_controllers(paused):
-    paused.post("/v1/base/velocity", {"v": 0.5, "omega": 1.0, "duration": 5})
-    paused.post("/v1/arm/joints", {"positions": {"shoulder_pitch": 1.0}})
+    assert paused.post("/v1/base/velocity", {"v": 0.5, "omega": 1.0, "duration": 5}).status == 200
+    assert paused.post("/v1/arm/joints", {"positions": {"shoulder_pitch": 1.0}}).status == 200
     paused.step(500)
-    assert paused.state()["base"]["pose"]["x"] != 0.0
+    assert paused.state()["base"]["pose"]["x"] > 0.1
+    assert paused.state()["joints"]["shoulder_pitch"]["position"] > 0.3
     reply = paused.post("/v1/sim/reset").json()
     assert reply == {"sim_time": 0.0, "keyframe": "home"}
     state = paused.state()
@@ -50,14 +51,16 @@ def test_reset_restores_home_and_controllers(paused):
     assert state["joints"]["shoulder_pitch"]["target"] == 0.0
     assert state["base"]["command"]["active"] is False
     assert state["base"]["command"]["last_stop"] == "reset"
+    assert state["base"]["pose"]["x"] == 0.0 and state["base"]["pose"]["y"] == 0.0
+    assert abs(state["joints"]["shoulder_pitch"]["position"]) < 1e-9
 
 
 def run_script(client):
     client.reset()
-    client.post("/v1/base/velocity", {"v": 0.3, "omega": -0.5, "duration": 1.5})
-    client.post("/v1/arm/joints", {"positions": {"elbow_pitch": 0.7, "wrist_yaw": -0.4}})
+    assert client.post("/v1/base/velocity", {"v": 0.3, "omega": -0.5, "duration": 1.5}).status == 200
+    assert client.post("/v1/arm/joints", {"positions": {"elbow_pitch": 0.7, "wrist_yaw": -0.4}}).status == 200
     client.step(400)
-    client.post("/v1/gripper", {"command": "open"})
+    assert client.post("/v1/gripper", {"command": "open"}).status == 200
     client.step(300)
     state = client.state()
     del state["real_time_factor"]  # a wall-clock measurement
@@ -73,13 +76,16 @@ def test_same_commands_from_the_same_start_are_bit_identical(paused):
 
 
 def test_rate_can_be_set_and_measured(start_server):
-    process, client = start_server(rtf="1")
+    """The measured factor follows the one set. Wall-clock bounds, so they leave room for a
+    loaded 2-core machine: the empty scene without the OctoMap steps at ~25x real time on one
+    core, so 4x is reached unless the sim thread is starved, and "max" is clearly faster than 4x.
+    The factor is measured over the last second: each wait allows a few seconds to settle."""
+    process, client = start_server(rtf="1", extra=("--no-octomap",))
     assert client.put("/v1/sim/rate", {"rtf": 4}).json() == {"rtf": 4}
-    wait_until(lambda: client.state()["real_time_factor"] > 3.0, timeout=5)
-    state = client.state()
-    assert state["rtf"] == 4
-    assert 3.0 < state["real_time_factor"] < 5.0
+    assert client.state()["rtf"] == 4
+    assert wait_until(lambda: 3.2 < client.state()["real_time_factor"] < 4.8, timeout=5), \
+        client.state()["real_time_factor"]
     assert client.put("/v1/sim/rate", {"rtf": "max"}).json() == {"rtf": "max"}
-    wait_until(lambda: client.state()["real_time_factor"] > 8.0, timeout=5)
-    assert client.state()["real_time_factor"] > 8.0
-    client.close()
+    assert wait_until(lambda: client.state()["real_time_factor"] > 8.0, timeout=5), \
+        client.state()["real_time_factor"]
+    assert client.state()["rtf"] == "max"

@@ -5,8 +5,8 @@
 
 #include <octomap/OcTree.h>
 
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #include <random>
 #include <thread>
 
@@ -166,6 +166,39 @@ TEST(Planning, AllowedCollisionMatrixFollowsTheSetupAssistantRules) {
   EXPECT_FALSE(matrix.allowed(idx("link7"), idx("suporte")));
   EXPECT_FALSE(matrix.allowed(idx("claw1"), idx("front_left_wheel_link")));
   EXPECT_GT(matrix.count(Reason::never), 50u);
+  // Sampling never saw a rear wheel touch link6, but they do (below): a pair that came close is
+  // not marked "never".
+  EXPECT_FALSE(matrix.allowed(idx("rear_left_wheel_link"), idx("link6")));
+  EXPECT_FALSE(matrix.allowed(idx("rear_right_wheel_link"), idx("link6")));
+}
+
+TEST(Planning, SelfCollisionsTheSamplesMissedAreStillCaught) {
+  // The arm reaching down beside the base: the gripper touches a wheel and nothing else, so no
+  // other contact can mask the pair (found by random search with the checker).
+  auto scene = std::make_shared<PlanningScene>();
+  scene->robot = robot_model();
+  scene->acm = acm();
+  scene->current = robot_model()->default_positions();
+  JointVector q = scene->current;
+  const std::map<std::string, double> reach_down = {
+      {"shoulder_base", -1.200}, {"shoulder_pitch", -1.410}, {"shoulder_yaw", -0.219},
+      {"elbow_pitch", -1.213},   {"wrist_roll", 0.327},      {"wrist_yaw", 0.092},
+      {"wrist_pitch", 0.521}};
+  for (const auto& [name, value] : reach_down) q[robot_model()->variable_index(name)] = value;
+  CollisionOptions options;
+  options.objects = false;
+  options.octomap = false;
+  CollisionChecker checker(scene, options);
+  const auto contacts = checker.contacts(q, 64);
+  bool wheel = false;
+  for (const auto& c : contacts) {
+    wheel = wheel || (c.first.find("wheel") != std::string::npos) ||
+            (c.second.find("wheel") != std::string::npos);
+  }
+  EXPECT_FALSE(checker.valid(q));
+  std::string names;
+  for (const auto& c : contacts) names += c.first + "/" + c.second + " ";
+  EXPECT_TRUE(wheel) << "no wheel among " << contacts.size() << " contacts: " << names;
 }
 
 TEST(Planning, CollisionsAgainstPrimitives) {
@@ -413,7 +446,9 @@ TEST(Planning, EveryPlannerSolvesAnEasyProblem) {
   for (const auto& name : geometric_planner_names()) {
     ArmPlanRequest request;
     request.planner = name;
-    request.timeout = 0.5;  // the optimising planners use all of it
+    // The optimising planners use all of it; the others need a fraction (FMT samples 1000 states
+    // first, which on a loaded machine or under a sanitizer takes its time).
+    request.timeout = 1.0 * test::slowdown();
     request.seed = 1;
     request.goal = JointGoal{{0.6, -0.3, 0.4, 0.5, -0.2, 0.3, 0.1}};
     const auto result = plan_arm(scene, request);

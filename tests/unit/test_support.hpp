@@ -1,7 +1,9 @@
 #pragma once
 // Shared helpers of the unit tests: the real MJCF scenes, the real Simulation.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <numbers>
 #include <string>
@@ -30,6 +32,13 @@ inline sim::StateSnapshot snapshot(sim::Simulation& simulation) {
   sim::StateSnapshot s;
   simulation.fill_snapshot(s);
   return s;
+}
+
+// How much slower than a release build on an idle machine this run may be (scripts/sanitize.sh
+// sets PORTHOS_TEST_SLOWDOWN): wall-clock budgets in tests are scaled by it.
+inline double slowdown() {
+  const char* text = std::getenv("PORTHOS_TEST_SLOWDOWN");
+  return text != nullptr ? std::max(1.0, std::atof(text)) : 1.0;
 }
 
 inline double angle_difference(double a, double b) {

@@ -1,7 +1,7 @@
 #pragma once
 // The allowed-collision matrix over the robot's links: pairs whose contact is never checked.
 // Computed as MoveIt's setup assistant does: adjacent links, and pairs found always or never in
-// contact over many random configurations.
+// contact over many random configurations; "never" only for pairs that also kept a margin.
 
 #include <cstdint>
 #include <string>
@@ -34,6 +34,8 @@ const char* to_string(AllowedCollisionMatrix::Reason reason);
 struct AcmOptions {
   int samples = 20000;
   double always_fraction = 0.95;  // in contact in at least this share of samples: always
+  // Never in contact over the samples, and never closer than this: never (checked no more).
+  double never_margin = 0.05;  // m
   std::uint64_t seed = 42;
 };
 

@@ -6,6 +6,7 @@
 // Thread ownership: a CollisionChecker holds FCL objects whose transforms change with every
 // query; each thread builds its own from a shared, immutable PlanningScene.
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,6 +56,10 @@ class CollisionChecker {
   std::vector<Contact> contacts(const JointVector& q, int max_contacts = 16);
   // The smallest distance between a checked robot part and anything it is checked against.
   Clearance clearance(const JointVector& q);
+  // Pairs of the robot's links (of those self-collision checks) closer than twice the padding in
+  // q (their padded shapes overlap); only the pairs of links `wanted` accepts, when given.
+  std::vector<std::pair<int, int>> self_near(
+      const JointVector& q, const std::function<bool(int link_a, int link_b)>& wanted = {});
 
   const PlanningScene& scene() const;
   std::size_t checks() const;  // number of valid() calls so far

@@ -4,23 +4,32 @@
 // Seeds: OMPL seeds every random number generator it creates from one global seed generator, so a
 // seeded run is only reproducible when no other planner creates generators meanwhile. A seeded
 // run therefore holds the lock exclusively; unseeded runs share it and run in parallel.
+//
+// The lock is fair to seeded runs: once one waits, new unseeded runs wait behind it (glibc's
+// shared_mutex favours readers, so a seeded run could otherwise wait forever), and a waiting
+// run can be cancelled.
 
 #include <cstdint>
 #include <functional>
 #include <mutex>
 #include <optional>
-#include <shared_mutex>
 #include <string>
-#include <variant>
 
 namespace porthos::planning {
 
 class OmplRun {
  public:
-  explicit OmplRun(std::optional<std::uint64_t> seed);
+  // Waits for its turn; `cancelled` is polled while it waits (then acquired() is false).
+  explicit OmplRun(std::optional<std::uint64_t> seed, const std::function<bool()>& cancelled = {});
+  ~OmplRun();
+  OmplRun(const OmplRun&) = delete;
+  OmplRun& operator=(const OmplRun&) = delete;
+
+  bool acquired() const { return acquired_; }
 
  private:
-  std::variant<std::shared_lock<std::shared_mutex>, std::unique_lock<std::shared_mutex>> lock_;
+  bool exclusive_ = false;
+  bool acquired_ = false;
 };
 
 // Where OMPL's warnings and errors go (info and debug are dropped). Default: stderr.

@@ -1,0 +1,159 @@
+"""The HTTP layer's documented limits and behaviours, over raw sockets: the 16 KiB header limit
+(431), `Expect: 100-continue`, the idle timeout of keep-alive connections, --http-threads."""
+
+import socket
+import threading
+import time
+
+import pytest
+
+from porthos_testing import Server
+from raw_http import read_response, request_bytes, send, wait_alive
+
+HEADER_LIMIT = 16 * 1024
+
+
+@pytest.fixture(scope="module")
+def http_server(binary):
+    process = Server(binary, rtf="max", extra=("--paused", "--no-octomap"))
+    yield process
+    assert process.alive(), process.stderr_text()
+    assert process.stop() == 0
+
+
+def padded_request(port, header_bytes):
+    """A GET whose header block is `header_bytes` long (one big X-Pad field)."""
+    bare = request_bytes("GET", "/v1/health", port=port, headers={"X-Pad": ""})
+    pad = header_bytes - len(bare)
+    assert pad > 0
+    data = request_bytes("GET", "/v1/health", port=port, headers={"X-Pad": "a" * pad})
+    assert len(data) == header_bytes
+    return data
+
+
+def exchange_on(port, data):
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as sock:
+        sock.sendall(data)
+        return read_response(sock)
+
+
+def test_headers_within_the_limit_are_served(http_server):
+    response = exchange_on(http_server.port, padded_request(http_server.port, HEADER_LIMIT - 512))
+    assert response.status == 200
+
+
+@pytest.mark.parametrize("size", [HEADER_LIMIT + 1024, HEADER_LIMIT + 4096, 2 * HEADER_LIMIT,
+                                  8 * HEADER_LIMIT])
+def test_headers_over_16_kib_are_431(http_server, size):
+    """The spec: 431 headers_too_large when the request's headers are over 16 KiB, whatever by
+    how much."""
+    response = exchange_on(http_server.port, padded_request(http_server.port, size))
+    assert response is not None
+    assert (response.status, response.error_code()) == (431, "headers_too_large"), response.body
+    assert response.headers.get("connection", "").lower() == "close"
+    assert wait_alive(http_server.port)
+
+
+def test_many_small_headers_over_16_kib_are_431(http_server):
+    headers = {f"X-Field-{i}": "b" * 100 for i in range(250)}  # about 28 KiB
+    response = send(http_server.port, "GET", "/v1/health", headers=headers)
+    assert (response.status, response.error_code()) == (431, "headers_too_large")
+
+
+def test_expect_100_continue_gets_the_interim_answer_before_the_body(http_server):
+    """curl sends `Expect: 100-continue` for bodies over 1 KiB and waits for the interim 100
+    before sending them; the final answer follows the body."""
+    port = http_server.port
+    body = b'{"steps": 3}'
+    data = request_bytes("POST", "/v1/sim/step", body, port=port,
+                         headers={"Expect": "100-continue"})
+    head, _, rest = data.partition(b"\r\n\r\n")
+    assert rest == body
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as sock:
+        sock.sendall(head + b"\r\n\r\n")  # the header block only
+        sock.settimeout(5)
+        interim = b""
+        while b"\r\n\r\n" not in interim:
+            chunk = sock.recv(4096)
+            assert chunk, "closed before the interim answer"
+            interim += chunk
+        assert interim == b"HTTP/1.1 100 Continue\r\n\r\n"
+        sock.sendall(body)
+        response = read_response(sock)
+    assert response.status == 200, response.body
+    assert response.json()["step"] >= 3
+
+
+def test_expect_100_continue_with_a_body_over_the_limit_is_refused_at_once(http_server):
+    """The limit is checked on Content-Length before the 100: the client never sends the body."""
+    port = http_server.port
+    data = request_bytes("POST", "/v1/sim/step", b"", port=port,
+                         headers={"Content-Type": "application/json", "Expect": "100-continue",
+                                  "Content-Length": str(50 << 20)})
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as sock:
+        sock.sendall(data)
+        response = read_response(sock)
+    assert response.status == 413
+    assert response.error_code() == "payload_too_large"
+
+
+def test_an_idle_keep_alive_connection_is_closed_after_15_s(http_server):
+    """A keep-alive connection is kept while it is used (a request 10 s after the last answer is
+    served) and closed by the server once it has been idle for more than 15 s."""
+    port = http_server.port
+    with socket.create_connection(("127.0.0.1", port), timeout=30) as sock:
+        sock.sendall(request_bytes("GET", "/v1/health", port=port))
+        assert read_response(sock).status == 200
+        time.sleep(10.0)  # idle, but under the limit
+        sock.sendall(request_bytes("GET", "/v1/health", port=port))
+        answered = read_response(sock)
+        assert answered is not None and answered.status == 200
+        idle_from = time.monotonic()
+        sock.settimeout(30)
+        assert sock.recv(1) == b""  # the server closed it
+        idle = time.monotonic() - idle_from
+    # 15 s of idle time; a loaded machine may close it late, never early.
+    assert 14.5 < idle < 20, idle
+
+
+@pytest.mark.parametrize("threads", ["1", "4"])
+def test_http_threads_serve_concurrent_clients(binary, threads):
+    """--http-threads N: even one I/O thread serves others while a request waits for a slow
+    plan (handlers never block the I/O threads)."""
+    process = Server(binary, rtf="max", extra=("--no-octomap", "--http-threads", threads))
+    try:
+        port = process.port
+        slow = b'{"goal": {"joints": {"shoulder_base": 1.2}}, "planner": "RRT", ' \
+               b'"params": {"range": 1e-05, "goal_bias": 0.0}, "timeout": 5, "wait": true}'
+        answers = []
+        waiter = threading.Thread(target=lambda: answers.append(
+            send(port, "POST", "/v1/plan", slow, timeout=20)))
+        waiter.start()
+        assert wait_alive(port)
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline:  # until the plan runs
+            jobs = send(port, "GET", "/v1/jobs").json()["jobs"]
+            if jobs and jobs[0]["status"] == "running":
+                break
+            time.sleep(0.02)
+        else:
+            pytest.fail("the plan did not start")
+        statuses = []
+
+        def client():
+            for _ in range(10):
+                statuses.append(send(port, "GET", "/v1/state").status)
+        workers = [threading.Thread(target=client) for _ in range(8)]
+        for w in workers:
+            w.start()
+        for w in workers:
+            w.join()
+        assert statuses == [200] * 80
+        # All answered while the plan (5 s) still ran and its request waited.
+        assert send(port, "GET", "/v1/jobs").json()["jobs"][0]["status"] == "running"
+        assert not answers
+        waiter.join(timeout=20)
+        assert answers and answers[0].status == 200
+        assert answers[0].json()["status"] == "failed"  # the slow plan ran out of time
+    finally:
+        assert process.stop() == 0
