@@ -1945,8 +1945,19 @@ components:
             items: {type: number}
         path_length: {type: number, description: joint space (rad)}
         ee_path_length: {type: number, description: the gripper's origin (m)}
-        valid: {type: boolean}
-        max_orientation_deviation: {type: number}
+        valid:
+          type: boolean
+          description: >-
+            The path keeps the requested padding from the world at every point, not only at the
+            states the planner checked (motions are re-checked wherever any point of the robot,
+            or of what it holds, may have moved 4 mm), and, with a path constraint, every timed
+            point is within its tolerance. Plans are returned only when valid.
+        min_clearance:
+          type: number
+          description: >-
+            m: the smallest distance from the robot and what it holds to the objects and the
+            OctoMap, sampled at 48 points along the path (absent with nothing to collide with).
+        max_orientation_deviation: {type: number, description: "rad, with a path constraint"}
         trajectory: {$ref: '#/components/schemas/TrajectoryPoints'}
     ArmExecutionResult:
       type: object

@@ -17,6 +17,7 @@
 
 #include "porthos/planning/ik.hpp"
 #include "porthos/planning/ompl_support.hpp"
+#include "porthos/planning/swept_path.hpp"
 
 namespace porthos::planning {
 
@@ -330,44 +331,30 @@ class PerThreadCheckers {
   std::vector<std::unique_ptr<Entry>> entries_;
 };
 
-// Motion checks against the real geometry (no padding) every `step` rad: the final word on a
-// path, finer than the planner's checks, whose padding covers what they cannot see.
-class ExactPathChecker {
- public:
-  ExactPathChecker(const ArmPlanProblem& problem)
-      : problem_(problem),
-        checker_(problem.scene, exact_options(problem)),
-        step_(problem.request.validation_step) {}
+// The start and goals in group order: they keep the padding already (checked when prepared).
+std::vector<std::vector<double>> endpoints(const ArmPlanProblem& problem) {
+  std::vector<std::vector<double>> out;
+  const auto group_values = [&](const JointVector& q) {
+    std::vector<double> values;
+    for (int v : problem.variables) values.push_back(q[v]);
+    return values;
+  };
+  out.push_back(group_values(problem.start));
+  for (const auto& goal : problem.goals) out.push_back(group_values(goal));
+  return out;
+}
 
-  bool clear_motion(const std::vector<double>& a, const std::vector<double>& b) {
-    const auto& vars = problem_.variables;
-    const int pieces = std::max(1, static_cast<int>(std::ceil(path_length({a, b}) / step_)));
-    std::vector<double> q(a.size());
-    for (int k = 1; k <= pieces; ++k) {
-      for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + (b[j] - a[j]) * k / pieces;
-      if (!checker_.valid(full_vector(problem_.start, vars, q.data()))) return false;
-    }
-    return true;
-  }
-  bool clear_path(const std::vector<std::vector<double>>& path) {
-    for (std::size_t i = 1; i < path.size(); ++i) {
-      if (!clear_motion(path[i - 1], path[i])) return false;
-    }
-    return true;
-  }
-  std::size_t checks() const { return checker_.checks(); }
+// How far (travel bound, in swept spacings) the planner's looser checks reach around the start
+// and goals.
+constexpr double kNearEndSpacings = 8.0;
 
- private:
-  static CollisionOptions exact_options(const ArmPlanProblem& problem) {
-    CollisionOptions options = collision_options(problem.request, problem.variables);
-    options.padding = 0.0;
-    return options;
-  }
-
-  const ArmPlanProblem& problem_;
-  CollisionChecker checker_;
-  double step_;
-};
+// The planner keeps half a swept spacing more than asked, so that the final swept check
+// (padding + spacing / 2 at every step) finds room along its paths.
+CollisionOptions planner_options(const ArmPlanProblem& problem) {
+  CollisionOptions options = collision_options(problem.request, problem.variables);
+  options.padding += problem.request.swept_spacing / 2;
+  return options;
+}
 
 void set_up(og::SimpleSetup& setup, const ArmSpace& space, const ArmPlanProblem& problem,
             const std::shared_ptr<ob::GoalStates>& goals) {
@@ -398,7 +385,7 @@ std::string failure_reason(ob::PlannerStatus status, bool cancelled) {
 std::vector<std::vector<double>> simplify(const og::PathGeometric& planned, const ArmSpace& space,
                                           const ArmPlanProblem& problem,
                                           const std::shared_ptr<ob::GoalStates>& goals,
-                                          double resolution, ExactPathChecker& exact) {
+                                          double resolution, SweptPathChecker& exact) {
   const auto& request = problem.request;
   og::PathSimplifier simplifier(space.si, goals);
   const auto stop = ob::timedPlannerTerminationCondition(request.simplify_timeout);
@@ -431,8 +418,9 @@ std::vector<std::vector<double>> simplify(const og::PathGeometric& planned, cons
   return simplified;
 }
 
-// Times the path and measures the gripper's travel and orientation deviation along it.
-void time_and_measure(ArmPlanResult& result, const ArmPlanProblem& problem) {
+// Times the path and measures the gripper's travel and orientation deviation along it; false
+// when a timed point leaves the orientation constraint's tolerance.
+bool time_and_measure(ArmPlanResult& result, const ArmPlanProblem& problem) {
   const auto& robot = *problem.scene->robot;
   const auto& request = problem.request;
   TimingLimits limits;
@@ -442,6 +430,7 @@ void time_and_measure(ArmPlanResult& result, const ArmPlanProblem& problem) {
                                   request.acceleration_scale);
   }
   result.trajectory = time_parameterize(result.path, limits);
+  bool within = true;
   Eigen::Vector3d previous = Eigen::Vector3d::Zero();
   const auto& timed = result.trajectory.positions;
   for (std::size_t i = 0; i < timed.size(); ++i) {
@@ -454,8 +443,10 @@ void time_and_measure(ArmPlanResult& result, const ArmPlanProblem& problem) {
           orientation_deviation(robot, problem.scene->base_pose, q, *request.path_constraint);
       result.max_orientation_deviation =
           std::max(result.max_orientation_deviation, deviation.cwiseAbs().maxCoeff());
+      within = within && satisfies(deviation, *request.path_constraint);
     }
   }
+  return within;
 }
 
 // One planning attempt with motion checks `refinement` times finer than the request's
@@ -478,10 +469,32 @@ ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double refinement, do
     return result;
   }
   const ArmSpace space = make_space(*problem, refinement);
-  auto checker = std::make_shared<PerThreadCheckers>(*problem, collision_options(request, vars));
-  space.si->setStateValidityChecker([&space, checker](const ob::State* state) {
-    return space.si->satisfiesBounds(state) && checker->valid(space.values(state));
-  });
+  const auto ends = endpoints(*problem);
+  const double spacing = request.swept_spacing / refinement;
+  SweptPathChecker exact(problem->scene, collision_options(request, vars), vars, problem->start,
+                         ends, spacing);
+  auto checker = std::make_shared<PerThreadCheckers>(*problem, planner_options(*problem));
+  // Around the start and goals, which may keep little more than the padding, the planner asks
+  // for half their margin beyond it (enough for the final check to advance along), not for the
+  // half spacing it asks elsewhere.
+  CollisionOptions near_end_options = collision_options(request, vars);
+  const auto& margins = exact.endpoint_margins();
+  near_end_options.padding +=
+      std::min(spacing / 2, *std::min_element(margins.begin(), margins.end()) / 2);
+  auto near_end_checker = std::make_shared<PerThreadCheckers>(*problem, near_end_options);
+  const auto loose = std::make_shared<const std::vector<std::vector<double>>>(ends);
+  const auto bound =
+      std::make_shared<const TravelBound>(*problem->scene->robot, vars, problem->scene->attached);
+  const double near_end = kNearEndSpacings * spacing;
+  space.si->setStateValidityChecker(
+      [&space, checker, near_end_checker, loose, bound, near_end](const ob::State* state) {
+        if (!space.si->satisfiesBounds(state)) return false;
+        const double* x = space.values(state);
+        for (const auto& end : *loose) {
+          if (bound->travel(end, x) < near_end) return near_end_checker->valid(x);
+        }
+        return checker->valid(x);
+      });
   space.si->setStateValidityCheckingResolution(resolution);
   og::SimpleSetup setup(space.si);
   auto goals = std::make_shared<ob::GoalStates>(space.si);
@@ -501,7 +514,6 @@ ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double refinement, do
     return result;
   }
 
-  ExactPathChecker exact(*problem);
   const auto simplify_start = std::chrono::steady_clock::now();
   const auto simplified =
       simplify(setup.getSolutionPath(), space, *problem, goals, resolution, exact);
@@ -520,10 +532,16 @@ ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double refinement, do
     result.valid = exact.clear_path(result.path);
   }
   result.path_length = path_length(result.path);
-  time_and_measure(result, *problem);
-  result.validity_checks = checker->checks() + exact.checks();
+  const bool constrained = time_and_measure(result, *problem);
+  result.min_clearance = exact.min_clearance(result.path);
+  result.validity_checks = checker->checks() + near_end_checker->checks() + exact.checks();
+  if (!result.valid) {
+    result.error = "the path comes closer than the padding between the planner's checks";
+  } else if (!constrained) {
+    result.valid = false;
+    result.error = "the timed path leaves the orientation constraint's tolerance";
+  }
   result.success = result.valid;
-  if (!result.valid) result.error = "the path collides between the planner's checks";
   return result;
 }
 

@@ -70,74 +70,130 @@ double path_length(const std::vector<Pose2D>& path) {
   return length;
 }
 
-// Time-optimal timing along the path (the classic forward/backward pass): each segment gets a
-// "full speed" duration du (the slower of translation at max_v and rotation at max_omega), the
-// speed is a fraction s of full speed at each node, bounded by the accelerations over the
-// segments and by the twist jump at kinks.
-BaseTrajectory time_parameterize(const std::vector<Pose2D>& dense, const BaseMotionLimits& limits) {
-  BaseTrajectory out;
-  const std::size_t n = dense.size();
-  if (n == 0) return out;
-  if (n == 1) {
-    out.time = {0.0};
-    out.poses = dense;
-    out.twists = {Twist2D{}};
-    return out;
+namespace {
+
+// Per segment of a dense path: displacement, rotation, full-speed duration (the slower of
+// translation at max_v and rotation at max_omega) and the rates at full speed.
+struct Segments {
+  std::vector<double> dl, dth, du, rate_v, rate_w;
+};
+
+Segments segments_of(const std::vector<Pose2D>& dense, const BaseMotionLimits& limits) {
+  const std::size_t n = dense.size() - 1;
+  Segments g;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dl = signed_displacement(dense[k], dense[k + 1]);
+    const double dth = wrap_angle(dense[k + 1].theta - dense[k].theta);
+    const double du = std::max(std::abs(dl) / limits.max_v, std::abs(dth) / limits.max_omega);
+    g.dl.push_back(dl);
+    g.dth.push_back(dth);
+    g.du.push_back(du);
+    g.rate_v.push_back(du > 0.0 ? dl / du : 0.0);
+    g.rate_w.push_back(du > 0.0 ? dth / du : 0.0);
   }
-  // Per segment: displacement, rotation, full-speed duration, rates at full speed.
-  std::vector<double> dl(n - 1), dth(n - 1), du(n - 1), rate_v(n - 1), rate_w(n - 1);
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    dl[k] = signed_displacement(dense[k], dense[k + 1]);
-    dth[k] = wrap_angle(dense[k + 1].theta - dense[k].theta);
-    du[k] = std::max(std::abs(dl[k]) / limits.max_v, std::abs(dth[k]) / limits.max_omega);
-    rate_v[k] = du[k] > 0.0 ? dl[k] / du[k] : 0.0;
-    rate_w[k] = du[k] > 0.0 ? dth[k] / du[k] : 0.0;
-  }
-  // Speed fraction at each node: at rest at both ends, at most 1, and kinks limited.
-  std::vector<double> s(n, 1.0);
-  s.front() = 0.0;
-  s.back() = 0.0;
-  for (std::size_t k = 1; k + 1 < n; ++k) {
-    const double jump_v = std::abs(rate_v[k] - rate_v[k - 1]);
-    const double jump_w = std::abs(rate_w[k] - rate_w[k - 1]);
-    if (jump_v > 0.0) s[k] = std::min(s[k], limits.max_accel * limits.blend_time / jump_v);
-    if (jump_w > 0.0) s[k] = std::min(s[k], limits.max_alpha * limits.blend_time / jump_w);
-  }
-  // The largest change of s^2 a segment allows within the accelerations.
-  auto ds2 = [&](std::size_t k) {
+  return g;
+}
+
+// The speed fractions s (of full speed) at the nodes, at most `cap`, within the accelerations
+// over each segment (the classic forward/backward pass on s^2).
+std::vector<double> speed_fractions(const Segments& g, std::vector<double> s,
+                                    const BaseMotionLimits& limits) {
+  const std::size_t n = s.size();
+  const auto ds2 = [&](std::size_t k) {
     double bound = std::numeric_limits<double>::infinity();
-    if (du[k] <= 0.0) return bound;
-    if (dl[k] != 0.0)
-      bound = std::min(bound, 2 * limits.max_accel * du[k] * du[k] / std::abs(dl[k]));
-    if (dth[k] != 0.0)
-      bound = std::min(bound, 2 * limits.max_alpha * du[k] * du[k] / std::abs(dth[k]));
+    if (g.du[k] <= 0.0) return bound;
+    const double du2 = g.du[k] * g.du[k];
+    if (g.dl[k] != 0.0) bound = std::min(bound, 2 * limits.max_accel * du2 / std::abs(g.dl[k]));
+    if (g.dth[k] != 0.0) bound = std::min(bound, 2 * limits.max_alpha * du2 / std::abs(g.dth[k]));
     return bound;
   };
-  for (std::size_t k = 0; k + 1 < n; ++k) {
+  for (std::size_t k = 0; k + 1 < n; ++k)
     s[k + 1] = std::min(s[k + 1], std::sqrt(s[k] * s[k] + ds2(k)));
-  }
-  for (std::size_t k = n - 1; k > 0; --k) {
+  for (std::size_t k = n - 1; k > 0; --k)
     s[k - 1] = std::min(s[k - 1], std::sqrt(s[k] * s[k] + ds2(k - 1)));
-  }
+  return s;
+}
+
+// Times and node twists for the speed fractions: at a node, the mean of the adjacent segments'
+// rates scaled to the node's speed.
+BaseTrajectory timed(const std::vector<Pose2D>& dense, const Segments& g,
+                     const std::vector<double>& s) {
+  const std::size_t n = dense.size();
+  BaseTrajectory out;
   out.time.assign(n, 0.0);
   for (std::size_t k = 0; k + 1 < n; ++k) {
     const double mean = (s[k] + s[k + 1]) / 2;
-    out.time[k + 1] = out.time[k] + (du[k] > 0.0 ? du[k] / std::max(mean, 1e-6) : 0.0);
+    out.time[k + 1] = out.time[k] + (g.du[k] > 0.0 ? g.du[k] / std::max(mean, 1e-6) : 0.0);
   }
   out.poses = dense;
   out.twists.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    // At a node, the mean of the adjacent segments' rates, scaled to the node's speed.
     double v = 0.0;
     double w = 0.0;
     int count = 0;
     for (std::size_t seg : {k - 1, k}) {
       if (seg >= n - 1) continue;  // wraps for k = 0
-      v += rate_v[seg];
-      w += rate_w[seg];
+      v += g.rate_v[seg];
+      w += g.rate_w[seg];
       ++count;
     }
     out.twists[k] = {s[k] * v / count, s[k] * w / count};
+  }
+  return out;
+}
+
+// The ratio of the twist's change over segment k (what a tracker sees) to the accelerations.
+double acceleration_ratio(const BaseTrajectory& t, std::size_t k, const BaseMotionLimits& limits) {
+  const double dt = t.time[k + 1] - t.time[k];
+  if (dt <= 0.0) return 0.0;
+  const double dv = std::abs(t.twists[k + 1].v - t.twists[k].v) / dt;
+  const double dw = std::abs(t.twists[k + 1].omega - t.twists[k].omega) / dt;
+  return std::max(dv / limits.max_accel, dw / limits.max_alpha);
+}
+
+}  // namespace
+
+// Time-optimal timing along the path: speed fractions from the forward/backward pass, then
+// lowered where the node twists' change over a segment (which also holds the twist jumps at
+// kinks in curvature) still exceeds the accelerations, and the passes run again; a last global
+// slow-down covers what the discretisation leaves.
+BaseTrajectory time_parameterize(const std::vector<Pose2D>& dense, const BaseMotionLimits& limits) {
+  const std::size_t n = dense.size();
+  if (n == 0) return {};
+  if (n == 1) return {{0.0}, dense, {Twist2D{}}};
+  const Segments g = segments_of(dense, limits);
+  // At rest at both ends, at most full speed, and kinks limited to start with.
+  std::vector<double> cap(n, 1.0);
+  cap.front() = 0.0;
+  cap.back() = 0.0;
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    const double jump_v = std::abs(g.rate_v[k] - g.rate_v[k - 1]);
+    const double jump_w = std::abs(g.rate_w[k] - g.rate_w[k - 1]);
+    if (jump_v > 0.0) cap[k] = std::min(cap[k], limits.max_accel * limits.blend_time / jump_v);
+    if (jump_w > 0.0) cap[k] = std::min(cap[k], limits.max_alpha * limits.blend_time / jump_w);
+  }
+  BaseTrajectory out;
+  for (int round = 0; round < 30; ++round) {
+    bool lowered = false;
+    const auto s = speed_fractions(g, cap, limits);
+    out = timed(dense, g, s);
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+      const double ratio = acceleration_ratio(out, k, limits);
+      if (ratio <= 1.0) continue;
+      const double scale = 1.0 / std::sqrt(ratio) * 0.99;
+      cap[k] = std::min(cap[k], s[k] * scale);
+      cap[k + 1] = std::min(cap[k + 1], s[k + 1] * scale);
+      lowered = true;
+    }
+    if (!lowered) break;
+  }
+  double worst = 0.0;
+  for (std::size_t k = 0; k + 1 < n; ++k)
+    worst = std::max(worst, acceleration_ratio(out, k, limits));
+  if (worst > 1.0) {
+    const double c = std::sqrt(worst) * 1.0005;
+    for (double& t : out.time) t *= c;
+    for (auto& twist : out.twists) twist = {twist.v / c, twist.omega / c};
   }
   return out;
 }

@@ -142,8 +142,7 @@ void SafeDubinsStateSpace::interpolate(const ob::State* from, const ob::State* t
 }
 
 void SafeDubinsStateSpace::interpolate(const ob::State* from, const ob::State* to, double t,
-                                       bool& first_time, DubinsPath& path,
-                                       ob::State* state) const {
+                                       bool& first_time, DubinsPath& path, ob::State* state) const {
   if (first_time) {
     if (t >= 1.0) {
       copyState(state, to);

@@ -247,8 +247,8 @@ Trajectory time_parameterize(const std::vector<std::vector<double>>& path,
   for (std::size_t k = 0; k <= n; ++k) {
     const double speed = std::sqrt(x[k]);
     if (k > 0) {
-      out.time[k] = out.time[k - 1] +
-                    2 * g.length[k - 1] / std::max(std::sqrt(x[k - 1]) + speed, 1e-12);
+      out.time[k] =
+          out.time[k - 1] + 2 * g.length[k - 1] / std::max(std::sqrt(x[k - 1]) + speed, 1e-12);
     }
     const double path_acceleration = k < n ? a[k] : a[n - 1];
     for (std::size_t j = 0; j < dof; ++j) {

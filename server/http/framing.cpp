@@ -23,6 +23,26 @@ std::string_view trim(std::string_view text) {
 
 Error malformed(const std::string& what) { return Error(ErrorCode::malformed_http, what); }
 
+bool is_token_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) ||
+         std::string_view("!#$%&'*+-.^_`|~").find(c) != std::string_view::npos;
+}
+
+// "METHOD SP target SP HTTP/1.x": anything else is not HTTP, whatever the headers say.
+bool is_request_line(std::string_view line) {
+  const auto first_space = line.find(' ');
+  const auto last_space = line.rfind(' ');
+  if (first_space == 0 || first_space == std::string_view::npos || last_space == first_space) {
+    return false;
+  }
+  const auto method = line.substr(0, first_space);
+  const auto target = line.substr(first_space + 1, last_space - first_space - 1);
+  const auto version = line.substr(last_space + 1);
+  return std::all_of(method.begin(), method.end(), is_token_char) && !target.empty() &&
+         target.find(' ') == std::string_view::npos &&
+         (version == "HTTP/1.1" || version == "HTTP/1.0");
+}
+
 }  // namespace
 
 std::optional<Error> check_framing(std::string_view block) {
@@ -37,6 +57,7 @@ std::optional<Error> check_framing(std::string_view block) {
     block = end == std::string_view::npos ? std::string_view{} : block.substr(end + 2);
     if (first) {  // the request line
       first = false;
+      if (!is_request_line(line)) return malformed("not an HTTP/1.x request line");
       continue;
     }
     if (line.empty()) break;  // the blank line ends the block
@@ -49,8 +70,8 @@ std::optional<Error> check_framing(std::string_view block) {
     const std::string_view value = trim(line.substr(colon + 1));
     if (name == "content-length") {
       ++content_lengths;
-      if (value.empty() || !std::all_of(value.begin(), value.end(),
-                                        [](char c) { return c >= '0' && c <= '9'; })) {
+      if (value.empty() ||
+          !std::all_of(value.begin(), value.end(), [](char c) { return c >= '0' && c <= '9'; })) {
         return malformed("Content-Length must be one decimal number");
       }
     } else if (name == "transfer-encoding") {

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <optional>
 
+#include <spdlog/spdlog.h>
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/post.hpp>
@@ -15,7 +16,6 @@
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
-#include <spdlog/spdlog.h>
 
 #include "http/framing.hpp"
 
@@ -38,12 +38,18 @@ std::string_view to_std(beast::string_view view) { return {view.data(), view.siz
 
 Method to_method(bhttp::verb verb) {
   switch (verb) {
-    case bhttp::verb::get: return Method::get;
-    case bhttp::verb::post: return Method::post;
-    case bhttp::verb::put: return Method::put;
-    case bhttp::verb::delete_: return Method::del;
-    case bhttp::verb::options: return Method::options;
-    default: return Method::other;
+    case bhttp::verb::get:
+      return Method::get;
+    case bhttp::verb::post:
+      return Method::post;
+    case bhttp::verb::put:
+      return Method::put;
+    case bhttp::verb::delete_:
+      return Method::del;
+    case bhttp::verb::options:
+      return Method::options;
+    default:
+      return Method::other;
   }
 }
 
@@ -103,10 +109,10 @@ class Session : public std::enable_shared_from_this<Session> {
 
   // The answer to the current request; from any thread.
   void answer(Response response) {
-    asio::post(stream_.get_executor(), [self = shared_from_this(),
-                                        response = std::move(response)]() mutable {
-      self->send(std::move(response));
-    });
+    asio::post(stream_.get_executor(),
+               [self = shared_from_this(), response = std::move(response)]() mutable {
+                 self->send(std::move(response));
+               });
   }
 
  private:
@@ -126,20 +132,23 @@ class Session : public std::enable_shared_from_this<Session> {
     if (buffer_.size() > kHeaderLimit) {
       return refuse(Error(ErrorCode::headers_too_large, "request headers exceed 16 KiB"));
     }
-    stream_.async_read_some(buffer_.prepare(4096), [self = shared_from_this()](
-                                                       beast::error_code ec, std::size_t n) {
-      if (ec) return self->close();
-      self->buffer_.commit(n);
-      if (self->idle_) {  // the first bytes of a request: from now on it must arrive in time
-        self->idle_ = false;
-        self->stream_.expires_after(self->shared_->options.request_timeout);
-      }
-      self->scan_header();
-    });
+    stream_.async_read_some(
+        buffer_.prepare(4096), [self = shared_from_this()](beast::error_code ec, std::size_t n) {
+          if (ec) return self->close();
+          self->buffer_.commit(n);
+          if (self->idle_) {  // the first bytes of a request: from now on it must arrive in time
+            self->idle_ = false;
+            self->stream_.expires_after(self->shared_->options.request_timeout);
+          }
+          self->scan_header();
+        });
   }
 
   void on_header_block(std::string_view block) {
     idle_ = false;
+    if (block.size() > kHeaderLimit) {  // the whole block may arrive at once, over the limit
+      return refuse(Error(ErrorCode::headers_too_large, "request headers exceed 16 KiB"));
+    }
     if (auto error = check_framing(block)) return refuse(*error);
     parser_.emplace();
     parser_->header_limit(kHeaderLimit);
@@ -177,41 +186,42 @@ class Session : public std::enable_shared_from_this<Session> {
       return refuse(error);
     }
     const RouteOptions* route = shared_->router.options(request_.method, request_.segments);
-    if (auto error = check_access(shared_->options.access, request_, route && route->public_route)) {
+    if (auto error =
+            check_access(shared_->options.access, request_, route && route->public_route)) {
       return refuse(*error);
     }
     const std::size_t limit = route ? route->body_limit : RouteOptions::kDefaultBodyLimit;
     parser_->body_limit(limit);
     if (const auto length = parser_->content_length(); length && *length > limit) {
-      return refuse(Error(ErrorCode::payload_too_large,
-                          "request body exceeds the limit for this route (" +
-                              std::to_string(limit) + " bytes)"));
+      return refuse(Error(
+          ErrorCode::payload_too_large,
+          "request body exceeds the limit for this route (" + std::to_string(limit) + " bytes)"));
     }
     if (beast::iequals(header[bhttp::field::expect], "100-continue")) {
       // curl waits for this before sending bodies over 1 KiB.
       auto continue_response =
           std::make_shared<bhttp::response<bhttp::empty_body>>(bhttp::status::continue_, 11);
-      bhttp::async_write(stream_, *continue_response,
-                         [self = shared_from_this(), continue_response](beast::error_code ec,
-                                                                        std::size_t) {
-                           if (ec) return self->close();
-                           self->read_body();
-                         });
+      bhttp::async_write(
+          stream_, *continue_response,
+          [self = shared_from_this(), continue_response](beast::error_code ec, std::size_t) {
+            if (ec) return self->close();
+            self->read_body();
+          });
       return;
     }
     read_body();
   }
 
   void read_body() {
-    bhttp::async_read(stream_, buffer_, *parser_,
-                      [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                        self->on_body(ec);
-                      });
+    bhttp::async_read(
+        stream_, buffer_, *parser_,
+        [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_body(ec); });
   }
 
   void on_body(beast::error_code ec) {
     if (ec == bhttp::error::body_limit) {
-      return refuse(Error(ErrorCode::payload_too_large, "request body exceeds the limit for this route"));
+      return refuse(
+          Error(ErrorCode::payload_too_large, "request body exceeds the limit for this route"));
     }
     if (ec) return close();
     request_.body = std::move(parser_->get().body());
@@ -243,10 +253,11 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void send(Response response) {
     const std::size_t size = response.body.size();
-    if (size > kLargeResponse && shared_->in_flight.load() + size > shared_->options.response_budget) {
+    if (size > kLargeResponse &&
+        shared_->in_flight.load() + size > shared_->options.response_budget) {
       ++shared_->overloaded;
-      response = Response::error(Error(ErrorCode::overloaded,
-                                       "the server is sending too much to slow clients; retry"));
+      response = Response::error(
+          Error(ErrorCode::overloaded, "the server is sending too much to slow clients; retry"));
       response.headers.emplace_back("Retry-After", "1");
     }
     auto message = std::make_shared<bhttp::response<bhttp::string_body>>(
@@ -263,12 +274,13 @@ class Session : public std::enable_shared_from_this<Session> {
     const std::size_t counted = message->body().size();
     shared_->in_flight += counted;
     stream_.expires_after(shared_->options.request_timeout);
-    bhttp::async_write(stream_, *message, [self = shared_from_this(), message, counted](
-                                              beast::error_code ec, std::size_t) {
-      self->shared_->in_flight -= counted;
-      if (ec || !message->keep_alive()) return self->close();
-      self->read_request();
-    });
+    bhttp::async_write(
+        stream_, *message,
+        [self = shared_from_this(), message, counted](beast::error_code ec, std::size_t) {
+          self->shared_->in_flight -= counted;
+          if (ec || !message->keep_alive()) return self->close();
+          self->read_request();
+        });
   }
 
   // Answers an error and closes: the rest of the stream cannot be trusted to be framed.
@@ -327,7 +339,9 @@ class Session : public std::enable_shared_from_this<Session> {
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
   Listener(asio::io_context& io, ServerOptions options, const Router& router)
-      : io_(io), acceptor_(asio::make_strand(io)), backoff_(io),
+      : io_(io),
+        acceptor_(asio::make_strand(io)),
+        backoff_(io),
         shared_(std::make_shared<Shared>(router, std::move(options))) {
     const tcp::endpoint endpoint(asio::ip::make_address(shared_->options.host),
                                  shared_->options.port);

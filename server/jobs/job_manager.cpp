@@ -43,15 +43,18 @@ void JobManager::watchdog() {
       overdue.push_back(worker->job);
       workers_.erase(workers_.begin() + static_cast<std::ptrdiff_t>(i--));
       ++abandoned_;
-      start_worker();
     }
+    if (overdue.empty()) continue;
     lock.unlock();
+    // Failed before their replacements start, so that no later job can finish first.
     for (const auto& job : overdue) {
       spdlog::error("job {} ran past its budget; its worker is abandoned and replaced", job->id());
       job->request_cancel();
       job->fail("the planner did not stop within its budget and was abandoned");
     }
     lock.lock();
+    if (stopping_) break;
+    for (std::size_t k = 0; k < overdue.size(); ++k) start_worker();
   }
 }
 

@@ -1,5 +1,7 @@
 #include "routes/job_views.hpp"
 
+#include <cmath>
+
 #include "routes/json_views.hpp"
 
 namespace porthos::routes {
@@ -177,6 +179,7 @@ json arm_plan_json(const planning::ArmPlanResult& r) {
   if (r.max_orientation_deviation > 0.0) {
     out["max_orientation_deviation"] = r.max_orientation_deviation;
   }
+  if (std::isfinite(r.min_clearance)) out["min_clearance"] = r.min_clearance;
   return out;
 }
 

@@ -193,14 +193,44 @@ TEST(BaseTrajectory, TimingStaysWithinTheLimitsAndIsContinuous) {
     if (k > 0) {
       const double dt = t.time[k] - t.time[k - 1];
       ASSERT_GT(dt, 0.0);
-      // Within the acceleration limit, allowing the kinks' blend.
-      EXPECT_LE(std::abs(t.twists[k].v - t.twists[k - 1].v),
-                limits.max_accel * std::max(dt, limits.blend_time) * 1.5 + 1e-9);
+      // Forward differences, as the tracker interpolates the twists: kinks included.
+      EXPECT_LE(std::abs(t.twists[k].v - t.twists[k - 1].v) / dt, limits.max_accel * (1 + 1e-9));
+      EXPECT_LE(std::abs(t.twists[k].omega - t.twists[k - 1].omega) / dt,
+                limits.max_alpha * (1 + 1e-9));
     }
   }
   // Slower than full speed everywhere: 1 m + 1 m of arc + 0.7 rad in place.
   EXPECT_GT(t.duration(), 1.0 + 1.0 / 0.785 + 0.7 / 0.785);
   EXPECT_NEAR(t.pose_at(t.duration()).x, s.back().x, 1e-9);
+}
+
+TEST(BaseTrajectory, RandomCurvatureChangesKeepTheAccelerationLimits) {
+  // Planner-like control sequences: every change of control is a kink in curvature.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> v(-1.0, 1.0), w(-0.785, 0.785), d(0.1, 1.5);
+  BaseMotionLimits limits;
+  limits.max_accel = 0.7 * 0.5;  // the executor's 70 % of the drive's limits
+  limits.max_alpha = 0.7 * 1.5;
+  double worst = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Pose2D> states = {{0, 0, 0}};
+    std::vector<BaseControl> controls;
+    for (int c = 0; c < 6; ++c) {
+      controls.push_back({{v(rng), w(rng)}, d(rng)});
+      states.push_back(
+          integrate_twist(states.back(), controls.back().twist, controls.back().duration));
+    }
+    const auto t = time_parameterize(dense_path(states, controls, 0.05), limits);
+    for (std::size_t k = 1; k < t.twists.size(); ++k) {
+      const double dt = t.time[k] - t.time[k - 1];
+      if (dt <= 0.0) continue;
+      worst = std::max(worst, std::abs(t.twists[k].v - t.twists[k - 1].v) / dt / limits.max_accel);
+      worst = std::max(worst,
+                       std::abs(t.twists[k].omega - t.twists[k - 1].omega) / dt / limits.max_alpha);
+    }
+  }
+  EXPECT_LE(worst, 1.0 + 1e-9);
+  EXPECT_GT(worst, 0.9);  // and the limits are used
 }
 
 TEST(BaseCollision, TheOctoMapIsProjectedToTheFloor) {

@@ -16,6 +16,7 @@
 #include "porthos/planning/kinematics.hpp"
 #include "porthos/planning/planners.hpp"
 #include "porthos/planning/robot_model_mujoco.hpp"
+#include "porthos/planning/swept_path.hpp"
 #include "porthos/planning/trajectory.hpp"
 #include "porthos/planning/urdf.hpp"
 #include "test_support.hpp"
@@ -493,6 +494,143 @@ TEST(Planning, AroundTheCanWithTheOrientationConstraint) {
     }
     EXPECT_LT(result.ee_path_length, 1.0);
   }
+}
+
+TEST(Planning, TheTravelBoundHoldsForEveryPointOfTheArm) {
+  // Every shape's corners (and the link frames) move no farther than the bound says.
+  const auto& robot = *robot_model();
+  const auto arm = robot.group("arm");
+  const TravelBound bound(robot, arm);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> step(-0.2, 0.2);
+  const auto points = [&](const JointVector& q) {
+    std::vector<Eigen::Vector3d> out;
+    const auto poses = forward_kinematics(robot, q);
+    for (std::size_t l = 0; l < poses.size(); ++l) {
+      out.push_back(poses[l].translation());
+      for (const auto& shape : robot.links()[l].shapes) {
+        for (int corner = 0; corner < 8; ++corner) {
+          const Eigen::Vector3d sign(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
+          out.push_back(poses[l] * shape.origin * Eigen::Vector3d(shape.size.cwiseProduct(sign)));
+        }
+      }
+    }
+    return out;
+  };
+  double tightest = 0.0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const JointVector a = random_arm(rng);
+    JointVector b = a;
+    std::vector<double> qa, qb;
+    for (int v : arm) {
+      b[v] += step(rng);
+      qa.push_back(a[v]);
+      qb.push_back(b[v]);
+    }
+    const double limit = bound.travel(qa, qb);
+    const auto pa = points(a);
+    const auto pb = points(b);
+    for (std::size_t k = 0; k < pa.size(); ++k) {
+      const double moved = (pb[k] - pa[k]).norm();
+      ASSERT_LE(moved, limit + 1e-9) << "trial " << trial << " point " << k;
+      tightest = std::max(tightest, moved / limit);
+    }
+  }
+  EXPECT_GT(tightest, 0.3);  // a bound, but not a useless one
+}
+
+TEST(Planning, SweptChecksAdvanceAlongAWorldThatKeepsJustThePadding) {
+  // The arm swings about shoulder_base over a floor slab: every point keeps its height, so the
+  // clearance stays what it was at the start, just over the padding. Checks padded by half a
+  // spacing fail there; conservative advancement proves the motion clear.
+  const auto& robot = *robot_model();
+  const auto arm = robot.group("arm");
+  IkRequest ik;
+  ik.target = thesis_pose(0.45406, -0.18, 0.4447);
+  const auto start = solve_ik(robot, arm, robot.default_positions(), ik);
+  ASSERT_FALSE(start.solutions.empty());
+  const JointVector q0 = start.solutions.front();
+  const auto slab_scene = [&](double top) {
+    auto scene = std::make_shared<PlanningScene>();
+    scene->robot = robot_model();
+    scene->acm = acm();
+    scene->current = q0;
+    scene->objects.push_back(box_object("slab", {0.0, 0.0, top - 0.05}, {1.5, 1.5, 0.05}));
+    return PlanningScenePtr(scene);
+  };
+  CollisionOptions options;
+  options.moving_variables = arm;
+  options.self = false;
+  const double padding = 0.01;
+  // Raise the slab until the arm's lowest point is padding + 1 mm above it.
+  double top = 0.0;
+  {
+    CollisionChecker distance(slab_scene(top), options);
+    top = distance.clearance(q0).distance - (padding + 0.001);
+  }
+  std::vector<double> a, b;
+  for (int v : arm) a.push_back(q0[v]);
+  b = a;
+  b[0] += 0.08;  // shoulder_base
+  options.padding = padding;
+  options.self = true;
+  {
+    SweptPathChecker swept(slab_scene(top), options, arm, q0, {a, b}, 0.004);
+    EXPECT_NEAR(swept.endpoint_margins()[0], 0.001, 2e-4);
+    EXPECT_TRUE(swept.clear_path({a, b}));
+  }
+  {  // 2 mm higher, the same motion keeps 1 mm less than the padding: refused.
+    SweptPathChecker swept(slab_scene(top + 0.002), options, arm, q0, {}, 0.004);
+    EXPECT_FALSE(swept.clear_motion(a, b));
+  }
+}
+
+TEST(Planning, PlannedPathsKeepThePaddingAtEveryPoint) {
+  // A 1 cm plate over the can: paths from one side of the can to the other pass close to it.
+  const auto& robot = *robot_model();
+  auto base_scene = std::make_shared<PlanningScene>(*table_scene());
+  base_scene->objects.push_back(box_object("plate", {0.48, 0.0, 0.62}, {0.12, 0.12, 0.005}));
+  IkRequest ik;
+  ik.target = thesis_pose(0.45406, -0.18, 0.4447);
+  const auto start = solve_ik(robot, robot.group("arm"), base_scene->current, ik);
+  ASSERT_FALSE(start.solutions.empty());
+  base_scene->current = start.solutions.front();
+  const PlanningScenePtr scene = base_scene;
+  CollisionOptions exact;
+  exact.self = false;
+  exact.moving_variables = robot.group("arm");
+  CollisionChecker distance(scene, exact);
+  int succeeded = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    ArmPlanRequest request;
+    request.seed = seed;
+    request.timeout = 2.0 * test::slowdown();
+    request.collision.padding = 0.01;
+    request.goal = PoseGoal{thesis_pose(0.45406, 0.18, 0.4447)};
+    const auto result = plan_arm(scene, request);
+    if (!result.success) continue;
+    ++succeeded;
+    EXPECT_GE(result.min_clearance, 0.01 - 1e-6) << "seed " << seed;
+    // Dense re-check, independent of the bound: joint steps of at most 1 mrad (under 1 mm).
+    const auto& vars = result.variables;
+    double closest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 1; i < result.path.size(); ++i) {
+      const auto& a = result.path[i - 1];
+      const auto& b = result.path[i];
+      double span = 0.0;
+      for (std::size_t j = 0; j < a.size(); ++j) span = std::max(span, std::abs(b[j] - a[j]));
+      const int pieces = std::max(1, static_cast<int>(std::ceil(span / 0.001)));
+      for (int k = 0; k <= pieces; ++k) {
+        JointVector q = scene->current;
+        for (std::size_t j = 0; j < vars.size(); ++j) {
+          q[vars[j]] = a[j] + (b[j] - a[j]) * k / pieces;
+        }
+        closest = std::min(closest, distance.clearance(q).distance);
+      }
+    }
+    EXPECT_GE(closest, 0.01 - 1e-4) << "seed " << seed;
+  }
+  EXPECT_GE(succeeded, 8);
 }
 
 TEST(Planning, BadRequestsFailBeforePlanning) {

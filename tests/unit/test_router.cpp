@@ -92,10 +92,9 @@ TEST(Router, BodiesMustHaveTheRoutesMediaType) {
   Router router;
   router.add(Method::post, "/v1/json",
              [](const Request&, const Responder& respond) { respond(Response::json({})); });
-  router.add(
-      Method::post, "/v1/scene/import",
-      [](const Request&, const Responder& respond) { respond(Response::json({})); },
-      {8 << 20, "text/plain"});
+  router.add(Method::post, "/v1/scene/import",
+             [](const Request&, const Responder& respond) { respond(Response::json({})); },
+             {8 << 20, "text/plain"});
   EXPECT_EQ(call(router, make_request(Method::post, "/v1/json", "{}", "application/json")).status,
             200u);
   EXPECT_EQ(call(router, make_request(Method::post, "/v1/json", "{}", "text/plain")).status, 415u);
@@ -112,9 +111,9 @@ TEST(ParseTarget, DecodesPathAndQueryStrictly) {
   EXPECT_EQ(request.path, "/v1/render");
   EXPECT_EQ(request.query["camera"], "kinect");
   EXPECT_EQ(request.query["x"], "a b c");
-  for (const char* bad : {"/v1/%zz", "/v1/%4", "/%FF", "/v1/jobs/%C3%28", "/v1/render?%FF=1",
-                          "/v1/render?camera=%FF", "/v1/render?width=16%00zzz",
-                          "/v1/render?width=1&width=2", "/v1/\x01"}) {
+  for (const char* bad :
+       {"/v1/%zz", "/v1/%4", "/%FF", "/v1/jobs/%C3%28", "/v1/render?%FF=1", "/v1/render?camera=%FF",
+        "/v1/render?width=16%00zzz", "/v1/render?width=1&width=2", "/v1/\x01"}) {
     EXPECT_EQ(code_of([&] { make_request(Method::get, bad); }), ErrorCode::malformed_http) << bad;
   }
   EXPECT_TRUE(is_clean_utf8("caf\xc3\xa9 \xe2\x82\xac"));
@@ -127,13 +126,13 @@ TEST(Framing, RefusesWhatTwoParsersCouldSplitDifferently) {
   const std::string start = "POST /v1/sim/pause HTTP/1.1\r\nHost: 127.0.0.1:8080\r\n";
   EXPECT_FALSE(check_framing(start + "Content-Length: 2\r\n\r\n"));
   EXPECT_FALSE(check_framing(start + "Transfer-Encoding: chunked\r\n\r\n"));
-  for (const char* bad : {"Transfer-Encoding: gzip\r\n", "Transfer-Encoding: chunked, identity\r\n",
-                          "Transfer-Encoding: xchunked\r\n",
-                          "Transfer-Encoding: chunked\r\nTransfer-Encoding: chunked\r\n",
-                          "Content-Length: 2\r\nContent-Length: 2\r\n", "Content-Length: 2, 2\r\n",
-                          "Content-Length: +2\r\n",
-                          "Content-Length: 2\r\nTransfer-Encoding: chunked\r\n",
-                          "X-Long: a\r\n b\r\n"}) {
+  for (const char* bad :
+       {"Transfer-Encoding: gzip\r\n", "Transfer-Encoding: chunked, identity\r\n",
+        "Transfer-Encoding: xchunked\r\n",
+        "Transfer-Encoding: chunked\r\nTransfer-Encoding: chunked\r\n",
+        "Content-Length: 2\r\nContent-Length: 2\r\n", "Content-Length: 2, 2\r\n",
+        "Content-Length: +2\r\n", "Content-Length: 2\r\nTransfer-Encoding: chunked\r\n",
+        "X-Long: a\r\n b\r\n"}) {
     const auto error = check_framing(start + bad + "\r\n");
     ASSERT_TRUE(error) << bad;
     EXPECT_EQ(error->code(), ErrorCode::malformed_http) << bad;
@@ -141,6 +140,16 @@ TEST(Framing, RefusesWhatTwoParsersCouldSplitDifferently) {
   EXPECT_EQ(check_framing("GET / HTTP/1.1\r\n\r\n")->code(), ErrorCode::missing_host);
   EXPECT_EQ(check_framing("GET / HTTP/1.1\r\nHost: a\r\nHost: b\r\n\r\n")->code(),
             ErrorCode::bad_host);
+}
+
+TEST(Framing, WhatIsNotAnHttpRequestLineIsMalformedBeforeAnyHeaderComplaint) {
+  for (const char* line : {"\x01 NOT HTTP AT ALL", "GET /", "GET  HTTP/1.1", "GET / HTTP/2.0",
+                           " GET / HTTP/1.1", "G(T / HTTP/1.1", ""}) {
+    const auto error = check_framing(std::string(line) + "\r\n\r\n");
+    ASSERT_TRUE(error) << line;
+    EXPECT_EQ(error->code(), ErrorCode::malformed_http) << line;
+  }
+  EXPECT_FALSE(check_framing("M-SEARCH /x?a=b HTTP/1.0\r\nHost: a\r\n\r\n"));
 }
 
 TEST(AccessPolicy, HostOriginAndToken) {

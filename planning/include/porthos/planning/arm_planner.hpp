@@ -63,11 +63,12 @@ struct ArmPlanRequest {
   SimplifyMode simplify = SimplifyMode::full;
   double simplify_timeout = 0.5;  // s
   // The planner checks motions every `resolution` x the joint space's extent (7.6 rad for the
-  // arm), with the robot padded; the final path is then re-checked without padding every
-  // `validation_step` rad, and refused if it collides.
+  // arm), with the robot padded by collision.padding + swept_spacing / 2; the final path is then
+  // re-checked wherever any point of the robot has moved `swept_spacing` (a bound on the links'
+  // travel, see swept_path.hpp), so it keeps collision.padding at every point, or is refused.
   double resolution = 0.01;
-  double validation_step = 0.03;
-  int goal_samples = 4;  // IK solutions offered to the planner for a pose goal
+  double swept_spacing = 0.004;  // m
+  int goal_samples = 4;          // IK solutions offered to the planner for a pose goal
 };
 
 struct ArmPlanResult {
@@ -82,9 +83,12 @@ struct ArmPlanResult {
   std::vector<std::string> joint_names;
   std::vector<std::vector<double>> path;  // waypoints, group order
   Trajectory trajectory;
-  double path_length = 0.0;                // joint space (rad)
-  double ee_path_length = 0.0;             // m, the end effector's origin
-  bool valid = false;                      // the timed path re-checked against collisions
+  double path_length = 0.0;     // joint space (rad)
+  double ee_path_length = 0.0;  // m, the end effector's origin
+  bool valid = false;           // the path keeps the padding at every point (and the constraint)
+  // m: the smallest distance from the robot (and what it holds) to the world along the path, at
+  // sampled points; infinite with nothing to collide with.
+  double min_clearance = 0.0;
   double max_orientation_deviation = 0.0;  // rad, when path constrained
 };
 
