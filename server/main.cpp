@@ -11,14 +11,14 @@
 #include <thread>
 #include <vector>
 
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/address.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/thread_pool.hpp>
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
 
 #include "http/server.hpp"
 #include "jobs/job_manager.hpp"
@@ -180,10 +180,14 @@ void check_options(const Options& o) {
 class App {
  public:
   App(const Options& options, model::ScenePtr scene, std::optional<double> rtf)
-      : options_(options), scene_(scene), sim_(scene, {rtf, options.paused}), render_(scene),
+      : options_(options),
+        scene_(scene),
+        sim_(scene, {rtf, options.paused}),
+        render_(scene),
         octomap_(sim_, render_, kinect_, octomap_config(options)),
         jobs_(options.planning_workers, options.planning_queue),
-        motion_(sim_, octomap_, jobs_, validation_), world_(sim_, options.mjcf_dir),
+        motion_(sim_, octomap_, jobs_, validation_),
+        world_(sim_, options.mjcf_dir),
         context_{sim_, render_, kinect_, octomap_, jobs_, motion_, validation_, world_},
         io_(options.http_threads) {
     routes::add_all_routes(router_, context_);
@@ -251,11 +255,13 @@ class App {
     for (const auto& job : jobs_.list()) {
       if (!jobs::finished(job->state())) job->request_cancel();
     }
-    wait_until([this] {
-      const auto all = jobs_.list();
-      return std::all_of(all.begin(), all.end(),
-                         [](const auto& job) { return jobs::finished(job->state()); });
-    }, std::chrono::seconds(2));
+    wait_until(
+        [this] {
+          const auto all = jobs_.list();
+          return std::all_of(all.begin(), all.end(),
+                             [](const auto& job) { return jobs::finished(job->state()); });
+        },
+        std::chrono::seconds(2));
     validation_.stop();
     jobs_.stop();
     sim_.stop();  // an execution still braking is answered as failed from here

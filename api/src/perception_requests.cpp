@@ -105,8 +105,8 @@ OctomapConfigRequest parse_octomap_config(const Json& body) {
     throw Error(ErrorCode::out_of_range, "rate_hz must be in (0, 30]");
   }
   if (r.resolution && !(*r.resolution >= kMinOctomapResolution && *r.resolution <= 1.0)) {
-    throw Error(ErrorCode::out_of_range, "resolution must be in [" +
-                                             std::to_string(kMinOctomapResolution) + ", 1] m");
+    throw Error(ErrorCode::out_of_range,
+                "resolution must be in [" + std::to_string(kMinOctomapResolution) + ", 1] m");
   }
   if (r.prob_hit) require_probability(*r.prob_hit, "prob_hit");
   if (r.prob_miss) require_probability(*r.prob_miss, "prob_miss");

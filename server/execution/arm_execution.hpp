@@ -33,7 +33,7 @@ struct ArmExecutionOutcome {
   double duration = 0.0;             // s of simulated time, start to settled
   double trajectory_duration = 0.0;  // s
   double goal_error = 0.0;           // rad, largest joint error at the end
-  bool goal_reached = false;  // settled within the tolerance (see ArmExecution)
+  bool goal_reached = false;         // settled within the tolerance (see ArmExecution)
   double max_tracking_error = 0.0;   // rad, largest joint error while following
   double rms_tracking_error = 0.0;   // rad
   // What the moving arm touched outside the robot (MuJoCo contacts), as "arm body/other".

@@ -45,8 +45,8 @@ std::optional<Error> check_host(const AccessPolicy& policy, const Request& reque
 std::optional<Error> check_origin(const AccessPolicy& policy, const Request& request) {
   const auto origin = request.header("origin");
   const auto site = request.header("sec-fetch-site").value_or("");
-  const bool navigation = request.method == Method::get &&
-                          request.header("sec-fetch-mode").value_or("") == "navigate";
+  const bool navigation =
+      request.method == Method::get && request.header("sec-fetch-mode").value_or("") == "navigate";
   if (origin && !origin_allowed(policy, *origin) && !navigation) {
     return Error(ErrorCode::forbidden_origin,
                  "requests from pages at " + *origin + " are refused (--allow-origin allows one)");

@@ -28,7 +28,7 @@ struct Request {
   std::map<std::string, std::string> query;   // decoded query parameters
   std::map<std::string, std::string> params;  // path parameters, filled by the router
   std::string body;
-  std::string content_type;                   // media type only, lower case, no parameters
+  std::string content_type;  // media type only, lower case, no parameters
   // Header fields, names in lower case, in the order sent (repeated fields kept).
   std::vector<std::pair<std::string, std::string>> headers;
   std::string remote_address;

@@ -19,8 +19,7 @@ std::vector<std::string> split_path(std::string_view path) {
   return segments;
 }
 
-void Router::add(Method method, const std::string& pattern, Handler handler,
-                 RouteOptions options) {
+void Router::add(Method method, const std::string& pattern, Handler handler, RouteOptions options) {
   routes_.push_back({method, split_path(pattern), std::move(handler), std::move(options)});
 }
 
@@ -95,10 +94,10 @@ void Router::dispatch(const Request& request, const Responder& respond) const {
       response.status = 204;
       response.content_type.clear();
     } else {
-      response = Response::error(Error(ErrorCode::method_not_allowed,
-                                       std::string(to_string(request.method)) +
-                                           " is not allowed on " + request.path +
-                                           " (allowed: " + allowed + ")"));
+      response =
+          Response::error(Error(ErrorCode::method_not_allowed,
+                                std::string(to_string(request.method)) + " is not allowed on " +
+                                    request.path + " (allowed: " + allowed + ")"));
     }
     response.headers.emplace_back("Allow", allowed + ", OPTIONS");
     respond(std::move(response));

@@ -22,20 +22,20 @@ namespace porthos::http {
 struct ServerOptions {
   std::string host = "127.0.0.1";
   unsigned short port = 8080;
-  AccessPolicy access;                  // hosts: from the bound address and port when empty
+  AccessPolicy access;                   // hosts: from the bound address and port when empty
   std::vector<std::string> extra_hosts;  // --allow-host
   std::size_t max_sessions = 256;        // open connections at most
   std::size_t max_sessions_per_client = 64;
-  std::chrono::milliseconds idle_timeout{15000};     // for the next request on a connection
-  std::chrono::milliseconds request_timeout{30000};  // to read one request, or write one answer
+  std::chrono::milliseconds idle_timeout{15000};         // for the next request on a connection
+  std::chrono::milliseconds request_timeout{30000};      // to read one request, or write one answer
   std::size_t response_budget = std::size_t{256} << 20;  // bytes of answers being written
 };
 
 struct ServerStats {
-  std::size_t sessions = 0;            // open now
-  std::size_t refused_connections = 0; // over a limit
-  std::size_t accept_errors = 0;       // e.g. out of file descriptors
-  std::size_t overloaded = 0;          // answers replaced by 503 for the response budget
+  std::size_t sessions = 0;             // open now
+  std::size_t refused_connections = 0;  // over a limit
+  std::size_t accept_errors = 0;        // e.g. out of file descriptors
+  std::size_t overloaded = 0;           // answers replaced by 503 for the response budget
 };
 
 class Listener;

@@ -150,7 +150,7 @@ class Job {
   std::vector<std::function<void(const Job&)>> on_finished_;
   std::vector<std::function<void(const Job&)>> on_change_;
   Trace trace_;
-  std::size_t trace_stride_ = 1;   // keep one sample in this many
+  std::size_t trace_stride_ = 1;  // keep one sample in this many
   std::size_t trace_offered_ = 0;
   std::atomic<bool> cancel_{false};
 };

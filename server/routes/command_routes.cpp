@@ -52,35 +52,37 @@ void add_command_routes(http::Router& router, Context& context) {
                    }));
              });
 
-  router.add(Method::post, "/v1/arm/joints", [&context](const Request& request, const Responder& respond) {
-    const auto parsed = api::parse_arm_joints(json_body(request));
-    const sim::ArmTargetsCommand command{parsed.positions, parsed.velocity_scale};
-    sim::check_command(*context.sim.scene(), command);
-    context.sim.call(
-        [command](sim::Simulation& simulation) {
-          simulation.apply(command);
-          return Done{};
-        },
-        respond_with<Done>(respond, [command](const Done&) {
-          return nlohmann::json{{"targets", command.positions}};
-        }));
-  });
+  router.add(Method::post, "/v1/arm/joints",
+             [&context](const Request& request, const Responder& respond) {
+               const auto parsed = api::parse_arm_joints(json_body(request));
+               const sim::ArmTargetsCommand command{parsed.positions, parsed.velocity_scale};
+               sim::check_command(*context.sim.scene(), command);
+               context.sim.call(
+                   [command](sim::Simulation& simulation) {
+                     simulation.apply(command);
+                     return Done{};
+                   },
+                   respond_with<Done>(respond, [command](const Done&) {
+                     return nlohmann::json{{"targets", command.positions}};
+                   }));
+             });
 
-  router.add(Method::post, "/v1/gripper", [&context](const Request& request, const Responder& respond) {
-    const auto scene = context.sim.scene();
-    const auto command = gripper_command(api::parse_gripper(json_body(request)), scene->robot);
-    sim::check_command(*scene, command);
-    context.sim.call(
-        [command](sim::Simulation& simulation) {
-          simulation.apply(command);
-          const auto& robot = simulation.scene().robot;
-          return simulation.arm().goal(robot.claw_right_index()) -
-                 simulation.arm().goal(robot.claw_left_index());
-        },
-        respond_with<double>(respond, [](double opening) {
-          return nlohmann::json{{"target_opening", opening}};
-        }));
-  });
+  router.add(
+      Method::post, "/v1/gripper", [&context](const Request& request, const Responder& respond) {
+        const auto scene = context.sim.scene();
+        const auto command = gripper_command(api::parse_gripper(json_body(request)), scene->robot);
+        sim::check_command(*scene, command);
+        context.sim.call(
+            [command](sim::Simulation& simulation) {
+              simulation.apply(command);
+              const auto& robot = simulation.scene().robot;
+              return simulation.arm().goal(robot.claw_right_index()) -
+                     simulation.arm().goal(robot.claw_left_index());
+            },
+            respond_with<double>(respond, [](double opening) {
+              return nlohmann::json{{"target_opening", opening}};
+            }));
+      });
 }
 
 }  // namespace porthos::routes

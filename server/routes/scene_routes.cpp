@@ -75,19 +75,21 @@ void change_world(Context& context, std::function<void()> change, const Responde
 }  // namespace
 
 void add_scene_routes(http::Router& router, Context& context) {
-  router.add(Method::get, "/v1/scene", [&context](const Request& request, const Responder& respond) {
-    api::QueryReader in(request.query);
-    const auto format = in.string("format").value_or("json");
-    in.finish();
-    if (format == "scene") {
-      respond(Response::bytes(
-          world::write_scene_text(context.sim.scene()->name, context.world.added_objects()),
-          "text/plain"));
-      return;
-    }
-    if (format != "json") throw Error(ErrorCode::invalid_value, "format must be 'json' or 'scene'");
-    respond(Response::json(world_json(context.world.describe())));
-  });
+  router.add(
+      Method::get, "/v1/scene", [&context](const Request& request, const Responder& respond) {
+        api::QueryReader in(request.query);
+        const auto format = in.string("format").value_or("json");
+        in.finish();
+        if (format == "scene") {
+          respond(Response::bytes(
+              world::write_scene_text(context.sim.scene()->name, context.world.added_objects()),
+              "text/plain"));
+          return;
+        }
+        if (format != "json")
+          throw Error(ErrorCode::invalid_value, "format must be 'json' or 'scene'");
+        respond(Response::json(world_json(context.world.describe())));
+      });
 
   router.add(Method::post, "/v1/scene/objects",
              [&context](const Request& request, const Responder& respond) {
@@ -102,12 +104,12 @@ void add_scene_routes(http::Router& router, Context& context) {
              [&context](const Request& request, const Responder& respond) {
                const std::string name = request.params.at("name");
                change_world(
-                   context, [&context, name] { context.world.remove_object(name); },
-                   respond);
+                   context, [&context, name] { context.world.remove_object(name); }, respond);
              });
 
   router.add(
-      Method::post, "/v1/scene/attach", [&context](const Request& request, const Responder& respond) {
+      Method::post, "/v1/scene/attach",
+      [&context](const Request& request, const Responder& respond) {
         const auto spec = api::parse_attach(json_body(request));
         change_world(
             context,
@@ -115,12 +117,12 @@ void add_scene_routes(http::Router& router, Context& context) {
             respond);
       });
 
-  router.add(
-      Method::post, "/v1/scene/detach", [&context](const Request& request, const Responder& respond) {
-        const auto object = api::parse_detach(json_body(request));
-        change_world(
-            context, [&context, object] { context.world.detach(object); }, respond);
-      });
+  router.add(Method::post, "/v1/scene/detach",
+             [&context](const Request& request, const Responder& respond) {
+               const auto object = api::parse_detach(json_body(request));
+               change_world(
+                   context, [&context, object] { context.world.detach(object); }, respond);
+             });
 
   router.add(
       Method::post, "/v1/scene/import",

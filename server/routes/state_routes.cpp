@@ -20,20 +20,21 @@ void add_state_routes(http::Router& router, Context& context) {
     respond(Response::json(control_json(*context.sim.latest())));
   });
 
-  router.add(Method::put, "/v1/control", [&context](const Request& request, const Responder& respond) {
-    const auto config = api::parse_control_config(json_body(request));
-    const sim::ControlSettings settings{config.arm_mode, config.slip_compensation,
-                                        config.watchdog_timeout, config.odometry_heading};
-    sim::check_control(settings);
-    context.sim.call(
-        [settings](sim::Simulation& simulation) {
-          simulation.apply(settings);
-          sim::StateSnapshot snapshot;
-          simulation.fill_snapshot(snapshot);
-          return snapshot;
-        },
-        respond_with<sim::StateSnapshot>(respond, control_json));
-  });
+  router.add(
+      Method::put, "/v1/control", [&context](const Request& request, const Responder& respond) {
+        const auto config = api::parse_control_config(json_body(request));
+        const sim::ControlSettings settings{config.arm_mode, config.slip_compensation,
+                                            config.watchdog_timeout, config.odometry_heading};
+        sim::check_control(settings);
+        context.sim.call(
+            [settings](sim::Simulation& simulation) {
+              simulation.apply(settings);
+              sim::StateSnapshot snapshot;
+              simulation.fill_snapshot(snapshot);
+              return snapshot;
+            },
+            respond_with<sim::StateSnapshot>(respond, control_json));
+      });
 }
 
 }  // namespace porthos::routes

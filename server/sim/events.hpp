@@ -14,7 +14,7 @@ namespace porthos::sim {
 struct SimEvent {
   std::uint64_t id = 0;  // 1, 2, ... since the start
   double sim_time = 0.0;
-  std::string kind;      // "diverged", "overflow"
+  std::string kind;  // "diverged", "overflow"
   std::string message;
 };
 using EventList = std::shared_ptr<const std::vector<SimEvent>>;

@@ -147,8 +147,8 @@ void Simulation::recover(const std::string& problem, double time_before) {
   mjData& data = *data_;
   ++instability_resets_;
   const double time = time_before + model.opt.timestep;
-  const std::string what = "the simulation diverged at t = " + std::to_string(time_before) +
-                           " s (" + problem + ")";
+  const std::string what =
+      "the simulation diverged at t = " + std::to_string(time_before) + " s (" + problem + ")";
   abort_executions(what);
   std::string outcome;
   if (guard_.restore(model, data, time)) {

@@ -11,9 +11,9 @@
 
 #include "control/base_controller.hpp"
 #include "model/scene.hpp"
-#include "sim/events.hpp"
 #include "porthos/common/names.hpp"
 #include "porthos/planning/diff_drive.hpp"
+#include "sim/events.hpp"
 
 namespace porthos::sim {
 

@@ -91,8 +91,8 @@ SceneText parse_scene_text(const std::string& text) {
     const std::string header = lines.next("'* <object name>' or the final '.'");
     if (header == ".") break;
     if (scene.objects.size() >= kMaxSceneObjects) {
-      throw Error(ErrorCode::out_of_range, "a scene imports at most " +
-                                               std::to_string(kMaxSceneObjects) + " objects");
+      throw Error(ErrorCode::out_of_range,
+                  "a scene imports at most " + std::to_string(kMaxSceneObjects) + " objects");
     }
     if (header.rfind("* ", 0) != 0 || header.size() < 3)
       lines.fail("expected '* <object name>', got '" + header + "'");

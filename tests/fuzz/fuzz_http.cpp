@@ -22,10 +22,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     r.add(http::Method::del, "/v1/jobs/{id}", ok);
     r.add(http::Method::post, "/v1/plan", ok);
     r.add(http::Method::post, "/v1/scene/import", ok, {8 << 20, "text/plain"});
-    r.add(
-        http::Method::get, "/v1/fail", [](const http::Request&, const http::Responder&) {
-          throw std::runtime_error("handler failure");
-        });
+    r.add(http::Method::get, "/v1/fail", [](const http::Request&, const http::Responder&) {
+      throw std::runtime_error("handler failure");
+    });
     return r;
   }();
   // The first line is the target, the rest header lines "name: value".

@@ -3,8 +3,8 @@
 // that renders) and what is a finding (any other exception, a crash, a sanitizer report).
 
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <string_view>

@@ -219,8 +219,8 @@ TEST(Controllers, OdometryFollowsGroundTruthOnAStraightRun) {
 TEST(Simulation, ADivergenceIsSurvivedAndLogged) {
   static bool handlers = (model::install_mujoco_handlers(), true);
   (void)handlers;
-  const auto scene = model::load_scene(std::string(PORTHOS_TEST_SCENES) + "/unstable.xml",
-                                       PORTHOS_MJCF_DIR);
+  const auto scene =
+      model::load_scene(std::string(PORTHOS_TEST_SCENES) + "/unstable.xml", PORTHOS_MJCF_DIR);
   sim::Simulation simulation(scene);
   simulation.step();  // 1e11 m/s: MuJoCo flags the velocity at once
   auto state = test::snapshot(simulation);
