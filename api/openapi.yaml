@@ -793,7 +793,10 @@ paths:
         The arm follows the trajectory with its PIDs (with feedforward); the job reports progress
         and, when done, the goal and tracking errors. 404 for an unknown plan, 409 when the plan is
         still running, the arm is busy or not at the trajectory's start, 422 for a failed plan or a
-        trajectory outside the limits.
+        trajectory outside the limits. An arm plan's path is re-checked against the world as it is
+        when the execution starts, with the plan's collision sources and no padding, at every
+        point (the swept check): 409 plan_stale when it now collides (an object added, the base
+        moved or the OctoMap changed since planning).
 
         A base plan is driven by the base `controller` (smooth or waypoint) in the simulation
         thread; its job reports progress (fraction, cross-track error, phase), and when done the
@@ -801,7 +804,8 @@ paths:
         actual (x, y, theta). While it runs a monitor re-checks the rest of the path against the
         world a few times a second and stops the base (job failed, the reason naming what blocks
         it) when something appears in it. 409 base_busy when a base execution runs, 409
-        start_mismatch when the base is more than 0.1 m from the plan's start; 422 wrong_group for an arm plan with `controller`
+        start_mismatch when the base is more than 0.1 m from the plan's start or heads more than
+        0.35 rad away from its start heading; 422 wrong_group for an arm plan with `controller`
         or `group: base`, and the reverse. Manual base commands are refused (409) meanwhile.
       operationId: postExecute
       requestBody:
@@ -1956,7 +1960,7 @@ components:
           type: number
           description: >-
             m: the smallest distance from the robot and what it holds to the objects and the
-            OctoMap, sampled at 48 points along the path (absent with nothing to collide with).
+            OctoMap, sampled at 12 points along the path (absent with nothing to collide with).
         max_orientation_deviation: {type: number, description: "rad, with a path constraint"}
         trajectory: {$ref: '#/components/schemas/TrajectoryPoints'}
     ArmExecutionResult:

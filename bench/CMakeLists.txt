@@ -18,3 +18,7 @@ target_link_libraries(porthos-bench-arm-planning PRIVATE porthos_server)
 add_executable(porthos-bench-base-planning bench_base_planning.cpp)
 target_compile_definitions(porthos-bench-base-planning PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
 target_link_libraries(porthos-bench-base-planning PRIVATE porthos_server)
+
+add_executable(porthos-bench-plan-quality bench_plan_quality.cpp)
+target_compile_definitions(porthos-bench-plan-quality PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
+target_link_libraries(porthos-bench-plan-quality PRIVATE porthos_server)

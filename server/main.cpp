@@ -179,7 +179,7 @@ void check_options(const Options& o) {
 // The running server: every service, in the order they start (and the reverse of their stop).
 class App {
  public:
-  App(const Options& options, model::ScenePtr scene, std::optional<double> rtf)
+  App(const Options& options, const model::ScenePtr& scene, std::optional<double> rtf)
       : options_(options),
         scene_(scene),
         sim_(scene, {rtf, options.paused}),
@@ -227,6 +227,7 @@ class App {
     // its job, the acceptor closed at shutdown): their answers still have to be written.
     auto work = boost::asio::make_work_guard(io_);
     std::vector<std::thread> threads;
+    threads.reserve(options_.http_threads);
     for (int i = 0; i < options_.http_threads; ++i) threads.emplace_back([this] { io_.run(); });
     {
       std::unique_lock lock(stop_mutex_);

@@ -34,9 +34,7 @@ std::vector<double> numbers(const std::string& text, std::size_t count, const ch
   return out;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct Options {
   std::string scene_name = "empty";
   std::string mjcf_dir = PORTHOS_MJCF_DIR;
   std::string keyframe = "home";
@@ -53,87 +51,105 @@ int main(int argc, char** argv) {
   double elevation = -25.0;
   bool no_realism = false;
   std::string out;
+};
 
-  CLI::App app{"Render PNG snapshots of a Porthos scene without starting the server"};
-  app.add_option("--scene", scene_name, "scene name or MJCF path")->capture_default_str();
-  app.add_option("--mjcf-dir", mjcf_dir)->capture_default_str();
-  app.add_option("--keyframe", keyframe, "start state")->capture_default_str();
-  app.add_option("--joint", joints, "joint=value (rad or m), repeatable");
-  app.add_option("--base", base, "base pose x,y,theta");
-  app.add_option("--settle", settle, "seconds simulated (controllers holding) before the shot")
+void add_options(CLI::App& app, Options& o) {
+  app.add_option("--scene", o.scene_name, "scene name or MJCF path")->capture_default_str();
+  app.add_option("--mjcf-dir", o.mjcf_dir)->capture_default_str();
+  app.add_option("--keyframe", o.keyframe, "start state")->capture_default_str();
+  app.add_option("--joint", o.joints, "joint=value (rad or m), repeatable");
+  app.add_option("--base", o.base, "base pose x,y,theta");
+  app.add_option("--settle", o.settle, "seconds simulated (controllers holding) before the shot")
       ->capture_default_str();
-  app.add_option("--camera", camera, "overview, kinect or a model camera")->capture_default_str();
-  app.add_option("--kind", kind, "rgb or depth (16-bit, mm)")
+  app.add_option("--camera", o.camera, "overview, kinect or a model camera")->capture_default_str();
+  app.add_option("--kind", o.kind, "rgb or depth (16-bit, mm)")
       ->check(CLI::IsMember({"rgb", "depth"}));
-  app.add_option("--width", width)->capture_default_str();
-  app.add_option("--height", height)->capture_default_str();
-  app.add_option("--lookat", lookat, "overview camera target x,y,z (default: near the robot)");
-  app.add_option("--distance", distance)->capture_default_str();
-  app.add_option("--azimuth", azimuth)->capture_default_str();
-  app.add_option("--elevation", elevation)->capture_default_str();
-  app.add_flag("--no-realism", no_realism, "Kinect depth without range limits and noise");
-  app.add_option("--out", out, "output PNG")->required();
+  app.add_option("--width", o.width)->capture_default_str();
+  app.add_option("--height", o.height)->capture_default_str();
+  app.add_option("--lookat", o.lookat, "overview camera target x,y,z (default: near the robot)");
+  app.add_option("--distance", o.distance)->capture_default_str();
+  app.add_option("--azimuth", o.azimuth)->capture_default_str();
+  app.add_option("--elevation", o.elevation)->capture_default_str();
+  app.add_flag("--no-realism", o.no_realism, "Kinect depth without range limits and noise");
+  app.add_option("--out", o.out, "output PNG")->required();
+}
+
+// The scene loaded, the robot posed and settled.
+porthos::sim::StateSnapshot settled_state(const Options& o, const porthos::model::ScenePtr& scene) {
+  porthos::sim::Simulation simulation(scene);
+  simulation.reset(o.keyframe);
+  std::map<std::string, double> targets;
+  for (const auto& item : o.joints) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || !scene->robot.find_joint(item.substr(0, eq))) {
+      throw std::invalid_argument("--joint wants name=value with a robot joint, got " + item);
+    }
+    targets[item.substr(0, eq)] = std::stod(item.substr(eq + 1));
+  }
+  std::optional<porthos::planning::Pose2D> base_pose;
+  if (!o.base.empty()) {
+    const auto v = numbers(o.base, 3, "--base");
+    base_pose = porthos::planning::Pose2D{v[0], v[1], v[2]};
+  }
+  simulation.teleport(base_pose, targets);
+  for (long i = 0; i < std::lround(o.settle / simulation.timestep()); ++i) simulation.step();
+
+  porthos::sim::StateSnapshot state;
+  simulation.fill_snapshot(state);
+  return state;
+}
+
+void shoot(const Options& o) {
+  porthos::model::install_mujoco_handlers();
+  const auto scene = porthos::model::load_scene(o.scene_name, o.mjcf_dir);
+  const auto state = settled_state(o, scene);
+  porthos::render::Renderer renderer(scene);
+  porthos::render::RenderRequest request;
+  request.width = o.width;
+  request.height = o.height;
+  request.rgb = o.kind == "rgb";
+  request.depth = o.kind == "depth";
+  if (o.camera != "overview") {
+    request.view.camera_id = mj_name2id(scene->model.get(), mjOBJ_CAMERA, o.camera.c_str());
+    if (request.view.camera_id < 0) throw std::invalid_argument("unknown camera " + o.camera);
+  } else {
+    if (o.lookat.empty()) {
+      request.view.lookat = {state.base_pose.x + 0.2, state.base_pose.y, 0.45};
+    } else {
+      const auto v = numbers(o.lookat, 3, "--lookat");
+      request.view.lookat = {v[0], v[1], v[2]};
+    }
+    request.view.distance = o.distance;
+    request.view.azimuth = o.azimuth;
+    request.view.elevation = o.elevation;
+  }
+  auto frame = renderer.render(state, request);
+  std::string png;
+  if (request.depth) {
+    porthos::render::KinectModel kinect;
+    kinect.enabled = !o.no_realism && request.view.camera_id == scene->robot.kinect_camera();
+    kinect.apply(frame.depth, 0);
+    png = porthos::perception::encode_png_gray16(
+        porthos::perception::depth_to_millimetres(frame.depth), frame.width, frame.height);
+  } else {
+    png = porthos::perception::encode_png_rgb8(frame.rgb, frame.width, frame.height);
+  }
+  std::ofstream file(o.out, std::ios::binary);
+  file << png;
+  if (!file) throw std::runtime_error("cannot write " + o.out);
+  std::cout << o.out << ": " << frame.width << "x" << frame.height << " " << o.kind << ", sim time "
+            << state.sim_time << " s\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  CLI::App app{"Render PNG snapshots of a Porthos scene without starting the server"};
+  add_options(app, options);
   CLI11_PARSE(app, argc, argv);
-
   try {
-    porthos::model::install_mujoco_handlers();
-    const auto scene = porthos::model::load_scene(scene_name, mjcf_dir);
-    porthos::sim::Simulation simulation(scene);
-    simulation.reset(keyframe);
-    std::map<std::string, double> targets;
-    for (const auto& item : joints) {
-      const auto eq = item.find('=');
-      if (eq == std::string::npos || !scene->robot.find_joint(item.substr(0, eq))) {
-        throw std::invalid_argument("--joint wants name=value with a robot joint, got " + item);
-      }
-      targets[item.substr(0, eq)] = std::stod(item.substr(eq + 1));
-    }
-    std::optional<porthos::planning::Pose2D> base_pose;
-    if (!base.empty()) {
-      const auto v = numbers(base, 3, "--base");
-      base_pose = porthos::planning::Pose2D{v[0], v[1], v[2]};
-    }
-    simulation.teleport(base_pose, targets);
-    for (long i = 0; i < std::lround(settle / simulation.timestep()); ++i) simulation.step();
-
-    porthos::sim::StateSnapshot state;
-    simulation.fill_snapshot(state);
-    porthos::render::Renderer renderer(scene);
-    porthos::render::RenderRequest request;
-    request.width = width;
-    request.height = height;
-    request.rgb = kind == "rgb";
-    request.depth = kind == "depth";
-    if (camera != "overview") {
-      request.view.camera_id = mj_name2id(scene->model.get(), mjOBJ_CAMERA, camera.c_str());
-      if (request.view.camera_id < 0) throw std::invalid_argument("unknown camera " + camera);
-    } else {
-      if (lookat.empty()) {
-        request.view.lookat = {state.base_pose.x + 0.2, state.base_pose.y, 0.45};
-      } else {
-        const auto v = numbers(lookat, 3, "--lookat");
-        request.view.lookat = {v[0], v[1], v[2]};
-      }
-      request.view.distance = distance;
-      request.view.azimuth = azimuth;
-      request.view.elevation = elevation;
-    }
-    auto frame = renderer.render(state, request);
-    std::string png;
-    if (request.depth) {
-      porthos::render::KinectModel kinect;
-      kinect.enabled = !no_realism && request.view.camera_id == scene->robot.kinect_camera();
-      kinect.apply(frame.depth, 0);
-      png = porthos::perception::encode_png_gray16(
-          porthos::perception::depth_to_millimetres(frame.depth), frame.width, frame.height);
-    } else {
-      png = porthos::perception::encode_png_rgb8(frame.rgb, frame.width, frame.height);
-    }
-    std::ofstream file(out, std::ios::binary);
-    file << png;
-    if (!file) throw std::runtime_error("cannot write " + out);
-    std::cout << out << ": " << frame.width << "x" << frame.height << " " << kind << ", sim time "
-              << state.sim_time << " s\n";
+    shoot(options);
   } catch (const std::exception& error) {
     std::cerr << "porthos-snapshot: " << error.what() << "\n";
     return 1;

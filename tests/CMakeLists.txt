@@ -25,4 +25,11 @@ gtest_discover_tests(porthos_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS u
 add_test(NAME api_contract
   COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/api
           --server=$<TARGET_FILE:porthos-server> --junitxml=${CMAKE_BINARY_DIR}/api-tests.xml)
-set_tests_properties(api_contract PROPERTIES LABELS api TIMEOUT 1800)
+set_tests_properties(api_contract PROPERTIES LABELS api TIMEOUT 1800 RESOURCE_LOCK porthos_servers)
+
+# Sweeps (scripts/sweep, docs/SWEEPS.md): the example locally with two servers, and as a Slurm job
+# array on a one-node cluster the test brings up (skipped, with the reason, where slurmd cannot run).
+add_test(NAME sweep
+  COMMAND /usr/bin/python3 -m pytest -q -rs ${CMAKE_CURRENT_SOURCE_DIR}/sweep
+          --server=$<TARGET_FILE:porthos-server> --junitxml=${CMAKE_BINARY_DIR}/sweep-tests.xml)
+set_tests_properties(sweep PROPERTIES LABELS sweep TIMEOUT 600 RESOURCE_LOCK porthos_servers)

@@ -183,9 +183,9 @@ JointVector joint_goal(const ArmPlanProblem& problem, const JointGoal& goal,
   return q;
 }
 
-// Collision-free IK solutions of a pose goal, within the path constraint.
-std::vector<JointVector> pose_goals(const ArmPlanProblem& problem, const PoseGoal& pose,
-                                    CollisionChecker& checker) {
+// IK solutions of a pose goal that `checker` accepts, within the path constraint.
+std::vector<JointVector> pose_goals_with(const ArmPlanProblem& problem, const PoseGoal& pose,
+                                         CollisionChecker& checker) {
   const auto& scene = *problem.scene;
   const auto& request = problem.request;
   IkRequest ik;
@@ -210,6 +210,21 @@ std::vector<JointVector> pose_goals(const ArmPlanProblem& problem, const PoseGoa
   message << "the goal pose is unreachable (closest: " << solved.position_error * 1000 << " mm, "
           << solved.orientation_error << " rad off after " << solved.attempts << " IK attempts)";
   throw PlanRequestError(ErrorCode::goal_unreachable, message.str());
+}
+
+// Collision-free IK solutions of a pose goal, within the path constraint. Solutions that keep
+// half a swept spacing beyond the padding come first (the final swept check can leave them in
+// any direction); only when there are none, those that keep just the padding.
+std::vector<JointVector> pose_goals(const ArmPlanProblem& problem, const PoseGoal& pose,
+                                    CollisionChecker& checker) {
+  CollisionOptions roomy = collision_options(problem.request, problem.variables);
+  roomy.padding += problem.request.swept_spacing / 2;
+  CollisionChecker roomy_checker(problem.scene, roomy);
+  try {
+    return pose_goals_with(problem, pose, roomy_checker);
+  } catch (const PlanRequestError&) {
+    return pose_goals_with(problem, pose, checker);
+  }
 }
 
 }  // namespace
@@ -344,10 +359,6 @@ std::vector<std::vector<double>> endpoints(const ArmPlanProblem& problem) {
   return out;
 }
 
-// How far (travel bound, in swept spacings) the planner's looser checks reach around the start
-// and goals.
-constexpr double kNearEndSpacings = 8.0;
-
 // The planner keeps half a swept spacing more than asked, so that the final swept check
 // (padding + spacing / 2 at every step) finds room along its paths.
 CollisionOptions planner_options(const ArmPlanProblem& problem) {
@@ -449,74 +460,48 @@ bool time_and_measure(ArmPlanResult& result, const ArmPlanProblem& problem) {
   return within;
 }
 
-// One planning attempt with motion checks `refinement` times finer than the request's
-// resolution (and, on the constraint manifold, than OMPL's default step along it).
-ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double refinement, double timeout,
-                         const std::function<bool()>& cancelled) {
-  const auto& robot = *problem->scene->robot;
-  const auto& request = problem->request;
-  const auto& vars = problem->variables;
-  const double resolution = request.resolution / refinement;
+// The planner's state validity checks: padded by half a swept spacing more than asked, except
+// around the start and goals, which may keep little more than the padding: there the planner asks
+// for half their margin beyond it (enough for the final check to advance along).
+struct PlannerCheckers {
+  std::shared_ptr<PerThreadCheckers> far;
+  std::shared_ptr<PerThreadCheckers> near;
+  std::size_t checks() const { return far->checks() + near->checks(); }
+};
 
-  ArmPlanResult result;
-  result.planner = request.planner;
-  result.variables = vars;
-  for (int v : vars) result.joint_names.push_back(robot.variables()[v].name);
-
-  OmplRun run(request.seed, cancelled);
-  if (!run.acquired()) {
-    result.error = "canceled";
-    return result;
-  }
-  const ArmSpace space = make_space(*problem, refinement);
-  const auto ends = endpoints(*problem);
-  const double spacing = request.swept_spacing / refinement;
-  SweptPathChecker exact(problem->scene, collision_options(request, vars), vars, problem->start,
-                         ends, spacing);
-  auto checker = std::make_shared<PerThreadCheckers>(*problem, planner_options(*problem));
-  // Around the start and goals, which may keep little more than the padding, the planner asks
-  // for half their margin beyond it (enough for the final check to advance along), not for the
-  // half spacing it asks elsewhere.
-  CollisionOptions near_end_options = collision_options(request, vars);
+PlannerCheckers install_validity_checker(const ArmSpace& space, const ArmPlanProblem& problem,
+                                         const SweptPathChecker& exact) {
+  const auto& vars = problem.variables;
+  const double spacing = exact.spacing();
+  CollisionOptions near_end_options = collision_options(problem.request, vars);
   const auto& margins = exact.endpoint_margins();
   near_end_options.padding +=
       std::min(spacing / 2, *std::min_element(margins.begin(), margins.end()) / 2);
-  auto near_end_checker = std::make_shared<PerThreadCheckers>(*problem, near_end_options);
-  const auto loose = std::make_shared<const std::vector<std::vector<double>>>(ends);
+  PlannerCheckers checkers{std::make_shared<PerThreadCheckers>(problem, planner_options(problem)),
+                           std::make_shared<PerThreadCheckers>(problem, near_end_options)};
+  const auto ends = std::make_shared<const std::vector<std::vector<double>>>(endpoints(problem));
   const auto bound =
-      std::make_shared<const TravelBound>(*problem->scene->robot, vars, problem->scene->attached);
-  const double near_end = kNearEndSpacings * spacing;
+      std::make_shared<const TravelBound>(*problem.scene->robot, vars, problem.scene->attached);
+  const double near_end = SweptPathChecker::kNearEndSpacings * spacing;
   space.si->setStateValidityChecker(
-      [&space, checker, near_end_checker, loose, bound, near_end](const ob::State* state) {
+      [&space, checkers, ends, bound, near_end](const ob::State* state) {
         if (!space.si->satisfiesBounds(state)) return false;
         const double* x = space.values(state);
-        for (const auto& end : *loose) {
-          if (bound->travel(end, x) < near_end) return near_end_checker->valid(x);
+        for (const auto& end : *ends) {
+          if (bound->travel(end, x) < near_end) return checkers.near->valid(x);
         }
-        return checker->valid(x);
+        return checkers.far->valid(x);
       });
-  space.si->setStateValidityCheckingResolution(resolution);
-  og::SimpleSetup setup(space.si);
-  auto goals = std::make_shared<ob::GoalStates>(space.si);
-  set_up(setup, space, *problem, goals);
+  return checkers;
+}
 
-  const auto stop = ob::plannerOrTerminationCondition(
-      ob::timedPlannerTerminationCondition(timeout),
-      ob::PlannerTerminationCondition([&] { return cancelled && cancelled(); }));
-  const ob::PlannerStatus status = setup.solve(stop);
-  result.planning_time = setup.getLastPlanComputationTime();
-  ob::PlannerData data(space.si);
-  setup.getPlannerData(data);
-  result.states_sampled = data.numVertices();
-  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    result.validity_checks = checker->checks();
-    result.error = failure_reason(status, cancelled && cancelled());
-    return result;
-  }
-
+// The planner's solution made final: simplified, corners rounded, checked at every point, timed
+// and measured.
+void finish_path(ArmPlanResult& result, const og::PathGeometric& solution, const ArmSpace& space,
+                 const ArmPlanProblem& problem, const std::shared_ptr<ob::GoalStates>& goals,
+                 double resolution, SweptPathChecker& exact) {
   const auto simplify_start = std::chrono::steady_clock::now();
-  const auto simplified =
-      simplify(setup.getSolutionPath(), space, *problem, goals, resolution, exact);
+  const auto simplified = simplify(solution, space, problem, goals, resolution, exact);
   result.simplify_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - simplify_start).count();
 
@@ -532,9 +517,8 @@ ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double refinement, do
     result.valid = exact.clear_path(result.path);
   }
   result.path_length = path_length(result.path);
-  const bool constrained = time_and_measure(result, *problem);
+  const bool constrained = time_and_measure(result, problem);
   result.min_clearance = exact.min_clearance(result.path);
-  result.validity_checks = checker->checks() + near_end_checker->checks() + exact.checks();
   if (!result.valid) {
     result.error = "the path comes closer than the padding between the planner's checks";
   } else if (!constrained) {
@@ -542,6 +526,52 @@ ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double refinement, do
     result.error = "the timed path leaves the orientation constraint's tolerance";
   }
   result.success = result.valid;
+}
+
+// One planning attempt with motion checks `refinement` times finer than the request's
+// resolution (and, on the constraint manifold, than OMPL's default step along it).
+ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double refinement, double timeout,
+                         const std::function<bool()>& cancelled) {
+  const auto& robot = *problem->scene->robot;
+  const auto& request = problem->request;
+  const auto& vars = problem->variables;
+  const double resolution = request.resolution / refinement;
+
+  ArmPlanResult result;
+  result.planner = request.planner;
+  result.variables = vars;
+  result.collision = collision_options(request, vars);
+  for (int v : vars) result.joint_names.push_back(robot.variables()[v].name);
+
+  OmplRun run(request.seed, cancelled);
+  if (!run.acquired()) {
+    result.error = "canceled";
+    return result;
+  }
+  const ArmSpace space = make_space(*problem, refinement);
+  SweptPathChecker exact(problem->scene, collision_options(request, vars), vars, problem->start,
+                         endpoints(*problem), request.swept_spacing / refinement);
+  const auto checkers = install_validity_checker(space, *problem, exact);
+  space.si->setStateValidityCheckingResolution(resolution);
+  og::SimpleSetup setup(space.si);
+  auto goals = std::make_shared<ob::GoalStates>(space.si);
+  set_up(setup, space, *problem, goals);
+
+  const auto stop = ob::plannerOrTerminationCondition(
+      ob::timedPlannerTerminationCondition(timeout),
+      ob::PlannerTerminationCondition([&] { return cancelled && cancelled(); }));
+  const ob::PlannerStatus status = setup.solve(stop);
+  result.planning_time = setup.getLastPlanComputationTime();
+  ob::PlannerData data(space.si);
+  setup.getPlannerData(data);
+  result.states_sampled = data.numVertices();
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    result.validity_checks = checkers.checks();
+    result.error = failure_reason(status, cancelled && cancelled());
+    return result;
+  }
+  finish_path(result, setup.getSolutionPath(), space, *problem, goals, resolution, exact);
+  result.validity_checks = checkers.checks() + exact.checks();
   return result;
 }
 

@@ -99,16 +99,9 @@ CollisionOptions world_only(CollisionOptions options) {
   return options;
 }
 
-CollisionOptions self_only(CollisionOptions options) {
-  options.padding = 0.0;
-  options.objects = false;
-  options.octomap = false;
-  return options;
-}
-
 }  // namespace
 
-SweptPathChecker::SweptPathChecker(const PlanningScenePtr& scene, CollisionOptions options,
+SweptPathChecker::SweptPathChecker(const PlanningScenePtr& scene, const CollisionOptions& options,
                                    const std::vector<int>& variables, JointVector full_start,
                                    std::vector<std::vector<double>> endpoints, double spacing)
     : variables_(variables),
@@ -116,11 +109,14 @@ SweptPathChecker::SweptPathChecker(const PlanningScenePtr& scene, CollisionOptio
       endpoints_(std::move(endpoints)),
       bound_(*scene->robot, variables, scene->attached),
       checker_(scene, padded(options, spacing / 2)),
+      at_padding_(scene, options),
       distance_(scene, world_only(options)),
-      self_(scene, self_only(options)),
-      padding_(options.padding),
       spacing_(spacing) {
-  for (const auto& end : endpoints_) endpoint_margins_.push_back(std::max(0.0, margin(full(end))));
+  for (int k = 1; k <= kFinerLevels; ++k) {
+    const double level = spacing / 2 / (1 << k);
+    finer_.push_back({level, std::make_unique<CollisionChecker>(scene, padded(options, level))});
+  }
+  for (const auto& end : endpoints_) endpoint_margins_.push_back(margin_level(full(end)));
 }
 
 JointVector SweptPathChecker::full(const std::vector<double>& values) const {
@@ -136,19 +132,39 @@ double SweptPathChecker::endpoint_margin(const std::vector<double>& values) cons
   return -1.0;
 }
 
-double SweptPathChecker::margin(const JointVector& q) {
-  return distance_.clearance(q).distance - padding_;
+double SweptPathChecker::margin_level(const JointVector& q) {
+  if (checker_.valid(q)) return spacing_ / 2;
+  for (auto& [level, checker] : finer_) {
+    if (checker->valid(q)) return level;
+  }
+  return 0.0;
 }
 
 bool SweptPathChecker::clear_motion(const std::vector<double>& a, const std::vector<double>& b) {
+  for (const auto& [from, to] : cleared_) {  // the final checks see the same segments again
+    if (from == a && to == b) return true;
+  }
+  if (!check_motion(a, b)) return false;
+  cleared_.emplace_back(a, b);
+  return true;
+}
+
+bool SweptPathChecker::check_motion(const std::vector<double>& a, const std::vector<double>& b) {
   const double total = bound_.travel(a, b);
   if (total <= 0.0) return true;
   // Travel coordinates: [0, frontier] is known to keep the padding. `a` itself is (checked
   // before, or an endpoint, whose own margin covers a ball around it); so is the ball around
   // an endpoint `b`.
-  double frontier = std::max(0.0, endpoint_margin(a));
+  const double a_margin = endpoint_margin(a);
   const double b_margin = endpoint_margin(b);
+  double frontier = std::max(0.0, a_margin);
   const double goal = b_margin > 0.0 ? total - b_margin : total;
+  // Conservative advancement only next to a start or goal (elsewhere the planner kept half a
+  // spacing more than the padding, and a failed check means a motion too close to the world).
+  const double reach = kNearEndSpacings * spacing_;
+  const auto may_advance = [&](double s) {
+    return (a_margin >= 0.0 && s < reach) || (b_margin >= 0.0 && s > total - reach);
+  };
   std::vector<double> q(a.size());
   const auto at = [&](double s) {
     const double f = std::clamp(s / total, 0.0, 1.0);
@@ -163,24 +179,25 @@ bool SweptPathChecker::clear_motion(const std::vector<double>& a, const std::vec
       frontier = ahead + spacing_ / 2;
       continue;
     }
-    // Close to the world: conservative advancement, by the frontier's own margin (its distance
-    // to the world less the padding), for as long as that margin stays useful.
-    const JointVector here = at(frontier);
-    const double step = margin(here);
-    if (step < kMinimumAdvance || ++advances > kMaximumAdvances || !self_.valid(here)) {
-      return false;
+    // Close to the world: conservative advancement by finer steps, each checked with the robot
+    // padded by half its length (so it covers its whole length), for as long as one passes.
+    if (!may_advance(frontier) || ++advances > kMaximumAdvances) return false;
+    bool advanced = false;
+    for (auto& [level, checker] : finer_) {
+      if (checker->valid(at(frontier + level))) {
+        frontier += 2 * level;
+        advanced = true;
+        break;
+      }
     }
-    frontier += step;
+    if (!advanced) return false;
   }
   return true;
 }
 
 bool SweptPathChecker::clear_path(const std::vector<std::vector<double>>& path) {
   if (path.empty()) return false;
-  if (endpoint_margin(path.front()) < 0.0) {
-    const JointVector front = full(path.front());
-    if (margin(front) < 0.0 || !self_.valid(front)) return false;
-  }
+  if (endpoint_margin(path.front()) < 0.0 && !at_padding_.valid(full(path.front()))) return false;
   for (std::size_t i = 1; i < path.size(); ++i) {
     if (!clear_motion(path[i - 1], path[i])) return false;
   }

@@ -152,6 +152,78 @@ void check_urdf_size(const std::string& text) {
   }
 }
 
+JointType joint_type_of(const urdf::Joint& joint) {
+  switch (joint.type) {
+    case urdf::Joint::REVOLUTE:
+      return JointType::revolute;
+    case urdf::Joint::CONTINUOUS:
+      return JointType::continuous;
+    case urdf::Joint::PRISMATIC:
+      return JointType::prismatic;
+    case urdf::Joint::FIXED:
+      return JointType::fixed;
+    default:
+      throw std::runtime_error("joint '" + joint.name + "': unsupported type");
+  }
+}
+
+Variable variable_of(const urdf::Joint& joint, JointType type, int link) {
+  Variable variable;
+  variable.name = joint.name;
+  variable.link = link;
+  auto& l = variable.limits;
+  l.bounded = type != JointType::continuous;
+  if (joint.limits) {
+    l.lower = l.bounded ? joint.limits->lower : -1e9;
+    l.upper = l.bounded ? joint.limits->upper : 1e9;
+    l.effort = joint.limits->effort;
+    l.velocity = joint.limits->velocity;
+  }
+  return variable;
+}
+
+// Mass, and the inertia tensor as principal moments in a rotated frame.
+void set_inertial(Link& link, const urdf::Inertial& i) {
+  link.inertial.mass = i.mass;
+  link.inertial.origin = pose(i.origin);
+  Eigen::Matrix3d tensor;
+  tensor << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(tensor);
+  link.inertial.principal = solver.eigenvalues();
+  link.inertial.origin.linear() = link.inertial.origin.linear() * solver.eigenvectors();
+}
+
+// A collision primitive; nothing for meshes and empty elements.
+std::optional<Shape> shape_of(const urdf::CollisionSharedPtr& collision,
+                              const std::string& link_name) {
+  if (!collision || !collision->geometry) return std::nullopt;
+  Shape shape;
+  shape.name = collision->name.empty() ? link_name : collision->name;
+  shape.origin = pose(collision->origin);
+  switch (collision->geometry->type) {
+    case urdf::Geometry::BOX: {
+      const auto* box = static_cast<const urdf::Box*>(collision->geometry.get());
+      shape.type = Shape::Type::box;
+      shape.size = Eigen::Vector3d(box->dim.x, box->dim.y, box->dim.z) / 2;
+      return shape;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto* c = static_cast<const urdf::Cylinder*>(collision->geometry.get());
+      shape.type = Shape::Type::cylinder;
+      shape.size = Eigen::Vector3d(c->radius, c->length / 2, 0);
+      return shape;
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto* sp = static_cast<const urdf::Sphere*>(collision->geometry.get());
+      shape.type = Shape::Type::sphere;
+      shape.size = Eigen::Vector3d(sp->radius, 0, 0);
+      return shape;
+    }
+    default:
+      return std::nullopt;  // meshes: not a primitive
+  }
+}
+
 }  // namespace
 
 RobotModel robot_model_from_urdf(const std::string& text,
@@ -171,76 +243,16 @@ RobotModel robot_model_from_urdf(const std::string& text,
           link.joint_name = joint->name;
           link.origin = pose(joint->parent_to_joint_origin_transform);
           link.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
-          switch (joint->type) {
-            case urdf::Joint::REVOLUTE:
-              link.joint_type = JointType::revolute;
-              break;
-            case urdf::Joint::CONTINUOUS:
-              link.joint_type = JointType::continuous;
-              break;
-            case urdf::Joint::PRISMATIC:
-              link.joint_type = JointType::prismatic;
-              break;
-            case urdf::Joint::FIXED:
-              link.joint_type = JointType::fixed;
-              break;
-            default:
-              throw std::runtime_error("joint '" + joint->name + "': unsupported type");
-          }
+          link.joint_type = joint_type_of(*joint);
           if (link.joint_type != JointType::fixed) {
-            Variable variable;
-            variable.name = joint->name;
-            variable.link = static_cast<int>(links.size());
-            auto& l = variable.limits;
-            l.bounded = link.joint_type != JointType::continuous;
-            if (joint->limits) {
-              l.lower = l.bounded ? joint->limits->lower : -1e9;
-              l.upper = l.bounded ? joint->limits->upper : 1e9;
-              l.effort = joint->limits->effort;
-              l.velocity = joint->limits->velocity;
-            }
             link.variable = static_cast<int>(variables.size());
-            variables.push_back(variable);
+            variables.push_back(
+                variable_of(*joint, link.joint_type, static_cast<int>(links.size())));
           }
         }
-        if (source->inertial) {
-          link.inertial.mass = source->inertial->mass;
-          link.inertial.origin = pose(source->inertial->origin);
-          Eigen::Matrix3d tensor;
-          const auto& i = *source->inertial;
-          tensor << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
-          const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(tensor);
-          link.inertial.principal = solver.eigenvalues();
-          link.inertial.origin.linear() = link.inertial.origin.linear() * solver.eigenvectors();
-        }
+        if (source->inertial) set_inertial(link, *source->inertial);
         for (const auto& collision : source->collision_array) {
-          if (!collision || !collision->geometry) continue;
-          Shape shape;
-          shape.name = collision->name.empty() ? link.name : collision->name;
-          shape.origin = pose(collision->origin);
-          switch (collision->geometry->type) {
-            case urdf::Geometry::BOX: {
-              const auto* box = static_cast<const urdf::Box*>(collision->geometry.get());
-              shape.type = Shape::Type::box;
-              shape.size = Eigen::Vector3d(box->dim.x, box->dim.y, box->dim.z) / 2;
-              break;
-            }
-            case urdf::Geometry::CYLINDER: {
-              const auto* c = static_cast<const urdf::Cylinder*>(collision->geometry.get());
-              shape.type = Shape::Type::cylinder;
-              shape.size = Eigen::Vector3d(c->radius, c->length / 2, 0);
-              break;
-            }
-            case urdf::Geometry::SPHERE: {
-              const auto* sp = static_cast<const urdf::Sphere*>(collision->geometry.get());
-              shape.type = Shape::Type::sphere;
-              shape.size = Eigen::Vector3d(sp->radius, 0, 0);
-              break;
-            }
-            default:
-              continue;  // meshes: not a primitive
-          }
-          link.shapes.push_back(shape);
+          if (auto shape = shape_of(collision, link.name)) link.shapes.push_back(*shape);
         }
         const int index = static_cast<int>(links.size());
         links.push_back(std::move(link));

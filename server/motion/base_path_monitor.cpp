@@ -52,8 +52,9 @@ class Monitor : public std::enable_shared_from_this<Monitor> {
 
 }  // namespace
 
-void start_base_path_monitor(boost::asio::any_io_executor executor, BasePathMonitorSetup setup) {
-  std::make_shared<Monitor>(std::move(executor), std::move(setup))->schedule();
+void start_base_path_monitor(const boost::asio::any_io_executor& executor,
+                             BasePathMonitorSetup setup) {
+  std::make_shared<Monitor>(executor, std::move(setup))->schedule();
 }
 
 }  // namespace porthos::motion

@@ -25,6 +25,7 @@ struct BasePathMonitorSetup {
   std::chrono::milliseconds period{200};
 };
 
-void start_base_path_monitor(boost::asio::any_io_executor executor, BasePathMonitorSetup setup);
+void start_base_path_monitor(const boost::asio::any_io_executor& executor,
+                             BasePathMonitorSetup setup);
 
 }  // namespace porthos::motion

@@ -9,11 +9,15 @@
 #include "execution/arm_execution.hpp"
 #include "motion/base_path_monitor.hpp"
 #include "motion/job_listener.hpp"
+#include "porthos/planning/swept_path.hpp"
 #include "world/planning_scene_builder.hpp"
 
 namespace porthos::motion {
 
 namespace {
+
+// m of travel between the execution-time checks of a plan's path.
+constexpr double kExecutionCheckSpacing = 0.004;
 
 // Beyond its own timeout a planner gets this long before the watchdog gives up on it.
 constexpr std::chrono::milliseconds kWatchdogSlack{15000};
@@ -76,6 +80,22 @@ void check_arm_start(const sim::StateSnapshot& state, const std::vector<std::siz
     throw Error(ErrorCode::start_mismatch, "the arm is " + format(mismatch) +
                                                " rad away from the trajectory's start; plan again "
                                                "from here");
+  }
+}
+
+// Error plan_stale when the plan's path collides with the world as it is now: the path is
+// checked with the plan's sources, unpadded (the padding was the planner's margin; the OctoMap's
+// noise may have eaten into it since), at every point by the swept check.
+void check_plan_still_clear(const planning::PlanningScenePtr& scene,
+                            const planning::ArmPlanResult& plan) {
+  auto options = plan.collision;
+  options.padding = 0.0;
+  planning::SweptPathChecker swept(scene, options, plan.variables, scene->current, {},
+                                   kExecutionCheckSpacing);
+  if (!swept.clear_path(plan.path)) {
+    throw Error(ErrorCode::plan_stale,
+                "the world changed since planning (objects, the base or the OctoMap) and the "
+                "path now collides; plan again");
   }
 }
 
@@ -175,10 +195,25 @@ void MotionService::execute_arm(ArmExecutionRequest request, nlohmann::json echo
     accepted(error);
     return;
   }
+  if (!request.plan) {
+    start_arm(std::move(request), std::move(joints), std::move(echo), accepted);
+    return;
+  }
+  auto shared = std::make_shared<ArmExecutionRequest>(std::move(request));
+  post_checked(
+      [this, shared, joints = std::move(joints), echo = std::move(echo), accepted] {
+        check_plan_still_clear(planning_scene(), *shared->plan);
+        start_arm(std::move(*shared), joints, echo, accepted);
+      },
+      [accepted](const Error& error) { accepted(error); });
+}
+
+void MotionService::start_arm(ArmExecutionRequest request, std::vector<std::size_t> joints,
+                              nlohmann::json echo, const Accepted& accepted) {
   auto job = jobs_.add(jobs::JobKind::execute, MotionGroup::arm, std::move(echo));
   job->set_trace_columns(request.joint_names);
   auto execution = std::make_shared<std::unique_ptr<execution::ArmExecution>>(
-      std::make_unique<execution::ArmExecution>(std::move(request.trajectory), joints,
+      std::make_unique<execution::ArmExecution>(std::move(request.trajectory), std::move(joints),
                                                 std::make_shared<ArmJobListener>(job)));
   const auto id = (*execution)->id();
   sim_.call(
@@ -216,7 +251,7 @@ void MotionService::start_base_monitor(const jobs::JobPtr& job, const BaseExecut
                            }});
 }
 
-void MotionService::execute_base(BaseExecutionRequest request, nlohmann::json echo,
+void MotionService::execute_base(const BaseExecutionRequest& request, nlohmann::json echo,
                                  const Accepted& accepted) {
   const auto state = sim_.latest();
   const auto& start = request.plan->path.front();
@@ -225,6 +260,13 @@ void MotionService::execute_base(BaseExecutionRequest request, nlohmann::json ec
     accepted(Error(ErrorCode::start_mismatch, "the base is " + format(offset) +
                                                   " m away from the plan's start; plan again "
                                                   "from here"));
+    return;
+  }
+  const double turn = std::abs(std::remainder(state->base_pose.theta - start.theta, 2 * M_PI));
+  if (turn > kBaseStartHeadingTolerance) {
+    accepted(Error(ErrorCode::start_mismatch, "the base heads " + format(turn) +
+                                                  " rad away from the plan's start heading; "
+                                                  "plan again from here"));
     return;
   }
   auto job = jobs_.add(jobs::JobKind::execute, MotionGroup::base, std::move(echo));

@@ -26,6 +26,9 @@ namespace porthos::motion {
 struct ArmExecutionRequest {
   planning::Trajectory trajectory;
   std::vector<std::string> joint_names;
+  // The plan the trajectory comes from, if any: its path is re-checked against the world as it
+  // is when the execution starts.
+  std::shared_ptr<const planning::ArmPlanResult> plan;
 };
 
 struct BaseExecutionRequest {
@@ -53,9 +56,12 @@ class MotionService {
                  nlohmann::json echo, const Accepted& accepted);
 
   // Starts an execution in the simulation thread. Refused with Error start_mismatch when the
-  // robot is not where the motion starts, arm_busy / base_busy when one runs already.
+  // robot is not where the motion starts (position, and the base's heading), plan_stale when a
+  // plan's path now collides with the world (objects added, the base moved, the OctoMap updated
+  // since planning; checked unpadded), arm_busy / base_busy when one runs already.
   void execute_arm(ArmExecutionRequest request, nlohmann::json echo, const Accepted& accepted);
-  void execute_base(BaseExecutionRequest request, nlohmann::json echo, const Accepted& accepted);
+  void execute_base(const BaseExecutionRequest& request, nlohmann::json echo,
+                    const Accepted& accepted);
 
   // Runs `work` on the validation pool, at most kMaxPendingValidations waiting (Error queue_full
   // at once beyond); an Error (or any exception, as internal) `work` throws goes to `failed`.
@@ -66,12 +72,15 @@ class MotionService {
 
   // Joint-space distance (rad) the arm may be from a trajectory's start.
   static constexpr double kArmStartTolerance = 0.05;
-  // Distance (m) the base may be from a base plan's start.
+  // Distance (m) and heading difference (rad) the base may be from a base plan's start.
   static constexpr double kBaseStartTolerance = 0.10;
+  static constexpr double kBaseStartHeadingTolerance = 0.35;
   // Requests waiting for validation at most (Error queue_full beyond).
   static constexpr int kMaxPendingValidations = 64;
 
  private:
+  void start_arm(ArmExecutionRequest request, std::vector<std::size_t> joints, nlohmann::json echo,
+                 const Accepted& accepted);
   void start_base_monitor(const jobs::JobPtr& job, const BaseExecutionRequest& request,
                           execution::ExecutionId id,
                           std::shared_ptr<std::atomic<std::size_t>> path_index);

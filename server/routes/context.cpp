@@ -7,7 +7,7 @@
 namespace porthos::routes {
 
 motion::MotionService::Accepted respond_job(http::Responder respond, bool wait) {
-  return [respond = respond, wait](Result<jobs::JobPtr> accepted) {
+  return [respond = std::move(respond), wait](Result<jobs::JobPtr> accepted) {
     if (!accepted.ok()) {
       respond(http::Response::error(accepted.error()));
       return;

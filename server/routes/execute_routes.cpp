@@ -88,7 +88,7 @@ void execute_plan(Context& context, const api::Json& body, const api::ExecuteReq
     return;
   }
   const auto& arm = std::get<std::shared_ptr<const planning::ArmPlanResult>>(result);
-  context.motion.execute_arm({arm->trajectory, arm->joint_names}, body,
+  context.motion.execute_arm({arm->trajectory, arm->joint_names, arm}, body,
                              respond_job(respond, spec.wait));
 }
 

@@ -150,6 +150,27 @@ def test_plan_around_the_can_with_the_octomap_only_and_execute(table):
     assert len(trace["desired"][0]) == 7 and len(trace["actual"][0]) == 7
 
 
+def test_a_plan_whose_path_the_world_now_blocks_is_refused_at_execution(table):
+    """Execution re-checks the plan against the world as it is then: a box put where the
+    gripper is going after planning makes the plan stale; once removed, the plan runs."""
+    plan = table.post("/v1/plan", {"goal": {"pose": {"position": GOAL, "orientation": GRIPPER}},
+                                   "wait": True, "seed": 3}).json()
+    assert plan["status"] == "succeeded", plan.get("error")
+    box = {"name": "late_box", "shape": {"type": "box", "size": [0.06, 0.06, 0.06]},
+           "pose": {"position": GOAL}}
+    assert table.post("/v1/scene/objects", box).status == 201
+    before = jobs_and_joints(table)
+    try:
+        refused = table.post("/v1/execute", {"plan": plan["id"], "wait": True})
+        assert refused.status == 409, refused.body
+        assert refused.json()["error"]["code"] == "plan_stale"
+        assert_unchanged(table, before)
+    finally:
+        assert table.delete("/v1/scene/objects/late_box").status == 200
+    done = table.post("/v1/execute", {"plan": plan["id"], "wait": True}).json()
+    assert done["status"] == "succeeded", done.get("error")
+
+
 def test_orientation_path_constraint_is_kept(table):
     plan_to_pose(table, GOAL, seed=2)  # fingers forward, clear of the can
     here = table.state()["end_effector"]["pose"]

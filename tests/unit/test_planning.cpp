@@ -576,7 +576,8 @@ TEST(Planning, SweptChecksAdvanceAlongAWorldThatKeepsJustThePadding) {
   options.self = true;
   {
     SweptPathChecker swept(slab_scene(top), options, arm, q0, {a, b}, 0.004);
-    EXPECT_NEAR(swept.endpoint_margins()[0], 0.001, 2e-4);
+    EXPECT_GE(swept.endpoint_margins()[0], 0.0005);  // a lower bound: 1 mm, or the next level
+    EXPECT_LE(swept.endpoint_margins()[0], 0.001 + 1e-6);
     EXPECT_TRUE(swept.clear_path({a, b}));
   }
   {  // 2 mm higher, the same motion keeps 1 mm less than the padding: refused.

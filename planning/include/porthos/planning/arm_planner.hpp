@@ -90,6 +90,9 @@ struct ArmPlanResult {
   // sampled points; infinite with nothing to collide with.
   double min_clearance = 0.0;
   double max_orientation_deviation = 0.0;  // rad, when path constrained
+  // What the path was checked against: the request's sources, padding and moving variables
+  // (execution re-checks the path against the world as it is then).
+  CollisionOptions collision;
 };
 
 struct ArmPlanProblem;  // opaque: the validated problem

@@ -8,14 +8,16 @@
 // each motion into steps of at most `spacing` of that travel and checks every step's end with the
 // robot padded by `padding + spacing / 2`: any configuration between two checked ones lies within
 // spacing / 2 of one of them, so the robot keeps `padding` from the world all the way. Where
-// such a check fails (close to the world, e.g. next to a start or goal that keeps little more
-// than the padding) the check falls back on conservative advancement: a configuration whose
-// distance to the world is padding + m covers every configuration within travel m, so the
-// covered part of the motion grows by m at a time. The start and goals need only keep `padding`
-// themselves (they are where the robot is, or must be). Self-collision is checked at the same
-// configurations, unpadded.
+// such a check fails next to a start or goal that keeps little more than the padding, the check
+// advances by finer steps (a check at padding + l covers travel 2 l), halving the step down to
+// spacing / 32 while none passes: conservative advancement with padded collision checks, no
+// distance queries. The start and goals need only keep `padding` themselves (they are where the
+// robot is, or must be). Self-collision is checked at the same configurations, unpadded.
+// Elsewhere the planner keeps half a spacing more than the padding, so a failed check there
+// means a motion too close to the world.
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "porthos/planning/collision_checker.hpp"
@@ -43,9 +45,15 @@ class SweptPathChecker {
  public:
   // `full_start`: the full joint vector the group's values are written into; `endpoints`: the
   // start and goals (group values), already known to keep options.padding.
-  SweptPathChecker(const PlanningScenePtr& scene, CollisionOptions options,
+  SweptPathChecker(const PlanningScenePtr& scene, const CollisionOptions& options,
                    const std::vector<int>& variables, JointVector full_start,
                    std::vector<std::vector<double>> endpoints, double spacing);
+
+  // Conservative advancement runs only within this many spacings (of travel) of a start or goal,
+  // and gives up after kMaximumAdvances steps a motion.
+  static constexpr double kNearEndSpacings = 8.0;
+  static constexpr int kFinerLevels = 4;  // steps down to spacing / 2^(kFinerLevels + 1)
+  static constexpr int kMaximumAdvances = 64;
 
   // True when every point of the straight motion from a to b keeps options.padding (a is
   // assumed checked already).
@@ -53,32 +61,38 @@ class SweptPathChecker {
   bool clear_path(const std::vector<std::vector<double>>& path);
   // The smallest distance from the robot to the world at up to `samples` configurations spread
   // along the path (m; the padding not included).
-  double min_clearance(const std::vector<std::vector<double>>& path, int samples = 48);
+  double min_clearance(const std::vector<std::vector<double>>& path, int samples = 12);
 
   std::size_t checks() const { return checker_.checks(); }
   double spacing() const { return spacing_; }
-  // m: each endpoint's distance to the world beyond the padding (0 when it keeps no more).
+  // m: a lower bound on each endpoint's distance to the world beyond the padding (the largest
+  // check padding it passes beyond it; 0 when it keeps no more).
   const std::vector<double>& endpoint_margins() const { return endpoint_margins_; }
 
  private:
-  // Conservative advancement gives up below this step (m) or after this many steps a motion.
-  static constexpr double kMinimumAdvance = 1e-4;
-  static constexpr int kMaximumAdvances = 64;
-
+  bool check_motion(const std::vector<double>& a, const std::vector<double>& b);
   JointVector full(const std::vector<double>& values) const;
-  // An endpoint's distance to the world beyond the padding (m); -1 for other configurations.
+  // An endpoint's margin (m); -1 for other configurations.
   double endpoint_margin(const std::vector<double>& values) const;
-  double margin(const JointVector& q);  // distance to the world less the padding (m)
+  // The largest check padding beyond the padding q passes (m; 0 when none).
+  double margin_level(const JointVector& q);
+
+  struct Level {
+    double extra;  // m beyond the padding
+    std::unique_ptr<CollisionChecker> checker;
+  };
 
   std::vector<int> variables_;
   JointVector start_;
   std::vector<std::vector<double>> endpoints_;
   std::vector<double> endpoint_margins_;  // m, beyond the padding, per endpoint
   TravelBound bound_;
-  CollisionChecker checker_;   // padded by padding + spacing / 2
-  CollisionChecker distance_;  // the world only, unpadded: clearances
-  CollisionChecker self_;      // self-collision only, for the advancement's configurations
-  double padding_;
+  CollisionChecker checker_;     // padded by padding + spacing / 2
+  std::vector<Level> finer_;     // padding + spacing / 4, / 8, ...: the advancement's steps
+  CollisionChecker at_padding_;  // padded by padding alone
+  CollisionChecker distance_;    // the world only, unpadded: clearances
+  // Motions found clear already (a, b).
+  std::vector<std::pair<std::vector<double>, std::vector<double>>> cleared_;
   double spacing_;
 };
 
