@@ -807,6 +807,9 @@ paths:
         start_mismatch when the base is more than 0.1 m from the plan's start or heads more than
         0.35 rad away from its start heading; 422 wrong_group for an arm plan with `controller`
         or `group: base`, and the reverse. Manual base commands are refused (409) meanwhile.
+        The arm and the base do not execute at once (a base plan's footprint is checked for the
+        arm's posture): an arm execution while the base executes is 409 base_busy, a base
+        execution while the arm executes 409 arm_busy.
       operationId: postExecute
       requestBody:
         required: true
@@ -2103,7 +2106,15 @@ components:
         collision: {$ref: '#/components/schemas/CollisionSpec'}
         check_collisions: {type: boolean, default: true}
         max_solutions: {type: integer, minimum: 1, maximum: 32, default: 1}
-        timeout: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 10, default: 0.2}
+        timeout:
+          type: number
+          exclusiveMinimum: true
+          minimum: 0
+          maximum: 10
+          default: 2.0
+          description: >-
+            s, a guard only: the answer is decided by an attempt budget (the same seed gives the
+            same answer whatever the load); past the guard the request answers with what it has.
         seed: {type: integer, minimum: 0}
     IkResponse:
       type: object

@@ -195,6 +195,7 @@ std::vector<JointVector> pose_goals_with(const ArmPlanProblem& problem, const Po
   ik.orientation = pose.orientation;
   ik.max_solutions = std::max(1, request.goal_samples);
   ik.seed = request.seed.value_or(1);
+  ik.hard_timeout = std::max(ik.hard_timeout, request.timeout);  // the plan's budget bounds it
   ik.accept = [&](const JointVector& q) {
     return within_constraint(scene, q, request.path_constraint) && checker.valid(q);
   };
@@ -222,7 +223,8 @@ std::vector<JointVector> pose_goals(const ArmPlanProblem& problem, const PoseGoa
   CollisionChecker roomy_checker(problem.scene, roomy);
   try {
     return pose_goals_with(problem, pose, roomy_checker);
-  } catch (const PlanRequestError&) {
+  } catch (const PlanRequestError& error) {
+    if (error.code() != ErrorCode::goal_in_collision) throw;  // unreachable is unreachable
     return pose_goals_with(problem, pose, checker);
   }
 }

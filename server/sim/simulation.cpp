@@ -176,6 +176,11 @@ void Simulation::start_arm_execution(std::unique_ptr<execution::ArmExecution> ex
   if (arm_execution_) {
     throw Error(ErrorCode::arm_busy, "the arm is already executing a trajectory; cancel it first");
   }
+  if (base_execution_) {  // its footprint was checked for the arm's posture at planning
+    throw Error(ErrorCode::base_busy,
+                "the base is executing a plan checked for the arm's present posture; wait for it "
+                "or cancel it first");
+  }
   arm_execution_ = std::move(execution);
 }
 
@@ -188,6 +193,11 @@ bool Simulation::cancel_arm_execution(std::optional<execution::ExecutionId> whic
 void Simulation::start_base_execution(std::unique_ptr<execution::BaseExecution> execution) {
   if (base_execution_) {
     throw Error(ErrorCode::base_busy, "the base is already executing a plan; cancel it first");
+  }
+  if (arm_execution_) {  // the plan's footprint assumes the arm keeps one posture
+    throw Error(ErrorCode::arm_busy,
+                "the arm is executing a trajectory, and a base plan is checked for one arm "
+                "posture; wait for it or cancel it first");
   }
   base_execution_ = std::move(execution);
 }

@@ -9,7 +9,7 @@ import time
 
 import pytest
 
-from porthos_testing import Server, wait_job, wait_until
+from porthos_testing import SLOWDOWN, Server, wait_job, wait_until
 
 GRIPPER = [-0.5, -0.5, 0.5, -0.5]  # link7 fingers forward, opening vertically (x y z w)
 START = [0.45406, -0.18, 0.4447]
@@ -262,7 +262,7 @@ def test_bad_plan_requests_are_refused_at_once_and_change_nothing(table, body, s
     response = table.post("/v1/plan", body)
     assert response.status == status, response.body
     assert response.json()["error"]["code"] == code
-    assert time.monotonic() - began < 2.0  # refused before planning: no timeout burnt
+    assert time.monotonic() - began < 2.0 * SLOWDOWN  # refused before planning: no timeout burnt
     assert_unchanged(table, before)  # no job was created, the arm did not move
 
 

@@ -11,7 +11,7 @@ import time
 
 import pytest
 
-from porthos_testing import REPO, Server, wait_job, wait_until
+from porthos_testing import REPO, SLOWDOWN, Server, wait_job, wait_until
 from raw_http import exchange, request_bytes, send, valid_utf8_json, wait_alive
 
 
@@ -301,7 +301,7 @@ def test_the_server_backs_off_at_the_file_descriptor_limit(binary, spec):
     finally:
         for s in sockets:
             s.close()
-    assert wait_alive(process.port, timeout=10)
+    assert wait_alive(process.port, timeout=10 * SLOWDOWN)
     assert process.stop() == 0
 
 

@@ -127,8 +127,13 @@ def add_block_and_let_it_land(world):
     assert response.status == 201, response.body
     assert "block" in names(world)
 
-    def resting():
-        return abs(scene_object(world, "block")["pose"]["position"][2] - 0.42) < 0.005
+    last = []
+
+    def resting():  # on the table and still (a slow, sanitized build lets it settle longer)
+        position = scene_object(world, "block")["pose"]["position"]
+        still = bool(last) and math.dist(position, last[-1]) < 2e-4
+        last.append(position)
+        return abs(position[2] - 0.42) < 0.005 and still
     assert wait_until(resting, timeout=10), scene_object(world, "block")
 
 

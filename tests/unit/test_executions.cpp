@@ -159,6 +159,35 @@ TEST(BaseExecution, DrivesThePlanToItsGoal) {
   EXPECT_FALSE(simulation.base_executing());
 }
 
+TEST(BaseExecution, TheArmAndTheBaseDoNotExecuteAtOnce) {
+  // A base plan's footprint is checked for the arm's posture at planning: no arm motion meanwhile,
+  // and no base plan while the arm moves.
+  sim::Simulation simulation(test::scene());
+  const auto plan = dubins_plan(simulation, {1.0, 0.0, 0.0});
+  simulation.start_base_execution(std::make_unique<execution::BaseExecution>(
+      plan, settings_for(*plan), std::make_shared<BaseRecorder>()));
+  try {
+    simulation.start_arm_execution(
+        std::make_unique<execution::ArmExecution>(arm_move(simulation, {0.2, 0, 0, 0, 0, 0, 0}),
+                                                  arm_indices(), std::make_shared<ArmRecorder>()));
+    ADD_FAILURE() << "an arm execution started while the base executes";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.code(), ErrorCode::base_busy);
+  }
+  ASSERT_TRUE(simulation.cancel_base_execution(std::nullopt));
+  sim::Simulation other(test::scene());
+  other.start_arm_execution(std::make_unique<execution::ArmExecution>(
+      arm_move(other, {0.2, 0, 0, 0, 0, 0, 0}), arm_indices(), std::make_shared<ArmRecorder>()));
+  try {
+    other.start_base_execution(std::make_unique<execution::BaseExecution>(
+        dubins_plan(other, {1.0, 0.0, 0.0}), settings_for(*plan),
+        std::make_shared<BaseRecorder>()));
+    ADD_FAILURE() << "a base execution started while the arm executes";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.code(), ErrorCode::arm_busy);
+  }
+}
+
 TEST(BaseExecution, CancelStopsTheBaseAndOnlyTheExecutionItNames) {
   sim::Simulation simulation(test::scene());
   const auto plan = dubins_plan(simulation, {3.0, 0.0, 0.0});

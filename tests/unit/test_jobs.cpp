@@ -74,9 +74,10 @@ TEST(JobManager, AJobCancelledWhileQueuedNeverRuns) {
 }
 
 TEST(JobManager, CancelReachesTheWorkThroughItsHandler) {
+  int carried = 0;  // outlive the manager: stopping it cancels the jobs again
+  int late = 0;
   JobManager manager(1, 4);
   const auto job = manager.add(JobKind::execute, MotionGroup::arm, {});
-  int carried = 0;
   job->set_on_cancel([&carried] { ++carried; });
   job->request_cancel();
   EXPECT_EQ(carried, 1);
@@ -84,7 +85,6 @@ TEST(JobManager, CancelReachesTheWorkThroughItsHandler) {
   // A cancel that came first is carried as soon as the work says how.
   const auto early = manager.add(JobKind::execute, MotionGroup::base, {});
   early->request_cancel();
-  int late = 0;
   early->set_on_cancel([&late] { ++late; });
   EXPECT_EQ(late, 1);
 }

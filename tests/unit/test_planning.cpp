@@ -331,6 +331,7 @@ TEST(Planning, IkReportsUnreachablePoses) {
   IkRequest request;
   request.target = thesis_pose(1.5, 0.0, 0.5);  // 1.3 m from a 0.6 m arm
   request.max_attempts = 50;
+  request.hard_timeout = 60.0 * test::slowdown();  // the budget decides, not the guard
   const auto result = solve_ik(robot, robot.group("arm"), robot.default_positions(), request);
   EXPECT_TRUE(result.solutions.empty());
   EXPECT_GT(result.position_error, 0.5);
@@ -449,7 +450,8 @@ TEST(Planning, EveryPlannerSolvesAnEasyProblem) {
     request.planner = name;
     // The optimising planners use all of it; the others need a fraction (FMT samples 1000 states
     // first, which on a loaded machine or under a sanitizer takes its time).
-    request.timeout = 1.0 * test::slowdown();
+    const bool samples_first = name == "FMT" || name == "BFMT";
+    request.timeout = (samples_first ? 3.0 : 1.0) * test::slowdown();
     request.seed = 1;
     request.goal = JointGoal{{0.6, -0.3, 0.4, 0.5, -0.2, 0.3, 0.1}};
     const auto result = plan_arm(scene, request);
@@ -647,6 +649,7 @@ TEST(Planning, BadRequestsFailBeforePlanning) {
   };
   ArmPlanRequest ok;
   ok.goal = JointGoal{{0.2, 0, 0, 0, 0, 0, 0}};
+  ok.timeout = 5.0 * test::slowdown();  // also the goal IK's guard
   EXPECT_EQ(code(ok), "accepted");
   auto bad = ok;
   bad.planner = "Dijkstra";
@@ -667,7 +670,10 @@ TEST(Planning, BadRequestsFailBeforePlanning) {
   bad.goal = PoseGoal{thesis_pose(2.0, 0, 0.5)};
   const auto started = std::chrono::steady_clock::now();
   EXPECT_EQ(code(bad), "goal_unreachable");
-  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(1));
+  // Refused by IK's attempt budget, long before planning would end; under a sanitizer IK runs
+  // some 20x slower and the plan's timeout (IK's guard) bounds it.
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
+            test::slowdown() > 1.0 ? ok.timeout + 1.0 : 1.0);
   bad = ok;
   bad.goal = PoseGoal{thesis_pose(0.48, 0.0, 0.44)};  // inside the can
   EXPECT_EQ(code(bad), "goal_in_collision");

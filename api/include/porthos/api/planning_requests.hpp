@@ -66,7 +66,7 @@ struct IkRequestSpec {
   std::optional<CollisionSpec> collision;  // default: both sources; {"check": false} disables
   bool check_collisions = true;
   int max_solutions = 1;
-  double timeout = 0.2;
+  double timeout = 2.0;  // s, a guard: the attempt budget decides the answer, never the load
   std::optional<std::uint64_t> seed;
 };
 IkRequestSpec parse_ik(const Json& body);
