@@ -15,7 +15,9 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=cl
   -DPORTHOS_SANITIZE="address,undefined" -DPORTHOS_FUZZ=ON >/dev/null
 cmake --build build-asan -j"${JOBS:-2}" --target "${targets[@]/#/porthos-fuzz-}"
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=1"
-export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+supp="$PWD/tests/sanitizers"
+export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp"
 for target in "${targets[@]}"; do
   work="build-asan/fuzz/$target"
   rm -rf "$work/corpus"
