@@ -2092,8 +2092,20 @@ components:
           additionalProperties: false
           description: Base execution options.
           properties:
-            position_tolerance: {type: number, default: 0.01, description: m (smooth's final correction)}
-            yaw_tolerance: {type: number, default: 0.005, description: rad}
+            position_tolerance:
+              type: number
+              minimum: 0
+              maximum: 0.5
+              description: >
+                m. The execution succeeds only if the base stops this close to the goal, else it
+                fails saying how far it stopped. Default 0.01 for smooth (its final correction aims
+                inside it), 0.05 for waypoint (the thesis's executor stops within 3 cm of the
+                path's last state, and the thesis measured 4.7 cm).
+            yaw_tolerance:
+              type: number
+              minimum: 0
+              maximum: 0.5
+              description: rad, likewise. Default 0.005 for smooth, 0.01 for waypoint.
             monitor: {type: boolean, default: true, description: stop and fail when the rest of the path becomes blocked}
             timeout: {type: number, description: s of simulated time}
     IkRequest:

@@ -299,6 +299,29 @@ std::size_t graph_states(const ob::PlannerPtr& planner) {
   return data.numVertices();
 }
 
+// The planner checked states a propagation step (or 2 cm of SE(2) distance) apart, which lets a
+// path cut a corner between them: the path is checked again every 1 cm and 0.01 rad (at most),
+// and so is the final correction onto the goal. A path that fails is not returned.
+void recheck_finely(const BasePlanProblem& problem, BasePlanResult& result) {
+  const auto& r = problem.request;
+  const double step = std::min(0.01 / std::max(r.max_v, 1e-3), 0.01 / std::max(r.max_omega, 1e-3));
+  auto& checker = *problem.checker;
+  const auto report = [&](const std::vector<Pose2D>& poses, const char* what) {
+    const auto bad = first_invalid_pose(checker, poses, 0);
+    if (!bad) return true;
+    const Pose2D& p = poses[*bad];
+    std::ostringstream why;
+    why << what << " comes within the padding of " << joined(checker.contacts(p)) << " at "
+        << describe(p) << " between the states the planner checked; plan again (another seed, "
+        << "or a shorter propagation_step)";
+    result.success = false;
+    result.error = why.str();
+    return false;
+  };
+  if (!report(dense_path(result.path, result.controls, step), "the path")) return;
+  report(result.closing, "the final correction onto the goal");
+}
+
 void finish_result(const BasePlanProblem& problem, BasePlanResult& result) {
   const auto& r = problem.request;
   result.path_states = result.path.size();
@@ -312,6 +335,8 @@ void finish_result(const BasePlanProblem& problem, BasePlanResult& result) {
     result.goal_yaw_error = std::abs(wrap_angle(end.theta - r.goal.theta));
   }
   result.trajectory = time_parameterize(result.dense, r.limits);
+  result.closing = closing_motion(result.path.empty() ? problem.start : result.path.back(), r.goal);
+  recheck_finely(problem, result);
 }
 
 // Runs `planner` on `pdef`, recording its time and graph size into `result`.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace porthos::planning {
 
@@ -221,6 +222,41 @@ double distance_to_path(const std::vector<Pose2D>& path, double x, double y, std
     }
   }
   return best;
+}
+
+namespace {
+
+void turn(std::vector<Pose2D>& poses, double to, double turn_step) {
+  const Pose2D from = poses.back();
+  const double delta = wrap_angle(to - from.theta);
+  const int n = static_cast<int>(std::ceil(std::abs(delta) / turn_step));
+  for (int k = 1; k <= n; ++k) {
+    poses.push_back({from.x, from.y, wrap_angle(from.theta + delta * k / n)});
+  }
+}
+
+}  // namespace
+
+std::vector<Pose2D> closing_motion(const Pose2D& end, const Pose2D& goal, double step,
+                                   double turn_step) {
+  std::vector<Pose2D> poses{end};
+  const double dx = goal.x - end.x;
+  const double dy = goal.y - end.y;
+  const double distance = std::hypot(dx, dy);
+  if (distance > 1e-9) {
+    double facing = std::atan2(dy, dx);
+    if (std::abs(wrap_angle(facing - end.theta)) > std::numbers::pi / 2) {
+      facing = wrap_angle(facing + std::numbers::pi);  // backwards turns less
+    }
+    turn(poses, facing, turn_step);
+    const Pose2D from = poses.back();
+    const int n = static_cast<int>(std::ceil(distance / step));
+    for (int k = 1; k <= n; ++k) {
+      poses.push_back({from.x + dx * k / n, from.y + dy * k / n, from.theta});
+    }
+  }
+  turn(poses, goal.theta, turn_step);
+  return poses;
 }
 
 }  // namespace porthos::planning

@@ -48,8 +48,8 @@ std::vector<double> ArmExecution::actual(const mjData& data,
   return out;
 }
 
-// Brakes every joint from its current reference at its acceleration limit.
-void ArmExecution::brake(control::ArmController& arm, const model::RobotLayout& layout) {
+// Holds every joint where its reference comes to rest at its acceleration limit.
+void ArmExecution::hold(control::ArmController& arm, const model::RobotLayout& layout) {
   for (std::size_t k = 0; k < joints_.size(); ++k) {
     const auto& info = layout.joints()[joints_[k]];
     const auto& ref = arm.reference(joints_[k]);
@@ -58,6 +58,52 @@ void ArmExecution::brake(control::ArmController& arm, const model::RobotLayout& 
     arm.set_goal(joints_[k], stop);
   }
   phase_ = Phase::stopping;
+}
+
+double ArmExecution::braking_time(const model::RobotLayout& layout, double t) {
+  // Slowing time linearly to 0 over T asks each joint for |qd(s)| / T on top of the path's own
+  // acceleration; T covers the fastest joint over the stretch braking passes (s goes T/2 on).
+  double time = 0.0;
+  for (int round = 0; round < 3; ++round) {
+    double needed = 0.0;
+    for (double s = t; s <= t + 0.5 * time + 1e-9; s += 0.01) {
+      trajectory_.sample(s, q_, qd_, qdd_);
+      for (std::size_t k = 0; k < joints_.size(); ++k) {
+        needed = std::max(needed, std::abs(qd_[k]) / layout.joints()[joints_[k]].acceleration);
+      }
+    }
+    if (needed <= time) break;
+    time = needed;
+  }
+  return time;
+}
+
+void ArmExecution::start_braking(control::ArmController& arm, const model::RobotLayout& layout,
+                                 double t) {
+  brake_start_ = t;
+  brake_from_ = std::min(t, trajectory_.duration());
+  brake_time_ = braking_time(layout, brake_from_);
+  phase_ = Phase::braking;
+  if (brake_time_ <= 0.0) hold(arm, layout);
+}
+
+// The trajectory's time runs at rate sigma = 1 - tau / T, so the reference stays on the path:
+// q(s), qd(s) sigma, qdd(s) sigma^2 - qd(s) / T.
+void ArmExecution::brake_along_path(control::ArmController& arm, const mjData& data,
+                                    const model::RobotLayout& layout, double t) {
+  const double tau = std::min(t - brake_start_, brake_time_);
+  const double sigma = 1.0 - tau / brake_time_;
+  const double s = brake_from_ + tau - tau * tau / (2.0 * brake_time_);
+  trajectory_.sample(s, q_, qd_, qdd_);
+  for (std::size_t k = 0; k < joints_.size(); ++k) {
+    arm.set_reference(joints_[k],
+                      {q_[k], qd_[k] * sigma, qdd_[k] * sigma * sigma - qd_[k] / brake_time_});
+  }
+  if (steps_ % kTraceEvery == 0 && listener_) listener_->sample(t, q_, actual(data, layout));
+  if (tau >= brake_time_) {
+    for (std::size_t k = 0; k < joints_.size(); ++k) arm.set_goal(joints_[k], q_[k]);
+    phase_ = Phase::stopping;
+  }
 }
 
 void ArmExecution::follow(control::ArmController& arm, const mjData& data,
@@ -135,12 +181,14 @@ bool ArmExecution::update(const mjModel& model, control::ArmController& arm, con
     if (listener_) listener_->started(data.time);
   }
   const double t = data.time - start_time_;
-  if (cancel_requested_ && (phase_ == Phase::following || phase_ == Phase::settling)) {
-    brake(arm, layout);
-  }
+  if (cancel_requested_ && phase_ == Phase::following) start_braking(arm, layout, t);
+  if (cancel_requested_ && phase_ == Phase::settling) hold(arm, layout);
   switch (phase_) {
     case Phase::following:
       follow(arm, data, layout, t);
+      break;
+    case Phase::braking:
+      brake_along_path(arm, data, layout, t);
       break;
     case Phase::settling:
       settle(data, layout, t);

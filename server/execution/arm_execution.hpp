@@ -2,7 +2,8 @@
 // Following a joint trajectory with the arm, inside the simulation thread: each step sets the
 // arm PIDs' references (position, velocity, acceleration: the feedforward uses them) from the
 // trajectory at the current simulated time; after its end the arm holds the last point until it
-// settles. Cancelling decelerates every joint to a stop within its acceleration limit.
+// settles. Cancelling slows the trajectory's own time down to a stop, so the arm brakes along the
+// checked path (each joint braking on its own would leave it at the corners).
 //
 // Thread ownership: created anywhere, then owned and updated by the simulation thread only. It
 // reports through an ArmExecutionListener, called on the simulation thread.
@@ -70,8 +71,15 @@ class ArmExecution {
   const std::vector<std::size_t>& joints() const { return joints_; }
 
  private:
-  enum class Phase { following, settling, stopping, done };
-  void brake(control::ArmController& arm, const model::RobotLayout& layout);
+  enum class Phase { following, braking, stopping, settling, done };
+  // Following: brake along the path (braking), else hold where the reference stops (stopping).
+  void start_braking(control::ArmController& arm, const model::RobotLayout& layout, double t);
+  void brake_along_path(control::ArmController& arm, const mjData& data,
+                        const model::RobotLayout& layout, double t);
+  void hold(control::ArmController& arm, const model::RobotLayout& layout);
+  // s, how long slowing the trajectory's time from `t` to a stop takes within the joints'
+  // acceleration limits.
+  double braking_time(const model::RobotLayout& layout, double t);
   void follow(control::ArmController& arm, const mjData& data, const model::RobotLayout& layout,
               double t);
   void settle(const mjData& data, const model::RobotLayout& layout, double t);
@@ -86,6 +94,9 @@ class ArmExecution {
   bool cancel_requested_ = false;
   double start_time_ = -1.0;
   double settle_start_ = 0.0;
+  double brake_start_ = 0.0;     // s, sim time since start when braking began
+  double brake_from_ = 0.0;      // s, the trajectory time it began at
+  double brake_time_ = 0.0;      // s to a stop
   double settled_since_ = -1.0;  // s, since when the arm has been settled
   bool goal_reached_ = false;
   double max_error_ = 0.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "execution/contacts.hpp"
 
@@ -135,6 +136,18 @@ bool BaseExecution::stop(control::BaseController& base, const Pose2D& pose) {
       corrections_ < kMaxCorrections) {
     start_correction();  // braking drifted it off: once more
     return false;
+  }
+  if (stop_status_ == ExecutionStatus::succeeded && off_goal) {
+    // Success promises the goal within the tolerances, whatever the controller did.
+    std::ostringstream why;
+    why << "the base stopped " << position_error << " m and " << yaw_error
+        << " rad from the goal, outside the tolerances (" << settings_.position_tolerance << " m, "
+        << settings_.yaw_tolerance << " rad)";
+    if (settings_.controller == BaseController::smooth) {
+      why << " after " << corrections_ << " corrections";
+    }
+    stop_status_ = ExecutionStatus::failed;
+    abort_reason_ = why.str();
   }
   const bool canceled = abort_reason_.empty() && stop_status_ == ExecutionStatus::canceled;
   finish(stop_status_, canceled ? "canceled" : abort_reason_, pose);

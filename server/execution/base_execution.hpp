@@ -53,7 +53,10 @@ using BaseExecutionListener =
 struct BaseExecutionSettings {
   BaseController controller = BaseController::smooth;
   planning::Pose2D goal;
-  double position_tolerance = 0.01;  // m, the final correction's (smooth)
+  // Success means stopped this close to the goal (else the execution fails). The smooth
+  // controller's final correction aims well inside them; the waypoint controller stops within
+  // its own distance tolerance (3 cm) of the path's end, so its callers give it more room.
+  double position_tolerance = 0.01;  // m
   double yaw_tolerance = 0.005;      // rad
   double timeout = 120.0;            // s of simulated time
   double max_v = 1.0;                // the drive's limits

@@ -33,17 +33,26 @@ class Monitor : public std::enable_shared_from_this<Monitor> {
     auto options = setup_.plan->collision;
     options.padding = 0.0;  // the plan kept its margin; stop only for a real collision
     planning::BaseCollisionChecker checker(scene, options);
-    const auto& dense = setup_.plan->dense;
-    if (auto bad = planning::first_invalid_pose(checker, dense, setup_.path_index->load())) {
-      const auto& p = dense[*bad];
-      std::ostringstream why;
-      why << "the path became blocked at (" << p.x << ", " << p.y << ")";
-      const auto contacts = checker.contacts(p);
-      for (std::size_t k = 0; k < contacts.size(); ++k) why << (k ? ", " : " by ") << contacts[k];
-      setup_.blocked(why.str());
+    // The rest of the path, then the final correction onto the goal.
+    const auto& plan = *setup_.plan;
+    if (blocked(checker, plan.dense, setup_.path_index->load(), "the path") ||
+        blocked(checker, plan.closing, 0, "the final correction onto the goal")) {
       return;
     }
     schedule();
+  }
+
+  bool blocked(planning::BaseCollisionChecker& checker, const std::vector<planning::Pose2D>& poses,
+               std::size_t from, const char* what) {
+    const auto bad = planning::first_invalid_pose(checker, poses, from);
+    if (!bad) return false;
+    const auto& p = poses[*bad];
+    std::ostringstream why;
+    why << what << " became blocked at (" << p.x << ", " << p.y << ")";
+    const auto contacts = checker.contacts(p);
+    for (std::size_t k = 0; k < contacts.size(); ++k) why << (k ? ", " : " by ") << contacts[k];
+    setup_.blocked(why.str());
+    return true;
   }
 
   boost::asio::steady_timer timer_;

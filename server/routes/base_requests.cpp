@@ -99,9 +99,12 @@ motion::BaseExecutionRequest base_execution_request(
   execution::BaseExecutionSettings& s = out.settings;
   s.controller = request.controller.value_or(BaseController::smooth);
   s.goal = plan.goal;
-  s.position_tolerance =
-      within(o.position_tolerance, s.position_tolerance, 0.0, 0.5, "base.position_tolerance");
-  s.yaw_tolerance = within(o.yaw_tolerance, s.yaw_tolerance, 0.0, 0.5, "base.yaw_tolerance");
+  // The waypoint controller (the thesis's) stops within 3 cm of the path's last state.
+  const bool waypoint = s.controller == BaseController::waypoint;
+  s.position_tolerance = within(o.position_tolerance, waypoint ? 0.05 : s.position_tolerance, 0.0,
+                                0.5, "base.position_tolerance");
+  s.yaw_tolerance =
+      within(o.yaw_tolerance, waypoint ? 0.01 : s.yaw_tolerance, 0.0, 0.5, "base.yaw_tolerance");
   s.max_v = limits.max_v;
   s.max_omega = limits.max_omega;
   // Generous by default: the waypoint controller stops and turns at every state.

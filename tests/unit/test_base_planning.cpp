@@ -131,6 +131,54 @@ TEST(BasePlanner, TheSameSeedGivesTheSamePath) {
   for (std::size_t k = 0; k < a.path.size(); ++k) EXPECT_EQ(a.path[k].x, b.path[k].x);
 }
 
+TEST(BasePlanner, PathsAreCheckedBetweenThePlannersStates) {
+  // One-second propagation steps check states up to a metre apart, enough to clip the cylinder
+  // between them (6 of these 40 seeds would): what is returned holds the padding every centimetre,
+  // and what does not is refused saying so.
+  const auto scene = planning_scene("cylinder");
+  int solved = 0;
+  int refused = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    auto r = cylinder_request("RRT");
+    r.seed = seed;
+    r.propagation_step = 1.0;
+    r.integration_step = 0.05;
+    r.max_control_steps = 4;
+    const auto result = plan_base(scene, r);
+    if (!result.success) {
+      if (result.error.find("between the states") != std::string::npos) ++refused;
+      continue;
+    }
+    ++solved;
+    BaseCollisionChecker checker(scene, r.collision);
+    for (const auto& pose : dense_path(result.path, result.controls, 0.005)) {
+      ASSERT_TRUE(checker.valid(pose)) << "seed " << seed << " at " << pose.x << ", " << pose.y;
+    }
+    for (const auto& pose : result.closing) ASSERT_TRUE(checker.valid(pose)) << "seed " << seed;
+  }
+  EXPECT_GT(solved, 0);
+  EXPECT_GT(refused, 0);  // the coarse checks alone would have returned these
+}
+
+TEST(BaseTrajectory, TheClosingMotionTurnsDrivesAndTurns) {
+  const auto forwards = closing_motion({0, 0, 0}, {0.03, 0.03, 1.0});
+  ASSERT_GT(forwards.size(), 3u);
+  EXPECT_EQ(forwards.front().x, 0.0);
+  EXPECT_NEAR(forwards.back().x, 0.03, 1e-12);
+  EXPECT_NEAR(forwards.back().y, 0.03, 1e-12);
+  EXPECT_NEAR(forwards.back().theta, 1.0, 1e-12);
+  for (std::size_t k = 1; k < forwards.size(); ++k) {
+    const auto& a = forwards[k - 1];
+    const auto& b = forwards[k];
+    EXPECT_LE(std::hypot(b.x - a.x, b.y - a.y), 0.01 + 1e-12);
+    EXPECT_LE(std::abs(wrap_angle(b.theta - a.theta)), 0.01 + 1e-12);
+  }
+  // A goal behind is reached backwards, without turning round.
+  const auto backwards = closing_motion({0, 0, 0}, {-0.05, 0, 0});
+  for (const auto& p : backwards) EXPECT_NEAR(p.theta, 0.0, 1e-12);
+  EXPECT_NEAR(backwards.back().x, -0.05, 1e-12);
+}
+
 TEST(BasePlanner, BadRequestsAreRefusedBeforePlanning) {
   const auto scene = planning_scene("cylinder");
   auto code_of = [&](const BasePlanRequest& r) {

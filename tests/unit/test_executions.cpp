@@ -107,6 +107,39 @@ TEST(ArmExecution, CancelBrakesToAStopShortOfTheGoal) {
   EXPECT_LT(state.joints[0].position, 1.4);
 }
 
+TEST(ArmExecution, CancelBrakesAlongThePath) {
+  // A diagonal in shoulder_base (4 rad/s^2) and wrist_roll (8 rad/s^2): braking each joint at its
+  // own limit from full speed would leave the line q0 = q4 by ~0.15 rad.
+  sim::Simulation simulation(test::scene());
+  const auto trajectory = arm_move(simulation, {1.2, 0, 0, 0, 1.2, 0, 0});
+  auto recorder = std::make_shared<ArmRecorder>();
+  auto execution = std::make_unique<execution::ArmExecution>(trajectory, arm_indices(), recorder);
+  const auto id = execution->id();
+  simulation.start_arm_execution(std::move(execution));
+  test::run(simulation, 0.5 * trajectory.duration());
+  const auto moving = test::snapshot(simulation);
+  ASSERT_GT(std::abs(moving.joints[0].velocity), 0.8);
+  ASSERT_TRUE(simulation.cancel_arm_execution(id));
+  double worst = 0.0;  // rad, the largest distance from the line while braking
+  const auto& joints = simulation.scene().robot.joints();
+  run_until_done(
+      simulation,
+      [&] {
+        const auto* q = simulation.data().qpos;
+        worst = std::max(worst, std::abs(q[joints[0].qpos_adr] - q[joints[4].qpos_adr]));
+        return recorder->outcome.has_value();
+      },
+      5.0);
+  ASSERT_TRUE(recorder->outcome);
+  EXPECT_EQ(recorder->outcome->status, execution::ExecutionStatus::canceled);
+  test::run(simulation, 0.3);
+  const auto state = test::snapshot(simulation);
+  EXPECT_LT(std::abs(state.joints[0].velocity), 0.02);
+  EXPECT_LT(state.joints[0].position, 1.15);  // stopped short of the goal
+  EXPECT_NEAR(state.joints[0].position, state.joints[4].position, 0.01);
+  EXPECT_LT(worst, 0.02);  // tracking error included
+}
+
 TEST(ArmExecution, AResetEndsItAsFailed) {
   sim::Simulation simulation(test::scene());
   auto recorder = std::make_shared<ArmRecorder>();
@@ -207,4 +240,24 @@ TEST(BaseExecution, CancelStopsTheBaseAndOnlyTheExecutionItNames) {
   EXPECT_LT(std::abs(state.base_twist.v), 0.02);
   EXPECT_GT(state.base_pose.x, 0.1);
   EXPECT_LT(state.base_pose.x, 2.5);
+}
+
+TEST(BaseExecution, StoppingOutsideTheTolerancesFails) {
+  // The waypoint controller (the thesis's) stops within 3 cm of the path's end: asked for 1 mm,
+  // it must not report success.
+  sim::Simulation simulation(test::scene());
+  const auto plan = dubins_plan(simulation, {1.0, 0.3, 0.3});
+  auto settings = settings_for(*plan);
+  settings.controller = BaseController::waypoint;
+  settings.position_tolerance = 0.001;
+  auto recorder = std::make_shared<BaseRecorder>();
+  simulation.start_base_execution(
+      std::make_unique<execution::BaseExecution>(plan, settings, recorder));
+  run_until_done(
+      simulation, [&] { return recorder->outcome.has_value(); }, 60.0);
+  ASSERT_TRUE(recorder->outcome);
+  const auto& o = *recorder->outcome;
+  EXPECT_GT(o.position_error, 0.001);
+  EXPECT_EQ(o.status, execution::ExecutionStatus::failed);
+  EXPECT_NE(o.error.find("outside the tolerances"), std::string::npos) << o.error;
 }

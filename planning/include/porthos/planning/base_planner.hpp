@@ -81,6 +81,9 @@ struct BasePlanResult {
   BaseCollisionOptions collision;  // what the path was checked against
   BaseTrajectory trajectory;       // the path timed within the limits (for execution)
   std::vector<Pose2D> dense;       // the path every 0.05 s of its controls
+  // The final correction from the path's end onto the goal (see closing_motion), checked like the
+  // path: both are checked every centimetre and hundredth of a radian with the padding.
+  std::vector<Pose2D> closing;
 };
 
 struct BasePlanProblem;

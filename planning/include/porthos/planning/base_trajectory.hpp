@@ -46,6 +46,12 @@ std::vector<Pose2D> dense_path(const std::vector<Pose2D>& states,
 // close poses.
 double signed_displacement(const Pose2D& from, const Pose2D& to);
 
+// The poses the final correction sweeps from a path's `end` onto `goal` (the smooth controller's
+// stabilizer): turn to face the goal forwards or backwards, whichever turns less, drive straight
+// to it, turn to its yaw; every `step` m and `turn_step` rad, both ends included.
+std::vector<Pose2D> closing_motion(const Pose2D& end, const Pose2D& goal, double step = 0.01,
+                                   double turn_step = 0.01);
+
 // Distance travelled in the plane along a path.
 double path_length(const std::vector<Pose2D>& path);
 
