@@ -159,6 +159,74 @@ paths:
         '401': {$ref: '#/components/responses/Unauthorized'}
         '405': {$ref: '#/components/responses/MethodNotAllowed'}
 
+  /v1/stream:
+    get:
+      tags: [state]
+      summary: The live state and job events over a WebSocket (JSON text messages).
+      description: |
+        Upgrade to a WebSocket (`ws://127.0.0.1:8080/v1/stream?topics=state,jobs&rate=20`). Every
+        message is `{"topic": ..., "data": ...}`:
+        - `state`: `data` is the `GET /v1/state` document, at most `rate` times a second and only
+          when the simulation has stepped since the last one (a paused simulation sends one).
+          A slow reader gets the newest state, never a backlog.
+        - `jobs`: `data` is `{"event": created|running|progress|succeeded|failed|canceled,
+          "job": <the job as GET /v1/jobs lists it>}` for every job; all events are delivered
+          (a job's unsent progress event is replaced by its newer one).
+        - `error`: `data` is `{"error": <code>, "message": ...}`, the answer to a bad message.
+        The client may send `{"topics": [...], "rate": N}` (either field) to change them.
+        A client that stops reading is dropped once a message has waited 10 s to be written, or
+        16 MiB are unsent. Authentication as any route; browsers, which cannot set headers on a
+        WebSocket, may give the token as the `token` query parameter. A plain GET (no upgrade)
+        answers 426 `upgrade_required`.
+      operationId: getStream
+      security: [{bearer: []}, {query_token: []}]
+      parameters:
+        - {name: topics, in: query, schema: {type: string, default: 'state,jobs'}, description: 'comma-separated: state, jobs'}
+        - {name: rate, in: query, schema: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 500, default: 50}, description: 'Hz, the state topic'}
+        - {name: token, in: query, schema: {type: string}, description: 'the bearer token, for browsers'}
+      responses:
+        '101': {description: Switching to the WebSocket protocol.}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '426': {$ref: '#/components/responses/UpgradeRequired'}
+
+  /v1/foxglove:
+    get:
+      tags: [state]
+      summary: The Foxglove WebSocket protocol (foxglove.websocket.v1), for Foxglove and Lichtblick.
+      description: |
+        Upgrade with subprotocol `foxglove.websocket.v1` (open `ws://127.0.0.1:8080/v1/foxglove`
+        in Foxglove or Lichtblick: "Open connection", "Foxglove WebSocket"). The server sends
+        `serverInfo` (capability `time`: message times are simulated time) and advertises, JSON
+        encoded with JSON Schemas:
+        - `/tf` (`foxglove.FrameTransforms`): every body relative to its parent body (`world` ->
+          `base_link` -> ... -> `claw1`, scene objects under `world`), plus `kinect` (MuJoCo's
+          camera frame) and `kinect_optical` (z forward, y down), at `rate`;
+        - `/joint_states` (`porthos.JointState`: name, position, velocity, effort, target), at
+          `rate`;
+        - `/scene` (`foxglove.SceneUpdate`): every body's collision geometry in its own frame
+          (meshes as their bounding boxes), on subscription and every second;
+        - `/octomap` (`foxglove.SceneUpdate`): the occupied voxels as cubes, when the map changes
+          (at most twice a second);
+        - `/jobs` (`porthos.JobEvent`): job events as on `/v1/stream`.
+        Clients `subscribe` and `unsubscribe`; nothing is serialised for a channel nobody
+        subscribes to. Without the subprotocol: 400. Authentication and slow readers as
+        `/v1/stream`.
+      operationId: getFoxglove
+      security: [{bearer: []}, {query_token: []}]
+      parameters:
+        - {name: rate, in: query, schema: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 500, default: 50}, description: 'Hz, /tf and /joint_states'}
+        - {name: token, in: query, schema: {type: string}, description: 'the bearer token, for browsers'}
+      responses:
+        '101': {description: Switching to the WebSocket protocol.}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '426': {$ref: '#/components/responses/UpgradeRequired'}
+
   /v1/control:
     get:
       tags: [state]
@@ -1044,6 +1112,13 @@ components:
         Needed only when the server was started with `--token` (or `PORTHOS_TOKEN`): then every
         request but GET /v1/health sends `Authorization: Bearer <token>` (401 unauthorized
         otherwise). A server without a token ignores the header.
+    query_token:
+      type: apiKey
+      in: query
+      name: token
+      description: >
+        The WebSocket routes (/v1/stream, /v1/foxglove) also take the token as `?token=`, since a
+        browser's WebSocket cannot send headers.
 
   headers:
     JobLocation:
@@ -1117,6 +1192,16 @@ components:
         WWW-Authenticate:
           description: Always `Bearer realm="porthos"`.
           schema: {type: string, enum: ['Bearer realm="porthos"']}
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    UpgradeRequired:
+      description: >
+        `upgrade_required`: a WebSocket route asked with a plain GET; connect with a WebSocket
+        client. Has `Upgrade: websocket`.
+      headers:
+        Upgrade:
+          schema: {type: string, enum: [websocket]}
       content:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
@@ -1253,6 +1338,7 @@ components:
                 - render_busy
                 - too_many_connections
                 - headers_too_large
+                - upgrade_required
                 - internal
                 - unavailable
                 - render_unavailable

@@ -41,11 +41,17 @@ if ! totals="$(printf '%s' "$report" | node -e '
   totals="? ? ?"
 fi
 read -r errors warnings ignored <<<"$totals"
+# Problems may be ignored only one by one in .redocly.lint-ignore.yaml, each with its reason
+# beside it: exactly those, no more.
+listed=0
+if [[ -f .redocly.lint-ignore.yaml ]]; then
+  listed=$(grep -c "^ *- '#/" .redocly.lint-ignore.yaml || true)
+fi
 
-if [[ $status -ne 0 || "$errors" != 0 || "$warnings" != 0 || "$ignored" != 0 ]]; then
+if [[ $status -ne 0 || "$errors" != 0 || "$warnings" != 0 || "$ignored" != "$listed" ]]; then
   # The readable report (the JSON one was for counting).
   lint --format=codeframe || true
   echo "lint_spec: api/openapi.yaml has ${errors} errors, ${warnings} warnings," \
-       "${ignored} ignored problems (redocly exit ${status})" >&2
+       "${ignored} ignored problems (${listed} listed; redocly exit ${status})" >&2
   exit 1
 fi

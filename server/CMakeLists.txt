@@ -56,13 +56,15 @@ porthos_layer(motion
   DEPENDS porthos_jobs porthos_world porthos_perception Boost::headers)
 porthos_layer(http
   SOURCES http/access_policy.cpp http/framing.cpp http/message.cpp http/router.cpp http/server.cpp
+          http/websocket_session.cpp
   DEPENDS porthos_api Boost::headers spdlog::spdlog Threads::Threads)
 porthos_layer(routes
   SOURCES routes/arm_requests.cpp routes/base_requests.cpp routes/command_routes.cpp
           routes/context.cpp routes/execute_routes.cpp routes/job_views.cpp routes/json_views.cpp
           routes/meta_routes.cpp routes/octomap_routes.cpp routes/plan_routes.cpp
           routes/render_routes.cpp routes/scene_routes.cpp routes/sim_routes.cpp
-          routes/state_routes.cpp
+          routes/state_routes.cpp routes/stream_routes.cpp routes/foxglove_routes.cpp
+          routes/foxglove_messages.cpp routes/live_hub.cpp
   DEPENDS porthos_http porthos_motion)
 target_compile_definitions(porthos_routes PUBLIC PORTHOS_VERSION="${PROJECT_VERSION}")
 

@@ -190,6 +190,8 @@ class App {
         world_(sim_, options.mjcf_dir),
         context_{sim_, render_, kinect_, octomap_, jobs_, motion_, validation_, world_},
         io_(options.http_threads) {
+    context_.live = std::make_shared<routes::LiveHub>(io_.get_executor(), sim_, jobs_, octomap_);
+    context_.live->start();
     routes::add_all_routes(router_, context_);
     http::ServerOptions server;
     server.host = options.host;

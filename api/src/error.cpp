@@ -28,6 +28,8 @@ int http_status(ErrorKind kind) {
       return 429;
     case ErrorKind::headers_too_large:
       return 431;
+    case ErrorKind::upgrade_required:
+      return 426;
     case ErrorKind::internal:
       return 500;
     case ErrorKind::unavailable:

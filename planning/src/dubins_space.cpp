@@ -1,5 +1,6 @@
 #include "porthos/planning/dubins_space.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -52,42 +53,64 @@ double miss(int type, const double* lengths, double d, double alpha, double beta
   return std::hypot(x - d, y) / std::max(1.0, d) + std::abs(std::remainder(phi - beta, kTwoPi));
 }
 
+// Rounding must not add a turn: an arc a hair under a full turn is no arc, and a square that
+// comes out a hair negative (a word whose straight part is empty) or a cosine a hair past 1 is
+// the limit case, not "no solution". Otherwise a state on the last arc of a curve sees the rest
+// of that arc as unreachable and gets a detour of a full turn, and a planner stepping along the
+// curve never gets closer. miss() still checks that every word kept reaches the goal.
+constexpr double kRounding = 1e-9;
+
+double arc(double x) {
+  const double v = mod2pi(x);
+  return v > kTwoPi - kRounding ? 0.0 : v;
+}
+
+double root(double square) { return std::sqrt(std::max(square, 0.0)); }
+
 // The candidate words (Shkel & Lumelsky 2001; LaValle, Planning Algorithms 15.3.1), each
 // written as (t, p, q) in turning radii; words with no real solution are skipped.
 template <class Add>
 void candidates(double d, double a, double b, Add add) {
   const double sa = std::sin(a), sb = std::sin(b), ca = std::cos(a), cb = std::cos(b);
   const double cab = std::cos(a - b);
-  if (const double p2 = 2 + d * d - 2 * cab + 2 * d * (sa - sb); p2 >= 0) {  // LSL
+  // A single arc (the goal on the circle through the start): LSL's and RSR's formulas split it
+  // into two arcs at an ill-conditioned angle, one of which may round to a full turn.
+  add(0, arc(b - a), 0.0, 0.0);
+  add(1, arc(a - b), 0.0, 0.0);
+  if (const double p2 = 2 + d * d - 2 * cab + 2 * d * (sa - sb); p2 >= -kRounding) {  // LSL
     const double th = std::atan2(cb - ca, d + sa - sb);
-    add(0, mod2pi(th - a), std::sqrt(p2), mod2pi(b - th));
+    add(0, arc(th - a), root(p2), arc(b - th));
   }
-  if (const double p2 = 2 + d * d - 2 * cab + 2 * d * (sb - sa); p2 >= 0) {  // RSR
+  if (const double p2 = 2 + d * d - 2 * cab + 2 * d * (sb - sa); p2 >= -kRounding) {  // RSR
     const double th = std::atan2(ca - cb, d - sa + sb);
-    add(1, mod2pi(a - th), std::sqrt(p2), mod2pi(th - b));
+    add(1, arc(a - th), root(p2), arc(th - b));
   }
-  if (const double p2 = d * d - 2 + 2 * cab - 2 * d * (sa + sb); p2 >= 0) {  // RSL
-    const double p = std::sqrt(p2);
+  if (const double p2 = d * d - 2 + 2 * cab - 2 * d * (sa + sb); p2 >= -kRounding) {  // RSL
+    const double p = root(p2);
     const double th = std::atan2(ca + cb, d - sa - sb) - std::atan2(2.0, p);
-    add(2, mod2pi(a - th), p, mod2pi(b - th));
+    add(2, arc(a - th), p, arc(b - th));
   }
-  if (const double p2 = d * d - 2 + 2 * cab + 2 * d * (sa + sb); p2 >= 0) {  // LSR
-    const double p = std::sqrt(p2);
+  if (const double p2 = d * d - 2 + 2 * cab + 2 * d * (sa + sb); p2 >= -kRounding) {  // LSR
+    const double p = root(p2);
     const double th = std::atan2(-ca - cb, d + sa + sb) - std::atan2(-2.0, p);
-    add(3, mod2pi(th - a), p, mod2pi(th - b));
+    add(3, arc(th - a), p, arc(th - b));
   }
-  if (const double c = (6 - d * d + 2 * cab + 2 * d * (sa - sb)) / 8; std::abs(c) <= 1) {  // RLR
+  if (const double c = (6 - d * d + 2 * cab + 2 * d * (sa - sb)) / 8;
+      std::abs(c) <= 1 + kRounding) {  // RLR
     const double th = std::atan2(ca - cb, d - sa + sb);
-    for (const double p : {std::acos(c), kTwoPi - std::acos(c)}) {
-      const double t = mod2pi(a - th + p / 2);
-      add(4, t, p, mod2pi(a - b - t + p));
+    const double p0 = std::acos(std::clamp(c, -1.0, 1.0));
+    for (const double p : {p0, kTwoPi - p0}) {
+      const double t = arc(a - th + p / 2);
+      add(4, t, p, arc(a - b - t + p));
     }
   }
-  if (const double c = (6 - d * d + 2 * cab + 2 * d * (sb - sa)) / 8; std::abs(c) <= 1) {  // LRL
+  if (const double c = (6 - d * d + 2 * cab + 2 * d * (sb - sa)) / 8;
+      std::abs(c) <= 1 + kRounding) {  // LRL
     const double th = std::atan2(cb - ca, d + sa - sb);
-    for (const double p : {std::acos(c), kTwoPi - std::acos(c)}) {
-      const double t = mod2pi(th - a + p / 2);
-      add(5, t, p, mod2pi(b - a - t + p));
+    const double p0 = std::acos(std::clamp(c, -1.0, 1.0));
+    for (const double p : {p0, kTwoPi - p0}) {
+      const double t = arc(th - a + p / 2);
+      add(5, t, p, arc(b - a - t + p));
     }
   }
 }

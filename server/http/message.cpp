@@ -50,6 +50,10 @@ Response Response::error(const Error& error) {
   Response response;
   response.status = static_cast<unsigned>(api::http_status(error));
   response.body = api::error_body(error);
+  if (error.code() == ErrorCode::upgrade_required) {  // RFC 9110 15.5.22
+    response.headers.emplace_back("Upgrade", "websocket");
+    response.headers.emplace_back("Connection", "Upgrade");
+  }
   return response;
 }
 

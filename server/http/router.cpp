@@ -23,6 +23,26 @@ void Router::add(Method method, const std::string& pattern, Handler handler, Rou
   routes_.push_back({method, split_path(pattern), std::move(handler), std::move(options)});
 }
 
+void Router::add_websocket(const std::string& pattern, WebSocketRoute route) {
+  RouteOptions options;
+  options.query_token = true;
+  add(
+      Method::get, pattern,
+      [pattern](const Request&, const Responder&) {
+        throw Error(ErrorCode::upgrade_required,
+                    pattern + " is a WebSocket: connect with a WebSocket client (ws://)");
+      },
+      options);
+  websockets_.emplace_back(routes_.back(), std::move(route));
+}
+
+const WebSocketRoute* Router::websocket(const std::vector<std::string>& segments) const {
+  for (const auto& [route, websocket] : websockets_) {
+    if (match(route, segments, nullptr)) return &websocket;
+  }
+  return nullptr;
+}
+
 bool Router::match(const Route& route, const std::vector<std::string>& segments,
                    std::map<std::string, std::string>* params) {
   if (route.segments.size() != segments.size()) return false;

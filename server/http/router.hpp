@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "http/message.hpp"
+#include "http/websocket.hpp"
 
 namespace porthos::http {
 
@@ -21,13 +22,19 @@ struct RouteOptions {
   // The media type a non-empty body must have.
   std::string body_type = "application/json";
   bool public_route = false;  // answered without the bearer token (health)
+  bool query_token = false;   // the token may come as ?token= (WebSocket routes, for browsers)
 };
 
 class Router {
  public:
   void add(Method method, const std::string& pattern, Handler handler, RouteOptions options = {});
 
+  // A WebSocket route: upgrade requests go to `route`; a plain GET is a 426 upgrade_required.
+  void add_websocket(const std::string& pattern, WebSocketRoute route);
+
   void dispatch(const Request& request, const Responder& respond) const;
+  // The WebSocket route `segments` name, or nullptr.
+  const WebSocketRoute* websocket(const std::vector<std::string>& segments) const;
 
   // The options of the route `segments` name with `method`, or nullptr.
   const RouteOptions* options(Method method, const std::vector<std::string>& segments) const;
@@ -46,6 +53,7 @@ class Router {
   static void run(const Route& route, Request request, const Responder& respond);
 
   std::vector<Route> routes_;
+  std::vector<std::pair<Route, WebSocketRoute>> websockets_;  // their Route: the GET's
 };
 
 std::vector<std::string> split_path(std::string_view path);

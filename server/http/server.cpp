@@ -16,8 +16,10 @@
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#include <boost/beast/websocket/rfc6455.hpp>
 
 #include "http/framing.hpp"
+#include "http/websocket_session.hpp"
 
 namespace porthos::http {
 
@@ -83,18 +85,33 @@ struct Shared {
   std::atomic<std::size_t> overloaded{0};
   std::mutex clients_mutex;
   std::map<std::string, std::size_t> per_client;  // open connections by remote address
+  std::mutex websockets_mutex;
+  std::vector<std::weak_ptr<WebSocketConnection>> websockets;  // upgraded, closed at shutdown
+};
+
+// One admitted connection in the counts, overall and per client, while it lives (it moves from
+// the HTTP session to the WebSocket one on an upgrade).
+struct ConnectionSlot {
+  ConnectionSlot(std::shared_ptr<Shared> s, std::string r)
+      : shared(std::move(s)), remote(std::move(r)) {}
+  ConnectionSlot(const ConnectionSlot&) = delete;
+  ConnectionSlot& operator=(const ConnectionSlot&) = delete;
+  ~ConnectionSlot() {
+    --shared->sessions;
+    std::lock_guard lock(shared->clients_mutex);
+    if (--shared->per_client[remote] == 0) shared->per_client.erase(remote);
+  }
+  std::shared_ptr<Shared> shared;
+  std::string remote;
 };
 
 class Session : public std::enable_shared_from_this<Session> {
  public:
   Session(tcp::socket socket, std::shared_ptr<Shared> shared, std::string remote)
-      : stream_(std::move(socket)), shared_(std::move(shared)), remote_(std::move(remote)) {}
-
-  ~Session() {
-    --shared_->sessions;
-    std::lock_guard lock(shared_->clients_mutex);
-    if (--shared_->per_client[remote_] == 0) shared_->per_client.erase(remote_);
-  }
+      : stream_(std::move(socket)),
+        shared_(std::move(shared)),
+        remote_(std::move(remote)),
+        slot_(std::make_shared<ConnectionSlot>(shared_, remote_)) {}
 
   void start() {
     asio::dispatch(stream_.get_executor(), [self = shared_from_this()] { self->read_request(); });
@@ -186,9 +203,14 @@ class Session : public std::enable_shared_from_this<Session> {
       return refuse(error);
     }
     const RouteOptions* route = shared_->router.options(request_.method, request_.segments);
-    if (auto error =
-            check_access(shared_->options.access, request_, route && route->public_route)) {
+    if (auto error = check_access(shared_->options.access, request_, route && route->public_route,
+                                  route && route->query_token)) {
       return refuse(*error);
+    }
+    if (beast::websocket::is_upgrade(header)) {
+      if (const auto* websocket = shared_->router.websocket(request_.segments)) {
+        return upgrade(*websocket);
+      }
     }
     const std::size_t limit = route ? route->body_limit : RouteOptions::kDefaultBodyLimit;
     parser_->body_limit(limit);
@@ -210,6 +232,26 @@ class Session : public std::enable_shared_from_this<Session> {
       return;
     }
     read_body();
+  }
+
+  // Hands the connection to the WebSocket route, which may refuse it with an HTTP error.
+  void upgrade(const WebSocketRoute& route) {
+    WebSocketAccept accept;
+    try {
+      accept = route(request_);
+    } catch (const Error& error) {
+      return refuse(error);
+    } catch (const std::exception& error) {
+      spdlog::error("WebSocket {} refused: {}", request_.path, error.what());
+      return refuse(Error(ErrorCode::internal, error.what()));
+    }
+    auto connection =
+        start_websocket(stream_.release_socket(), parser_->release(), std::move(slot_), remote_,
+                        shared_->options.websocket, std::move(accept));
+    parser_.reset();
+    std::lock_guard lock(shared_->websockets_mutex);
+    std::erase_if(shared_->websockets, [](const auto& weak) { return weak.expired(); });
+    shared_->websockets.push_back(connection);
   }
 
   void read_body() {
@@ -326,6 +368,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::optional<bhttp::request_parser<bhttp::string_body>> parser_;
   std::shared_ptr<Shared> shared_;
   std::string remote_;
+  std::shared_ptr<ConnectionSlot> slot_;
   Request request_;
   bool idle_ = true;
   bool keep_alive_ = true;
@@ -368,6 +411,10 @@ class Listener : public std::enable_shared_from_this<Listener> {
       std::lock_guard lock(self->sessions_mutex_);
       for (auto& weak : self->sessions_) {
         if (auto session = weak.lock()) session->close_if_idle();
+      }
+      std::lock_guard websockets_lock(self->shared_->websockets_mutex);
+      for (auto& weak : self->shared_->websockets) {
+        if (auto connection = weak.lock()) connection->close("the server is stopping");
       }
     });
   }

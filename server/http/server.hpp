@@ -16,6 +16,7 @@
 
 #include "http/access_policy.hpp"
 #include "http/router.hpp"
+#include "http/websocket.hpp"
 
 namespace porthos::http {
 
@@ -29,6 +30,7 @@ struct ServerOptions {
   std::chrono::milliseconds idle_timeout{15000};         // for the next request on a connection
   std::chrono::milliseconds request_timeout{30000};      // to read one request, or write one answer
   std::size_t response_budget = std::size_t{256} << 20;  // bytes of answers being written
+  WebSocketLimits websocket;
 };
 
 struct ServerStats {

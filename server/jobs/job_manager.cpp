@@ -77,8 +77,30 @@ void JobManager::stop() {
     std::lock_guard lock(mutex_);
     workers = workers_;
   }
+  // Bounded: a planner that ignores its termination condition must not hang the shutdown. A
+  // worker still running after the grace period is left to the process's exit.
+  {
+    std::unique_lock lock(mutex_);
+    exited_cv_.wait_for(lock, kStopGrace, [&] {
+      return std::all_of(workers.begin(), workers.end(), [](const auto& w) { return w->exited; });
+    });
+  }
   for (auto& worker : workers) {
-    if (worker->thread.joinable()) worker->thread.join();
+    bool exited = false;
+    JobPtr job;
+    {
+      std::lock_guard lock(mutex_);
+      exited = worker->exited;
+      job = worker->job;
+    }
+    if (!worker->thread.joinable()) continue;
+    if (exited) {
+      worker->thread.join();
+      continue;
+    }
+    spdlog::error("a planning worker did not stop within {} s; left running", kStopGrace.count());
+    worker->thread.detach();
+    if (job) job->fail("the server stopped while its planner ran past its budget");
   }
   std::deque<Task> left;
   {
@@ -123,11 +145,22 @@ Result<JobPtr> JobManager::submit(JobKind kind, MotionGroup group, nlohmann::jso
           "the planning queue is full (" + std::to_string(queue_capacity_) + " jobs); retry later");
     }
     job = register_job(kind, group, std::move(request));
-    queue_.push_back({job, std::move(work), budget});
     listeners = on_new_job_;
   }
-  cv_.notify_one();
+  // Listeners (stream subscribers) hear of the job before a worker can start it, so they see
+  // every change.
   for (auto& listener : listeners) listener(job);
+  bool stopping = false;
+  {
+    std::lock_guard lock(mutex_);
+    stopping = stopping_;
+    if (!stopping) queue_.push_back({job, std::move(work), budget});
+  }
+  if (stopping) {
+    job->fail("server is stopping");
+    return Error(ErrorCode::unavailable, "server is stopping");
+  }
+  cv_.notify_one();
   return job;
 }
 
@@ -176,6 +209,13 @@ void JobManager::prune() {
 }
 
 void JobManager::worker(const std::shared_ptr<Worker>& self) {
+  run_tasks(self);
+  std::lock_guard lock(mutex_);
+  self->exited = true;
+  exited_cv_.notify_all();
+}
+
+void JobManager::run_tasks(const std::shared_ptr<Worker>& self) {
   while (true) {
     Task task;
     {

@@ -25,6 +25,9 @@ namespace porthos::jobs {
 class JobManager {
  public:
   // workers: planning threads; queue: jobs waiting beyond those running; keep: finished jobs kept.
+  // How long stop() waits for the workers before leaving a stuck one to the process exit.
+  static constexpr std::chrono::seconds kStopGrace{2};
+
   JobManager(std::size_t workers, std::size_t queue, std::size_t keep = 256);
   ~JobManager();
   JobManager(const JobManager&) = delete;
@@ -68,10 +71,12 @@ class JobManager {
     JobPtr job;
     std::chrono::steady_clock::time_point deadline;
     bool abandoned = false;
+    bool exited = false;  // its loop has returned (mutex_)
   };
   JobPtr register_job(JobKind kind, MotionGroup group, nlohmann::json request);  // mutex_ held
   void start_worker();                                                           // mutex_ held
   void worker(const std::shared_ptr<Worker>& self);
+  void run_tasks(const std::shared_ptr<Worker>& self);  // the worker's loop
   void watchdog();
   void prune();
 
@@ -80,6 +85,7 @@ class JobManager {
   mutable std::mutex mutex_;
   std::condition_variable cv_;           // workers wait on it
   std::condition_variable watchdog_cv_;  // the watchdog sleeps on it
+  std::condition_variable exited_cv_;    // a worker's loop returned
   std::deque<Task> queue_;
   std::map<std::string, JobPtr> jobs_;
   std::vector<std::string> order_;

@@ -15,6 +15,7 @@
 #include "perception/octomap_service.hpp"
 #include "porthos/api/json_input.hpp"
 #include "render/render_service.hpp"
+#include "routes/live_hub.hpp"
 #include "sim/sim_loop.hpp"
 #include "world/world_manager.hpp"
 
@@ -31,6 +32,8 @@ struct Context {
   boost::asio::thread_pool& validation;
   world::WorldManager& world;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  // The live view's publisher (WebSocket routes); without it those routes are not served.
+  std::shared_ptr<LiveHub> live;
 };
 
 // A simulation command's reply that answers `respond` with render(value), or the error.

@@ -6,6 +6,7 @@ OpenAPI schemas, against a live server in the states that matter. Whatever is se
 
 import http.client
 import json
+from urllib.parse import quote
 import threading
 import time
 
@@ -102,8 +103,8 @@ def requests(draw, spec):
             value = draw(strategies.valid(parameter.get("schema", {})))
             query[parameter["name"]] = json.dumps(value) if not isinstance(value, str) else value
     if query:
-        path += "?" + "&".join(f"{k}={v}" for k, v in query.items()
-                               if all(c.isprintable() and c not in "&#% " for c in str(v)))
+        # Percent-encoded as a client would send them (http.client sends ASCII only).
+        path += "?" + "&".join(f"{k}={quote(str(v), safe='')}" for k, v in query.items())
     body = None
     content = op.get("requestBody", {}).get("content", {})
     if "application/json" in content:

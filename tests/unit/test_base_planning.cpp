@@ -160,6 +160,23 @@ TEST(BasePlanner, PathsAreCheckedBetweenThePlannersStates) {
   EXPECT_GT(refused, 0);  // the coarse checks alone would have returned these
 }
 
+TEST(BasePlanner, DubinsRRTConnectAlwaysEnds) {
+  // This start once made RRTConnect's connect step add copies of one state forever (its loop
+  // never checks the termination condition): the worker hung, and with it the server's shutdown.
+  const auto scene = planning_scene("empty");
+  BasePlanRequest r;
+  r.mode = BasePlanRequest::Mode::dubins;
+  r.planner = "RRTConnect";
+  r.start = Pose2D{-0.21938145353255928, 0.20846024216233955, 1.6354026376550066};
+  r.goal = {0.5, 0.2, 0.4};
+  for (unsigned seed = 0; seed < 8; ++seed) {
+    r.seed = seed;
+    const auto result = plan_base(scene, r);
+    EXPECT_TRUE(result.success) << "seed " << seed << ": " << result.error;
+    EXPECT_LT(result.planning_time, 1.0) << "seed " << seed;
+  }
+}
+
 TEST(BaseTrajectory, TheClosingMotionTurnsDrivesAndTurns) {
   const auto forwards = closing_motion({0, 0, 0}, {0.03, 0.03, 1.0});
   ASSERT_GT(forwards.size(), 3u);
@@ -335,6 +352,46 @@ TEST(SafeDubins, MatchesOmplWhereOmplWorksAndNeverAborts) {
     safe.interpolate(a.get(), b.get(), 1.0 - 1e-9, mid.get());
     EXPECT_NEAR(mid->getX(), 20.3, 1e-5) << offset;
     EXPECT_NEAR(mid->getY(), 0.0, 1e-5) << offset;
+  }
+}
+
+TEST(SafeDubins, TheRestOfACurveIsTheCurveFromWhereItGotTo) {
+  // What lets RRTConnect's connect step make progress: a state part-way along the shortest curve
+  // is (1 - t) of its length from the goal. A pure arc once came out as a full extra turn from
+  // a state on it, and the planner added copies of one state forever.
+  auto space = std::make_shared<SafeDubinsStateSpace>(0.5);
+  ompl::base::ScopedState<ompl::base::SE2StateSpace> a(space), b(space), mid(space);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> xy(-2.0, 2.0), yaw(-3.14, 3.14), fraction(0.01, 0.99);
+  const auto check = [&] {
+    const double d = space->distance(a.get(), b.get());
+    for (int k = 0; k < 5; ++k) {
+      const double t = fraction(rng);
+      space->interpolate(a.get(), b.get(), t, mid.get());
+      ASSERT_NEAR(space->distance(mid.get(), b.get()), (1 - t) * d, 1e-6 + 1e-6 * d)
+          << "from (" << a->getX() << ", " << a->getY() << ", " << a->getYaw() << ") to ("
+          << b->getX() << ", " << b->getY() << ", " << b->getYaw() << ") at " << t;
+    }
+  };
+  for (int i = 0; i < 2000; ++i) {
+    a->setXY(xy(rng), xy(rng));
+    a->setYaw(yaw(rng));
+    b->setXY(xy(rng), xy(rng));
+    b->setYaw(yaw(rng));
+    check();
+  }
+  // Goals on the start's turning circles: pure arcs, the degenerate case.
+  for (int i = 0; i < 500; ++i) {
+    a->setXY(xy(rng), xy(rng));
+    a->setYaw(yaw(rng));
+    const double turn = fraction(rng) * 6.0 * (i % 2 ? 1 : -1);
+    const double cx = a->getX() - 0.5 * std::sin(a->getYaw()) * (turn > 0 ? 1 : -1);
+    const double cy = a->getY() + 0.5 * std::cos(a->getYaw()) * (turn > 0 ? 1 : -1);
+    const double heading = a->getYaw() + turn;
+    b->setXY(cx + 0.5 * std::sin(heading) * (turn > 0 ? 1 : -1),
+             cy - 0.5 * std::cos(heading) * (turn > 0 ? 1 : -1));
+    b->setYaw(std::remainder(heading, 2 * std::numbers::pi));
+    check();
   }
 }
 

@@ -166,3 +166,29 @@ TEST(JobManager, APlannerPastItsBudgetIsAbandonedAndItsWorkerReplaced) {
   EXPECT_EQ(manager.workers(), 1u);
   release.set_value();  // the abandoned thread ends by itself
 }
+
+TEST(JobManager, StopIsBoundedByAPlannerThatNeverStops) {
+  // A planner that ignores its termination condition (once: a Dubins curve bug) must not hang
+  // the server's shutdown: stop() gives up on it after the grace period and fails its job.
+  JobManager manager(1, 4);
+  std::promise<void> entered;
+  std::promise<void> release;
+  auto released = release.get_future().share();
+  const auto stuck = manager.submit(
+      JobKind::plan, MotionGroup::arm, {},
+      [&entered, released](jobs::Job&) {
+        entered.set_value();
+        released.wait();
+      },
+      std::chrono::hours(1));
+  ASSERT_TRUE(stuck.ok());
+  entered.get_future().wait();
+  const auto started = std::chrono::steady_clock::now();
+  manager.stop();
+  const auto took = std::chrono::steady_clock::now() - started;
+  EXPECT_GE(took, JobManager::kStopGrace - std::chrono::milliseconds(100));
+  EXPECT_LT(took, JobManager::kStopGrace + std::chrono::seconds(2));
+  EXPECT_EQ(stuck.value()->state(), JobState::failed);
+  release.set_value();  // the detached worker ends while the manager still exists
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+}

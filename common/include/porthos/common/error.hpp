@@ -23,6 +23,7 @@ enum class ErrorKind {
   unprocessable,       // well-formed, but out of limits, unknown names, unreachable
   too_many_requests,   // a bounded queue is full: retry later
   headers_too_large,   // the request's headers are over the limit
+  upgrade_required,    // a WebSocket route asked without the upgrade
   internal,            // a bug
   unavailable,         // the service cannot answer now (stopping, rendering down)
 };
@@ -104,6 +105,7 @@ enum class ErrorKind {
   X(render_busy, too_many_requests)            \
   X(too_many_connections, too_many_requests)   \
   X(headers_too_large, headers_too_large)      \
+  X(upgrade_required, upgrade_required)        \
   X(internal, internal)                        \
   X(unavailable, unavailable)                  \
   X(render_unavailable, unavailable)           \

@@ -1,0 +1,79 @@
+"""GET /v1/foxglove, the Foxglove WebSocket protocol, checked by the protocol's own client library
+(@foxglove/ws-protocol's FoxgloveClient, from npm, tests/foxglove/client_check.mjs): channels
+advertised with their schemas, /tf and /joint_states decoded and matching GET /v1/state. Also the
+handshake's refusals, from Python."""
+
+import json
+import subprocess
+from pathlib import Path
+
+import pytest
+import websocket
+
+from porthos_testing import SLOWDOWN, Server
+
+FOXGLOVE = Path(__file__).resolve().parents[1] / "foxglove"
+TOKEN = "foxglove-secret"
+
+
+@pytest.fixture(scope="module")
+def npm_client():
+    subprocess.run([str(FOXGLOVE / "install.sh")], check=True, timeout=600)
+    return FOXGLOVE / "client_check.mjs"
+
+
+def run_check(npm_client, port, token=None):
+    args = ["node", str(npm_client), f"ws://127.0.0.1:{port}/v1/foxglove",
+            f"http://127.0.0.1:{port}"] + ([token] if token else [])
+    return subprocess.run(args, capture_output=True, text=True, timeout=60 * SLOWDOWN)
+
+
+def test_the_foxglove_client_library_sees_the_robot_as_the_state_says(server, npm_client):
+    result = run_check(npm_client, server.port)
+    assert result.returncode == 0, result.stdout + result.stderr
+    print(result.stdout)
+
+
+def test_with_a_token_the_foxglove_client_needs_it(binary, npm_client):
+    process = Server(binary, extra=("--token", TOKEN))
+    try:
+        assert run_check(npm_client, process.port).returncode != 0
+        result = run_check(npm_client, process.port, TOKEN)
+        assert result.returncode == 0, result.stdout + result.stderr
+    finally:
+        assert process.stop() == 0, process.stderr_text()
+
+
+def test_the_foxglove_route_needs_its_subprotocol(server):
+    with pytest.raises(websocket.WebSocketBadStatusException) as refused:
+        websocket.create_connection(f"ws://127.0.0.1:{server.port}/v1/foxglove",
+                                    timeout=10 * SLOWDOWN).close()
+    assert refused.value.status_code == 400
+
+
+def test_unknown_channels_and_ops_get_a_status_not_a_close(server):
+    ws = websocket.create_connection(f"ws://127.0.0.1:{server.port}/v1/foxglove",
+                                     subprotocols=["foxglove.websocket.v1"], timeout=10 * SLOWDOWN)
+    try:
+        info = json.loads(ws.recv())
+        assert info["op"] == "serverInfo" and "time" in info["capabilities"]
+        advertise = json.loads(ws.recv())
+        topics = {c["topic"] for c in advertise["channels"]}
+        assert {"/tf", "/joint_states", "/scene", "/octomap", "/jobs"} <= topics
+        ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": 1, "channelId": 99}]}))
+        assert json.loads(ws.recv())["level"] == 2
+        ws.send(json.dumps({"op": "setParameters", "parameters": []}))
+        assert json.loads(ws.recv())["op"] == "status"
+        ws.send("not json")
+        assert json.loads(ws.recv())["op"] == "status"
+        scene = next(c["id"] for c in advertise["channels"] if c["topic"] == "/scene")
+        ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": 7, "channelId": scene}]}))
+        frame = ws.recv()
+        while isinstance(frame, str):
+            frame = ws.recv()
+        assert frame[0] == 1 and int.from_bytes(frame[1:5], "little") == 7
+        update = json.loads(frame[13:])
+        frames = {e["frame_id"] for e in update["entities"]}
+        assert {"base_link", "link1", "claw1"} <= frames
+    finally:
+        ws.close()
