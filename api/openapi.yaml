@@ -84,6 +84,41 @@ paths:
               schema: {type: string}
         '401': {$ref: '#/components/responses/Unauthorized'}
 
+  /:
+    get:
+      tags: [meta]
+      summary: The live page (a browser's view of the robot, driven by /v1/stream).
+      description: |
+        The base on a map with its planned path, joint plots (target vs actual), the Kinect
+        depth, jobs with their progress, and buttons for the common actions. No token needed to
+        load it (a browser cannot send one when it opens a page); give it as `#token=...` in the
+        address and the page sends it on its own requests.
+      operationId: getViewer
+      security: []
+      responses:
+        '200':
+          description: The page.
+          content:
+            text/html:
+              schema: {type: string}
+        '400': {$ref: '#/components/responses/MalformedHttp'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+
+  /viewer.js:
+    get:
+      tags: [meta]
+      summary: The live page's script.
+      operationId: getViewerScript
+      security: []
+      responses:
+        '200':
+          description: The script.
+          content:
+            text/javascript:
+              schema: {type: string}
+        '400': {$ref: '#/components/responses/MalformedHttp'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+
   /v1/health:
     get:
       tags: [meta]

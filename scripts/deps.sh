@@ -8,7 +8,7 @@ PACKAGES=(
   libeigen3-dev nlohmann-json3-dev libboost-dev libosmesa6-dev libpng-dev
   libspdlog-dev libcli11-dev libgtest-dev
   python3-pytest python3-pytest-timeout python3-hypothesis python3-jsonschema python3-yaml python3-numpy
-  python3-matplotlib python3-websocket
+  python3-matplotlib python3-websocket chromium
   octomap-tools ompl-demos liburdfdom-tools curl
   munge slurmctld slurmd slurm-client
   clang-14 libclang-rt-14-dev llvm-14 clang-format-14 clang-tidy-14 wrk

@@ -64,9 +64,11 @@ porthos_layer(routes
           routes/meta_routes.cpp routes/octomap_routes.cpp routes/plan_routes.cpp
           routes/render_routes.cpp routes/scene_routes.cpp routes/sim_routes.cpp
           routes/state_routes.cpp routes/stream_routes.cpp routes/foxglove_routes.cpp
-          routes/foxglove_messages.cpp routes/live_hub.cpp
+          routes/foxglove_messages.cpp routes/live_hub.cpp routes/viewer_routes.cpp
   DEPENDS porthos_http porthos_motion)
 target_compile_definitions(porthos_routes PUBLIC PORTHOS_VERSION="${PROJECT_VERSION}")
+porthos_embed(porthos_routes ${PROJECT_SOURCE_DIR}/viewer/index.html viewer_index_html)
+porthos_embed(porthos_routes ${PROJECT_SOURCE_DIR}/viewer/viewer.js viewer_js)
 
 # Everything the binaries, tests and benchmarks link.
 add_library(porthos_server INTERFACE)

@@ -46,6 +46,7 @@ void add_all_routes(http::Router& router, Context& context) {
   if (context.live) {
     add_stream_routes(router, context);
     add_foxglove_routes(router, context);
+    add_viewer_routes(router, context);
   }
 }
 

@@ -17,6 +17,7 @@ void add_execute_routes(http::Router& router, Context& context);   // execute, t
 void add_scene_routes(http::Router& router, Context& context);     // planning scene objects
 void add_stream_routes(http::Router& router, Context& context);    // WebSocket /v1/stream
 void add_foxglove_routes(http::Router& router, Context& context);  // Foxglove WebSocket protocol
+void add_viewer_routes(http::Router& router, Context& context);    // GET /: the live page
 
 // Every route family above.
 void add_all_routes(http::Router& router, Context& context);

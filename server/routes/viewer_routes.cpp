@@ -1,0 +1,39 @@
+// GET / (the live page, viewer/index.html) and GET /viewer.js, compiled into the binary like the
+// spec. Public: a browser cannot send the bearer token when it opens a page, and the files hold
+// no data (the page takes the token as #token=... and sends it on its own requests).
+
+#include <string_view>
+
+#include "routes/routes.hpp"
+
+namespace porthos {
+namespace embedded {
+extern const std::string_view viewer_index_html;
+extern const std::string_view viewer_js;
+}  // namespace embedded
+
+namespace routes {
+
+namespace {
+
+http::Handler serve(std::string_view body, std::string content_type) {
+  return [body, content_type](const http::Request&, const http::Responder& respond) {
+    auto response = http::Response::bytes(std::string(body), content_type);
+    response.headers.emplace_back("Cache-Control", "no-cache");
+    respond(std::move(response));
+  };
+}
+
+}  // namespace
+
+void add_viewer_routes(http::Router& router, Context&) {
+  http::RouteOptions options;
+  options.public_route = true;
+  router.add(http::Method::get, "/", serve(embedded::viewer_index_html, "text/html; charset=utf-8"),
+             options);
+  router.add(http::Method::get, "/viewer.js",
+             serve(embedded::viewer_js, "text/javascript; charset=utf-8"), options);
+}
+
+}  // namespace routes
+}  // namespace porthos
