@@ -451,6 +451,7 @@ bool time_and_measure(ArmPlanResult& result, const ArmPlanProblem& problem) {
     const Eigen::Vector3d ee = link_pose(robot, q, robot.end_effector()).translation();
     if (i > 0) result.ee_path_length += (ee - previous).norm();
     previous = ee;
+    result.ee_path.push_back(problem.scene->base_pose * ee);
     if (request.path_constraint) {
       const auto deviation =
           orientation_deviation(robot, problem.scene->base_pose, q, *request.path_constraint);

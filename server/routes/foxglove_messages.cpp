@@ -294,8 +294,26 @@ std::string joint_states_json(const sim::StateSnapshot& snapshot) {
   return dump(out);
 }
 
-std::string scene_update_json(const sim::StateSnapshot& snapshot, const mjModel& model) {
+std::string scene_update_json(const sim::StateSnapshot& snapshot, const mjModel& model,
+                              const std::vector<std::array<double, 3>>& plan_path) {
   json entities = json::array();
+  if (!plan_path.empty()) {
+    json entity = empty_entity(snapshot.sim_time, "world", "plan");
+    json points = json::array();
+    for (const auto& p : plan_path) points.push_back({{"x", p[0]}, {"y", p[1]}, {"z", p[2]}});
+    const mjtNum origin[3] = {0, 0, 0};
+    const mjtNum identity[4] = {1, 0, 0, 0};
+    entity["frame_locked"] = false;
+    entity["lines"].push_back({{"type", 0},  // LINE_STRIP
+                               {"pose", pose(origin, identity)},
+                               {"thickness", 0.01},
+                               {"scale_invariant", false},
+                               {"points", points},
+                               {"color", {{"r", 0.1}, {"g", 0.4}, {"b", 0.9}, {"a", 1.0}}},
+                               {"colors", json::array()},
+                               {"indices", json::array()}});
+    entities.push_back(std::move(entity));
+  }
   for (int b = 0; b < model.nbody; ++b) {
     const std::string frame = body_name(model, b);
     json entity = empty_entity(snapshot.sim_time, frame, "geometry/" + frame);

@@ -5,6 +5,7 @@
 // to its parent body, plus "kinect" (the camera, MuJoCo's convention: looking along -z, y up)
 // and "kinect_optical" (z forward, y down, as image consumers expect). Times are simulated time.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -37,8 +38,10 @@ enum FoxgloveChannelId {
 std::string transforms_json(const sim::StateSnapshot& snapshot, const mjModel& model,
                             const mjData& posed);
 std::string joint_states_json(const sim::StateSnapshot& snapshot);
-// Every body's collision geometry, in its own frame (frame_locked, so /tf moves it).
-std::string scene_update_json(const sim::StateSnapshot& snapshot, const mjModel& model);
+// Every body's collision geometry, in its own frame (frame_locked, so /tf moves it), and
+// `plan_path` (the latest plan's gripper or base path, world frame) as a line.
+std::string scene_update_json(const sim::StateSnapshot& snapshot, const mjModel& model,
+                              const std::vector<std::array<double, 3>>& plan_path);
 // The occupied voxels as cubes in the world frame.
 std::string octomap_update_json(const octomap::OcTree* tree, double sim_time);
 

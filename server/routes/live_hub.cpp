@@ -25,8 +25,12 @@ const mjData& LiveKinematics::pose(const sim::StateSnapshot& snapshot) {
 }
 
 LiveFrame::LiveFrame(sim::SnapshotPtr snapshot, LiveKinematics& kinematics,
-                     const perception::OctomapService* octomap)
-    : snapshot_(std::move(snapshot)), kinematics_(kinematics), octomap_(octomap) {}
+                     const perception::OctomapService* octomap,
+                     std::shared_ptr<const Path> plan_path)
+    : snapshot_(std::move(snapshot)),
+      kinematics_(kinematics),
+      octomap_(octomap),
+      plan_path_(std::move(plan_path)) {}
 
 std::uint64_t LiveFrame::timestamp_ns() const {
   return static_cast<std::uint64_t>(std::llround(std::max(snapshot_->sim_time, 0.0) * 1e9));
@@ -54,7 +58,11 @@ const std::string& LiveFrame::joint_states() {
 }
 
 const std::string& LiveFrame::scene() {
-  if (!scene_) scene_ = scene_update_json(*snapshot_, *snapshot_->scene->model);
+  if (!scene_) {
+    static const Path kNone;
+    scene_ =
+        scene_update_json(*snapshot_, *snapshot_->scene->model, plan_path_ ? *plan_path_ : kNone);
+  }
   return *scene_;
 }
 
@@ -97,12 +105,34 @@ void LiveHub::start() {
   });
 }
 
+namespace {
+
+// The path a succeeded plan's result draws: the gripper's (arm) or the base's, world frame.
+std::shared_ptr<const LiveFrame::Path> plan_path(const jobs::JobResult& result) {
+  auto path = std::make_shared<LiveFrame::Path>();
+  if (const auto* arm = std::get_if<std::shared_ptr<const planning::ArmPlanResult>>(&result)) {
+    for (const auto& p : (*arm)->ee_path) path->push_back({p.x(), p.y(), p.z()});
+  } else if (const auto* base =
+                 std::get_if<std::shared_ptr<const planning::BasePlanResult>>(&result)) {
+    for (const auto& p : (*base)->dense) path->push_back({p.x, p.y, 0.02});
+  }
+  return path->empty() ? nullptr : path;
+}
+
+}  // namespace
+
 void LiveHub::on_job(const jobs::Job& job, const std::string& event) {
+  const auto view = job.view();
+  if (view.kind == jobs::JobKind::plan && view.state == jobs::JobState::succeeded) {
+    if (auto path = plan_path(view.result)) {
+      std::lock_guard lock(mutex_);
+      plan_path_ = std::move(path);
+    }
+  }
   const auto subscribers = current();
   if (subscribers.empty()) return;  // nothing serialised for nobody
   JobEvent out;
   out.job = job.id();
-  const auto view = job.view();
   const bool first_run = std::holds_alternative<std::monostate>(view.progress);
   out.event = event == "progress" && first_run ? "running" : event;
   out.final = jobs::finished(view.state);
@@ -178,7 +208,12 @@ void LiveHub::schedule() {
 void LiveHub::tick() {
   const auto subscribers = current();
   if (!subscribers.empty()) {
-    LiveFrame frame(sim_.latest(), kinematics_, &octomap_);
+    std::shared_ptr<const LiveFrame::Path> path;
+    {
+      std::lock_guard lock(mutex_);
+      path = plan_path_;
+    }
+    LiveFrame frame(sim_.latest(), kinematics_, &octomap_, std::move(path));
     const double now =
         std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
     for (const auto& subscriber : subscribers) {

@@ -9,6 +9,7 @@
 // Thread ownership: the hub's strand owns the frames and their kinematics mjData; subscribers are
 // called on it for ticks, and on the job's thread for job events.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -41,8 +42,9 @@ class LiveKinematics {
 // One tick's state and its serialised forms, each built on first use.
 class LiveFrame {
  public:
+  using Path = std::vector<std::array<double, 3>>;  // m, world frame
   LiveFrame(sim::SnapshotPtr snapshot, LiveKinematics& kinematics,
-            const perception::OctomapService* octomap);
+            const perception::OctomapService* octomap, std::shared_ptr<const Path> plan_path);
 
   const sim::StateSnapshot& snapshot() const { return *snapshot_; }
   std::uint64_t timestamp_ns() const;  // the snapshot's simulated time
@@ -60,6 +62,7 @@ class LiveFrame {
   sim::SnapshotPtr snapshot_;
   LiveKinematics& kinematics_;
   const perception::OctomapService* octomap_;
+  std::shared_ptr<const Path> plan_path_;
   std::optional<perception::OctomapSnapshotPtr> map_;
   std::optional<std::string> state_, transforms_, joint_states_, scene_, octomap_message_;
 };
@@ -111,7 +114,9 @@ class LiveHub : public std::enable_shared_from_this<LiveHub> {
   jobs::JobManager& jobs_;
   const perception::OctomapService& octomap_;
   LiveKinematics kinematics_;  // the strand's
-  bool ticking_ = false;       // the strand's
+  // The latest succeeded plan's gripper path (arm) or base path, for /scene (mutex_).
+  std::shared_ptr<const LiveFrame::Path> plan_path_;
+  bool ticking_ = false;  // the strand's
   std::chrono::steady_clock::time_point next_tick_;
   mutable std::mutex mutex_;
   std::vector<std::weak_ptr<LiveSubscriber>> subscribers_;

@@ -16,9 +16,10 @@ namespace routes {
 
 namespace {
 
-http::Handler serve(std::string_view body, std::string content_type) {
-  return [body, content_type](const http::Request&, const http::Responder& respond) {
-    auto response = http::Response::bytes(std::string(body), content_type);
+http::Handler serve(std::string_view body, std::string_view content_type) {
+  return [body, type = std::string(content_type)](const http::Request&,
+                                                  const http::Responder& respond) {
+    auto response = http::Response::bytes(std::string(body), type);
     response.headers.emplace_back("Cache-Control", "no-cache");
     respond(std::move(response));
   };

@@ -77,3 +77,30 @@ def test_unknown_channels_and_ops_get_a_status_not_a_close(server):
         assert {"base_link", "link1", "claw1"} <= frames
     finally:
         ws.close()
+
+
+def test_the_scene_draws_the_latest_plans_path(server, client):
+    plan = client.post("/v1/plan", {"goal": {"joints": {"shoulder_base": 0.4, "elbow_pitch": 0.5}},
+                                    "seed": 3, "wait": True}).json()
+    assert plan["status"] == "succeeded", plan
+    ws = websocket.create_connection(f"ws://127.0.0.1:{server.port}/v1/foxglove",
+                                     subprotocols=["foxglove.websocket.v1"], timeout=10 * SLOWDOWN)
+    try:
+        ws.recv()
+        channels = json.loads(ws.recv())["channels"]
+        scene = next(c["id"] for c in channels if c["topic"] == "/scene")
+        ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": 3, "channelId": scene}]}))
+        frame = ws.recv()
+        while isinstance(frame, str):
+            frame = ws.recv()
+        update = json.loads(frame[13:])
+    finally:
+        ws.close()
+    drawn = [e for e in update["entities"] if e["id"] == "plan"]
+    assert len(drawn) == 1 and drawn[0]["frame_id"] == "world"
+    points = drawn[0]["lines"][0]["points"]
+    assert len(points) > 10
+    # The gripper starts near where the state says it is and moves.
+    start = client.state()["end_effector"]["pose"]["position"]
+    assert abs(points[0]["x"] - start[0]) < 0.05 and abs(points[0]["z"] - start[2]) < 0.05
+    assert abs(points[-1]["x"] - points[0]["x"]) + abs(points[-1]["y"] - points[0]["y"]) > 0.05

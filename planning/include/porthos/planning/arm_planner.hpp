@@ -85,7 +85,9 @@ struct ArmPlanResult {
   Trajectory trajectory;
   double path_length = 0.0;     // joint space (rad)
   double ee_path_length = 0.0;  // m, the end effector's origin
-  bool valid = false;           // the path keeps the padding at every point (and the constraint)
+  // m, the end effector's origin at each sample of the timed path, in the world (for viewers).
+  std::vector<Eigen::Vector3d> ee_path;
+  bool valid = false;  // the path keeps the padding at every point (and the constraint)
   // m: the smallest distance from the robot (and what it holds) to the world along the path, at
   // sampled points; infinite with nothing to collide with.
   double min_clearance = 0.0;
