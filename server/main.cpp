@@ -190,8 +190,9 @@ class App {
         world_(sim_, options.mjcf_dir),
         context_{sim_, render_, kinect_, octomap_, jobs_, motion_, validation_, world_},
         io_(options.http_threads) {
-    context_.live = std::make_shared<routes::LiveHub>(io_.get_executor(), sim_, jobs_, octomap_);
-    context_.live->start();
+    live_ = std::make_shared<routes::LiveHub>(io_.get_executor(), sim_, jobs_, octomap_);
+    live_->start();
+    context_.live = live_.get();
     routes::add_all_routes(router_, context_);
     http::ServerOptions server;
     server.host = options.host;
@@ -298,6 +299,9 @@ class App {
   routes::Context context_;
   http::Router router_;
   boost::asio::io_context io_;
+  // After io_, so destroyed before it: its timer and strand belong to io_ (connections that
+  // still hold it let it go as io_'s pending handlers are destroyed).
+  std::shared_ptr<routes::LiveHub> live_;
   std::unique_ptr<http::HttpServer> server_;
   std::mutex stop_mutex_;
   std::condition_variable stop_cv_;

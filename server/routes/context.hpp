@@ -32,8 +32,9 @@ struct Context {
   boost::asio::thread_pool& validation;
   world::WorldManager& world;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
-  // The live view's publisher (WebSocket routes); without it those routes are not served.
-  std::shared_ptr<LiveHub> live;
+  // The live view's publisher (WebSocket routes); without it those routes are not served. Not
+  // owned: its owner destroys it before the I/O context its timer belongs to.
+  LiveHub* live = nullptr;
 };
 
 // A simulation command's reply that answers `respond` with render(value), or the error.

@@ -245,7 +245,7 @@ void add_foxglove_routes(http::Router& router, Context& context) {
     accept.open = [&context, rate](const http::WebSocketConnectionPtr& connection) {
       auto client = std::make_shared<FoxgloveClient>(connection, rate);
       client->greet(context.sim.latest()->scene->name);
-      const auto hub = context.live;
+      const auto hub = context.live->shared_from_this();
       hub->add(client);
       http::WebSocketHandlers handlers;
       handlers.on_message = [client, hub](std::string_view text, bool binary) {

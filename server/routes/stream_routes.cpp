@@ -160,7 +160,7 @@ void add_stream_routes(http::Router& router, Context& context) {
     http::WebSocketAccept accept;
     accept.open = [&context, settings](const http::WebSocketConnectionPtr& connection) {
       auto client = std::make_shared<StreamClient>(connection, settings);
-      const auto hub = context.live;
+      const auto hub = context.live->shared_from_this();
       hub->add(client);
       http::WebSocketHandlers handlers;
       handlers.on_message = [client, hub](std::string_view text, bool binary) {
