@@ -81,10 +81,14 @@ void add_geom(const mjModel& model, int g, json& entity) {
       break;
     }
     case mjGEOM_SPHERE:
-      entity["spheres"].push_back({{"pose", pose(pos, q)},
-                                   {"size", size(2 * s[0], 2 * s[0], 2 * s[0])},
-                                   {"color", color(model, g)}});
+    case mjGEOM_ELLIPSOID: {
+      const bool sphere = model.geom_type[g] == mjGEOM_SPHERE;  // one radius for all axes
+      entity["spheres"].push_back(
+          {{"pose", pose(pos, q)},
+           {"size", size(2 * s[0], 2 * s[sphere ? 0 : 1], 2 * s[sphere ? 0 : 2])},
+           {"color", color(model, g)}});
       break;
+    }
     case mjGEOM_CYLINDER:
     case mjGEOM_CAPSULE: {
       const double length = 2 * s[1] + (model.geom_type[g] == mjGEOM_CAPSULE ? 2 * s[0] : 0.0);
@@ -95,11 +99,6 @@ void add_geom(const mjModel& model, int g, json& entity) {
                                      {"color", color(model, g)}});
       break;
     }
-    case mjGEOM_ELLIPSOID:
-      entity["spheres"].push_back({{"pose", pose(pos, q)},
-                                   {"size", size(2 * s[0], 2 * s[1], 2 * s[2])},
-                                   {"color", color(model, g)}});
-      break;
     case mjGEOM_MESH: {
       // The mesh's bounding box: its vertices are in the geom's frame (MuJoCo centres them).
       const int mesh = model.geom_dataid[g];

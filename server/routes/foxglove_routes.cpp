@@ -8,7 +8,6 @@
 // twice a second), /jobs as jobs change.
 
 #include <chrono>
-#include <cmath>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -157,7 +156,7 @@ class FoxgloveClient : public LiveSubscriber {
     }
   }
 
-  void on_message(std::string_view text, bool binary) {
+  void on_message(std::string_view text, bool binary) override {
     if (binary) {
       connection_->send(status(2, "this server takes no client messages (no clientPublish)"));
       return;
@@ -234,10 +233,7 @@ void add_foxglove_routes(http::Router& router, Context& context) {
                                               kSubprotocol + " only (Sec-WebSocket-Protocol)");
     }
     api::QueryReader query(request.query);
-    const double rate = query.number("rate").value_or(kDefaultRate);
-    if (!std::isfinite(rate) || rate <= 0.0 || rate > 500.0) {
-      throw Error(ErrorCode::out_of_range, "rate must be in (0, 500] Hz");
-    }
+    const double rate = LiveHub::checked_rate(query.number("rate").value_or(kDefaultRate));
     query.string("token");  // checked by the server
     query.finish();
     http::WebSocketAccept accept;
@@ -245,15 +241,7 @@ void add_foxglove_routes(http::Router& router, Context& context) {
     accept.open = [&context, rate](const http::WebSocketConnectionPtr& connection) {
       auto client = std::make_shared<FoxgloveClient>(connection, rate);
       client->greet(context.sim.latest()->scene->name);
-      const auto hub = context.live->shared_from_this();
-      hub->add(client);
-      http::WebSocketHandlers handlers;
-      handlers.on_message = [client, hub](std::string_view text, bool binary) {
-        client->on_message(text, binary);
-        hub->reschedule();
-      };
-      handlers.on_close = [client, hub] { hub->remove(client.get()); };
-      return handlers;
+      return context.live->connect(client);
     };
     return accept;
   });

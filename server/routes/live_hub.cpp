@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include <spdlog/spdlog.h>
 #include <boost/asio/post.hpp>
@@ -151,6 +152,27 @@ void LiveHub::add(const std::shared_ptr<LiveSubscriber>& subscriber) {
     subscribers_.push_back(subscriber);
   }
   reschedule();
+}
+
+double LiveHub::checked_rate(double rate) {
+  const double max = 1.0 / kMinPeriod;
+  if (!std::isfinite(rate) || rate <= 0.0 || rate > max) {
+    std::ostringstream why;
+    why << "rate must be in (0, " << max << "] Hz, got " << rate;
+    throw Error(ErrorCode::out_of_range, why.str());
+  }
+  return rate;
+}
+
+http::WebSocketHandlers LiveHub::connect(const std::shared_ptr<LiveSubscriber>& subscriber) {
+  add(subscriber);
+  http::WebSocketHandlers handlers;
+  handlers.on_message = [subscriber, hub = shared_from_this()](std::string_view text, bool binary) {
+    subscriber->on_message(text, binary);
+    hub->reschedule();
+  };
+  handlers.on_close = [subscriber, hub = shared_from_this()] { hub->remove(subscriber.get()); };
+  return handlers;
 }
 
 void LiveHub::remove(const LiveSubscriber* subscriber) {

@@ -15,12 +15,14 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <boost/asio/strand.hpp>
 
+#include "http/websocket.hpp"
 #include "jobs/job_manager.hpp"
 #include "model/mujoco_ptr.hpp"
 #include "perception/octomap_service.hpp"
@@ -85,11 +87,16 @@ class LiveSubscriber {
   virtual void tick(LiveFrame& frame, double now) = 0;
   // On the thread that changed the job.
   virtual void job_event(const JobEvent& event) = 0;
+  // A message from the subscriber's client, on its connection's strand.
+  virtual void on_message(std::string_view text, bool binary) = 0;
 };
 
 class LiveHub : public std::enable_shared_from_this<LiveHub> {
  public:
   static constexpr double kMinPeriod = 0.002;  // s: the simulation's step
+
+  // `rate` (Hz) when a subscriber may ask for it, (0, 1 / kMinPeriod]; else Error out_of_range.
+  static double checked_rate(double rate);
 
   LiveHub(const boost::asio::any_io_executor& executor, sim::SimLoop& sim, jobs::JobManager& jobs,
           const perception::OctomapService& octomap);
@@ -97,6 +104,9 @@ class LiveHub : public std::enable_shared_from_this<LiveHub> {
   void start();
 
   void add(const std::shared_ptr<LiveSubscriber>& subscriber);
+  // Adds `subscriber` for a WebSocket connection's life: the handlers pass its client's messages
+  // on (then re-read the rates) and remove it on close.
+  http::WebSocketHandlers connect(const std::shared_ptr<LiveSubscriber>& subscriber);
   void remove(const LiveSubscriber* subscriber);
   // Re-reads the subscribers' periods (after one changed its rate or topics).
   void reschedule();

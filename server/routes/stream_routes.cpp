@@ -3,7 +3,6 @@
 // them. State is latest-value (a slow reader gets the newest, never a backlog); job events are
 // all delivered, each job's progress coalesced to its latest.
 
-#include <cmath>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -20,7 +19,6 @@ namespace porthos::routes {
 namespace {
 
 constexpr double kDefaultRate = 50.0;  // Hz
-constexpr double kMaxRate = 500.0;     // the simulation's step rate
 constexpr int kStateSlot = 0;
 
 struct StreamSettings {
@@ -41,15 +39,6 @@ std::set<std::string> parse_topics(const std::vector<std::string>& names) {
   return topics;
 }
 
-double checked_rate(double rate) {
-  if (!std::isfinite(rate) || rate <= 0.0 || rate > kMaxRate) {
-    std::ostringstream why;
-    why << "rate must be in (0, " << kMaxRate << "] Hz, got " << rate;
-    throw Error(ErrorCode::out_of_range, why.str());
-  }
-  return rate;
-}
-
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> names;
   std::stringstream list(text);
@@ -65,7 +54,7 @@ StreamSettings settings_from_query(const http::Request& request) {
     settings.state = chosen.contains("state");
     settings.jobs = chosen.contains("jobs");
   }
-  if (const auto rate = query.number("rate")) settings.rate = checked_rate(*rate);
+  if (const auto rate = query.number("rate")) settings.rate = LiveHub::checked_rate(*rate);
   query.string("token");  // checked by the server
   query.finish();
   return settings;
@@ -116,7 +105,7 @@ class StreamClient : public LiveSubscriber {
   }
 
   // {"topics": [...], "rate": N}: either, or both.
-  void on_message(std::string_view text, bool binary) {
+  void on_message(std::string_view text, bool binary) override {
     try {
       if (binary) throw Error(ErrorCode::bad_request, "the stream takes JSON text messages");
       const auto body = api::parse_object(text);
@@ -127,7 +116,7 @@ class StreamClient : public LiveSubscriber {
       // All checked before anything changes.
       const auto chosen =
           topics != nullptr ? std::optional(parse_topics(topic_names(*topics))) : std::nullopt;
-      const auto new_rate = rate ? std::optional(checked_rate(*rate)) : std::nullopt;
+      const auto new_rate = rate ? std::optional(LiveHub::checked_rate(*rate)) : std::nullopt;
       std::lock_guard lock(mutex_);
       if (chosen) {
         settings_.state = chosen->contains("state");
@@ -159,16 +148,7 @@ void add_stream_routes(http::Router& router, Context& context) {
     const auto settings = settings_from_query(request);
     http::WebSocketAccept accept;
     accept.open = [&context, settings](const http::WebSocketConnectionPtr& connection) {
-      auto client = std::make_shared<StreamClient>(connection, settings);
-      const auto hub = context.live->shared_from_this();
-      hub->add(client);
-      http::WebSocketHandlers handlers;
-      handlers.on_message = [client, hub](std::string_view text, bool binary) {
-        client->on_message(text, binary);
-        hub->reschedule();
-      };
-      handlers.on_close = [client, hub] { hub->remove(client.get()); };
-      return handlers;
+      return context.live->connect(std::make_shared<StreamClient>(connection, settings));
     };
     return accept;
   });
