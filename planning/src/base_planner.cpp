@@ -402,8 +402,8 @@ void solve_geometric(const BasePlanProblem& problem, const ob::PlannerTerminatio
   const auto si = geometric_space_information(problem);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   add_goal(pdef, si, problem);
-  const auto planner = make_geometric_planner(r.planner, si, r.params);
-  const auto status = run_planner(planner, pdef, stop, result);
+  const auto status =
+      run_planner(make_geometric_planner(r.planner, si, r.params), pdef, stop, result);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     std::ostringstream why;
     why << "no path found in " << result.planning_time << " s";
