@@ -1610,10 +1610,38 @@ components:
         gripper:
           type: object
           additionalProperties: false
-          required: [opening, target_opening]
+          description: >-
+            Closing, each finger moves on its position setpoint until its pad touches something
+            outside the robot, then presses it with the grip force (`force`) until the gripper is
+            told to open. A grasped object is held by the pads' contacts and friction alone.
+          required: [opening, target_opening, force, tcp, closing, grasped, holding, fingers]
           properties:
-            opening: {type: number}
-            target_opening: {type: number}
+            opening: {type: number, description: distance between the fingers (m)}
+            tcp:
+              type: object
+              additionalProperties: false
+              description: the tool centre point between the finger pads (site gripper_tcp)
+              required: [frame, position]
+              properties:
+                frame: {type: string, enum: [world]}
+                position: {$ref: '#/components/schemas/Vector3'}
+            target_opening: {type: number, description: m}
+            force: {type: number, description: grip force per finger of the last command (N)}
+            closing: {type: boolean, description: the last command closes the gripper}
+            grasped: {type: boolean, description: both fingers press the same object}
+            holding:
+              type: string
+              nullable: true
+              description: >-
+                The object held: grasped between the fingers, or attached to a link with
+                POST /v1/scene/attach. Null when nothing is held.
+            fingers:
+              type: object
+              additionalProperties: false
+              required: [right, left]
+              properties:
+                right: {$ref: '#/components/schemas/FingerState'}
+                left: {$ref: '#/components/schemas/FingerState'}
         end_effector:
           type: object
           additionalProperties: false
@@ -1688,6 +1716,17 @@ components:
           type: object
           additionalProperties: {type: number}
 
+    FingerState:
+      type: object
+      additionalProperties: false
+      required: [touching, normal_force, pressing]
+      properties:
+        touching:
+          type: string
+          nullable: true
+          description: the object (or world geom) the finger's pad touches outside the robot
+        normal_force: {type: number, description: the pad's contact normal force (N)}
+        pressing: {type: boolean, description: the finger presses with the grip force}
     GripperRequest:
       type: object
       additionalProperties: false
@@ -1695,6 +1734,14 @@ components:
       properties:
         command: {type: string, enum: [open, close]}
         opening: {type: number, minimum: 0, description: distance between the fingers (m)}
+        force:
+          type: number
+          minimum: 0.5
+          maximum: 5.5
+          default: 3.0
+          description: >-
+            Grip force per finger (N) once its pad touches an object; the claws' limit is
+            5.5 N. Out of range is 422 out_of_range.
     GripperResponse:
       type: object
       additionalProperties: false

@@ -16,6 +16,7 @@ add_library(porthos_planning
   src/planners.cpp
   src/robot_model.cpp
   src/robot_model_mujoco.cpp
+  src/shape_distance.cpp
   src/swept_path.cpp
   src/trajectory.cpp
   src/urdf.cpp

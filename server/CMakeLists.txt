@@ -28,7 +28,7 @@ porthos_layer(model
   DEPENDS porthos_common porthos_planning mujoco::mujoco spdlog::spdlog)
 porthos_layer(control
   SOURCES control/arm_controller.cpp control/base_controller.cpp control/base_tracking.cpp
-          control/joint_setpoint.cpp control/odometry.cpp control/pid.cpp
+          control/grip.cpp control/joint_setpoint.cpp control/odometry.cpp control/pid.cpp
   DEPENDS porthos_model)
 porthos_layer(execution
   SOURCES execution/arm_execution.cpp execution/base_execution.cpp execution/contacts.cpp

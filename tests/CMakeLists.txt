@@ -7,6 +7,7 @@ add_executable(porthos_unit_tests
   unit/test_controllers.cpp
   unit/test_diff_drive.cpp
   unit/test_executions.cpp
+  unit/test_grip.cpp
   unit/test_jobs.cpp
   unit/test_joint_setpoint.cpp
   unit/test_model.cpp

@@ -38,6 +38,7 @@ GripperRequest parse_gripper(const Json& body) {
   GripperRequest request;
   const auto command = in.optional_string("command");
   const auto opening = in.optional_number("opening");
+  request.force = in.optional_number("force");
   in.finish();
   if (command.has_value() == opening.has_value()) {
     throw Error(ErrorCode::invalid_request,

@@ -56,6 +56,8 @@ void ArmController::reset(const mjData& data) {
     joint.setpoint.reset(data.qpos[joint.info->qpos_adr]);
     joint.pid.reset();
     joint.effort = 0.0;
+    joint.effort_override.reset();
+    joint.resume = false;
   }
 }
 
@@ -67,6 +69,13 @@ void ArmController::set_goal(std::size_t joint, double goal, double velocity_sca
 
 void ArmController::set_reference(std::size_t joint, const JointReference& reference) {
   joints_[joint].setpoint.set_reference(reference);
+}
+
+void ArmController::set_effort_override(std::size_t joint, std::optional<double> effort) {
+  auto& j = joints_[joint];
+  if (effort) effort = std::clamp(*effort, -j.info->effort, j.info->effort);
+  if (!effort && j.effort_override) j.resume = true;
+  j.effort_override = effort;
 }
 
 void ArmController::update(const mjModel& model, mjData& data) {
@@ -84,6 +93,18 @@ void ArmController::update(const mjModel& model, mjData& data) {
 
   for (auto& joint : joints_) {
     const auto& info = *joint.info;
+    if (joint.effort_override) {
+      joint.pid.reset();
+      joint.effort = *joint.effort_override;
+      data.ctrl[info.actuator_id] = joint.effort;
+      continue;
+    }
+    if (joint.resume) {
+      const double goal = joint.setpoint.goal();
+      joint.setpoint.reset(data.qpos[info.qpos_adr]);
+      joint.setpoint.set_goal(goal, info.velocity, info.acceleration);
+      joint.resume = false;
+    }
     const JointReference& ref = joint.setpoint.reference();
     double feedforward = 0.0;
     if (mode_ == ArmMode::feedforward) {

@@ -5,6 +5,7 @@
 // reference acceleration, gravity and Coriolis bias, joint damping) so the PIDs only correct
 // residuals; `thesis` mode is the thesis's controller alone.
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -34,6 +35,10 @@ class ArmController {
   void reset(const mjData& data);
   void set_goal(std::size_t joint, double goal, double velocity_scale = 1.0);
   void set_reference(std::size_t joint, const JointReference& reference);
+  // A fixed effort (N*m or N, within the joint's limit) instead of the PID, e.g. a finger pressing
+  // an object (control/grip.hpp); nullopt gives the joint back to its PID, whose setpoint has
+  // followed the joint meanwhile so it resumes without a jump.
+  void set_effort_override(std::size_t joint, std::optional<double> effort);
 
   // Call after mj_step1 (needs qM and qfrc_bias of the current state); writes data.ctrl.
   void update(const mjModel& model, mjData& data);
@@ -52,6 +57,8 @@ class ArmController {
     JointSetpoint setpoint;
     Pid pid;
     double effort = 0.0;
+    std::optional<double> effort_override;
+    bool resume = false;  // the override ended: restart the setpoint from where the joint is
   };
   void configure_pids();
 

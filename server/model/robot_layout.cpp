@@ -87,6 +87,9 @@ RobotLayout RobotLayout::from_model(const mjModel& model) {
   const int gyro = require_id(model, mjOBJ_SENSOR, "base_gyro", "sensor");
   layout.gyro_adr_ = model.sensor_adr[gyro];
   layout.kinect_camera_ = require_id(model, mjOBJ_CAMERA, "kinect", "camera");
+  layout.finger_geoms_ = {require_id(model, mjOBJ_GEOM, "claw1", "geom"),
+                          require_id(model, mjOBJ_GEOM, "claw2", "geom")};
+  layout.tcp_site_ = require_id(model, mjOBJ_SITE, "gripper_tcp", "site");
   for (int b = 0; b < model.nbody; ++b) {
     if (model.body_rootid[b] == model.body_rootid[layout.base_body_]) layout.bodies_.push_back(b);
   }

@@ -75,6 +75,10 @@ class RobotLayout {
   int end_effector_body() const { return end_effector_body_; }
   int gyro_adr() const { return gyro_adr_; }
   int kinect_camera() const { return kinect_camera_; }
+  // The finger pads' geoms, claw_right's (claw1) then claw_left's (claw2), and the tool centre
+  // point between them (site gripper_tcp).
+  const std::array<int, 2>& finger_geoms() const { return finger_geoms_; }
+  int tcp_site() const { return tcp_site_; }
   // The robot's bodies (base_link and its subtree), by id.
   const std::vector<int>& bodies() const { return bodies_; }
   double max_gripper_opening() const;
@@ -90,6 +94,8 @@ class RobotLayout {
   int end_effector_body_ = -1;
   int gyro_adr_ = -1;
   int kinect_camera_ = -1;
+  std::array<int, 2> finger_geoms_{-1, -1};
+  int tcp_site_ = -1;
   std::vector<int> bodies_;
 };
 

@@ -16,15 +16,20 @@ sim::BaseVelocityCommand base_command(const api::BaseVelocityRequest& request) {
 
 sim::GripperCommand gripper_command(const api::GripperRequest& request,
                                     const model::RobotLayout& robot) {
+  sim::GripperCommand command;
+  command.force = request.force.value_or(command.force);
   switch (request.kind) {
     case api::GripperRequest::Kind::open:
-      return {robot.max_gripper_opening()};
+      command.opening = robot.max_gripper_opening();
+      break;
     case api::GripperRequest::Kind::close:
-      return {0.0};
+      command.opening = 0.0;
+      break;
     case api::GripperRequest::Kind::opening:
-      return {request.opening};
+      command.opening = request.opening;
+      break;
   }
-  return {0.0};
+  return command;
 }
 
 struct BaseReply {

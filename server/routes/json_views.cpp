@@ -113,6 +113,21 @@ json state_json(const sim::StateSnapshot& s, const model::Scene& scene) {
                                     ? s.joints[scene.robot.claw_right_index()].target -
                                           s.joints[scene.robot.claw_left_index()].target
                                     : 0.0;
+  json gripper = {{"opening", s.gripper_opening},
+                  {"target_opening", target_opening},
+                  {"force", s.grip_force},
+                  {"tcp", {{"frame", "world"}, {"position", s.tcp_position}}},
+                  {"closing", s.gripper_closing},
+                  {"grasped", s.grasped},
+                  {"holding", s.holding.empty() ? json(nullptr) : json(s.holding)}};
+  json& fingers = gripper["fingers"];
+  for (std::size_t f = 0; f < s.fingers.size(); ++f) {
+    const auto& finger = s.fingers[f];
+    fingers[f == 0 ? "right" : "left"] = {
+        {"touching", finger.touching.empty() ? json(nullptr) : json(finger.touching)},
+        {"normal_force", finger.normal_force},
+        {"pressing", finger.pressing}};
+  }
   return {
       {"sim_time", s.sim_time},
       {"step", s.step},
@@ -127,7 +142,7 @@ json state_json(const sim::StateSnapshot& s, const model::Scene& scene) {
         {"command", command},
         {"slip_factor", {{"v", s.slip_factor_v}, {"omega", s.slip_factor_omega}}}}},
       {"joints", joints},
-      {"gripper", {{"opening", s.gripper_opening}, {"target_opening", target_opening}}},
+      {"gripper", std::move(gripper)},
       {"end_effector",
        {{"link", "link7"},
         {"pose",

@@ -60,6 +60,11 @@ void check_command(const model::Scene& scene, const GripperCommand& command) {
   if (command.opening < 0.0 || command.opening > max_opening + 1e-12) {
     out_of_range("opening must be in [0, " + format(max_opening) + "] m");
   }
+  const double max_force = scene.robot.joints()[scene.robot.claw_right_index()].effort;
+  if (!(command.force >= kMinGripForce && command.force <= max_force)) {
+    out_of_range("force must be in [" + format(kMinGripForce) + ", " + format(max_force) +
+                 "] N (the claws' limit)");
+  }
 }
 
 void check_control(const ControlSettings& settings) {

@@ -27,5 +27,6 @@ constexpr std::int64_t kMaxStepsPerRequest = 50000;
 constexpr std::int64_t kMaxPendingSteps = 100000;
 constexpr double kMaxRealTimeFactor = 1000.0;
 constexpr double kMaxWatchdogTimeout = 60.0;  // s
+constexpr double kMinGripForce = 0.5;         // N per finger: less lets a grasped object slip
 
 }  // namespace porthos::sim

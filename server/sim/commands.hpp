@@ -24,9 +24,11 @@ struct ArmTargetsCommand {
   std::optional<double> velocity_scale;     // fraction of each joint's velocity limit, (0, 1]
 };
 
-// The distance between the fingers to move to (0 closes, the maximum opens).
+// The distance between the fingers to move to (0 closes, the maximum opens). Closing, a finger
+// that touches an object presses it with `force` (control/grip.hpp).
 struct GripperCommand {
   double opening = 0.0;  // m
+  double force = 3.0;    // N per finger, within the claws' limit
 };
 
 // Controller settings; fields left empty keep their value.

@@ -8,6 +8,21 @@
 
 namespace porthos::sim {
 
+namespace {
+
+double gripper_opening(const mjData& data, const model::RobotLayout& robot) {
+  return data.qpos[robot.joints()[robot.claw_right_index()].qpos_adr] -
+         data.qpos[robot.joints()[robot.claw_left_index()].qpos_adr];
+}
+
+std::string name_of(const mjModel& model, const control::FingerContact& contact) {
+  const char* name = contact.body == 0 ? mj_id2name(&model, mjOBJ_GEOM, contact.geom)
+                                       : mj_id2name(&model, mjOBJ_BODY, contact.body);
+  return name != nullptr ? name : "object";
+}
+
+}  // namespace
+
 Simulation::Simulation(model::ScenePtr scene)
     : scene_(std::move(scene)),
       data_(model::make_data(*scene_->model)),
@@ -51,6 +66,7 @@ std::unique_ptr<Simulation> Simulation::continuing(
   for (std::size_t i = 0; i < previous.arm_.size(); ++i) {
     next->arm_.set_goal(i, previous.arm_.goal(i));
   }
+  next->grip_.carry_over(previous.grip_);
   next->base_.set_slip_compensation(previous.base_.slip_compensation());
   next->base_.set_watchdog_timeout(previous.base_.watchdog_timeout());
   next->odometry_.set_heading_source(previous.odometry_.heading_source());
@@ -59,6 +75,7 @@ std::unique_ptr<Simulation> Simulation::continuing(
 
 void Simulation::restart_controllers() {
   arm_.reset(*data_);
+  grip_.reset(arm_, scene_->robot);
   base_.reset();
   const double heading = control::base_heading(*data_, scene_->robot);
   const mjtNum* base = data_->qpos + scene_->robot.base_qpos_adr();
@@ -126,6 +143,7 @@ void Simulation::step() {
   if (arm_execution_ && !arm_execution_->update(model, arm_, data, scene_->robot)) {
     arm_execution_.reset();
   }
+  grip_.update(control::finger_contacts(model, data, scene_->robot), data, arm_, scene_->robot);
   arm_.update(model, data);
   if (base_execution_ && !base_execution_->update(model, data, scene_->robot, base_)) {
     base_execution_.reset();
@@ -237,6 +255,7 @@ void Simulation::apply(const ArmTargetsCommand& command) {
 void Simulation::apply(const GripperCommand& command) {
   const auto& robot = scene_->robot;
   const double opening = command.opening;
+  grip_.command(opening, gripper_opening(*data_, robot), command.force);
   // The two fingers move symmetrically: claw_right opens positive, claw_left negative.
   arm_.set_goal(robot.claw_right_index(), opening / 2.0);
   arm_.set_goal(robot.claw_left_index(), -opening / 2.0);
@@ -247,6 +266,32 @@ void Simulation::apply(const ControlSettings& settings) {
   if (settings.slip_compensation) base_.set_slip_compensation(*settings.slip_compensation);
   if (settings.watchdog_timeout) base_.set_watchdog_timeout(*settings.watchdog_timeout);
   if (settings.odometry_heading) odometry_.set_heading_source(*settings.odometry_heading);
+}
+
+void Simulation::fill_gripper(const mjModel& model, const mjData& data,
+                              StateSnapshot& snapshot) const {
+  // Post-step contacts and the solver's forces of the step just taken.
+  const auto contacts = control::finger_contacts(model, data, scene_->robot);
+  for (std::size_t f = 0; f < 2; ++f) {
+    auto& finger = snapshot.fingers[f];
+    finger.touching = contacts[f].body >= 0 ? name_of(model, contacts[f]) : std::string();
+    finger.normal_force = contacts[f].normal_force;
+    finger.pressing = grip_.pressed_body(f) >= 0;
+  }
+  const int tcp = scene_->robot.tcp_site();
+  for (int k = 0; k < 3; ++k) snapshot.tcp_position[k] = data.site_xpos[3 * tcp + k];
+  snapshot.grip_force = grip_.force();
+  snapshot.gripper_closing = grip_.closing();
+  const int grasped = grip_.grasped_body();
+  snapshot.grasped = grasped > 0;
+  snapshot.held_body = grasped;
+  snapshot.holding.clear();
+  if (grasped > 0) {
+    const char* name = mj_id2name(&model, mjOBJ_BODY, grasped);
+    snapshot.holding = name != nullptr ? name : "object";
+  } else if (!scene_->attached.empty()) {
+    snapshot.holding = scene_->attached.front().name;  // welded by POST /v1/scene/attach
+  }
 }
 
 void Simulation::fill_snapshot(StateSnapshot& snapshot) {
@@ -279,8 +324,8 @@ void Simulation::fill_snapshot(StateSnapshot& snapshot) {
   const mjtNum* q = data.xquat + 4 * ee;        // MuJoCo order w x y z
   const double sign = q[0] < 0.0 ? -1.0 : 1.0;  // report the w >= 0 half of the double cover
   snapshot.end_effector_orientation = {sign * q[1], sign * q[2], sign * q[3], sign * q[0]};
-  snapshot.gripper_opening = data.qpos[robot.joints()[robot.claw_right_index()].qpos_adr] -
-                             data.qpos[robot.joints()[robot.claw_left_index()].qpos_adr];
+  snapshot.gripper_opening = gripper_opening(data, robot);
+  fill_gripper(model, data, snapshot);
 
   snapshot.arm_mode = arm_.mode();
   snapshot.odometry_heading = odometry_.heading_source();

@@ -15,6 +15,7 @@
 
 #include "control/arm_controller.hpp"
 #include "control/base_controller.hpp"
+#include "control/grip.hpp"
 #include "control/odometry.hpp"
 #include "execution/arm_execution.hpp"
 #include "execution/base_execution.hpp"
@@ -90,6 +91,7 @@ class Simulation {
 
  private:
   void restart_controllers();
+  void fill_gripper(const mjModel& model, const mjData& data, StateSnapshot& snapshot) const;
   // A step went numerically bad: executions stop, the last good state (or the keyframe) comes
   // back at rest, and the event is logged.
   void recover(const std::string& problem, double time_before);
@@ -101,6 +103,7 @@ class Simulation {
   control::ArmController arm_;
   control::BaseController base_;
   control::WheelOdometry odometry_;
+  control::Grip grip_;
   std::unique_ptr<execution::ArmExecution> arm_execution_;
   std::unique_ptr<execution::BaseExecution> base_execution_;
   std::uint64_t steps_ = 0;

@@ -52,6 +52,19 @@ struct StateSnapshot {
   std::array<double, 3> end_effector_position{};
   std::array<double, 4> end_effector_orientation{0, 0, 0, 1};  // x y z w
   double gripper_opening = 0.0;
+  // The finger pads (claw_right's, claw_left's) and the grip (control/grip.hpp).
+  struct Finger {
+    std::string touching;       // body (or world geom) touched outside the robot; empty: none
+    double normal_force = 0.0;  // N
+    bool pressing = false;      // pressing with the grip force
+  };
+  std::array<Finger, 2> fingers;
+  std::array<double, 3> tcp_position{};  // the tool centre point between the pads (world)
+  double grip_force = 3.0;       // N per finger, of the last command
+  bool gripper_closing = false;  // the last command closes
+  bool grasped = false;          // both fingers press the same object
+  int held_body = -1;            // the object grasped (body id), -1: none
+  std::string holding;  // the object held: grasped, or attached to a link; empty: none
 
   ArmMode arm_mode = ArmMode::feedforward;
   HeadingSource odometry_heading = HeadingSource::gyro;

@@ -1,5 +1,7 @@
 #include "world/planning_scene_builder.hpp"
 
+#include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 namespace porthos::world {
@@ -111,6 +113,35 @@ std::vector<planning::AttachedObject> attached_objects(const model::Scene& scene
   return out;
 }
 
+std::optional<planning::AttachedObject> grasped_object(const model::Scene& scene,
+                                                      const sim::StateSnapshot& state) {
+  if (state.held_body <= 0) return std::nullopt;
+  const mjModel& m = *scene.model;
+  const auto& robot = *scene.planning_robot;
+  const auto body = std::find_if(state.world_bodies.begin(), state.world_bodies.end(),
+                                 [&](const sim::BodyPose& b) { return b.body == state.held_body; });
+  const int link = robot.link_index("link7");
+  if (body == state.world_bodies.end() || link < 0) return std::nullopt;
+  planning::Isometry link_pose = planning::Isometry::Identity();
+  const auto& p = state.end_effector_position;
+  const auto& q = state.end_effector_orientation;  // x y z w
+  link_pose.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  link_pose.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
+  planning::AttachedObject object;
+  object.name = mj_id2name(&m, mjOBJ_BODY, state.held_body);
+  object.link = link;
+  object.link_to_object =
+      link_pose.inverse() * pose_of(body->position.data(), body->quaternion.data());
+  const int first = m.body_geomadr[state.held_body];
+  for (int g = first; g < first + m.body_geomnum[state.held_body]; ++g) {
+    if (auto shape = shape_of(m, g)) object.shapes.push_back(*shape);
+  }
+  for (const char* touch : {"link7", "claw1", "claw2"}) {
+    if (const int l = robot.link_index(touch); l >= 0) object.touch_links.push_back(l);
+  }
+  return object;
+}
+
 planning::PlanningScenePtr build_planning_scene(const sim::StateSnapshot& state,
                                                 std::shared_ptr<const octomap::OcTree> octree,
                                                 std::vector<planning::AttachedObject> attached) {
@@ -124,6 +155,11 @@ planning::PlanningScenePtr build_planning_scene(const sim::StateSnapshot& state,
   out->objects = world_objects(scene, state);
   out->octree = std::move(octree);
   out->attached = attached_objects(scene);
+  if (auto held = grasped_object(scene, state)) {
+    // It moves with the gripper now, not with the world.
+    std::erase_if(out->objects, [&](const planning::WorldObject& o) { return o.name == held->name; });
+    out->attached.push_back(std::move(*held));
+  }
   out->attached.insert(out->attached.end(), attached.begin(), attached.end());
   return out;
 }

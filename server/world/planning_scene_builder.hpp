@@ -4,6 +4,7 @@
 // (the known objects) and the latest OctoMap snapshot.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,11 @@ planning::PlanningScenePtr build_planning_scene(
 
 // The objects the robot holds (Scene::attached) as the planners see them.
 std::vector<planning::AttachedObject> attached_objects(const model::Scene& scene);
+
+// The object the fingers grasp (StateSnapshot::held_body), attached to link7 where it is now,
+// touching link7 and the fingers: plans carry it until the gripper lets go.
+std::optional<planning::AttachedObject> grasped_object(const model::Scene& scene,
+                                                      const sim::StateSnapshot& state);
 
 // The known objects only (names: body name, or geom name for the world body's geoms).
 std::vector<planning::WorldObject> world_objects(const model::Scene& scene,

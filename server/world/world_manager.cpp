@@ -1,12 +1,15 @@
 #include "world/world_manager.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <limits>
 #include <future>
 
 #include <Eigen/Geometry>
 
 #include "porthos/planning/collision_checker.hpp"
 #include "porthos/planning/kinematics.hpp"
+#include "porthos/planning/shape_distance.hpp"
 #include "world/planning_scene_builder.hpp"
 
 namespace porthos::world {
@@ -97,6 +100,33 @@ void refuse_overlap_with_robot(const sim::StateSnapshot& state, const SceneObjec
   throw Error(ErrorCode::overlaps_robot, "'" + object.name + "' would overlap the robot (" +
                                              robot_part +
                                              ") where it stands now; place it clear of the robot");
+}
+
+// The gripper holds only what is between its fingers or touches one of them, never at a distance:
+// the object's surface within half the jaw's opening of the tool centre point.
+void refuse_out_of_grasp(const sim::StateSnapshot& state, const std::string& object) {
+  for (const auto& finger : state.fingers) {
+    if (finger.touching == object) return;
+  }
+  const auto objects = world_objects(*state.scene, state);
+  const auto it = std::find_if(objects.begin(), objects.end(),
+                               [&](const planning::WorldObject& o) { return o.name == object; });
+  if (it == objects.end()) return;
+  const Eigen::Vector3d tcp(state.tcp_position[0], state.tcp_position[1], state.tcp_position[2]);
+  double distance = std::numeric_limits<double>::infinity();
+  for (const auto& shape : it->shapes) {
+    distance = std::min(distance, planning::point_to_shape_distance(shape, it->pose, tcp));
+  }
+  const double reach = state.scene->robot.max_gripper_opening() / 2.0;
+  if (distance > reach) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.3f m", distance);
+    throw Error(ErrorCode::not_between_fingers,
+                "'" + object + "' is " + text + " from the gripper's tool centre point; the gripper " +
+                    "holds an object only between its fingers (within " +
+                    std::to_string(static_cast<int>(reach * 1000.0 + 0.5)) +
+                    " mm) or touching one: move the gripper to it first");
+  }
 }
 
 bool has_object(const Composition& c, const std::string& name) {
@@ -217,6 +247,11 @@ void WorldManager::attach(const std::string& object, const std::string& link,
   }
   const int link_index = scene.planning_robot->link_index(link);
   if (link_index < 0) throw Error(ErrorCode::unknown_link, "no robot link '" + link + "'");
+  if (link != "link7") {
+    throw Error(ErrorCode::not_attachable,
+                "only the gripper (link7) holds objects; got link '" + link + "'");
+  }
+  refuse_out_of_grasp(*state, object);
   Attachment attachment;
   attachment.object = object;
   attachment.link = link;

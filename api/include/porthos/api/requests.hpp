@@ -31,6 +31,7 @@ ArmJointsRequest parse_arm_joints(const Json& body);
 struct GripperRequest {
   enum class Kind { open, close, opening } kind = Kind::open;
   double opening = 0.0;
+  std::optional<double> force;  // N per finger once in contact
 };
 GripperRequest parse_gripper(const Json& body);
 
