@@ -1889,10 +1889,49 @@ components:
       properties:
         sources: {type: string, enum: [objects, octomap, both], default: both}
         padding: {type: number, minimum: 0, maximum: 0.1, default: 0.01}
+    CartesianPath:
+      type: object
+      additionalProperties: false
+      description: >-
+        A straight-line motion of the gripper (link7) through the waypoints, as MoveIt's
+        computeCartesianPath: positions interpolated linearly and orientations by slerp, one IK
+        solution every `step` m (or 0.02 rad of turn), each from the one before. The path ends
+        early where IK fails, a joint would jump more than `max_joint_jump`, or (with
+        `avoid_collisions`) a state comes closer than the padding; the result's
+        `cartesian.fraction` says how much was achieved, and the plan succeeds when that is at
+        least `min_fraction` (a shorter one fails with the reason). The path is then checked at
+        every point, timed and executed like any arm plan. Not with planner, params,
+        path_constraint or simplify_timeout (400).
+      required: [waypoints]
+      properties:
+        waypoints:
+          type: array
+          minItems: 1
+          maxItems: 100
+          items:
+            type: object
+            additionalProperties: false
+            required: [position]
+            properties:
+              position: {$ref: '#/components/schemas/Vector3'}
+              orientation:
+                allOf: [{$ref: '#/components/schemas/Quaternion'}]
+                description: absent keeps the previous waypoint's (the start's for the first)
+        frame:
+          type: string
+          enum: [base, world, tool]
+          default: base
+          description: >-
+            tool: offsets from the gripper's pose at the start, in its own axes (link7: the
+            fingers point along +y, close along x), e.g. [0, 0.06, 0] approaches 6 cm.
+        step: {type: number, minimum: 0.0005, maximum: 0.1, default: 0.005, description: m}
+        max_joint_jump: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 3.15, default: 0.2, description: rad between steps}
+        avoid_collisions: {type: boolean, default: true}
+        min_fraction: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 1, default: 1}
     PlanRequest:
       type: object
       additionalProperties: false
-      required: [goal]
+      description: A `goal`, or (arm) a `cartesian` path instead.
       properties:
         group:
           type: string
@@ -1909,6 +1948,7 @@ components:
               additionalProperties: {type: number}
             pose: {$ref: '#/components/schemas/PoseGoal'}
             pose2d: {$ref: '#/components/schemas/Pose2DRequest'}
+        cartesian: {$ref: '#/components/schemas/CartesianPath'}
         planner: {type: string, description: 'arm default RRTConnect, base RRT (control) or RRTConnect (dubins, reeds_shepp); GET /v1/planners'}
         params:
           type: object
@@ -2133,6 +2173,15 @@ components:
             m: the smallest distance from the robot and what it holds to the objects and the
             OctoMap, sampled at 12 points along the path (absent with nothing to collide with).
         max_orientation_deviation: {type: number, description: "rad, with a path constraint"}
+        cartesian:
+          type: object
+          additionalProperties: false
+          description: Cartesian paths only.
+          required: [fraction, max_line_deviation]
+          properties:
+            fraction: {type: number, description: the share of the path's steps achieved}
+            max_line_deviation: {type: number, description: "m: the gripper's largest distance from the lines at the timed samples"}
+            stopped: {type: string, description: why a partial path stopped early}
         trajectory: {$ref: '#/components/schemas/TrajectoryPoints'}
     ArmExecutionResult:
       type: object

@@ -6,6 +6,7 @@ add_library(porthos_planning
   src/base_collision.cpp
   src/base_planner.cpp
   src/base_trajectory.cpp
+  src/cartesian_path.cpp
   src/collision_checker.cpp
   src/diff_drive.cpp
   src/dubins_space.cpp

@@ -47,6 +47,50 @@ std::optional<std::uint64_t> seed(ObjectReader& in) {
   return static_cast<std::uint64_t>(*value);
 }
 
+constexpr std::size_t kMaxCartesianWaypoints = 100;
+
+CartesianSpec parse_cartesian(const Json& value) {
+  ObjectReader in(value, "cartesian");
+  CartesianSpec spec;
+  const Json& waypoints = in.array("waypoints");
+  if (waypoints.empty() || waypoints.size() > kMaxCartesianWaypoints) {
+    throw Error(ErrorCode::invalid_value, "cartesian.waypoints takes 1 to " +
+                                              std::to_string(kMaxCartesianWaypoints) + " poses");
+  }
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    const std::string field = "cartesian.waypoints[" + std::to_string(i) + "]";
+    if (!waypoints[i].is_object()) {
+      throw Error(ErrorCode::invalid_type, "field '" + field + "' must be an object");
+    }
+    ObjectReader point(waypoints[i], field);
+    CartesianWaypoint waypoint;
+    waypoint.position = numbers<3>(point.array("position"), point.field("position"));
+    if (const Json* q = point.optional_array("orientation")) {
+      waypoint.orientation = unit_quaternion(*q, point.field("orientation"));
+    }
+    point.finish();
+    spec.waypoints.push_back(waypoint);
+  }
+  if (const auto name = in.optional_string("frame")) {
+    if (*name == "world") {
+      spec.frame = CartesianFrame::world;
+    } else if (*name == "base") {
+      spec.frame = CartesianFrame::base;
+    } else if (*name == "tool") {
+      spec.frame = CartesianFrame::tool;
+    } else {
+      throw Error(ErrorCode::invalid_value,
+                  "cartesian.frame must be 'world', 'base' or 'tool', got '" + *name + "'");
+    }
+  }
+  spec.step = in.optional_number("step").value_or(spec.step);
+  spec.max_joint_jump = in.optional_number("max_joint_jump").value_or(spec.max_joint_jump);
+  spec.avoid_collisions = in.optional_boolean("avoid_collisions").value_or(spec.avoid_collisions);
+  spec.min_fraction = in.optional_number("min_fraction").value_or(spec.min_fraction);
+  in.finish();
+  return spec;
+}
+
 }  // namespace
 
 Pose2DSpec parse_pose2d(const Json& value, const std::string& field) {
@@ -102,19 +146,27 @@ PlanRequest parse_plan(const Json& body) {
   PlanRequest r;
   r.group =
       in.optional_enum<MotionGroup>("group", ErrorCode::unknown_group).value_or(MotionGroup::arm);
-  const Json& goal_json = in.object("goal");
-  ObjectReader goal(goal_json, "goal");
-  if (const Json* joints = goal.optional_value("joints"))
-    r.joints = joint_map(*joints, "goal.joints");
-  if (const Json* pose = goal.optional_object("pose")) r.pose = parse_pose(*pose, "goal.pose");
-  if (const Json* pose2d = goal.optional_object("pose2d")) {
-    r.pose2d = parse_pose2d(*pose2d, "goal.pose2d");
-  }
-  goal.finish();
-  const int goals = r.joints.has_value() + r.pose.has_value() + r.pose2d.has_value();
-  if (goals != 1) {
-    throw Error(ErrorCode::invalid_request,
-                "goal needs exactly one of 'joints', 'pose' (arm) or 'pose2d' (base)");
+  if (const Json* cartesian = in.optional_object("cartesian")) {
+    if (in.optional_value("goal") != nullptr) {
+      throw Error(ErrorCode::invalid_request,
+                  "give either 'goal' or 'cartesian' (a straight-line arm motion), not both");
+    }
+    r.cartesian = parse_cartesian(*cartesian);
+  } else {
+    const Json& goal_json = in.object("goal");
+    ObjectReader goal(goal_json, "goal");
+    if (const Json* joints = goal.optional_value("joints"))
+      r.joints = joint_map(*joints, "goal.joints");
+    if (const Json* pose = goal.optional_object("pose")) r.pose = parse_pose(*pose, "goal.pose");
+    if (const Json* pose2d = goal.optional_object("pose2d")) {
+      r.pose2d = parse_pose2d(*pose2d, "goal.pose2d");
+    }
+    goal.finish();
+    const int goals = r.joints.has_value() + r.pose.has_value() + r.pose2d.has_value();
+    if (goals != 1) {
+      throw Error(ErrorCode::invalid_request,
+                  "goal needs exactly one of 'joints', 'pose' (arm) or 'pose2d' (base)");
+    }
   }
   r.planner = in.optional_string("planner").value_or("");
   if (const Json* params = in.optional_object("params")) {

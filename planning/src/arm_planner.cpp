@@ -1,5 +1,7 @@
 #include "porthos/planning/arm_planner.hpp"
 
+#include "arm_problem.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -24,18 +26,7 @@ namespace porthos::planning {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-struct ArmPlanProblem {
-  PlanningScenePtr scene;
-  ArmPlanRequest request;
-  std::vector<int> variables;
-  JointVector start;               // full vector
-  std::vector<JointVector> goals;  // full vectors
-};
-
-namespace {
-
-constexpr double kLimitSlack = 0.02;   // rad: measured joints may sit a little past a limit
-constexpr double kBlendRadius = 0.15;  // rad, joint-space distance of a corner blend
+namespace detail {
 
 std::string describe(const std::vector<Contact>& contacts) {
   std::ostringstream out;
@@ -50,6 +41,23 @@ CollisionOptions collision_options(const ArmPlanRequest& request, const std::vec
   options.moving_variables = vars;
   return options;
 }
+
+JointVector full_vector(const JointVector& base, const std::vector<int>& vars, const double* x) {
+  JointVector q = base;
+  for (std::size_t k = 0; k < vars.size(); ++k) q[vars[k]] = x[k];
+  return q;
+}
+
+}  // namespace detail
+
+using detail::collision_options;
+using detail::describe;
+using detail::full_vector;
+
+namespace {
+
+constexpr double kLimitSlack = 0.02;   // rad: measured joints may sit a little past a limit
+constexpr double kBlendRadius = 0.15;  // rad, joint-space distance of a corner blend
 
 // The end effector's orientation error against the constraint, in the target's axes.
 Eigen::Vector3d orientation_deviation(const RobotModel& robot, const Isometry& base,
@@ -83,12 +91,6 @@ class OrientationManifold : public ob::Constraint {
   const ArmPlanProblem& problem_;
   OrientationConstraint constraint_;
 };
-
-JointVector full_vector(const JointVector& base, const std::vector<int>& vars, const double* x) {
-  JointVector q = base;
-  for (std::size_t k = 0; k < vars.size(); ++k) q[vars[k]] = x[k];
-  return q;
-}
 
 }  // namespace
 
@@ -143,7 +145,9 @@ JointVector prepare_start(const ArmPlanProblem& problem, CollisionChecker& check
     }
     value = std::clamp(value, variable.limits.lower, variable.limits.upper);
   }
-  if (!checker.valid(start)) {
+  const auto* line = std::get_if<CartesianGoal>(&problem.request.goal);
+  const bool checked = line == nullptr || line->avoid_collisions;  // a line may start in contact
+  if (checked && !checker.valid(start)) {
     throw PlanRequestError(ErrorCode::start_in_collision,
                            "the start state is in collision: " + describe(checker.contacts(start)));
   }
@@ -241,6 +245,8 @@ ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanR
   problem->start = prepare_start(*problem, checker);
   if (const auto* joints = std::get_if<JointGoal>(&request.goal)) {
     problem->goals.push_back(joint_goal(*problem, *joints, checker));
+  } else if (const auto* line = std::get_if<CartesianGoal>(&request.goal)) {
+    detail::check_cartesian(*problem, *line);
   } else {
     problem->goals = pose_goals(*problem, std::get<PoseGoal>(request.goal), checker);
   }
@@ -431,9 +437,9 @@ std::vector<std::vector<double>> simplify(const og::PathGeometric& planned, cons
   return simplified;
 }
 
-// Times the path and measures the gripper's travel and orientation deviation along it; false
-// when a timed point leaves the orientation constraint's tolerance.
-bool time_and_measure(ArmPlanResult& result, const ArmPlanProblem& problem) {
+}  // namespace
+
+bool detail::time_and_measure(ArmPlanResult& result, const ArmPlanProblem& problem) {
   const auto& robot = *problem.scene->robot;
   const auto& request = problem.request;
   TimingLimits limits;
@@ -462,6 +468,8 @@ bool time_and_measure(ArmPlanResult& result, const ArmPlanProblem& problem) {
   }
   return within;
 }
+
+namespace {
 
 // The planner's state validity checks: padded by half a swept spacing more than asked, except
 // around the start and goals, which may keep little more than the padding: there the planner asks
@@ -520,7 +528,7 @@ void finish_path(ArmPlanResult& result, const og::PathGeometric& solution, const
     result.valid = exact.clear_path(result.path);
   }
   result.path_length = path_length(result.path);
-  const bool constrained = time_and_measure(result, problem);
+  const bool constrained = detail::time_and_measure(result, problem);
   result.min_clearance = exact.min_clearance(result.path);
   if (!result.valid) {
     result.error = "the path comes closer than the padding between the planner's checks";
@@ -583,6 +591,9 @@ ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double refinement, do
 ArmPlanResult solve_arm_plan(const ArmPlanProblemPtr& problem,
                              const std::function<bool()>& cancelled) {
   const auto& request = problem->request;
+  if (std::holds_alternative<CartesianGoal>(request.goal)) {
+    return detail::solve_cartesian(*problem, cancelled);
+  }
   const auto start = std::chrono::steady_clock::now();
   auto result = solve_once(problem, 1.0, request.timeout, cancelled);
   // A path that collides between the planner's checks: plan again with checks twice as fine.

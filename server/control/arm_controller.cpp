@@ -89,6 +89,26 @@ void ArmController::update(const mjModel& model, mjData& data) {
       reference_acceleration_[joint.info->dof_adr] = joint.setpoint.reference().acceleration;
     }
     mj_mulM(&model, &data, inertial_torque_.data(), reference_acceleration_.data());
+    payload_torque_.assign(model.nv, 0.0);
+    if (payload_ > 0) {
+      // Joint torques that carry the payload's weight and accelerate its mass with the
+      // reference (a point mass at its centre, carried by link7): J^T m (J qdd_ref - g).
+      jacobian_.resize(3 * model.nv);
+      mj_jac(&model, &data, jacobian_.data(), nullptr, data.xipos + 3 * payload_,
+             layout_.end_effector_body());
+      const double mass = model.body_mass[payload_];
+      double force[3];
+      for (int k = 0; k < 3; ++k) {
+        double acceleration = -model.opt.gravity[k];
+        for (int dof = 0; dof < model.nv; ++dof) {
+          acceleration += jacobian_[k * model.nv + dof] * reference_acceleration_[dof];
+        }
+        force[k] = mass * acceleration;
+      }
+      for (int dof = 0; dof < model.nv; ++dof) {
+        for (int k = 0; k < 3; ++k) payload_torque_[dof] += jacobian_[k * model.nv + dof] * force[k];
+      }
+    }
   }
 
   for (auto& joint : joints_) {
@@ -109,7 +129,7 @@ void ArmController::update(const mjModel& model, mjData& data) {
     double feedforward = 0.0;
     if (mode_ == ArmMode::feedforward) {
       feedforward = inertial_torque_[info.dof_adr] + data.qfrc_bias[info.dof_adr] +
-                    info.damping * ref.velocity;
+                    payload_torque_[info.dof_adr] + info.damping * ref.velocity;
     }
     const double error = ref.position - data.qpos[info.qpos_adr];
     const double error_rate = ref.velocity - data.qvel[info.dof_adr];

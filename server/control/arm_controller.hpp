@@ -40,6 +40,11 @@ class ArmController {
   // followed the joint meanwhile so it resumes without a jump.
   void set_effort_override(std::size_t joint, std::optional<double> effort);
 
+  // A body the gripper holds (not part of the robot's model): in feedforward mode its weight and
+  // the force that accelerates it with link7 are added to the feedforward, as the arm's own
+  // links' are (a point mass at its centre: its rotational inertia is left out). -1: none.
+  void set_payload(int body) { payload_ = body; }
+
   // Call after mj_step1 (needs qM and qfrc_bias of the current state); writes data.ctrl.
   void update(const mjModel& model, mjData& data);
 
@@ -67,6 +72,9 @@ class ArmController {
   std::vector<Joint> joints_;
   std::vector<mjtNum> reference_acceleration_;  // nv, scratch for the feedforward
   std::vector<mjtNum> inertial_torque_;         // nv, scratch
+  std::vector<mjtNum> payload_torque_;          // nv, scratch
+  std::vector<mjtNum> jacobian_;                // 3 x nv, scratch
+  int payload_ = -1;
 };
 
 }  // namespace porthos::control

@@ -35,8 +35,10 @@ class Grip {
  public:
   static constexpr double kDefaultForce = 3.0;  // N per finger
   static constexpr int kReleaseSteps = 10;      // 20 ms at the 2 ms step
-  static constexpr double kCentringStiffness = 200.0;  // N/m of asymmetry
-  static constexpr double kCentringDamping = 4.0;      // N*s/m
+  // Soft: a stiffer centring (200 N/m) shook the arm while it carried the can (60 mrad of
+  // tracking error in shoulder_base, against 8 mrad here and 4 mrad with none).
+  static constexpr double kCentringStiffness = 20.0;  // N/m of asymmetry
+  static constexpr double kCentringDamping = 0.5;     // N*s/m
 
   // A new gripper command: it closes when `target_opening` is narrower than `present_opening`,
   // pressing with `force` (N per finger) once in contact. Any command first lets go.

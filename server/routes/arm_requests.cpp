@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "porthos/api/error.hpp"
+#include "porthos/planning/kinematics.hpp"
 
 namespace porthos::routes {
 
@@ -10,6 +11,49 @@ namespace {
 
 Eigen::Quaterniond quaternion(const std::array<double, 4>& xyzw) {
   return Eigen::Quaterniond(xyzw[3], xyzw[0], xyzw[1], xyzw[2]).normalized();
+}
+
+// The waypoints in the robot's root frame: world and base poses as given, tool offsets from the
+// gripper's pose now; a waypoint without an orientation keeps the one before it.
+planning::CartesianGoal cartesian_goal(const api::CartesianSpec& spec,
+                                       const planning::PlanningScene& scene) {
+  planning::CartesianGoal goal;
+  goal.step = spec.step;
+  goal.max_joint_jump = spec.max_joint_jump;
+  goal.avoid_collisions = spec.avoid_collisions;
+  goal.min_fraction = spec.min_fraction;
+  const auto& robot = *scene.robot;
+  const planning::Isometry start = planning::link_pose(robot, scene.current, robot.end_effector());
+  Eigen::Matrix3d previous = start.linear();
+  for (const auto& waypoint : spec.waypoints) {
+    const Eigen::Vector3d p(waypoint.position[0], waypoint.position[1], waypoint.position[2]);
+    planning::Isometry pose = planning::Isometry::Identity();
+    switch (spec.frame) {
+      case api::CartesianFrame::tool:
+        pose.translation() = start * p;
+        pose.linear() = waypoint.orientation
+                            ? Eigen::Matrix3d(start.linear() *
+                                              quaternion(*waypoint.orientation).toRotationMatrix())
+                            : previous;
+        break;
+      case api::CartesianFrame::world:
+        pose.translation() = scene.base_pose.inverse() * p;
+        pose.linear() = waypoint.orientation
+                            ? Eigen::Matrix3d(scene.base_pose.linear().transpose() *
+                                              quaternion(*waypoint.orientation).toRotationMatrix())
+                            : previous;
+        break;
+      case api::CartesianFrame::base:
+        pose.translation() = p;
+        pose.linear() = waypoint.orientation
+                            ? quaternion(*waypoint.orientation).toRotationMatrix()
+                            : previous;
+        break;
+    }
+    previous = pose.linear();
+    goal.waypoints.push_back(pose);
+  }
+  return goal;
 }
 
 }  // namespace
@@ -48,7 +92,9 @@ planning::ArmPlanRequest arm_plan_request(const api::PlanRequest& request,
   planning::ArmPlanRequest out;
   out.group = "arm";
   const auto& vars = scene.robot->group(out.group);
-  if (request.joints) {
+  if (request.cartesian) {
+    out.goal = cartesian_goal(*request.cartesian, scene);
+  } else if (request.joints) {
     const auto q = with_joints(scene, *request.joints, vars);
     planning::JointGoal goal;
     for (int v : vars) goal.positions.push_back(q[v]);

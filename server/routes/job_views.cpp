@@ -180,6 +180,10 @@ json arm_plan_json(const planning::ArmPlanResult& r) {
     out["max_orientation_deviation"] = r.max_orientation_deviation;
   }
   if (std::isfinite(r.min_clearance)) out["min_clearance"] = r.min_clearance;
+  if (r.planner == "cartesian") {
+    out["cartesian"] = {{"fraction", r.fraction}, {"max_line_deviation", r.max_line_deviation}};
+    if (r.success && !r.error.empty()) out["cartesian"]["stopped"] = r.error;
+  }
   return out;
 }
 

@@ -22,6 +22,7 @@ namespace {
 void refuse_fields_of_other_groups(const api::Json& body, MotionGroup group) {
   static const std::vector<std::pair<const char*, MotionGroup>> kOwnFields = {
       {"base", MotionGroup::base},
+      {"cartesian", MotionGroup::arm},
       {"path_constraint", MotionGroup::arm},
       {"velocity_scale", MotionGroup::arm},
       {"acceleration_scale", MotionGroup::arm},
@@ -44,6 +45,15 @@ void post_plan(Context& context, const Request& request, const Responder& respon
     case MotionGroup::arm: {
       if (spec.pose2d) {
         throw Error(ErrorCode::invalid_goal, "'pose2d' goals are for the base (group 'base')");
+      }
+      if (spec.cartesian) {
+        for (const char* field : {"planner", "params", "path_constraint", "simplify_timeout"}) {
+          if (body.contains(field)) {
+            throw Error(ErrorCode::invalid_request,
+                        "'" + std::string(field) +
+                            "' does not apply to a Cartesian path (its waypoints fix it)");
+          }
+        }
       }
       auto plan_request = arm_plan_request(spec, *scene);
       context.motion.plan_arm(std::move(scene), std::move(plan_request), body,

@@ -144,6 +144,7 @@ void Simulation::step() {
     arm_execution_.reset();
   }
   grip_.update(control::finger_contacts(model, data, scene_->robot), data, arm_, scene_->robot);
+  arm_.set_payload(grip_.grasped_body());
   arm_.update(model, data);
   if (base_execution_ && !base_execution_->update(model, data, scene_->robot, base_)) {
     base_execution_.reset();

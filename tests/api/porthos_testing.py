@@ -28,9 +28,21 @@ PROTOCOL_ERRORS = {"malformed_http", "payload_too_large", "headers_too_large", "
                    "too_many_connections", "overloaded"}
 
 
+def with_nullable_as_null_type(schema):
+    """OpenAPI 3.0's `nullable: true` as JSON Schema's type list (Draft 4 does not know it)."""
+    if isinstance(schema, dict):
+        schema = {key: with_nullable_as_null_type(value) for key, value in schema.items()}
+        if schema.pop("nullable", False) and isinstance(schema.get("type"), str):
+            schema["type"] = [schema["type"], "null"]
+        return schema
+    if isinstance(schema, list):
+        return [with_nullable_as_null_type(item) for item in schema]
+    return schema
+
+
 class Spec:
     def __init__(self, path=SPEC_PATH):
-        self.document = yaml.safe_load(path.read_text())
+        self.document = with_nullable_as_null_type(yaml.safe_load(path.read_text()))
         self.resolver = jsonschema.RefResolver.from_schema(self.document)
         self.templates = []
         for template in self.document["paths"]:

@@ -453,9 +453,14 @@ def test_cancelling_a_queued_plan_means_it_never_runs(one_worker):
 
 BEAM = {"name": "beam", "shape": {"type": "box", "size": [0.06, 0.3, 0.06]},
         "pose": {"position": [0.557, 0.0, 1.084]}}
-# A 30 cm rod standing on the gripper (link7 is at (0.182, 0, 0.796) at home, fingers up).
-ROD = {"name": "rod", "shape": {"type": "box", "size": [0.02, 0.02, 0.3]},
-       "pose": {"position": [0.182, 0.0, 1.06]}}
+# A 41 cm rod held upright between the open fingers (link7 is at (0.182, 0, 0.796) at home,
+# fingers up): from 1 cm below the tool centre point to 1.26 m.
+ROD_LENGTH = 0.41
+
+
+def rod_at(tcp):
+    return {"name": "rod", "shape": {"type": "box", "size": [0.02, 0.02, ROD_LENGTH]},
+            "pose": {"position": [tcp[0], tcp[1], tcp[2] - 0.01 + ROD_LENGTH / 2]}}
 
 
 @pytest.fixture
@@ -468,7 +473,9 @@ def beam_world(start_server):
 
 
 def hold_the_rod(client):
-    assert client.post("/v1/scene/objects", ROD).status == 201
+    assert client.post("/v1/gripper", {"command": "open"}).status == 200
+    assert wait_until(lambda: client.state()["gripper"]["opening"] > 0.0335, timeout=10)
+    assert client.post("/v1/scene/objects", rod_at(client.state()["gripper"]["tcp"]["position"])).status == 201
     response = client.post("/v1/scene/attach", {"object": "rod"})
     assert response.status == 200, response.body
     assert response.json()["attached"][0]["object"] == "rod"

@@ -182,10 +182,33 @@ def test_an_added_name_cannot_be_added_again(world):
     assert scene_summary(world) == before
 
 
+def open_the_gripper(client):
+    assert client.post("/v1/gripper", {"command": "open"}).status == 200
+    assert wait_until(lambda: client.state()["gripper"]["opening"] > 0.0335, timeout=10)
+
+
+def test_attach_refuses_an_object_that_is_not_between_the_fingers(world):
+    """No weld at a distance: 409 not_between_fingers with the distance, and nothing changes."""
+    open_the_gripper(world)
+    tcp = world.state()["gripper"]["tcp"]["position"]
+    away = [tcp[0], tcp[1], tcp[2] + 0.1]  # 10 cm above the tool centre point, 9 cm from its face
+    assert world.post("/v1/scene/objects", {"name": "cube", "shape": {"type": "box", "size": [0.02, 0.02, 0.02]},
+                                            "pose": {"position": away}, "dynamic": False}).status == 201
+    before = scene_summary(world)
+    refused = world.post("/v1/scene/attach", {"object": "cube"})
+    assert refused.status == 409, refused.body
+    error = refused.json()["error"]
+    assert error["code"] == "not_between_fingers"
+    assert "0.090 m from the gripper's tool centre point" in error["message"], error
+    assert scene_summary(world) == before
+    assert world.state()["gripper"]["holding"] is None
+
+
 def test_attach_moves_the_object_with_the_gripper_and_detach_drops_it(world):
     """A held object is welded to link7 at the pose it had when grasped: after the arm moves, it
     is exactly there (a few mm of weld compliance), not merely somewhere near the gripper."""
-    start = [0.17, 0.0, 0.95]
+    open_the_gripper(world)
+    start = world.state()["gripper"]["tcp"]["position"]  # between the open fingers
     assert world.post("/v1/scene/objects", {"name": "cube", "shape": {"type": "box", "size": [0.02, 0.02, 0.02]},
                                             "pose": {"position": start}, "dynamic": False}).status == 201
     link7 = world.state()["end_effector"]["pose"]

@@ -715,3 +715,90 @@ TEST(Planning, ExportedUrdfReloadsWithTheSameKinematics) {
   EXPECT_DOUBLE_EQ(pitch.velocity, 6.16);
   EXPECT_EQ(reloaded.links()[reloaded.link_index("link1")].shapes.size(), 3u);
 }
+
+// ---- Cartesian paths
+
+namespace {
+
+// link7 above table_can's table, fingers pointing along +x and closing along y (the lab's grasp
+// orientation, ROBOT.md section 8), `height` above the table top.
+Isometry above_the_table(double height) {
+  Isometry pose = translation(0.41, -0.19, 0.38 + height);
+  pose.linear() = Eigen::Quaterniond(0.0, 0.7071068, 0.7071068, 0.0).toRotationMatrix();
+  return pose;
+}
+
+JointVector arm_at(const Isometry& link7) {
+  const auto& robot = *robot_model();
+  IkRequest request;
+  request.target = link7;
+  const auto solved = solve_ik(robot, robot.group("arm"), robot.default_positions(), request);
+  EXPECT_FALSE(solved.solutions.empty());
+  return solved.solutions.empty() ? robot.default_positions() : solved.solutions.front();
+}
+
+ArmPlanRequest cartesian_request(std::vector<Isometry> waypoints, double min_fraction = 1.0) {
+  ArmPlanRequest request;
+  CartesianGoal goal;
+  goal.waypoints = std::move(waypoints);
+  goal.min_fraction = min_fraction;
+  request.goal = goal;
+  request.collision.octomap = false;
+  return request;
+}
+
+}  // namespace
+
+TEST(CartesianPath, TheGripperFollowsTheLines) {
+  const auto scene = table_scene(arm_at(above_the_table(0.15)));
+  Isometry lower = above_the_table(0.08);
+  Isometry aside = above_the_table(0.08);
+  aside.translation().x() -= 0.08;
+  const auto result = plan_arm(scene, cartesian_request({lower, aside}));
+  ASSERT_TRUE(result.success) << result.error;
+  EXPECT_EQ(result.planner, "cartesian");
+  EXPECT_DOUBLE_EQ(result.fraction, 1.0);
+  EXPECT_TRUE(result.valid);
+  EXPECT_LT(result.max_line_deviation, 0.001);
+  EXPECT_NEAR(result.ee_path_length, 0.15, 0.003);
+  // Each step's IK lands within its tolerance: the path ends at the last waypoint.
+  const auto& robot = *scene->robot;
+  const JointVector end = [&] {
+    JointVector q = scene->current;
+    for (std::size_t k = 0; k < result.variables.size(); ++k) {
+      q[result.variables[k]] = result.trajectory.positions.back()[k];
+    }
+    return q;
+  }();
+  const Isometry reached = link_pose(robot, end, robot.end_effector());
+  EXPECT_LT((reached.translation() - aside.translation()).norm(), 5e-4);
+  EXPECT_LT(Eigen::AngleAxisd(reached.linear().transpose() * aside.linear()).angle(), 5e-3);
+}
+
+TEST(CartesianPath, ALineIntoTheTableStopsWhereItWouldCollide) {
+  const auto scene = table_scene(arm_at(above_the_table(0.15)));
+  const auto into = above_the_table(-0.05);
+  const auto refused = plan_arm(scene, cartesian_request({into}));
+  EXPECT_FALSE(refused.success);
+  EXPECT_LT(refused.fraction, 0.9);
+  EXPECT_GT(refused.fraction, 0.3);
+  EXPECT_NE(refused.error.find("collision at"), std::string::npos) << refused.error;
+  EXPECT_NE(refused.error.find("table"), std::string::npos) << refused.error;
+
+  const auto partial = plan_arm(scene, cartesian_request({into}, 0.3));
+  ASSERT_TRUE(partial.success) << partial.error;
+  EXPECT_DOUBLE_EQ(partial.fraction, refused.fraction);
+  EXPECT_NE(partial.error.find("stopped early"), std::string::npos);
+  EXPECT_GT(partial.min_clearance, 0.0);
+}
+
+TEST(CartesianPath, RequestsOutsideTheLimitsAreRefusedBeforePlanning) {
+  const auto scene = table_scene(arm_at(above_the_table(0.15)));
+  auto request = cartesian_request({above_the_table(0.1)});
+  std::get<CartesianGoal>(request.goal).step = 0.0;
+  EXPECT_THROW(prepare_arm_plan(scene, request), PlanRequestError);
+  auto far = cartesian_request({above_the_table(0.1)});
+  std::get<CartesianGoal>(far.goal).waypoints.front().translation().x() += 500.0;  // 500 m
+  EXPECT_THROW(prepare_arm_plan(scene, far), PlanRequestError);
+  EXPECT_THROW(prepare_arm_plan(scene, cartesian_request({})), PlanRequestError);
+}

@@ -39,12 +39,32 @@ struct Pose2DSpec {
   double theta = 0.0;
 };
 
+// A straight-line arm motion through waypoints (planning::CartesianGoal).
+struct CartesianWaypoint {
+  std::array<double, 3> position{};
+  std::optional<std::array<double, 4>> orientation;  // x y z w; empty: the previous waypoint's
+};
+enum class CartesianFrame {
+  world,
+  base,
+  tool,  // offsets from the gripper's pose at the start, in its own axes (link7)
+};
+struct CartesianSpec {
+  std::vector<CartesianWaypoint> waypoints;
+  CartesianFrame frame = CartesianFrame::base;
+  double step = 0.005;          // m
+  double max_joint_jump = 0.2;  // rad
+  bool avoid_collisions = true;
+  double min_fraction = 1.0;
+};
+
 // POST /v1/plan
 struct PlanRequest {
   MotionGroup group = MotionGroup::arm;
   std::optional<std::map<std::string, double>> joints;  // arm goal: joint targets
   std::optional<PoseSpec> pose;                         // arm goal: gripper pose
   std::optional<Pose2DSpec> pose2d;                     // base goal (issue 5)
+  std::optional<CartesianSpec> cartesian;               // arm: instead of a goal
   std::string planner;                                  // default depends on the group
   std::map<std::string, std::string> params;
   double timeout = 5.0;

@@ -41,6 +41,23 @@ struct PoseGoal {
   bool orientation = true;
 };
 
+// A straight-line motion of the end effector through `waypoints` (as MoveIt's
+// computeCartesianPath): positions interpolated linearly and orientations by slerp, one IK solution
+// every `step` m (or kCartesianAngleStep rad of turn), each seeded by the one before. The path
+// ends early where IK fails, a joint would jump more than `max_joint_jump`, or (with
+// `avoid_collisions`) a state collides; ArmPlanResult::fraction says how much was achieved, and
+// the plan succeeds when that is at least `min_fraction`.
+struct CartesianGoal {
+  std::vector<Isometry> waypoints;  // end effector poses in the robot's root frame
+  double step = 0.005;              // m
+  double max_joint_jump = 0.2;      // rad between consecutive solutions, any joint
+  // false: no collision checks at all, the start's included (e.g. lifting an object off the
+  // table it stands on, or moving the open fingers around it).
+  bool avoid_collisions = true;
+  double min_fraction = 1.0;  // (0, 1]
+};
+constexpr double kCartesianAngleStep = 0.02;  // rad
+
 // Keep the end effector's orientation within `tolerance` (rad, about each axis of the target
 // frame) of `orientation` (world frame) along the whole path.
 struct OrientationConstraint {
@@ -50,7 +67,7 @@ struct OrientationConstraint {
 
 struct ArmPlanRequest {
   std::string group = "arm";
-  std::variant<JointGoal, PoseGoal> goal;
+  std::variant<JointGoal, PoseGoal, CartesianGoal> goal;
   std::string planner = "RRTConnect";
   PlannerParams params;
   double timeout = 5.0;               // s of planning
@@ -92,6 +109,10 @@ struct ArmPlanResult {
   // sampled points; infinite with nothing to collide with.
   double min_clearance = 0.0;
   double max_orientation_deviation = 0.0;  // rad, when path constrained
+  // Cartesian paths: the share of the waypoints' length achieved, and the end effector's largest
+  // distance from the straight lines at the timed samples (m).
+  double fraction = 1.0;
+  double max_line_deviation = 0.0;
   // What the path was checked against: the request's sources, padding and moving variables
   // (execution re-checks the path against the world as it is then).
   CollisionOptions collision;
