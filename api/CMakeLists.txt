@@ -7,7 +7,8 @@ add_library(porthos_api
   src/planning_requests.cpp
   src/query_input.cpp
   src/requests.cpp
-  src/scene_requests.cpp)
+  src/scene_requests.cpp
+  src/task_requests.cpp)
 target_include_directories(porthos_api PUBLIC include)
 target_link_libraries(porthos_api PUBLIC porthos_common nlohmann_json::nlohmann_json)
 porthos_embed(porthos_api ${CMAKE_CURRENT_SOURCE_DIR}/openapi.yaml openapi_yaml)

@@ -69,6 +69,8 @@ tags:
     description: Motion planning, execution and their jobs; inverse kinematics, collision checks.
   - name: scene
     description: The planning scene's objects, attaching and importing them.
+  - name: tasks
+    description: Pick and place, as jobs that chain gripper commands, plans and executions.
 
 paths:
   /openapi.yaml:
@@ -939,6 +941,95 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+
+  /v1/tasks/pick:
+    post:
+      tags: [tasks]
+      summary: Pick an object up (a task job); stages open, pre-grasp, approach, close, lift.
+      description: |
+        Grasps are generated for the object's primitive shape (an upright cylinder: around its
+        axis every 22.5 degrees, the pads 3.3 cm above its centre; an upright box: through its
+        side faces narrower than the jaw), ranked by how directly they face the arm, and the first
+        whose pre-grasp (6 cm back along the fingers) and grasp have collision-free IK solutions
+        is taken. Then: open the gripper, plan and move to the pre-grasp (known objects, 1 cm
+        padding), approach along the fingers in a straight line (at least 4 of the 6 cm, 1 mm
+        padding), close with `force` until both pads press the object, lift 5 cm straight up.
+        The job's progress names the stage; its result lists every stage with its planning time,
+        execution time and figures. Cancel brakes the arm along its path; a gripper stage always
+        finishes, so the object ends held or not, never in between.
+        Refused before anything moves: 404 unknown_object, 409 holding (the gripper holds
+        something), 409 conflict (a task runs), 422 not_graspable (fixed, too wide, not upright),
+        422 goal_unreachable (no grasp reachable from where the base stands: driving the base
+        there is not built yet).
+      operationId: postTaskPick
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/PickTaskRequest'}
+      responses:
+        '200':
+          description: The finished task (wait).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '202':
+          description: The task job, started.
+          headers:
+            Location: {$ref: '#/components/headers/JobLocation'}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/Conflict'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '429': {$ref: '#/components/responses/Busy'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+
+  /v1/tasks/place:
+    post:
+      tags: [tasks]
+      summary: Put the held object down (a task job); stages transport, lower, release, retreat.
+      description: |
+        `position` is where the object's centre should end, upright on a support surface (a
+        box's top under it within 1 cm). The arm carries the object (it is attached in the
+        planning scene while grasped) to 5 cm above the place, lowers it in a straight line,
+        opens, and backs off along the fingers. The result's figures give the placement error
+        (placement_error_xy, placement_error_z, m) and the object's tilt (rad) as simulated.
+        Refused before anything moves: 409 not_attached (the gripper does not hold it), 422
+        invalid_goal (no surface under the position), 422 goal_unreachable (out of the arm's
+        reach from where the base stands).
+      operationId: postTaskPlace
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/PlaceTaskRequest'}
+      responses:
+        '200':
+          description: The finished task (wait).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '202':
+          description: The task job, started.
+          headers:
+            Location: {$ref: '#/components/headers/JobLocation'}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '409': {$ref: '#/components/responses/Conflict'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '429': {$ref: '#/components/responses/Busy'}
         '503': {$ref: '#/components/responses/Unavailable'}
 
   /v1/ik:
@@ -2205,13 +2296,62 @@ components:
           description: arm body / other body pairs that touched during the execution
           items: {type: string}
         started_at_sim_time: {type: number}
+    PickTaskRequest:
+      type: object
+      additionalProperties: false
+      required: [object]
+      properties:
+        object: {type: string, description: a free body of the scene or an added dynamic object}
+        force: {type: number, minimum: 0.5, maximum: 5.5, default: 3.0, description: grip force per finger (N)}
+        timeout: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 600, default: 60, description: s of simulated time}
+        wait: {type: boolean, default: false}
+    PlaceTaskRequest:
+      type: object
+      additionalProperties: false
+      required: [object, position]
+      properties:
+        object: {type: string}
+        position: {$ref: '#/components/schemas/Vector3'}
+        frame: {type: string, enum: [world], default: world}
+        timeout: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 600, default: 60, description: s of simulated time}
+        wait: {type: boolean, default: false}
+    TaskResult:
+      type: object
+      additionalProperties: false
+      required: [stages, figures, holding]
+      properties:
+        stages:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, status, error, planning_time, execution_time, sim_time_start, sim_time_end, figures]
+            properties:
+              name: {type: string}
+              status: {type: string, enum: [succeeded, failed, canceled]}
+              error: {type: string}
+              planning_time: {type: number, description: s of wall time}
+              execution_time: {type: number, description: s of simulated time}
+              sim_time_start: {type: number}
+              sim_time_end: {type: number}
+              figures:
+                type: object
+                description: path_length (m), fraction (Cartesian stages), max_tracking_error (rad)
+                additionalProperties: {type: number}
+        figures:
+          type: object
+          description: sim_time (s); for place, placement_error_xy and placement_error_z (m), tilt (rad)
+          additionalProperties: {type: number}
+        holding:
+          type: string
+          nullable: true
     JobSummary:
       type: object
       additionalProperties: false
       required: [id, kind, group, status, created_at]
       properties:
         id: {type: string}
-        kind: {type: string, enum: [plan, execute]}
+        kind: {type: string, enum: [plan, execute, task]}
         group: {type: string, enum: [arm, base]}
         status: {type: string, enum: [queued, running, succeeded, failed, canceled]}
         created_at: {type: number, description: unix time (s)}
@@ -2226,13 +2366,16 @@ components:
             tracking_error: {type: number}
             cross_track_error: {type: number}
             phase: {type: string, enum: [following, correcting, stopping, done]}
+            stage: {type: string, description: 'tasks: the stage running'}
+            stage_index: {type: integer, minimum: 0}
+            stages: {type: integer, minimum: 0}
     Job:
       type: object
       additionalProperties: false
       required: [id, kind, group, status, created_at, request]
       properties:
         id: {type: string}
-        kind: {type: string, enum: [plan, execute]}
+        kind: {type: string, enum: [plan, execute, task]}
         group: {type: string, enum: [arm, base]}
         status: {type: string, enum: [queued, running, succeeded, failed, canceled]}
         created_at: {type: number, description: unix time (s)}
@@ -2247,6 +2390,9 @@ components:
             tracking_error: {type: number}
             cross_track_error: {type: number}
             phase: {type: string, enum: [following, correcting, stopping, done]}
+            stage: {type: string, description: 'tasks: the stage running'}
+            stage_index: {type: integer, minimum: 0}
+            stages: {type: integer, minimum: 0}
         request:
           type: object
           description: >
@@ -2262,6 +2408,7 @@ components:
             - {$ref: '#/components/schemas/BasePlanResult'}
             - {$ref: '#/components/schemas/BasePlanFailure'}
             - {$ref: '#/components/schemas/BaseExecutionResult'}
+            - {$ref: '#/components/schemas/TaskResult'}
     Trace:
       type: object
       additionalProperties: false

@@ -11,6 +11,7 @@ add_library(porthos_planning
   src/diff_drive.cpp
   src/dubins_space.cpp
   src/fcl_geometry.cpp
+  src/grasps.cpp
   src/ik.cpp
   src/kinematics.cpp
   src/ompl_support.cpp

@@ -4,7 +4,7 @@
 #   model <- control <- execution <- sim <- render <- perception
 #                                    sim <- world
 #                   execution, planning <- jobs
-#              sim, world, perception, jobs <- motion
+#              sim, world, perception, jobs <- motion <- tasks
 #                                      api <- http
 #                                 everything <- routes <- porthos-server
 #
@@ -54,6 +54,9 @@ porthos_layer(jobs
 porthos_layer(motion
   SOURCES motion/base_path_monitor.cpp motion/motion_service.cpp
   DEPENDS porthos_jobs porthos_world porthos_perception Boost::headers)
+porthos_layer(tasks
+  SOURCES tasks/task_runner.cpp
+  DEPENDS porthos_motion)
 porthos_layer(http
   SOURCES http/access_policy.cpp http/framing.cpp http/message.cpp http/router.cpp http/server.cpp
           http/websocket_session.cpp
@@ -65,7 +68,8 @@ porthos_layer(routes
           routes/render_routes.cpp routes/scene_routes.cpp routes/sim_routes.cpp
           routes/state_routes.cpp routes/stream_routes.cpp routes/foxglove_routes.cpp
           routes/foxglove_messages.cpp routes/live_hub.cpp routes/viewer_routes.cpp
-  DEPENDS porthos_http porthos_motion)
+          routes/task_routes.cpp
+  DEPENDS porthos_http porthos_motion porthos_tasks)
 target_compile_definitions(porthos_routes PUBLIC PORTHOS_VERSION="${PROJECT_VERSION}")
 porthos_embed(porthos_routes ${PROJECT_SOURCE_DIR}/viewer/index.html viewer_index_html)
 porthos_embed(porthos_routes ${PROJECT_SOURCE_DIR}/viewer/viewer.js viewer_js)

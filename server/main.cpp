@@ -32,6 +32,7 @@
 #include "routes/routes.hpp"
 #include "sim/command_checks.hpp"
 #include "sim/sim_loop.hpp"
+#include "tasks/task_runner.hpp"
 #include "world/world_manager.hpp"
 
 namespace {
@@ -193,6 +194,7 @@ class App {
     live_ = std::make_shared<routes::LiveHub>(io_.get_executor(), sim_, jobs_, octomap_);
     live_->start();
     context_.live = live_.get();
+    context_.tasks = &tasks_;
     routes::add_all_routes(router_, context_);
     http::ServerOptions server;
     server.host = options.host;
@@ -266,6 +268,7 @@ class App {
                              [](const auto& job) { return jobs::finished(job->state()); });
         },
         std::chrono::seconds(2));
+    tasks_.stop();  // its thread waits for the jobs it started, canceled above
     validation_.stop();
     jobs_.stop();
     sim_.stop();  // an execution still braking is answered as failed from here
@@ -296,6 +299,7 @@ class App {
   boost::asio::thread_pool validation_{1};
   motion::MotionService motion_;
   world::WorldManager world_;
+  tasks::TaskRunner tasks_{sim_, motion_, jobs_};
   routes::Context context_;
   http::Router router_;
   boost::asio::io_context io_;

@@ -32,7 +32,8 @@ JointVector full_vector(const JointVector& base, const std::vector<int>& vars, c
 bool time_and_measure(ArmPlanResult& result, const ArmPlanProblem& problem);
 
 // A Cartesian path's result (cartesian_path.cpp).
-ArmPlanResult solve_cartesian(const ArmPlanProblem& problem, const std::function<bool()>& cancelled);
+ArmPlanResult solve_cartesian(const ArmPlanProblem& problem,
+                              const std::function<bool()>& cancelled);
 // Its request checks, run by prepare_arm_plan(); throws PlanRequestError.
 void check_cartesian(const ArmPlanProblem& problem, const CartesianGoal& goal);
 

@@ -22,8 +22,8 @@ constexpr std::size_t kMaxWaypoints = 100;
 int steps_between(const Isometry& a, const Isometry& b, double step) {
   const double length = (b.translation() - a.translation()).norm();
   const double angle = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
-  return std::max(1, static_cast<int>(std::ceil(
-                         std::max(length / step, angle / kCartesianAngleStep) - 1e-9)));
+  return std::max(
+      1, static_cast<int>(std::ceil(std::max(length / step, angle / kCartesianAngleStep) - 1e-9)));
 }
 
 Isometry interpolate(const Isometry& a, const Isometry& b, double s) {
@@ -43,8 +43,8 @@ std::vector<double> group_values(const JointVector& q, const std::vector<int>& v
 double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                            const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
-  const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0)
-                                        : 0.0;
+  const double t =
+      ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
   return (p - (a + t * ab)).norm();
 }
 
@@ -59,9 +59,9 @@ std::string format(double value, int precision = 3) {
 
 void check_cartesian(const ArmPlanProblem& problem, const CartesianGoal& goal) {
   if (goal.waypoints.empty() || goal.waypoints.size() > kMaxWaypoints) {
-    throw PlanRequestError(ErrorCode::invalid_goal, "a Cartesian path takes 1 to " +
-                                                        std::to_string(kMaxWaypoints) +
-                                                        " waypoints");
+    throw PlanRequestError(
+        ErrorCode::invalid_goal,
+        "a Cartesian path takes 1 to " + std::to_string(kMaxWaypoints) + " waypoints");
   }
   if (!(goal.step >= 0.0005 && goal.step <= 0.1)) {
     throw PlanRequestError(ErrorCode::out_of_range, "cartesian.step must be in [0.0005, 0.1] m");
@@ -92,7 +92,8 @@ void check_cartesian(const ArmPlanProblem& problem, const CartesianGoal& goal) {
   }
 }
 
-ArmPlanResult solve_cartesian(const ArmPlanProblem& problem, const std::function<bool()>& cancelled) {
+ArmPlanResult solve_cartesian(const ArmPlanProblem& problem,
+                              const std::function<bool()>& cancelled) {
   const auto started = std::chrono::steady_clock::now();
   const auto& robot = *problem.scene->robot;
   const auto& request = problem.request;
@@ -189,8 +190,8 @@ ArmPlanResult solve_cartesian(const ArmPlanProblem& problem, const std::function
             .translation();
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t w = 1; w < corners.size(); ++w) {
-      nearest = std::min(nearest, distance_to_segment(ee, corners[w - 1].translation(),
-                                                      corners[w].translation()));
+      nearest = std::min(
+          nearest, distance_to_segment(ee, corners[w - 1].translation(), corners[w].translation()));
     }
     result.max_line_deviation = std::max(result.max_line_deviation, nearest);
   }

@@ -106,7 +106,8 @@ void ArmController::update(const mjModel& model, mjData& data) {
         force[k] = mass * acceleration;
       }
       for (int dof = 0; dof < model.nv; ++dof) {
-        for (int k = 0; k < 3; ++k) payload_torque_[dof] += jacobian_[k * model.nv + dof] * force[k];
+        for (int k = 0; k < 3; ++k)
+          payload_torque_[dof] += jacobian_[k * model.nv + dof] * force[k];
       }
     }
   }

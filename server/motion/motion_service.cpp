@@ -90,7 +90,11 @@ void check_plan_still_clear(const planning::PlanningScenePtr& scene,
                             const planning::ArmPlanResult& plan) {
   auto options = plan.collision;
   options.padding = 0.0;
-  planning::SweptPathChecker swept(scene, options, plan.variables, scene->current, {},
+  // Its ends are known to be clear: near them the check may advance by finer steps, so a path
+  // that ends a few mm from an object (a grasp's approach) is not refused for its own ends.
+  std::vector<std::vector<double>> ends;
+  if (!plan.path.empty()) ends = {plan.path.front(), plan.path.back()};
+  planning::SweptPathChecker swept(scene, options, plan.variables, scene->current, ends,
                                    kExecutionCheckSpacing);
   if (!swept.clear_path(plan.path)) {
     throw Error(ErrorCode::plan_stale,

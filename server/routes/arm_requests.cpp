@@ -45,9 +45,8 @@ planning::CartesianGoal cartesian_goal(const api::CartesianSpec& spec,
         break;
       case api::CartesianFrame::base:
         pose.translation() = p;
-        pose.linear() = waypoint.orientation
-                            ? quaternion(*waypoint.orientation).toRotationMatrix()
-                            : previous;
+        pose.linear() =
+            waypoint.orientation ? quaternion(*waypoint.orientation).toRotationMatrix() : previous;
         break;
     }
     previous = pose.linear();

@@ -43,6 +43,7 @@ void add_all_routes(http::Router& router, Context& context) {
   add_plan_routes(router, context);
   add_execute_routes(router, context);
   add_scene_routes(router, context);
+  add_task_routes(router, context);
   if (context.live != nullptr) {
     add_stream_routes(router, context);
     add_foxglove_routes(router, context);

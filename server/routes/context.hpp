@@ -17,6 +17,7 @@
 #include "render/render_service.hpp"
 #include "routes/live_hub.hpp"
 #include "sim/sim_loop.hpp"
+#include "tasks/task_runner.hpp"
 #include "world/world_manager.hpp"
 
 namespace porthos::routes {
@@ -35,6 +36,8 @@ struct Context {
   // The live view's publisher (WebSocket routes); without it those routes are not served. Not
   // owned: its owner destroys it before the I/O context its timer belongs to.
   LiveHub* live = nullptr;
+  // Pick and place; without it the task routes answer 503. Not owned.
+  tasks::TaskRunner* tasks = nullptr;
 };
 
 // A simulation command's reply that answers `respond` with render(value), or the error.

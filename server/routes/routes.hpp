@@ -15,6 +15,7 @@ void add_octomap_routes(http::Router& router, Context& context);   // octomap an
 void add_plan_routes(http::Router& router, Context& context);      // plan, jobs, ik, collision
 void add_execute_routes(http::Router& router, Context& context);   // execute, traces
 void add_scene_routes(http::Router& router, Context& context);     // planning scene objects
+void add_task_routes(http::Router& router, Context& context);      // pick and place tasks
 void add_stream_routes(http::Router& router, Context& context);    // WebSocket /v1/stream
 void add_foxglove_routes(http::Router& router, Context& context);  // Foxglove WebSocket protocol
 void add_viewer_routes(http::Router& router, Context& context);    // GET /: the live page

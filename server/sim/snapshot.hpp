@@ -60,10 +60,10 @@ struct StateSnapshot {
   };
   std::array<Finger, 2> fingers;
   std::array<double, 3> tcp_position{};  // the tool centre point between the pads (world)
-  double grip_force = 3.0;       // N per finger, of the last command
-  bool gripper_closing = false;  // the last command closes
-  bool grasped = false;          // both fingers press the same object
-  int held_body = -1;            // the object grasped (body id), -1: none
+  double grip_force = 3.0;               // N per finger, of the last command
+  bool gripper_closing = false;          // the last command closes
+  bool grasped = false;                  // both fingers press the same object
+  int held_body = -1;                    // the object grasped (body id), -1: none
   std::string holding;  // the object held: grasped, or attached to a link; empty: none
 
   ArmMode arm_mode = ArmMode::feedforward;

@@ -114,7 +114,7 @@ std::vector<planning::AttachedObject> attached_objects(const model::Scene& scene
 }
 
 std::optional<planning::AttachedObject> grasped_object(const model::Scene& scene,
-                                                      const sim::StateSnapshot& state) {
+                                                       const sim::StateSnapshot& state) {
   if (state.held_body <= 0) return std::nullopt;
   const mjModel& m = *scene.model;
   const auto& robot = *scene.planning_robot;
@@ -157,7 +157,8 @@ planning::PlanningScenePtr build_planning_scene(const sim::StateSnapshot& state,
   out->attached = attached_objects(scene);
   if (auto held = grasped_object(scene, state)) {
     // It moves with the gripper now, not with the world.
-    std::erase_if(out->objects, [&](const planning::WorldObject& o) { return o.name == held->name; });
+    std::erase_if(out->objects,
+                  [&](const planning::WorldObject& o) { return o.name == held->name; });
     out->attached.push_back(std::move(*held));
   }
   out->attached.insert(out->attached.end(), attached.begin(), attached.end());

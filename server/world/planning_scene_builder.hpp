@@ -33,7 +33,7 @@ std::vector<planning::AttachedObject> attached_objects(const model::Scene& scene
 // The object the fingers grasp (StateSnapshot::held_body), attached to link7 where it is now,
 // touching link7 and the fingers: plans carry it until the gripper lets go.
 std::optional<planning::AttachedObject> grasped_object(const model::Scene& scene,
-                                                      const sim::StateSnapshot& state);
+                                                       const sim::StateSnapshot& state);
 
 // The known objects only (names: body name, or geom name for the world body's geoms).
 std::vector<planning::WorldObject> world_objects(const model::Scene& scene,

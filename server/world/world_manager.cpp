@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <limits>
 #include <future>
+#include <limits>
 
 #include <Eigen/Geometry>
 
@@ -122,7 +122,8 @@ void refuse_out_of_grasp(const sim::StateSnapshot& state, const std::string& obj
     char text[64];
     std::snprintf(text, sizeof text, "%.3f m", distance);
     throw Error(ErrorCode::not_between_fingers,
-                "'" + object + "' is " + text + " from the gripper's tool centre point; the gripper " +
+                "'" + object + "' is " + text +
+                    " from the gripper's tool centre point; the gripper " +
                     "holds an object only between its fingers (within " +
                     std::to_string(static_cast<int>(reach * 1000.0 + 0.5)) +
                     " mm) or touching one: move the gripper to it first");

@@ -53,8 +53,8 @@ planning::Isometry body_pose(const sim::Simulation& simulation, const char* name
   const int body = mj_name2id(&m, mjOBJ_BODY, name);
   planning::Isometry pose = planning::Isometry::Identity();
   pose.translation() = Eigen::Map<const Eigen::Vector3d>(simulation.data().xpos + 3 * body);
-  pose.linear() =
-      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(simulation.data().xmat + 9 * body);
+  pose.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+      simulation.data().xmat + 9 * body);
   return pose;
 }
 
@@ -64,7 +64,8 @@ planning::Isometry can_in_hand(const sim::Simulation& simulation) {
 }
 
 // How far (m, and rad) the can has moved in the hand since `before`.
-std::pair<double, double> slip(const sim::Simulation& simulation, const planning::Isometry& before) {
+std::pair<double, double> slip(const sim::Simulation& simulation,
+                               const planning::Isometry& before) {
   const planning::Isometry now = can_in_hand(simulation);
   return {(now.translation() - before.translation()).norm(),
           Eigen::AngleAxisd(before.linear().transpose() * now.linear()).angle()};
@@ -81,8 +82,8 @@ double can_tilt(const sim::Simulation& simulation) {
 std::unique_ptr<sim::Simulation> at_the_can() {
   auto simulation = std::make_unique<sim::Simulation>(test::scene("table_pick"));
   const auto state = test::snapshot(*simulation);
-  auto joints = arm_joints_at(simulation->scene(),
-                              world::joint_vector(simulation->scene(), state), lab_grasp());
+  auto joints = arm_joints_at(simulation->scene(), world::joint_vector(simulation->scene(), state),
+                              lab_grasp());
   joints["claw_right"] = 0.017;
   joints["claw_left"] = -0.017;
   simulation->teleport(std::nullopt, joints);
@@ -150,8 +151,8 @@ TEST(Grip, TheCanIsCarriedByFrictionAndLetGoOnOpening) {
 
   // Put it down where it was and let go: it stands there again.
   sim::ArmTargetsCommand lower;
-  lower.positions = arm_joints_at(simulation->scene(), world::joint_vector(simulation->scene(), held),
-                                  lab_grasp(0.002));
+  lower.positions = arm_joints_at(simulation->scene(),
+                                  world::joint_vector(simulation->scene(), held), lab_grasp(0.002));
   simulation->apply(lower);
   test::run(*simulation, 2.0);
   simulation->apply(sim::GripperCommand{0.034, 3.0});

@@ -18,8 +18,8 @@ const mjModel& model_of(const model::ScenePtr& scene) { return *scene->model; }
 
 TEST(Model, EveryShippedSceneCompilesWithoutWarningsAndHasHome) {
   const auto names = model::list_scenes(PORTHOS_MJCF_DIR);
-  ASSERT_EQ(names, (std::vector<std::string>{"cylinder", "empty", "narrow_passage", "table_can", "table_pick",
-                                             "two_tables"}));
+  ASSERT_EQ(names, (std::vector<std::string>{"cylinder", "empty", "narrow_passage", "table_can",
+                                             "table_pick", "two_tables"}));
   for (const auto& name : names) {
     const auto loaded = test::scene(name.c_str());
     EXPECT_EQ(loaded->compiler_warnings, "") << name;

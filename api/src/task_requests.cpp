@@ -1,0 +1,53 @@
+#include "porthos/api/task_requests.hpp"
+
+#include "porthos/api/error.hpp"
+
+namespace porthos::api {
+
+namespace {
+
+constexpr double kMaxTaskTimeout = 600.0;  // s
+
+double task_timeout(ObjectReader& in) {
+  const double timeout = in.optional_number("timeout").value_or(60.0);
+  if (!(timeout > 0.0 && timeout <= kMaxTaskTimeout)) {
+    throw Error(ErrorCode::out_of_range, "timeout must be in (0, 600] s of simulated time");
+  }
+  return timeout;
+}
+
+}  // namespace
+
+PickTaskRequest parse_pick_task(const Json& body) {
+  ObjectReader in(body);
+  PickTaskRequest r;
+  r.object = in.string("object");
+  r.force = in.optional_number("force").value_or(r.force);
+  r.timeout = task_timeout(in);
+  r.wait = in.optional_boolean("wait").value_or(false);
+  in.finish();
+  if (!(r.force >= 0.5 && r.force <= 5.5)) {
+    throw Error(ErrorCode::out_of_range, "force must be in [0.5, 5.5] N (the claws' limit)");
+  }
+  return r;
+}
+
+PlaceTaskRequest parse_place_task(const Json& body) {
+  ObjectReader in(body);
+  PlaceTaskRequest r;
+  r.object = in.string("object");
+  const Json& position = in.array("position");
+  if (position.size() != 3) {
+    throw Error(ErrorCode::invalid_type, "field 'position' must be an array of 3 numbers");
+  }
+  for (std::size_t i = 0; i < 3; ++i) r.position[i] = finite_number(position[i], "position");
+  if (const auto frame = in.optional_string("frame"); frame && *frame != "world") {
+    throw Error(ErrorCode::invalid_value, "frame must be 'world', got '" + *frame + "'");
+  }
+  r.timeout = task_timeout(in);
+  r.wait = in.optional_boolean("wait").value_or(false);
+  in.finish();
+  return r;
+}
+
+}  // namespace porthos::api

@@ -1,0 +1,55 @@
+// POST /v1/tasks/pick and /v1/tasks/place: parse -> check (off the I/O threads: IK) -> start the
+// task's job -> 202 with it (or its end with "wait": true).
+
+#include "porthos/api/task_requests.hpp"
+#include "routes/job_views.hpp"
+#include "routes/routes.hpp"
+#include "tasks/task_runner.hpp"
+
+namespace porthos::routes {
+
+using http::Method;
+using http::Request;
+using http::Responder;
+
+namespace {
+
+// Runs `start` on the validation pool and answers with the job it starts, or its Error.
+void start_task(Context& context, std::function<jobs::JobPtr()> start, bool wait,
+                const Responder& respond) {
+  auto accepted = respond_job(respond, wait);
+  context.motion.post_checked([start = std::move(start), accepted] { accepted(start()); },
+                              [accepted](const Error& error) { accepted(error); });
+}
+
+tasks::TaskRunner& runner(Context& context) {
+  if (context.tasks == nullptr) throw Error(ErrorCode::unavailable, "tasks are not available");
+  return *context.tasks;
+}
+
+}  // namespace
+
+void add_task_routes(http::Router& router, Context& context) {
+  router.add(
+      Method::post, "/v1/tasks/pick", [&context](const Request& request, const Responder& respond) {
+        const auto body = json_body(request);
+        const auto spec = api::parse_pick_task(body);
+        auto& tasks = runner(context);
+        tasks::PickRequest pick{spec.object, spec.force, spec.timeout};
+        start_task(
+            context, [&tasks, pick, body] { return tasks.pick(pick, body); }, spec.wait, respond);
+      });
+
+  router.add(Method::post, "/v1/tasks/place",
+             [&context](const Request& request, const Responder& respond) {
+               const auto body = json_body(request);
+               const auto spec = api::parse_place_task(body);
+               auto& tasks = runner(context);
+               tasks::PlaceRequest place{spec.object, spec.position, spec.timeout};
+               start_task(
+                   context, [&tasks, place, body] { return tasks.place(place, body); }, spec.wait,
+                   respond);
+             });
+}
+
+}  // namespace porthos::routes

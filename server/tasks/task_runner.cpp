@@ -1,0 +1,483 @@
+#include "tasks/task_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <sstream>
+
+#include <spdlog/spdlog.h>
+
+#include "porthos/planning/ik.hpp"
+#include "porthos/planning/kinematics.hpp"
+#include "world/planning_scene_builder.hpp"
+
+namespace porthos::tasks {
+
+using planning::Isometry;
+
+namespace {
+
+// What one stage does.
+struct Stage {
+  enum class Kind { open, close, move, line };
+  std::string name;
+  Kind kind = Kind::move;
+  std::vector<double> joints;    // move: the arm's goal (group order)
+  planning::CartesianGoal line;  // line: root-frame waypoints
+  double padding = 0.01;         // m, known objects only (the OctoMap sees the object itself)
+};
+
+std::string metres(double value) {
+  std::ostringstream out;
+  out.precision(3);
+  out << std::fixed << value << " m";
+  return out.str();
+}
+
+Isometry translated(const Isometry& pose, const Eigen::Vector3d& by) {
+  Isometry out = pose;
+  out.translation() += by;
+  return out;
+}
+
+// The gripper's geometry from the model: the tool centre point in link7, the jaw's opening.
+planning::GripperGeometry gripper_geometry(const model::Scene& scene) {
+  planning::GripperGeometry gripper;
+  const mjModel& m = *scene.model;
+  const int site = scene.robot.tcp_site();
+  gripper.tcp =
+      Eigen::Vector3d(m.site_pos[3 * site], m.site_pos[3 * site + 1], m.site_pos[3 * site + 2]);
+  gripper.max_opening = scene.robot.max_gripper_opening();
+  return gripper;
+}
+
+// The arm's values of a full joint vector, and a full vector with the fingers open.
+std::vector<double> arm_values(const planning::RobotModel& robot, const planning::JointVector& q) {
+  std::vector<double> out;
+  for (int v : robot.group("arm")) out.push_back(q[v]);
+  return out;
+}
+planning::JointVector with_open_fingers(const planning::RobotModel& robot,
+                                        planning::JointVector q) {
+  for (int v : robot.group("gripper")) {
+    const auto& limits = robot.variables()[v].limits;
+    q[v] = std::abs(limits.upper) > std::abs(limits.lower) ? limits.upper : limits.lower;
+  }
+  return q;
+}
+
+struct IkOutcome {
+  std::optional<planning::JointVector> solution;
+  bool in_collision = false;
+};
+
+// IK of a link7 pose (root frame) whose solutions `collision` (known objects) accepts.
+IkOutcome solve(const planning::PlanningScenePtr& scene, const Isometry& link7,
+                const planning::JointVector& seed, std::optional<double> padding) {
+  const auto& robot = *scene->robot;
+  planning::IkRequest ik;
+  ik.target = link7;
+  ik.max_attempts = 60;
+  std::optional<planning::CollisionChecker> checker;
+  if (padding) {
+    planning::CollisionOptions options;
+    options.octomap = false;
+    options.padding = *padding;
+    options.moving_variables = robot.group("arm");
+    checker.emplace(scene, options);
+    ik.accept = [&](const planning::JointVector& q) { return checker->valid(q); };
+  }
+  const auto result = planning::solve_ik(robot, robot.group("arm"), seed, ik);
+  IkOutcome out;
+  if (!result.solutions.empty()) out.solution = result.solutions.front();
+  out.in_collision = result.rejected > 0;
+  return out;
+}
+
+const planning::WorldObject* find_object(const planning::PlanningScene& scene,
+                                         const std::string& name) {
+  for (const auto& object : scene.objects) {
+    if (object.name == name) return &object;
+  }
+  return nullptr;
+}
+
+bool is_free_body(const mjModel& m, const std::string& name) {
+  const int body = mj_name2id(&m, mjOBJ_BODY, name.c_str());
+  return body > 0 && m.body_jntnum[body] > 0 && m.jnt_type[m.body_jntadr[body]] == mjJNT_FREE;
+}
+
+// The box top the object's bottom would rest on at `position` (its centre), if any.
+bool on_a_surface(const planning::PlanningScene& scene, const std::string& held,
+                  const Eigen::Vector3d& position, double half_height, std::string& near) {
+  for (const auto& object : scene.objects) {
+    if (object.name == held) continue;
+    for (const auto& shape : object.shapes) {
+      if (shape.type != planning::Shape::Type::box) continue;
+      const Isometry pose = object.pose * shape.origin;
+      const Eigen::Vector3d local = pose.inverse() * position;
+      const double top = pose.translation().z() + shape.size.z();
+      const bool over =
+          std::abs(local.x()) <= shape.size.x() && std::abs(local.y()) <= shape.size.y();
+      if (!over) continue;
+      near = object.name + "'s top at " + metres(top);
+      if (std::abs(position.z() - half_height - top) <= 0.01) return true;
+    }
+  }
+  return false;
+}
+
+double yaw_of(const Eigen::Matrix3d& rotation) {
+  return std::atan2(rotation(1, 0), rotation(0, 0));
+}
+
+}  // namespace
+
+struct TaskRunner::Plan {
+  std::string kind;  // "pick", "place"
+  std::string object;
+  double force = 3.0;
+  double timeout = 60.0;
+  std::vector<Stage> stages;
+  std::optional<Eigen::Vector3d> place_at;  // world
+};
+
+TaskRunner::TaskRunner(sim::SimLoop& sim, motion::MotionService& motion, jobs::JobManager& jobs)
+    : sim_(sim), motion_(motion), jobs_(jobs) {}
+
+TaskRunner::~TaskRunner() { stop(); }
+
+void TaskRunner::stop() {
+  stopping_ = true;
+  std::thread thread;
+  {
+    std::lock_guard lock(mutex_);
+    if (running_) running_->request_cancel();
+    thread = std::move(thread_);
+  }
+  if (thread.joinable()) thread.join();
+}
+
+jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
+  const auto state = sim_.latest();
+  const auto scene = motion_.planning_scene();
+  const auto& robot = *scene->robot;
+  if (!state->holding.empty()) {
+    throw Error(ErrorCode::holding,
+                "the gripper holds '" + state->holding + "' already; place it first");
+  }
+  const auto* object = find_object(*scene, request.object);
+  if (object == nullptr)
+    throw Error(ErrorCode::unknown_object, "no object '" + request.object + "'");
+  if (!is_free_body(*state->scene->model, request.object)) {
+    throw Error(ErrorCode::not_graspable,
+                "'" + request.object + "' is fixed in the scene; only free objects can be picked");
+  }
+  const auto gripper = gripper_geometry(*state->scene);
+  const Eigen::Vector3d shoulder =
+      scene->base_pose *
+      planning::link_pose(robot, scene->current, robot.link_index("link1")).translation();
+  const auto grasps = planning::primitive_grasps(*object, gripper, shoulder);
+  if (grasps.grasps.empty()) throw Error(ErrorCode::not_graspable, grasps.why_none);
+
+  // The most direct grasp whose pre-grasp and grasp have collision-free IK solutions.
+  const auto open = with_open_fingers(robot, scene->current);
+  int out_of_reach = 0;
+  int in_collision = 0;
+  for (const auto& grasp : grasps.grasps) {
+    const Isometry at = scene->base_pose.inverse() * grasp.end_effector;
+    const Eigen::Vector3d back = scene->base_pose.linear().transpose() * -grasp.approach;
+    const Isometry pre = translated(at, settings_.approach * back);
+    const auto pre_ik = solve(scene, pre, open, 0.01);
+    if (!pre_ik.solution) {
+      ++(pre_ik.in_collision ? in_collision : out_of_reach);
+      continue;
+    }
+    const auto at_ik =
+        solve(scene, at, with_open_fingers(robot, *pre_ik.solution), settings_.approach_padding);
+    if (!at_ik.solution) {
+      ++(at_ik.in_collision ? in_collision : out_of_reach);
+      continue;
+    }
+    auto plan = std::make_shared<Plan>();
+    plan->kind = "pick";
+    plan->object = request.object;
+    plan->force = request.force;
+    plan->timeout = request.timeout;
+    plan->stages.push_back({"open", Stage::Kind::open});
+    Stage to_pre{"pre-grasp", Stage::Kind::move};
+    to_pre.joints = arm_values(robot, *pre_ik.solution);
+    plan->stages.push_back(to_pre);
+    Stage approach{"approach", Stage::Kind::line};
+    approach.line.waypoints = {at};
+    approach.line.min_fraction = settings_.min_approach / settings_.approach;
+    approach.padding = settings_.approach_padding;
+    plan->stages.push_back(approach);
+    plan->stages.push_back({"close", Stage::Kind::close});
+    // Off its support: the object touches the table as the line starts, so it is not checked.
+    Stage lift{"lift", Stage::Kind::line};
+    lift.line.waypoints = {translated(at, Eigen::Vector3d(0, 0, settings_.lift))};
+    lift.line.avoid_collisions = false;
+    plan->stages.push_back(lift);
+    return start(plan, std::move(echo));
+  }
+  throw Error(ErrorCode::goal_unreachable,
+              "no grasp of '" + request.object + "' can be reached from where the base stands (" +
+                  std::to_string(grasps.grasps.size()) + " tried: " + std::to_string(out_of_reach) +
+                  " out of reach, " + std::to_string(in_collision) +
+                  " in collision); driving the base to it is not built yet");
+}
+
+jobs::JobPtr TaskRunner::place(const PlaceRequest& request, nlohmann::json echo) {
+  const auto state = sim_.latest();
+  const auto scene = motion_.planning_scene();
+  const auto& robot = *scene->robot;
+  if (state->holding != request.object) {
+    throw Error(ErrorCode::not_attached,
+                "the gripper does not hold '" + request.object + "'" +
+                    (state->holding.empty() ? std::string(" (it holds nothing)")
+                                            : " (it holds '" + state->holding + "')"));
+  }
+  const auto held = world::grasped_object(*state->scene, *state);
+  if (!held || held->shapes.empty()) {
+    throw Error(ErrorCode::not_graspable,
+                "'" + request.object +
+                    "' is not held by the fingers (a welded attachment is "
+                    "detached with POST /v1/scene/detach)");
+  }
+  const auto& shape = held->shapes.front();
+  const double half_height =
+      shape.type == planning::Shape::Type::box ? shape.size.z() : shape.size.y();
+  const Eigen::Vector3d target(request.position[0], request.position[1], request.position[2]);
+  std::string near = "no table under it";
+  if (!on_a_surface(*scene, request.object, target, half_height, near)) {
+    throw Error(ErrorCode::invalid_goal, "no surface under (" + metres(target.x()) + ", " +
+                                             metres(target.y()) + ", " + metres(target.z()) +
+                                             "): the object's bottom would be at " +
+                                             metres(target.z() - half_height) + " (" + near + ")");
+  }
+  // Upright at the target with the yaw it has in the hand now; link7 where that puts it.
+  const Isometry link7_now = planning::link_pose(robot, scene->current, robot.link_index("link7"));
+  const Isometry object_now = scene->base_pose * link7_now * held->link_to_object;
+  Isometry object_at = Isometry::Identity();
+  object_at.translation() = target + Eigen::Vector3d(0, 0, 0.002);
+  object_at.linear() =
+      Eigen::AngleAxisd(yaw_of(object_now.linear()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Isometry at = scene->base_pose.inverse() * object_at * held->link_to_object.inverse();
+  const Isometry above = translated(at, Eigen::Vector3d(0, 0, settings_.lift));
+  const auto above_ik = solve(scene, above, scene->current, 0.01);
+  if (!above_ik.solution) {
+    throw Error(ErrorCode::goal_unreachable,
+                "placing '" + request.object +
+                    "' there is out of the arm's reach from where the "
+                    "base stands" +
+                    std::string(above_ik.in_collision ? " (or only in collision)" : "") +
+                    "; driving the base there is not built yet");
+  }
+  auto plan = std::make_shared<Plan>();
+  plan->kind = "place";
+  plan->object = request.object;
+  plan->timeout = request.timeout;
+  plan->place_at = target;
+  Stage transport{"transport", Stage::Kind::move};
+  transport.joints = arm_values(robot, *above_ik.solution);
+  plan->stages.push_back(transport);
+  Stage lower{"lower", Stage::Kind::line};
+  lower.line.waypoints = {at};
+  lower.line.avoid_collisions = false;  // it ends touching the table
+  plan->stages.push_back(lower);
+  plan->stages.push_back({"release", Stage::Kind::open});
+  Stage retreat{"retreat", Stage::Kind::line};
+  retreat.line.waypoints = {at * translated(Isometry::Identity(), {0, -settings_.approach, 0})};
+  retreat.line.min_fraction = settings_.min_approach / settings_.approach;
+  retreat.padding = 0.0;
+  plan->stages.push_back(retreat);
+  return start(plan, std::move(echo));
+}
+
+jobs::JobPtr TaskRunner::start(std::shared_ptr<const Plan> plan, nlohmann::json echo) {
+  std::lock_guard lock(mutex_);
+  if (stopping_) throw Error(ErrorCode::unavailable, "the server is stopping");
+  if (running_ && !jobs::finished(running_->state())) {
+    throw Error(ErrorCode::conflict, "task '" + running_->id() + "' is running; cancel it first");
+  }
+  if (thread_.joinable()) thread_.join();  // the last task's thread has finished its job
+  auto job = jobs_.add(jobs::JobKind::task, MotionGroup::arm, std::move(echo));
+  job->start();
+  running_ = job;
+  thread_ = std::thread([this, job, plan] {
+    try {
+      run(job, *plan);
+    } catch (const std::exception& error) {
+      spdlog::error("task {}: {}", job->id(), error.what());
+      job->fail(std::string("internal error: ") + error.what());
+    }
+  });
+  return job;
+}
+
+void TaskRunner::run(const jobs::JobPtr& job, const Plan& plan) {
+  auto report = std::make_shared<jobs::TaskReport>();
+  const double started = sim_.latest()->sim_time;
+  const auto cancelled = [&] { return job->cancel_requested() || stopping_.load(); };
+  const auto overdue = [&] { return sim_.latest()->sim_time - started > plan.timeout; };
+  const auto pause = [] { std::this_thread::sleep_for(std::chrono::milliseconds(5)); };
+
+  // Waits for a job of a stage, passing a cancel on; the job's view when it has finished.
+  const auto wait_for = [&](const jobs::JobPtr& sub) {
+    bool forwarded = false;
+    while (!jobs::finished(sub->state())) {
+      if (!forwarded && (cancelled() || overdue())) {
+        sub->request_cancel();
+        forwarded = true;
+      }
+      pause();
+    }
+    return sub->view();
+  };
+  const auto accepted = [&](auto submit) -> Result<jobs::JobPtr> {
+    std::promise<Result<jobs::JobPtr>> promise;
+    auto future = promise.get_future();
+    submit([&promise](Result<jobs::JobPtr> result) { promise.set_value(std::move(result)); });
+    return future.get();
+  };
+  // A gripper command, then until `done` holds of the state (or the gripper's timeout).
+  const auto gripper =
+      [&](double opening,
+          const std::function<bool(const sim::StateSnapshot&)>& done) -> std::string {
+    sim::GripperCommand command{opening, plan.force};
+    std::promise<Result<Done>> promise;
+    auto future = promise.get_future();
+    sim_.call(
+        [command](sim::Simulation& simulation) {
+          simulation.apply(command);
+          return Done{};
+        },
+        [&promise](Result<Done> result) { promise.set_value(std::move(result)); });
+    if (auto result = future.get(); !result.ok()) return result.error().what();  // a reset, say
+    const double from = sim_.latest()->sim_time;
+    while (!done(*sim_.latest())) {
+      if (sim_.latest()->sim_time - from > settings_.gripper_timeout) {
+        return std::string("the fingers did not ") +
+               (opening > 0 ? "open" : "close on '" + plan.object + "'") + " within " +
+               std::to_string(settings_.gripper_timeout) + " s";
+      }
+      pause();
+    }
+    return std::string();
+  };
+
+  const auto finish = [&](jobs::JobState state, const std::string& error) {
+    const auto last = sim_.latest();
+    report->holding = last->holding.empty() ? std::nullopt : std::optional(last->holding);
+    report->figures["sim_time"] = last->sim_time - started;
+    if (plan.place_at) {
+      for (const auto& body : last->world_bodies) {
+        const char* name = mj_id2name(last->scene->model.get(), mjOBJ_BODY, body.body);
+        if (name == nullptr || plan.object != name) continue;
+        const Eigen::Vector3d at(body.position[0], body.position[1], body.position[2]);
+        report->figures["placement_error_xy"] = (at - *plan.place_at).head<2>().norm();
+        report->figures["placement_error_z"] = at.z() - plan.place_at->z();
+        const auto& q = body.quaternion;  // w x y z
+        report->figures["tilt"] =
+            std::acos(std::clamp(1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]), -1.0, 1.0));
+      }
+    }
+    if (state == jobs::JobState::succeeded) {
+      job->succeed(report);
+    } else if (state == jobs::JobState::canceled) {
+      job->cancelled(error, report);
+    } else {
+      job->fail(error, report);
+    }
+  };
+
+  const double max_opening = sim_.latest()->scene->robot.max_gripper_opening();
+  for (std::size_t i = 0; i < plan.stages.size(); ++i) {
+    const Stage& stage = plan.stages[i];
+    if (cancelled()) return finish(jobs::JobState::canceled, "canceled before " + stage.name);
+    if (overdue()) {
+      return finish(jobs::JobState::failed, "the task ran past its timeout (" +
+                                                std::to_string(plan.timeout) + " s) before " +
+                                                stage.name);
+    }
+    job->set_progress(jobs::TaskProgress{stage.name, i, plan.stages.size(), 0.0});
+    jobs::TaskStage done;
+    done.name = stage.name;
+    done.sim_time_start = sim_.latest()->sim_time;
+    std::string error;
+    jobs::JobState outcome = jobs::JobState::succeeded;
+    if (stage.kind == Stage::Kind::open) {
+      error = gripper(max_opening, [&](const sim::StateSnapshot& s) {
+        return s.holding.empty() && s.gripper_opening > max_opening - 5e-4;
+      });
+    } else if (stage.kind == Stage::Kind::close) {
+      error = gripper(
+          0.0, [&](const sim::StateSnapshot& s) { return s.grasped && s.holding == plan.object; });
+    } else {
+      planning::ArmPlanRequest request;
+      if (stage.kind == Stage::Kind::move) {
+        request.goal = planning::JointGoal{stage.joints};
+        request.seed = 1;
+      } else {
+        request.goal = stage.line;
+      }
+      request.collision.octomap = false;
+      request.collision.padding = stage.padding;
+      const nlohmann::json echo = {{"task", job->id()}, {"stage", stage.name}};
+      auto planned = accepted([&](motion::MotionService::Accepted reply) {
+        motion_.plan_arm(motion_.planning_scene(), request, echo, reply);
+      });
+      if (!planned.ok()) {
+        error = stage.name + ": " + planned.error().what();
+      } else {
+        const auto plan_view = wait_for(planned.value());
+        const auto* result =
+            std::get_if<std::shared_ptr<const planning::ArmPlanResult>>(&plan_view.result);
+        done.planning_time = result && *result ? (*result)->planning_time : 0.0;
+        if (plan_view.state != jobs::JobState::succeeded || !result || !*result) {
+          outcome = plan_view.state == jobs::JobState::canceled ? jobs::JobState::canceled
+                                                                : jobs::JobState::failed;
+          error = stage.name + ": " + plan_view.error;
+        } else {
+          done.figures["path_length"] = (*result)->ee_path_length;
+          if ((*result)->planner == "cartesian") done.figures["fraction"] = (*result)->fraction;
+          auto executed = accepted([&](motion::MotionService::Accepted reply) {
+            motion_.execute_arm({(*result)->trajectory, (*result)->joint_names, *result}, echo,
+                                reply);
+          });
+          if (!executed.ok()) {
+            error = stage.name + ": " + executed.error().what();
+          } else {
+            const auto run_view = wait_for(executed.value());
+            if (const auto* outcome_of =
+                    std::get_if<execution::ArmExecutionOutcome>(&run_view.result)) {
+              done.execution_time = outcome_of->duration;
+              done.figures["max_tracking_error"] = outcome_of->max_tracking_error;
+            }
+            if (run_view.state != jobs::JobState::succeeded) {
+              outcome = run_view.state == jobs::JobState::canceled ? jobs::JobState::canceled
+                                                                   : jobs::JobState::failed;
+              error = stage.name + ": " + run_view.error;
+            }
+          }
+        }
+      }
+    }
+    if (!error.empty() && outcome == jobs::JobState::succeeded) outcome = jobs::JobState::failed;
+    done.state = outcome;
+    done.error = error;
+    done.sim_time_end = sim_.latest()->sim_time;
+    report->stages.push_back(done);
+    if (outcome != jobs::JobState::succeeded) {
+      if (outcome == jobs::JobState::failed && overdue()) {
+        error = "the task ran past its timeout (" + std::to_string(plan.timeout) + " s) in " +
+                stage.name;
+      }
+      return finish(outcome, error);
+    }
+  }
+  finish(jobs::JobState::succeeded, "");
+}
+
+}  // namespace porthos::tasks

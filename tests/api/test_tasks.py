@@ -1,0 +1,121 @@
+"""Pick and place tasks end to end in table_pick, checked from the simulated state: the can
+leaves the table only between close and release, ends upright within 1 cm of the place
+position; refusals come before anything moves; cancel stops the robot safely."""
+
+import math
+
+import numpy as np
+import pytest
+
+from porthos_testing import wait_job, wait_until
+
+CAN_HOME = [0.48, -0.20, 0.44]
+PLACE = [0.50, -0.08, 0.44]
+
+
+@pytest.fixture
+def pick_world(start_server):
+    _, client = start_server(scene="table_pick", rtf="max", extra=("--no-octomap",))
+    return client
+
+
+def can(client):
+    scene = client.get("/v1/scene").json()
+    return next(o for o in scene["objects"] if o["name"] == "can")
+
+
+def tilt(quaternion):
+    x, y, _, _ = quaternion
+    return math.acos(max(-1.0, min(1.0, 1.0 - 2.0 * (x * x + y * y))))
+
+
+def run_task(client, path, body):
+    response = client.post(path, {**body, "wait": True})
+    assert response.status == 200, response.body
+    return response.json()
+
+
+def test_pick_then_place_moves_the_can_and_stands_it_upright(pick_world):
+    picked = run_task(pick_world, "/v1/tasks/pick", {"object": "can"})
+    assert picked["kind"] == "task" and picked["status"] == "succeeded", picked
+    result = picked["result"]
+    assert [s["name"] for s in result["stages"]] == ["open", "pre-grasp", "approach", "close", "lift"]
+    assert all(s["status"] == "succeeded" for s in result["stages"])
+    assert result["holding"] == "can"
+    approach = next(s for s in result["stages"] if s["name"] == "approach")
+    assert approach["figures"]["fraction"] >= 0.04 / 0.06
+    state = pick_world.state()
+    assert state["gripper"]["grasped"] and state["gripper"]["holding"] == "can"
+    lifted = can(pick_world)["pose"]
+    assert lifted["position"][2] > CAN_HOME[2] + 0.045  # off the table, 5 cm up
+    assert tilt(lifted["orientation"]) < 0.05
+
+    placed = run_task(pick_world, "/v1/tasks/place", {"object": "can", "position": PLACE})
+    assert placed["status"] == "succeeded", placed
+    result = placed["result"]
+    assert [s["name"] for s in result["stages"]] == ["transport", "lower", "release", "retreat"]
+    assert result["holding"] is None
+    assert result["figures"]["placement_error_xy"] < 0.01
+    assert result["figures"]["tilt"] < 0.05
+    # The simulation agrees: the can stands there, let go of, and stays.
+    assert wait_until(lambda: pick_world.state()["gripper"]["holding"] is None, timeout=5)
+    final = can(pick_world)["pose"]
+    assert np.linalg.norm(np.array(final["position"][:2]) - PLACE[:2]) < 0.01
+    assert abs(final["position"][2] - PLACE[2]) < 0.003
+    assert tilt(final["orientation"]) < 0.05
+
+
+def test_refusals_come_before_anything_moves(pick_world):
+    before = pick_world.state()["joints"]
+    cases = [
+        ("/v1/tasks/pick", {"object": "ghost"}, 404, "unknown_object"),
+        ("/v1/tasks/pick", {"object": "table"}, 422, "not_graspable"),
+        ("/v1/tasks/pick", {"object": "can", "force": 9}, 422, "out_of_range"),
+        ("/v1/tasks/pick", {"object": "can", "speed": 1}, 400, "unknown_field"),
+        ("/v1/tasks/place", {"object": "can", "position": PLACE}, 409, "not_attached"),
+        ("/v1/tasks/place", {"object": "can", "position": [0.5, 0, 0.44], "frame": "base"}, 422,
+         "invalid_value"),
+    ]
+    for path, body, status, code in cases:
+        response = pick_world.post(path, body)
+        assert response.status == status, (body, response.body)
+        assert response.json()["error"]["code"] == code, (body, response.body)
+    after = pick_world.state()["joints"]
+    assert all(abs(after[k]["position"] - before[k]["position"]) < 1e-3 for k in before)
+    assert np.linalg.norm(np.array(can(pick_world)["pose"]["position"]) - CAN_HOME) < 0.002
+
+
+def test_place_refuses_a_position_off_any_surface_and_pick_while_holding(pick_world):
+    assert run_task(pick_world, "/v1/tasks/pick", {"object": "can"})["status"] == "succeeded"
+    off = pick_world.post("/v1/tasks/place", {"object": "can", "position": [0.5, -0.1, 0.60]})
+    assert off.status == 422 and off.json()["error"]["code"] == "invalid_goal", off.body
+    assert "no surface under" in off.json()["error"]["message"]
+    again = pick_world.post("/v1/tasks/pick", {"object": "can"})
+    assert again.status == 409 and again.json()["error"]["code"] == "holding", again.body
+    assert pick_world.state()["gripper"]["holding"] == "can"
+
+
+def test_cancel_during_the_move_stops_the_arm_and_leaves_the_can(pick_world):
+    response = pick_world.post("/v1/tasks/pick", {"object": "can"})
+    assert response.status == 202, response.body
+    job_id = response.json()["id"]
+    assert wait_until(lambda: pick_world.get(f"/v1/jobs/{job_id}").json()
+                      .get("progress", {}).get("stage") == "pre-grasp", timeout=10)
+    assert pick_world.delete(f"/v1/jobs/{job_id}").status == 202
+    job = wait_job(pick_world, job_id, timeout=20)
+    assert job["status"] == "canceled", job
+    stages = job["result"]["stages"]
+    assert stages[-1]["name"] == "pre-grasp" and stages[-1]["status"] == "canceled", stages
+    assert job["result"]["holding"] is None
+    assert wait_until(lambda: all(abs(j["velocity"]) < 0.01
+                                  for j in pick_world.state()["joints"].values()), timeout=10)
+    assert np.linalg.norm(np.array(can(pick_world)["pose"]["position"]) - CAN_HOME) < 0.002
+
+
+def test_a_can_too_wide_for_the_jaw_is_not_graspable(start_server):
+    _, client = start_server(scene="table_can", rtf="max", extra=("--no-octomap",))
+    refused = client.post("/v1/tasks/pick", {"object": "can"})
+    assert refused.status == 422, refused.body
+    error = refused.json()["error"]
+    assert error["code"] == "not_graspable"
+    assert "60 mm wide" in error["message"] and "34 mm" in error["message"], error
