@@ -114,8 +114,12 @@ class Porthos:
             body["velocity_scale"] = velocity_scale
         return self.request("POST", "/v1/arm/joints", body)
 
-    def gripper(self, command=None, opening=None):
+    def gripper(self, command=None, opening=None, force=None):
+        """Opens, closes or sets the opening (m); closing on an object, each finger presses it
+        with `force` (N, default 3)."""
         body = {"command": command} if command is not None else {"opening": opening}
+        if force is not None:
+            body["force"] = force
         return self.request("POST", "/v1/gripper", body)
 
     def control(self, **config):
@@ -162,6 +166,14 @@ class Porthos:
         goal = {"joints": dict(joints)} if joints is not None else {"pose": pose}
         return self.request("POST", "/v1/plan", {"goal": goal, "wait": wait, **options})
 
+    def plan_cartesian(self, waypoints, frame="base", wait=False, **options):
+        """Plans a straight-line gripper motion through `waypoints` (each {"position": [...],
+        optionally "orientation": [x, y, z, w]}) in `frame` (base, world, or tool: offsets from
+        the gripper's pose now). Cartesian options (step, max_joint_jump, avoid_collisions,
+        min_fraction) go in `cartesian`; others (collision, velocity_scale, ...) as in the API."""
+        cartesian = {"waypoints": list(waypoints), "frame": frame, **options.pop("cartesian", {})}
+        return self.request("POST", "/v1/plan", {"cartesian": cartesian, "wait": wait, **options})
+
     def plan_base(self, x, y, theta, wait=False, **options):
         """Plans the base to (x, y, theta); options as in the API (planner, timeout, seed, and
         `base`: mode, bounds, max_v, ...). Returns the job."""
@@ -200,6 +212,16 @@ class Porthos:
             if time.monotonic() > deadline:
                 raise TimeoutError(f"job {job_id} still {job['status']} after {timeout:.0f} s")
             time.sleep(interval)
+
+    # -- tasks ------------------------------------------------------------------------------
+    def pick(self, name, wait=False, **options):
+        """Picks object `name` up (a task job: open, pre-grasp, approach, close, lift)."""
+        return self.request("POST", "/v1/tasks/pick", {"object": name, "wait": wait, **options})
+
+    def place(self, name, position, wait=False, **options):
+        """Puts the held object `name` down with its centre at `position` (world, m)."""
+        return self.request("POST", "/v1/tasks/place",
+                            {"object": name, "position": list(position), "wait": wait, **options})
 
     def ik(self, pose, **options):
         return self.request("POST", "/v1/ik", {"pose": pose, **options})

@@ -22,8 +22,8 @@ constexpr std::size_t kMaxWaypoints = 100;
 int steps_between(const Isometry& a, const Isometry& b, double step) {
   const double length = (b.translation() - a.translation()).norm();
   const double angle = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
-  return std::max(
-      1, static_cast<int>(std::ceil(std::max(length / step, angle / kCartesianAngleStep) - 1e-9)));
+  const double steps = std::ceil(std::max(length / step, angle / kCartesianAngleStep) - 1e-9);
+  return static_cast<int>(std::clamp(steps, 1.0, 1e9));  // a huge path is refused by its count
 }
 
 Isometry interpolate(const Isometry& a, const Isometry& b, double s) {
@@ -135,7 +135,7 @@ ArmPlanResult solve_cartesian(const ArmPlanProblem& problem,
       ik.target = interpolate(corners[w - 1], corners[w], static_cast<double>(k) / n);
       ik.position_tolerance = kStepPositionTolerance;
       ik.orientation_tolerance = kStepOrientationTolerance;
-      ik.max_attempts = 1;  // from the previous step only: a restart could jump elsewhere
+      ik.max_attempts = 2;  // the previous step, then once near it (never anywhere: no jumps)
       const auto solved = solve_ik(robot, vars, q, ik);
       const std::string where =
           " at " + format(static_cast<double>(achieved) / total_steps * 100, 0) + "% of the path";
@@ -198,7 +198,7 @@ ArmPlanResult solve_cartesian(const ArmPlanProblem& problem,
   if (!result.valid) result.error = "the path comes closer than the padding between its steps";
   result.success = result.valid;
   result.planning_time = elapsed();
-  if (!stopped.empty()) result.error = "stopped early: " + stopped;  // a partial success
+  if (result.success && !stopped.empty()) result.error = "stopped early: " + stopped;
   return result;
 }
 

@@ -85,14 +85,17 @@ void Grip::update(const FingerContacts& contacts, const mjData& data, ArmControl
     centring = -(kCentringStiffness * asymmetry + kCentringDamping * rate);
   }
   for (std::size_t f = 0; f < 2; ++f) {
-    if (pressed_[f] >= 0) {
-      arm.set_effort_override(finger_joint(layout, f), kClosingSign[f] * force_ + centring);
-    }
+    // A finger touching nothing (yet, or any more) closes on its position setpoint.
+    arm.set_effort_override(
+        finger_joint(layout, f),
+        pressed_[f] >= 0 ? std::optional(kClosingSign[f] * force_ + centring) : std::nullopt);
   }
 }
 
-int Grip::grasped_body() const {
-  return pressed_[0] > 0 && pressed_[0] == pressed_[1] ? pressed_[0] : -1;
+int Grip::grasped_body(const mjModel& model) const {
+  const int body = pressed_[0];
+  if (body <= 0 || body != pressed_[1] || model.body_jntnum[body] == 0) return -1;
+  return model.jnt_type[model.body_jntadr[body]] == mjJNT_FREE ? body : -1;
 }
 
 }  // namespace porthos::control

@@ -54,8 +54,8 @@ class Grip {
   double force() const { return force_; }
   // The body finger `f` (0 right, 1 left) presses, or -1.
   int pressed_body(std::size_t f) const { return pressed_[f]; }
-  // Both fingers press the same body other than the world's.
-  int grasped_body() const;
+  // Both fingers press the same body, and it is free to move (a table is pressed, not held).
+  int grasped_body(const mjModel& model) const;
 
  private:
   bool closing_ = false;

@@ -144,7 +144,7 @@ void Simulation::step() {
     arm_execution_.reset();
   }
   grip_.update(control::finger_contacts(model, data, scene_->robot), data, arm_, scene_->robot);
-  arm_.set_payload(grip_.grasped_body());
+  arm_.set_payload(grip_.grasped_body(model));
   arm_.update(model, data);
   if (base_execution_ && !base_execution_->update(model, data, scene_->robot, base_)) {
     base_execution_.reset();
@@ -283,7 +283,7 @@ void Simulation::fill_gripper(const mjModel& model, const mjData& data,
   for (int k = 0; k < 3; ++k) snapshot.tcp_position[k] = data.site_xpos[3 * tcp + k];
   snapshot.grip_force = grip_.force();
   snapshot.gripper_closing = grip_.closing();
-  const int grasped = grip_.grasped_body();
+  const int grasped = grip_.grasped_body(model);
   snapshot.grasped = grasped > 0;
   snapshot.held_body = grasped;
   snapshot.holding.clear();

@@ -23,8 +23,15 @@ struct Stage {
   std::string name;
   Kind kind = Kind::move;
   std::vector<double> joints;    // move: the arm's goal (group order)
-  planning::CartesianGoal line;  // line: root-frame waypoints
-  double padding = 0.01;         // m, known objects only (the OctoMap sees the object itself)
+  planning::CartesianGoal line;  // line: its settings, and root-frame waypoints unless:
+  // line: one waypoint this far from where the gripper is when the stage runs, in the root frame
+  // (rise) or link7's (back off), so a shorter approach does not skew the lift that follows.
+  std::optional<Eigen::Vector3d> rise;
+  std::optional<Eigen::Vector3d> back_off;
+  // line: when it cannot be planned, rise this far instead (unchecked: the open pads slide up
+  // past the object they just let go of).
+  std::optional<double> otherwise_rise;
+  double padding = 0.01;  // m, known objects only (the OctoMap sees the object itself)
 };
 
 std::string metres(double value) {
@@ -67,17 +74,20 @@ planning::JointVector with_open_fingers(const planning::RobotModel& robot,
 }
 
 struct IkOutcome {
-  std::optional<planning::JointVector> solution;
+  std::optional<planning::JointVector> solution;  // the first of `solutions`
+  std::vector<planning::JointVector> solutions;
   bool in_collision = false;
 };
 
 // IK of a link7 pose (root frame) whose solutions `collision` (known objects) accepts.
 IkOutcome solve(const planning::PlanningScenePtr& scene, const Isometry& link7,
-                const planning::JointVector& seed, std::optional<double> padding) {
+                const planning::JointVector& seed, std::optional<double> padding,
+                int max_solutions = 1) {
   const auto& robot = *scene->robot;
   planning::IkRequest ik;
   ik.target = link7;
   ik.max_attempts = 60;
+  ik.max_solutions = max_solutions;
   std::optional<planning::CollisionChecker> checker;
   if (padding) {
     planning::CollisionOptions options;
@@ -87,11 +97,42 @@ IkOutcome solve(const planning::PlanningScenePtr& scene, const Isometry& link7,
     checker.emplace(scene, options);
     ik.accept = [&](const planning::JointVector& q) { return checker->valid(q); };
   }
-  const auto result = planning::solve_ik(robot, robot.group("arm"), seed, ik);
+  // IK restarts near its seed: from an arm folded far from the target it may find nothing, so
+  // the home posture (arm up, the fingers as in `seed`) is a second seed.
+  planning::JointVector home = robot.default_positions();
+  for (int v : robot.group("gripper")) home[v] = seed[v];
   IkOutcome out;
-  if (!result.solutions.empty()) out.solution = result.solutions.front();
-  out.in_collision = result.rejected > 0;
+  for (const auto& from : {seed, home}) {
+    const auto result = planning::solve_ik(robot, robot.group("arm"), from, ik);
+    out.in_collision = out.in_collision || result.rejected > 0;
+    if (!result.solutions.empty()) {
+      out.solution = result.solutions.front();
+      out.solutions = result.solutions;
+      break;
+    }
+  }
   return out;
+}
+
+// Whether the straight line from configuration `from` to link7 at `to` (root frame) can be
+// followed: the same Cartesian planning the stage will run, on the scene with the arm at `from`.
+bool line_works(const planning::PlanningScenePtr& scene, const planning::JointVector& from,
+                const Isometry& to, double padding, bool avoid_collisions, double min_fraction) {
+  auto moved = std::make_shared<planning::PlanningScene>(*scene);
+  moved->current = from;
+  planning::ArmPlanRequest request;
+  planning::CartesianGoal line;
+  line.waypoints = {to};
+  line.avoid_collisions = avoid_collisions;
+  line.min_fraction = min_fraction;
+  request.goal = line;
+  request.collision.octomap = false;
+  request.collision.padding = padding;
+  try {
+    return planning::plan_arm(moved, request).success;
+  } catch (const Error&) {
+    return false;  // its start collides, say
+  }
 }
 
 const planning::WorldObject* find_object(const planning::PlanningScene& scene,
@@ -187,8 +228,13 @@ jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
   for (const auto& grasp : grasps.grasps) {
     const Isometry at = scene->base_pose.inverse() * grasp.end_effector;
     const Eigen::Vector3d back = scene->base_pose.linear().transpose() * -grasp.approach;
-    const Isometry pre = translated(at, settings_.approach * back);
-    const auto pre_ik = solve(scene, pre, open, 0.01);
+    // The approach the lab wanted, or the least it accepted where that is out of reach.
+    Isometry pre = translated(at, settings_.approach * back);
+    auto pre_ik = solve(scene, pre, open, 0.01);
+    if (!pre_ik.solution) {
+      pre = translated(at, settings_.min_approach * back);
+      pre_ik = solve(scene, pre, open, 0.01);
+    }
     if (!pre_ik.solution) {
       ++(pre_ik.in_collision ? in_collision : out_of_reach);
       continue;
@@ -197,6 +243,13 @@ jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
         solve(scene, at, with_open_fingers(robot, *pre_ik.solution), settings_.approach_padding);
     if (!at_ik.solution) {
       ++(at_ik.in_collision ? in_collision : out_of_reach);
+      continue;
+    }
+    const double approach_length = (pre.translation() - at.translation()).norm();
+    const double min_fraction = std::min(1.0, settings_.min_approach / approach_length - 1e-6);
+    if (!line_works(scene, with_open_fingers(robot, *pre_ik.solution), at,
+                    settings_.approach_padding, true, min_fraction)) {
+      ++out_of_reach;  // the straight approach leaves the joints' range, or touches something
       continue;
     }
     auto plan = std::make_shared<Plan>();
@@ -210,13 +263,13 @@ jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
     plan->stages.push_back(to_pre);
     Stage approach{"approach", Stage::Kind::line};
     approach.line.waypoints = {at};
-    approach.line.min_fraction = settings_.min_approach / settings_.approach;
+    approach.line.min_fraction = min_fraction;
     approach.padding = settings_.approach_padding;
     plan->stages.push_back(approach);
     plan->stages.push_back({"close", Stage::Kind::close});
     // Off its support: the object touches the table as the line starts, so it is not checked.
     Stage lift{"lift", Stage::Kind::line};
-    lift.line.waypoints = {translated(at, Eigen::Vector3d(0, 0, settings_.lift))};
+    lift.rise = Eigen::Vector3d(0, 0, settings_.lift);
     lift.line.avoid_collisions = false;
     plan->stages.push_back(lift);
     return start(plan, std::move(echo));
@@ -246,8 +299,11 @@ jobs::JobPtr TaskRunner::place(const PlaceRequest& request, nlohmann::json echo)
                     "detached with POST /v1/scene/detach)");
   }
   const auto& shape = held->shapes.front();
-  const double half_height =
-      shape.type == planning::Shape::Type::box ? shape.size.z() : shape.size.y();
+  const double half_height = shape.type == planning::Shape::Type::box ? shape.size.z()
+                             : shape.type == planning::Shape::Type::capsule
+                                 ? shape.size.y() + shape.size.x()
+                             : shape.type == planning::Shape::Type::sphere ? shape.size.x()
+                                                                           : shape.size.y();
   const Eigen::Vector3d target(request.position[0], request.position[1], request.position[2]);
   std::string near = "no table under it";
   if (!on_a_surface(*scene, request.object, target, half_height, near)) {
@@ -265,8 +321,16 @@ jobs::JobPtr TaskRunner::place(const PlaceRequest& request, nlohmann::json echo)
       Eigen::AngleAxisd(yaw_of(object_now.linear()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Isometry at = scene->base_pose.inverse() * object_at * held->link_to_object.inverse();
   const Isometry above = translated(at, Eigen::Vector3d(0, 0, settings_.lift));
-  const auto above_ik = solve(scene, above, scene->current, 0.01);
-  if (!above_ik.solution) {
+  // A posture above the place from which lowering it in a straight line works.
+  const auto above_ik = solve(scene, above, scene->current, 0.01, 4);
+  std::optional<planning::JointVector> start_lowering;
+  for (const auto& q : above_ik.solutions) {
+    if (line_works(scene, q, at, 0.0, false, 1.0)) {
+      start_lowering = q;
+      break;
+    }
+  }
+  if (!start_lowering) {
     throw Error(ErrorCode::goal_unreachable,
                 "placing '" + request.object +
                     "' there is out of the arm's reach from where the "
@@ -280,17 +344,19 @@ jobs::JobPtr TaskRunner::place(const PlaceRequest& request, nlohmann::json echo)
   plan->timeout = request.timeout;
   plan->place_at = target;
   Stage transport{"transport", Stage::Kind::move};
-  transport.joints = arm_values(robot, *above_ik.solution);
+  transport.joints = arm_values(robot, *start_lowering);
   plan->stages.push_back(transport);
   Stage lower{"lower", Stage::Kind::line};
   lower.line.waypoints = {at};
   lower.line.avoid_collisions = false;  // it ends touching the table
   plan->stages.push_back(lower);
   plan->stages.push_back({"release", Stage::Kind::open});
+  // Back along the fingers, or (where the wrist cannot) straight up out of the pads' reach.
   Stage retreat{"retreat", Stage::Kind::line};
-  retreat.line.waypoints = {at * translated(Isometry::Identity(), {0, -settings_.approach, 0})};
+  retreat.back_off = Eigen::Vector3d(0, -settings_.approach, 0);
   retreat.line.min_fraction = settings_.min_approach / settings_.approach;
   retreat.padding = 0.0;
+  retreat.otherwise_rise = settings_.retreat_up;
   plan->stages.push_back(retreat);
   return start(plan, std::move(echo));
 }
@@ -320,17 +386,26 @@ void TaskRunner::run(const jobs::JobPtr& job, const Plan& plan) {
   auto report = std::make_shared<jobs::TaskReport>();
   const double started = sim_.latest()->sim_time;
   const auto cancelled = [&] { return job->cancel_requested() || stopping_.load(); };
-  const auto overdue = [&] { return sim_.latest()->sim_time - started > plan.timeout; };
+  // A reset takes the simulated time back: the task's waits would never end; it fails instead.
+  const auto was_reset = [&] { return sim_.latest()->sim_time < started; };
+  const auto overdue = [&] {
+    return was_reset() || sim_.latest()->sim_time - started > plan.timeout;
+  };
   const auto pause = [] { std::this_thread::sleep_for(std::chrono::milliseconds(5)); };
 
-  // Waits for a job of a stage, passing a cancel on; the job's view when it has finished.
+  // Waits for a job of a stage, passing a cancel on; the job's view when it has finished. While
+  // the server stops (the simulation may be paused: a braking arm would never finish) it waits
+  // at most kStopWait, then leaves the job to the shutdown.
   const auto wait_for = [&](const jobs::JobPtr& sub) {
     bool forwarded = false;
+    std::optional<std::chrono::steady_clock::time_point> stop_seen;
     while (!jobs::finished(sub->state())) {
       if (!forwarded && (cancelled() || overdue())) {
         sub->request_cancel();
         forwarded = true;
       }
+      if (stopping_ && !stop_seen) stop_seen = std::chrono::steady_clock::now();
+      if (stop_seen && std::chrono::steady_clock::now() - *stop_seen > kStopWait) break;
       pause();
     }
     return sub->view();
@@ -357,6 +432,8 @@ void TaskRunner::run(const jobs::JobPtr& job, const Plan& plan) {
     if (auto result = future.get(); !result.ok()) return result.error().what();  // a reset, say
     const double from = sim_.latest()->sim_time;
     while (!done(*sim_.latest())) {
+      if (stopping_) return "the server is stopping";
+      if (sim_.latest()->sim_time < from) return "the simulation was reset";
       if (sim_.latest()->sim_time - from > settings_.gripper_timeout) {
         return std::string("the fingers did not ") +
                (opening > 0 ? "open" : "close on '" + plan.object + "'") + " within " +
@@ -416,18 +493,50 @@ void TaskRunner::run(const jobs::JobPtr& job, const Plan& plan) {
           0.0, [&](const sim::StateSnapshot& s) { return s.grasped && s.holding == plan.object; });
     } else {
       planning::ArmPlanRequest request;
+      const auto now = motion_.planning_scene();
+      const Isometry gripper_now =
+          planning::link_pose(*now->robot, now->current, now->robot->end_effector());
       if (stage.kind == Stage::Kind::move) {
         request.goal = planning::JointGoal{stage.joints};
         request.seed = 1;
       } else {
-        request.goal = stage.line;
+        planning::CartesianGoal line = stage.line;
+        if (stage.rise) line.waypoints = {translated(gripper_now, *stage.rise)};
+        if (stage.back_off) {
+          line.waypoints = {gripper_now * translated(Isometry::Identity(), *stage.back_off)};
+        }
+        request.goal = line;
       }
       request.collision.octomap = false;
       request.collision.padding = stage.padding;
       const nlohmann::json echo = {{"task", job->id()}, {"stage", stage.name}};
-      auto planned = accepted([&](motion::MotionService::Accepted reply) {
-        motion_.plan_arm(motion_.planning_scene(), request, echo, reply);
-      });
+      const auto plan_with = [&](const planning::ArmPlanRequest& r) {
+        return accepted([&](motion::MotionService::Accepted reply) {
+          motion_.plan_arm(motion_.planning_scene(), r, echo, reply);
+        });
+      };
+      auto planned = plan_with(request);
+      // A start a little inside the padding (left there by the last stage, or by hand): plan
+      // with less, down to 2 mm, rather than refuse.
+      for (double padding : {0.005, 0.002}) {
+        if (stage.kind != Stage::Kind::move || request.collision.padding <= padding) break;
+        if (planned.ok() || planned.error().code() != ErrorCode::start_in_collision) break;
+        request.collision.padding = padding;
+        done.figures["padding"] = padding;
+        planned = plan_with(request);
+      }
+      const auto failed = [&] {
+        return !planned.ok() || wait_for(planned.value()).state != jobs::JobState::succeeded;
+      };
+      if (stage.otherwise_rise && failed() && !cancelled()) {
+        planning::CartesianGoal up;
+        up.waypoints = {translated(gripper_now, Eigen::Vector3d(0, 0, *stage.otherwise_rise))};
+        up.min_fraction = 0.5;
+        up.avoid_collisions = false;
+        request.goal = up;
+        planned = plan_with(request);
+        done.figures["rose_instead"] = 1.0;
+      }
       if (!planned.ok()) {
         error = stage.name + ": " + planned.error().what();
       } else {

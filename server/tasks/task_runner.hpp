@@ -15,6 +15,7 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -38,12 +39,13 @@ struct PlaceRequest {
   double timeout = 60.0;
 };
 
-// The lab's numbers (ROBOT.md section 8): approach along the fingers 0.06 m (0.04 at least),
-// retreat upwards.
+// The lab's numbers (ROBOT.md section 8): approach along the fingers 0.06 m (0.04 at least), lift
+// straight up after grasping; after releasing, back off along the fingers (or rise).
 struct TaskSettings {
   double approach = 0.06;           // m
   double min_approach = 0.04;       // m
   double lift = 0.05;               // m above the support after grasping, and before placing
+  double retreat_up = 0.08;         // m up after releasing, where backing off cannot be planned
   double approach_padding = 0.001;  // m: the open pads pass the object a few mm away
   double gripper_timeout = 3.0;     // s of simulated time for the fingers to close or open
 };
@@ -77,6 +79,8 @@ class TaskRunner {
   std::thread thread_;
   jobs::JobPtr running_;
   std::atomic<bool> stopping_{false};
+  // How long a stopping task waits for the motion it cancelled (the simulation may be paused).
+  static constexpr std::chrono::seconds kStopWait{2};
 };
 
 }  // namespace porthos::tasks

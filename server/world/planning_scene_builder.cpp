@@ -128,12 +128,14 @@ std::optional<planning::AttachedObject> grasped_object(const model::Scene& scene
   link_pose.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
   link_pose.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
   planning::AttachedObject object;
-  object.name = mj_id2name(&m, mjOBJ_BODY, state.held_body);
+  const char* name = mj_id2name(&m, mjOBJ_BODY, state.held_body);
+  object.name = name != nullptr ? name : "object";
   object.link = link;
   object.link_to_object =
       link_pose.inverse() * pose_of(body->position.data(), body->quaternion.data());
   const int first = m.body_geomadr[state.held_body];
   for (int g = first; g < first + m.body_geomnum[state.held_body]; ++g) {
+    if (m.geom_contype[g] == 0 && m.geom_conaffinity[g] == 0) continue;  // visual only
     if (auto shape = shape_of(m, g)) object.shapes.push_back(*shape);
   }
   for (const char* touch : {"link7", "claw1", "claw2"}) {

@@ -121,3 +121,18 @@ def test_python_client_plans_and_drives_the_base(server):
     assert abs(pose["x"] - 0.6) < 0.02 and abs(pose["y"] - 0.3) < 0.02
     assert abs(pose["theta"] - 0.5) < 0.02
     robot.close()
+
+
+def test_pick_and_place_example_moves_the_can(start_server):
+    """clients/examples/pick_and_place.py in table_pick: it prints every stage and the final
+    error, and the simulation agrees that the can stands at the target."""
+    _, client = start_server(scene="table_pick", rtf="max", extra=("--no-octomap",))
+    script = str(REPO / "clients" / "examples" / "pick_and_place.py")
+    out = subprocess.run([sys.executable, script, "--url", f"http://127.0.0.1:{client.port}", "--to", "0.50", "-0.08", "0.44"],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stdout + out.stderr
+    for stage in ("open", "pre-grasp", "approach", "close", "lift", "transport", "lower", "release", "retreat"):
+        assert f"  {stage} " in out.stdout, out.stdout
+    assert "mm from the target in x, y" in out.stdout
+    can = next(o for o in client.get("/v1/scene").json()["objects"] if o["name"] == "can")
+    assert abs(can["pose"]["position"][0] - 0.50) < 0.01 and abs(can["pose"]["position"][1] + 0.08) < 0.01
