@@ -36,6 +36,7 @@ Isometry interpolate(const Isometry& a, const Isometry& b, double s) {
 
 std::vector<double> group_values(const JointVector& q, const std::vector<int>& vars) {
   std::vector<double> out;
+  out.reserve(vars.size());
   for (int v : vars) out.push_back(q[v]);
   return out;
 }
@@ -53,6 +54,67 @@ std::string format(double value, int precision = 3) {
   out.precision(precision);
   out << std::fixed << value;
   return out.str();
+}
+
+struct Walk {
+  std::vector<std::vector<double>> path;  // group values, the start first
+  double fraction = 1.0;                  // of the steps
+  std::string stopped;                    // why it stopped early
+  bool cancelled = false;
+};
+
+// Walks the lines step by step until the end, or the first step that cannot be taken.
+Walk walk(const ArmPlanProblem& problem, const std::vector<Isometry>& corners,
+          CollisionChecker& checker, const std::function<bool()>& cancelled) {
+  const auto& robot = *problem.scene->robot;
+  const auto& goal = std::get<CartesianGoal>(problem.request.goal);
+  const auto& vars = problem.variables;
+  std::size_t total_steps = 0;
+  for (std::size_t w = 1; w < corners.size(); ++w) {
+    total_steps += steps_between(corners[w - 1], corners[w], goal.step);
+  }
+  Walk out;
+  JointVector q = problem.start;
+  out.path.push_back(group_values(q, vars));
+  std::size_t achieved = 0;
+  for (std::size_t w = 1; w < corners.size() && out.stopped.empty(); ++w) {
+    const int n = steps_between(corners[w - 1], corners[w], goal.step);
+    for (int k = 1; k <= n && out.stopped.empty(); ++k) {
+      if (cancelled && cancelled()) {
+        out.cancelled = true;
+        return out;
+      }
+      IkRequest ik;
+      ik.target = interpolate(corners[w - 1], corners[w], static_cast<double>(k) / n);
+      ik.position_tolerance = kStepPositionTolerance;
+      ik.orientation_tolerance = kStepOrientationTolerance;
+      ik.max_attempts = 2;  // the previous step, then once near it (never anywhere: no jumps)
+      const auto solved = solve_ik(robot, vars, q, ik);
+      const std::string where =
+          " at " + format(static_cast<double>(achieved) / total_steps * 100, 0) + "% of the path";
+      if (solved.solutions.empty()) {
+        out.stopped = "no IK solution" + where + " (joint limits or out of reach)";
+        break;
+      }
+      const JointVector& next = solved.solutions.front();
+      for (int v : vars) {
+        if (std::abs(next[v] - q[v]) > goal.max_joint_jump && out.stopped.empty()) {
+          out.stopped = "joint '" + robot.variables()[v].name + "' would jump " +
+                        format(std::abs(next[v] - q[v])) + " rad" + where + " (max_joint_jump " +
+                        format(goal.max_joint_jump) + ")";
+        }
+      }
+      if (out.stopped.empty() && !checker.valid(next)) {  // checks nothing without avoid_collisions
+        out.stopped = "collision" + where + ": " + describe(checker.contacts(next));
+      }
+      if (!out.stopped.empty()) break;
+      q = next;
+      out.path.push_back(group_values(q, vars));
+      ++achieved;
+    }
+  }
+  out.fraction = total_steps > 0 ? static_cast<double>(achieved) / total_steps : 1.0;
+  return out;
 }
 
 }  // namespace
@@ -113,56 +175,16 @@ ArmPlanResult solve_cartesian(const ArmPlanProblem& problem,
   for (int v : vars) result.joint_names.push_back(robot.variables()[v].name);
   CollisionChecker checker(problem.scene, result.collision);
 
-  // Walk the lines step by step until the end, or the first step that cannot be taken.
   std::vector<Isometry> corners{link_pose(robot, problem.start, robot.end_effector())};
   corners.insert(corners.end(), goal.waypoints.begin(), goal.waypoints.end());
-  std::size_t total_steps = 0;
-  for (std::size_t w = 1; w < corners.size(); ++w) {
-    total_steps += steps_between(corners[w - 1], corners[w], goal.step);
+  const auto walked = walk(problem, corners, checker, cancelled);
+  if (walked.cancelled) {
+    result.error = "canceled";
+    return result;
   }
-  JointVector q = problem.start;
-  result.path.push_back(group_values(q, vars));
-  std::size_t achieved = 0;
-  std::string stopped;
-  for (std::size_t w = 1; w < corners.size() && stopped.empty(); ++w) {
-    const int n = steps_between(corners[w - 1], corners[w], goal.step);
-    for (int k = 1; k <= n && stopped.empty(); ++k) {
-      if (cancelled && cancelled()) {
-        result.error = "canceled";
-        return result;
-      }
-      IkRequest ik;
-      ik.target = interpolate(corners[w - 1], corners[w], static_cast<double>(k) / n);
-      ik.position_tolerance = kStepPositionTolerance;
-      ik.orientation_tolerance = kStepOrientationTolerance;
-      ik.max_attempts = 2;  // the previous step, then once near it (never anywhere: no jumps)
-      const auto solved = solve_ik(robot, vars, q, ik);
-      const std::string where =
-          " at " + format(static_cast<double>(achieved) / total_steps * 100, 0) + "% of the path";
-      if (solved.solutions.empty()) {
-        stopped = "no IK solution" + where + " (joint limits or out of reach)";
-        break;
-      }
-      const JointVector& next = solved.solutions.front();
-      for (int v : vars) {
-        if (std::abs(next[v] - q[v]) > goal.max_joint_jump) {
-          stopped = "joint '" + robot.variables()[v].name + "' would jump " +
-                    format(std::abs(next[v] - q[v])) + " rad" + where + " (max_joint_jump " +
-                    format(goal.max_joint_jump) + ")";
-          break;
-        }
-      }
-      if (!stopped.empty()) break;
-      if (!checker.valid(next)) {  // checks nothing without avoid_collisions
-        stopped = "collision" + where + ": " + describe(checker.contacts(next));
-        break;
-      }
-      q = next;
-      result.path.push_back(group_values(q, vars));
-      ++achieved;
-    }
-  }
-  result.fraction = total_steps > 0 ? static_cast<double>(achieved) / total_steps : 1.0;
+  const std::string& stopped = walked.stopped;
+  result.path = walked.path;
+  result.fraction = walked.fraction;
   result.validity_checks = checker.checks();
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -174,7 +174,7 @@ double yaw_of(const Eigen::Matrix3d& rotation) {
 
 }  // namespace
 
-struct TaskRunner::Plan {
+struct TaskPlan {
   std::string kind;  // "pick", "place"
   std::string object;
   double force = 3.0;
@@ -252,7 +252,7 @@ jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
       ++out_of_reach;  // the straight approach leaves the joints' range, or touches something
       continue;
     }
-    auto plan = std::make_shared<Plan>();
+    auto plan = std::make_shared<TaskPlan>();
     plan->kind = "pick";
     plan->object = request.object;
     plan->force = request.force;
@@ -338,7 +338,7 @@ jobs::JobPtr TaskRunner::place(const PlaceRequest& request, nlohmann::json echo)
                     std::string(above_ik.in_collision ? " (or only in collision)" : "") +
                     "; driving the base there is not built yet");
   }
-  auto plan = std::make_shared<Plan>();
+  auto plan = std::make_shared<TaskPlan>();
   plan->kind = "place";
   plan->object = request.object;
   plan->timeout = request.timeout;
@@ -361,7 +361,7 @@ jobs::JobPtr TaskRunner::place(const PlaceRequest& request, nlohmann::json echo)
   return start(plan, std::move(echo));
 }
 
-jobs::JobPtr TaskRunner::start(std::shared_ptr<const Plan> plan, nlohmann::json echo) {
+jobs::JobPtr TaskRunner::start(const std::shared_ptr<const TaskPlan>& plan, nlohmann::json echo) {
   std::lock_guard lock(mutex_);
   if (stopping_) throw Error(ErrorCode::unavailable, "the server is stopping");
   if (running_ && !jobs::finished(running_->state())) {
@@ -382,21 +382,75 @@ jobs::JobPtr TaskRunner::start(std::shared_ptr<const Plan> plan, nlohmann::json 
   return job;
 }
 
-void TaskRunner::run(const jobs::JobPtr& job, const Plan& plan) {
-  auto report = std::make_shared<jobs::TaskReport>();
-  const double started = sim_.latest()->sim_time;
-  const auto cancelled = [&] { return job->cancel_requested() || stopping_.load(); };
-  // A reset takes the simulated time back: the task's waits would never end; it fails instead.
-  const auto was_reset = [&] { return sim_.latest()->sim_time < started; };
-  const auto overdue = [&] {
-    return was_reset() || sim_.latest()->sim_time - started > plan.timeout;
-  };
-  const auto pause = [] { std::this_thread::sleep_for(std::chrono::milliseconds(5)); };
+namespace {
 
-  // Waits for a job of a stage, passing a cancel on; the job's view when it has finished. While
-  // the server stops (the simulation may be paused: a braking arm would never finish) it waits
-  // at most kStopWait, then leaves the job to the shutdown.
-  const auto wait_for = [&](const jobs::JobPtr& sub) {
+// One task's run, on the runner's thread: its stages in order, the report, the job's end.
+class TaskRun {
+ public:
+  TaskRun(sim::SimLoop& sim, motion::MotionService& motion, const TaskSettings& settings,
+          const std::atomic<bool>& stopping, jobs::JobPtr job, const TaskPlan& plan)
+      : sim_(sim),
+        motion_(motion),
+        settings_(settings),
+        stopping_(stopping),
+        job_(std::move(job)),
+        plan_(plan),
+        started_(sim.latest()->sim_time) {}
+
+  void run() {
+    const double max_opening = sim_.latest()->scene->robot.max_gripper_opening();
+    for (std::size_t i = 0; i < plan_.stages.size(); ++i) {
+      const Stage& stage = plan_.stages[i];
+      if (cancelled()) return finish(jobs::JobState::canceled, "canceled before " + stage.name);
+      if (overdue()) return finish(jobs::JobState::failed, timed_out("before " + stage.name));
+      job_->set_progress(jobs::TaskProgress{stage.name, i, plan_.stages.size(), 0.0});
+      jobs::TaskStage done;
+      done.name = stage.name;
+      done.sim_time_start = sim_.latest()->sim_time;
+      std::string error;
+      jobs::JobState outcome = jobs::JobState::succeeded;
+      if (stage.kind == Stage::Kind::open) {
+        error = gripper(max_opening, [&](const sim::StateSnapshot& s) {
+          return s.holding.empty() && s.gripper_opening > max_opening - 5e-4;
+        });
+      } else if (stage.kind == Stage::Kind::close) {
+        error = gripper(0.0, [&](const sim::StateSnapshot& s) {
+          return s.grasped && s.holding == plan_.object;
+        });
+      } else {
+        outcome = motion_stage(stage, done, error);
+      }
+      if (!error.empty() && outcome == jobs::JobState::succeeded) outcome = jobs::JobState::failed;
+      done.state = outcome;
+      done.error = error;
+      done.sim_time_end = sim_.latest()->sim_time;
+      report_->stages.push_back(done);
+      if (outcome != jobs::JobState::succeeded) {
+        if (outcome == jobs::JobState::failed && overdue()) error = timed_out("in " + stage.name);
+        return finish(outcome, error);
+      }
+    }
+    finish(jobs::JobState::succeeded, "");
+  }
+
+ private:
+  static constexpr std::chrono::milliseconds kPoll{5};
+
+  bool cancelled() const { return job_->cancel_requested() || stopping_.load(); }
+  // A reset takes the simulated time back: the task's waits would never end; it fails instead.
+  bool overdue() const {
+    const double now = sim_.latest()->sim_time;
+    return now < started_ || now - started_ > plan_.timeout;
+  }
+  std::string timed_out(const std::string& where) const {
+    return "the task ran past its timeout (" + std::to_string(plan_.timeout) +
+           " s of simulated time) or the simulation was reset, " + where;
+  }
+
+  // Waits for a stage's job, passing a cancel on; its view once finished. While the server
+  // stops (the simulation may be paused: a braking arm would never finish) it waits at most
+  // TaskRunner::kStopWait, then leaves the job to the shutdown.
+  jobs::JobView wait_for(const jobs::JobPtr& sub) const {
     bool forwarded = false;
     std::optional<std::chrono::steady_clock::time_point> stop_seen;
     while (!jobs::finished(sub->state())) {
@@ -405,22 +459,32 @@ void TaskRunner::run(const jobs::JobPtr& job, const Plan& plan) {
         forwarded = true;
       }
       if (stopping_ && !stop_seen) stop_seen = std::chrono::steady_clock::now();
-      if (stop_seen && std::chrono::steady_clock::now() - *stop_seen > kStopWait) break;
-      pause();
+      if (stop_seen && std::chrono::steady_clock::now() - *stop_seen > TaskRunner::kStopWait) break;
+      std::this_thread::sleep_for(kPoll);
     }
     return sub->view();
-  };
-  const auto accepted = [&](auto submit) -> Result<jobs::JobPtr> {
+  }
+
+  // The job MotionService makes of a request (or why it refused it).
+  template <class Submit>
+  static Result<jobs::JobPtr> accepted(const Submit& submit) {
     std::promise<Result<jobs::JobPtr>> promise;
     auto future = promise.get_future();
     submit([&promise](Result<jobs::JobPtr> result) { promise.set_value(std::move(result)); });
     return future.get();
-  };
-  // A gripper command, then until `done` holds of the state (or the gripper's timeout).
-  const auto gripper =
-      [&](double opening,
-          const std::function<bool(const sim::StateSnapshot&)>& done) -> std::string {
-    sim::GripperCommand command{opening, plan.force};
+  }
+
+  Result<jobs::JobPtr> plan(const planning::ArmPlanRequest& request,
+                            const nlohmann::json& echo) const {
+    return accepted([&](const motion::MotionService::Accepted& reply) {
+      motion_.plan_arm(motion_.planning_scene(), request, echo, reply);
+    });
+  }
+
+  // A gripper command, then until `done` holds of the state; an error message, or empty.
+  std::string gripper(double opening,
+                      const std::function<bool(const sim::StateSnapshot&)>& done) const {
+    const sim::GripperCommand command{opening, plan_.force};
     std::promise<Result<Done>> promise;
     auto future = promise.get_future();
     sim_.call(
@@ -429,164 +493,141 @@ void TaskRunner::run(const jobs::JobPtr& job, const Plan& plan) {
           return Done{};
         },
         [&promise](Result<Done> result) { promise.set_value(std::move(result)); });
-    if (auto result = future.get(); !result.ok()) return result.error().what();  // a reset, say
+    if (auto result = future.get(); !result.ok()) return result.error().what();
     const double from = sim_.latest()->sim_time;
     while (!done(*sim_.latest())) {
       if (stopping_) return "the server is stopping";
-      if (sim_.latest()->sim_time < from) return "the simulation was reset";
-      if (sim_.latest()->sim_time - from > settings_.gripper_timeout) {
+      const double now = sim_.latest()->sim_time;
+      if (now < from) return "the simulation was reset";
+      if (now - from > settings_.gripper_timeout) {
         return std::string("the fingers did not ") +
-               (opening > 0 ? "open" : "close on '" + plan.object + "'") + " within " +
+               (opening > 0 ? "open" : "close on '" + plan_.object + "'") + " within " +
                std::to_string(settings_.gripper_timeout) + " s";
       }
-      pause();
+      std::this_thread::sleep_for(kPoll);
     }
-    return std::string();
-  };
+    return {};
+  }
 
-  const auto finish = [&](jobs::JobState state, const std::string& error) {
+  // The arm request of a move or line stage, its lines from where the gripper is now.
+  planning::ArmPlanRequest request_of(const Stage& stage, const Isometry& gripper_now) const {
+    planning::ArmPlanRequest request;
+    if (stage.kind == Stage::Kind::move) {
+      request.goal = planning::JointGoal{stage.joints};
+      request.seed = 1;
+    } else {
+      planning::CartesianGoal line = stage.line;
+      if (stage.rise) line.waypoints = {translated(gripper_now, *stage.rise)};
+      if (stage.back_off) {
+        line.waypoints = {gripper_now * translated(Isometry::Identity(), *stage.back_off)};
+      }
+      request.goal = line;
+    }
+    request.collision.octomap = false;
+    request.collision.padding = stage.padding;
+    return request;
+  }
+
+  // Plans a move or line stage (with its fallbacks) and executes it.
+  jobs::JobState motion_stage(const Stage& stage, jobs::TaskStage& done, std::string& error) const {
+    const auto now = motion_.planning_scene();
+    const Isometry gripper_now =
+        planning::link_pose(*now->robot, now->current, now->robot->end_effector());
+    auto request = request_of(stage, gripper_now);
+    const nlohmann::json echo = {{"task", job_->id()}, {"stage", stage.name}};
+    auto planned = plan(request, echo);
+    // A start a little inside the padding (left there by the last stage, or by hand): plan with
+    // less, down to 2 mm, rather than refuse.
+    for (const double padding : {0.005, 0.002}) {
+      if (stage.kind != Stage::Kind::move || request.collision.padding <= padding) break;
+      if (planned.ok() || planned.error().code() != ErrorCode::start_in_collision) break;
+      request.collision.padding = padding;
+      done.figures["padding"] = padding;
+      planned = plan(request, echo);
+    }
+    const bool first_failed =
+        !planned.ok() || wait_for(planned.value()).state != jobs::JobState::succeeded;
+    if (stage.otherwise_rise && first_failed && !cancelled()) {
+      planning::CartesianGoal up;
+      up.waypoints = {translated(gripper_now, Eigen::Vector3d(0, 0, *stage.otherwise_rise))};
+      up.min_fraction = 0.5;
+      up.avoid_collisions = false;
+      request.goal = up;
+      planned = plan(request, echo);
+      done.figures["rose_instead"] = 1.0;
+    }
+    if (!planned.ok()) {
+      error = stage.name + ": " + planned.error().what();
+      return jobs::JobState::failed;
+    }
+    const auto plan_view = wait_for(planned.value());
+    const auto* result =
+        std::get_if<std::shared_ptr<const planning::ArmPlanResult>>(&plan_view.result);
+    done.planning_time = result != nullptr && *result ? (*result)->planning_time : 0.0;
+    if (plan_view.state != jobs::JobState::succeeded || result == nullptr || !*result) {
+      error = stage.name + ": " + plan_view.error;
+      return plan_view.state == jobs::JobState::canceled ? jobs::JobState::canceled
+                                                         : jobs::JobState::failed;
+    }
+    done.figures["path_length"] = (*result)->ee_path_length;
+    if ((*result)->planner == "cartesian") done.figures["fraction"] = (*result)->fraction;
+    auto executed = accepted([&](const motion::MotionService::Accepted& reply) {
+      motion_.execute_arm({(*result)->trajectory, (*result)->joint_names, *result}, echo, reply);
+    });
+    if (!executed.ok()) {
+      error = stage.name + ": " + executed.error().what();
+      return jobs::JobState::failed;
+    }
+    const auto run_view = wait_for(executed.value());
+    if (const auto* outcome = std::get_if<execution::ArmExecutionOutcome>(&run_view.result)) {
+      done.execution_time = outcome->duration;
+      done.figures["max_tracking_error"] = outcome->max_tracking_error;
+    }
+    if (run_view.state == jobs::JobState::succeeded) return jobs::JobState::succeeded;
+    error = stage.name + ": " + run_view.error;
+    return run_view.state == jobs::JobState::canceled ? jobs::JobState::canceled
+                                                      : jobs::JobState::failed;
+  }
+
+  void finish(jobs::JobState state, const std::string& error) {
     const auto last = sim_.latest();
-    report->holding = last->holding.empty() ? std::nullopt : std::optional(last->holding);
-    report->figures["sim_time"] = last->sim_time - started;
-    if (plan.place_at) {
+    report_->holding = last->holding.empty() ? std::nullopt : std::optional(last->holding);
+    report_->figures["sim_time"] = last->sim_time - started_;
+    if (plan_.place_at) {
       for (const auto& body : last->world_bodies) {
         const char* name = mj_id2name(last->scene->model.get(), mjOBJ_BODY, body.body);
-        if (name == nullptr || plan.object != name) continue;
+        if (name == nullptr || plan_.object != name) continue;
         const Eigen::Vector3d at(body.position[0], body.position[1], body.position[2]);
-        report->figures["placement_error_xy"] = (at - *plan.place_at).head<2>().norm();
-        report->figures["placement_error_z"] = at.z() - plan.place_at->z();
+        report_->figures["placement_error_xy"] = (at - *plan_.place_at).head<2>().norm();
+        report_->figures["placement_error_z"] = at.z() - plan_.place_at->z();
         const auto& q = body.quaternion;  // w x y z
-        report->figures["tilt"] =
+        report_->figures["tilt"] =
             std::acos(std::clamp(1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]), -1.0, 1.0));
       }
     }
     if (state == jobs::JobState::succeeded) {
-      job->succeed(report);
+      job_->succeed(report_);
     } else if (state == jobs::JobState::canceled) {
-      job->cancelled(error, report);
+      job_->cancelled(error, report_);
     } else {
-      job->fail(error, report);
-    }
-  };
-
-  const double max_opening = sim_.latest()->scene->robot.max_gripper_opening();
-  for (std::size_t i = 0; i < plan.stages.size(); ++i) {
-    const Stage& stage = plan.stages[i];
-    if (cancelled()) return finish(jobs::JobState::canceled, "canceled before " + stage.name);
-    if (overdue()) {
-      return finish(jobs::JobState::failed, "the task ran past its timeout (" +
-                                                std::to_string(plan.timeout) + " s) before " +
-                                                stage.name);
-    }
-    job->set_progress(jobs::TaskProgress{stage.name, i, plan.stages.size(), 0.0});
-    jobs::TaskStage done;
-    done.name = stage.name;
-    done.sim_time_start = sim_.latest()->sim_time;
-    std::string error;
-    jobs::JobState outcome = jobs::JobState::succeeded;
-    if (stage.kind == Stage::Kind::open) {
-      error = gripper(max_opening, [&](const sim::StateSnapshot& s) {
-        return s.holding.empty() && s.gripper_opening > max_opening - 5e-4;
-      });
-    } else if (stage.kind == Stage::Kind::close) {
-      error = gripper(
-          0.0, [&](const sim::StateSnapshot& s) { return s.grasped && s.holding == plan.object; });
-    } else {
-      planning::ArmPlanRequest request;
-      const auto now = motion_.planning_scene();
-      const Isometry gripper_now =
-          planning::link_pose(*now->robot, now->current, now->robot->end_effector());
-      if (stage.kind == Stage::Kind::move) {
-        request.goal = planning::JointGoal{stage.joints};
-        request.seed = 1;
-      } else {
-        planning::CartesianGoal line = stage.line;
-        if (stage.rise) line.waypoints = {translated(gripper_now, *stage.rise)};
-        if (stage.back_off) {
-          line.waypoints = {gripper_now * translated(Isometry::Identity(), *stage.back_off)};
-        }
-        request.goal = line;
-      }
-      request.collision.octomap = false;
-      request.collision.padding = stage.padding;
-      const nlohmann::json echo = {{"task", job->id()}, {"stage", stage.name}};
-      const auto plan_with = [&](const planning::ArmPlanRequest& r) {
-        return accepted([&](motion::MotionService::Accepted reply) {
-          motion_.plan_arm(motion_.planning_scene(), r, echo, reply);
-        });
-      };
-      auto planned = plan_with(request);
-      // A start a little inside the padding (left there by the last stage, or by hand): plan
-      // with less, down to 2 mm, rather than refuse.
-      for (double padding : {0.005, 0.002}) {
-        if (stage.kind != Stage::Kind::move || request.collision.padding <= padding) break;
-        if (planned.ok() || planned.error().code() != ErrorCode::start_in_collision) break;
-        request.collision.padding = padding;
-        done.figures["padding"] = padding;
-        planned = plan_with(request);
-      }
-      const auto failed = [&] {
-        return !planned.ok() || wait_for(planned.value()).state != jobs::JobState::succeeded;
-      };
-      if (stage.otherwise_rise && failed() && !cancelled()) {
-        planning::CartesianGoal up;
-        up.waypoints = {translated(gripper_now, Eigen::Vector3d(0, 0, *stage.otherwise_rise))};
-        up.min_fraction = 0.5;
-        up.avoid_collisions = false;
-        request.goal = up;
-        planned = plan_with(request);
-        done.figures["rose_instead"] = 1.0;
-      }
-      if (!planned.ok()) {
-        error = stage.name + ": " + planned.error().what();
-      } else {
-        const auto plan_view = wait_for(planned.value());
-        const auto* result =
-            std::get_if<std::shared_ptr<const planning::ArmPlanResult>>(&plan_view.result);
-        done.planning_time = result && *result ? (*result)->planning_time : 0.0;
-        if (plan_view.state != jobs::JobState::succeeded || !result || !*result) {
-          outcome = plan_view.state == jobs::JobState::canceled ? jobs::JobState::canceled
-                                                                : jobs::JobState::failed;
-          error = stage.name + ": " + plan_view.error;
-        } else {
-          done.figures["path_length"] = (*result)->ee_path_length;
-          if ((*result)->planner == "cartesian") done.figures["fraction"] = (*result)->fraction;
-          auto executed = accepted([&](motion::MotionService::Accepted reply) {
-            motion_.execute_arm({(*result)->trajectory, (*result)->joint_names, *result}, echo,
-                                reply);
-          });
-          if (!executed.ok()) {
-            error = stage.name + ": " + executed.error().what();
-          } else {
-            const auto run_view = wait_for(executed.value());
-            if (const auto* outcome_of =
-                    std::get_if<execution::ArmExecutionOutcome>(&run_view.result)) {
-              done.execution_time = outcome_of->duration;
-              done.figures["max_tracking_error"] = outcome_of->max_tracking_error;
-            }
-            if (run_view.state != jobs::JobState::succeeded) {
-              outcome = run_view.state == jobs::JobState::canceled ? jobs::JobState::canceled
-                                                                   : jobs::JobState::failed;
-              error = stage.name + ": " + run_view.error;
-            }
-          }
-        }
-      }
-    }
-    if (!error.empty() && outcome == jobs::JobState::succeeded) outcome = jobs::JobState::failed;
-    done.state = outcome;
-    done.error = error;
-    done.sim_time_end = sim_.latest()->sim_time;
-    report->stages.push_back(done);
-    if (outcome != jobs::JobState::succeeded) {
-      if (outcome == jobs::JobState::failed && overdue()) {
-        error = "the task ran past its timeout (" + std::to_string(plan.timeout) + " s) in " +
-                stage.name;
-      }
-      return finish(outcome, error);
+      job_->fail(error, report_);
     }
   }
-  finish(jobs::JobState::succeeded, "");
+
+  sim::SimLoop& sim_;
+  motion::MotionService& motion_;
+  const TaskSettings& settings_;
+  const std::atomic<bool>& stopping_;
+  const jobs::JobPtr job_;
+  const TaskPlan& plan_;
+  const double started_;  // s of simulated time
+  std::shared_ptr<jobs::TaskReport> report_ = std::make_shared<jobs::TaskReport>();
+};
+
+}  // namespace
+
+void TaskRunner::run(const jobs::JobPtr& job, const TaskPlan& plan) {
+  TaskRun(sim_, motion_, settings_, stopping_, job, plan).run();
 }
 
 }  // namespace porthos::tasks

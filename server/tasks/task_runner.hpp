@@ -50,6 +50,8 @@ struct TaskSettings {
   double gripper_timeout = 3.0;     // s of simulated time for the fingers to close or open
 };
 
+struct TaskPlan;  // the checked stages of one task (task_runner.cpp)
+
 class TaskRunner {
  public:
   TaskRunner(sim::SimLoop& sim, motion::MotionService& motion, jobs::JobManager& jobs);
@@ -66,10 +68,12 @@ class TaskRunner {
   // Cancels the running task and waits for its thread.
   void stop();
 
+  // How long a stopping task waits for the motion it cancelled (the simulation may be paused).
+  static constexpr std::chrono::seconds kStopWait{2};
+
  private:
-  struct Plan;  // the checked stages of one task (task_runner.cpp)
-  jobs::JobPtr start(std::shared_ptr<const Plan> plan, nlohmann::json echo);
-  void run(const jobs::JobPtr& job, const Plan& plan);
+  jobs::JobPtr start(const std::shared_ptr<const TaskPlan>& plan, nlohmann::json echo);
+  void run(const jobs::JobPtr& job, const TaskPlan& plan);
 
   sim::SimLoop& sim_;
   motion::MotionService& motion_;
@@ -79,8 +83,6 @@ class TaskRunner {
   std::thread thread_;
   jobs::JobPtr running_;
   std::atomic<bool> stopping_{false};
-  // How long a stopping task waits for the motion it cancelled (the simulation may be paused).
-  static constexpr std::chrono::seconds kStopWait{2};
 };
 
 }  // namespace porthos::tasks

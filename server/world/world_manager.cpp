@@ -1,6 +1,7 @@
 #include "world/world_manager.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <future>
 #include <limits>
@@ -125,7 +126,7 @@ void refuse_out_of_grasp(const sim::StateSnapshot& state, const std::string& obj
                 "'" + object + "' is " + text +
                     " from the gripper's tool centre point; the gripper " +
                     "holds an object only between its fingers (within " +
-                    std::to_string(static_cast<int>(reach * 1000.0 + 0.5)) +
+                    std::to_string(std::lround(reach * 1000.0)) +
                     " mm) or touching one: move the gripper to it first");
   }
 }
