@@ -1002,8 +1002,9 @@ paths:
         opens, and backs off along the fingers. The result's figures give the placement error
         (placement_error_xy, placement_error_z, m) and the object's tilt (rad) as simulated.
         Refused before anything moves: 409 not_attached (the gripper does not hold it), 422
-        invalid_goal (no surface under the position), 422 goal_unreachable (out of the arm's
-        reach from where the base stands).
+        not_graspable (it is welded by POST /v1/scene/attach, not held by the fingers: detach
+        it), 422 invalid_goal (no surface under the position), 422 goal_unreachable (out of the
+        arm's reach from where the base stands, or no straight lowering from above it).
       operationId: postTaskPlace
       requestBody:
         required: true
@@ -1704,7 +1705,8 @@ components:
           description: >-
             Closing, each finger moves on its position setpoint until its pad touches something
             outside the robot, then presses it with the grip force (`force`) until the gripper is
-            told to open. A grasped object is held by the pads' contacts and friction alone.
+            told to open (or the pad has lost contact for 20 ms: it closes on its setpoint
+            again). A grasped object is held by the pads' contacts and friction alone.
           required: [opening, target_opening, force, tcp, closing, grasped, holding, fingers]
           properties:
             opening: {type: number, description: distance between the fingers (m)}

@@ -36,8 +36,8 @@ class ArmController {
   void set_goal(std::size_t joint, double goal, double velocity_scale = 1.0);
   void set_reference(std::size_t joint, const JointReference& reference);
   // A fixed effort (N*m or N, within the joint's limit) instead of the PID, e.g. a finger pressing
-  // an object (control/grip.hpp); nullopt gives the joint back to its PID, whose setpoint has
-  // followed the joint meanwhile so it resumes without a jump.
+  // an object (control/grip.hpp); nullopt gives the joint back to its PID, its setpoint restarted
+  // from where the joint is (at full speed towards the same goal), so it resumes without a jump.
   void set_effort_override(std::size_t joint, std::optional<double> effort);
 
   // A body the gripper holds (not part of the robot's model): in feedforward mode its weight and

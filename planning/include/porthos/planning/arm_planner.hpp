@@ -109,8 +109,8 @@ struct ArmPlanResult {
   // sampled points; infinite with nothing to collide with.
   double min_clearance = 0.0;
   double max_orientation_deviation = 0.0;  // rad, when path constrained
-  // Cartesian paths: the share of the waypoints' length achieved, and the end effector's largest
-  // distance from the straight lines at the timed samples (m).
+  // Cartesian paths: the share of the path's steps achieved (turning steps count too), and the
+  // end effector's largest distance from the straight lines at the timed samples (m).
   double fraction = 1.0;
   double max_line_deviation = 0.0;
   // What the path was checked against: the request's sources, padding and moving variables
