@@ -10,6 +10,7 @@
 #include "porthos/api/planning_requests.hpp"
 #include "porthos/api/requests.hpp"
 #include "porthos/api/scene_requests.hpp"
+#include "porthos/api/task_requests.hpp"
 
 using namespace porthos;
 using api::Json;
@@ -38,6 +39,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       [](const Json& j) { api::parse_control_config(j); },
       [](const Json& j) { api::parse_kinect_config(j); },
       [](const Json& j) { api::parse_octomap_config(j); },
+      [](const Json& j) { api::parse_pick_task(j); },
+      [](const Json& j) { api::parse_place_task(j); },
   };
   const auto& parse = parsers[data[0] % parsers.size()];
   fuzz::expect_only_errors([&] { parse(api::parse_object(fuzz::text(data + 1, size - 1))); });

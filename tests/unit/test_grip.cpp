@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "porthos/planning/grasps.hpp"
 #include "porthos/planning/ik.hpp"
 #include "porthos/planning/shape_distance.hpp"
 #include "test_support.hpp"
@@ -190,4 +191,57 @@ TEST(ShapeDistance, PointsOutsideAndInsideThePrimitives) {
   box.size = {0.1, 0.2, 0.3};
   EXPECT_NEAR(planning::point_to_shape_distance(box, planning::Isometry::Identity(), {0.4, 0.6, 0}),
               0.5, 1e-12);
+}
+
+TEST(Grasps, AnUprightCanIsGraspedAroundItsAxisFacingTheArmFirst) {
+  planning::WorldObject can{"can", planning::Isometry::Identity(), {}};
+  can.pose.translation() = Eigen::Vector3d(0.48, -0.2, 0.44);
+  planning::Shape cylinder;
+  cylinder.type = planning::Shape::Type::cylinder;
+  cylinder.size = {0.012, 0.06, 0};
+  can.shapes.push_back(cylinder);
+  const planning::GripperGeometry gripper;
+  const Eigen::Vector3d shoulder(0.182, 0.0, 0.35);
+  const auto set = planning::primitive_grasps(can, gripper, shoulder);
+  ASSERT_EQ(set.grasps.size(), 16u);
+  EXPECT_TRUE(set.why_none.empty());
+  // The first approaches along the shoulder-to-can direction (within half a 22.5 degree step).
+  const Eigen::Vector3d facing = Eigen::Vector3d(0.48 - 0.182, -0.2, 0).normalized();
+  EXPECT_GT(set.grasps.front().approach.dot(facing), std::cos(0.2));
+  for (const auto& grasp : set.grasps) {
+    // The tool centre point is on the can's axis, 3.3 cm above its centre; fingers horizontal.
+    const Eigen::Vector3d tcp = grasp.end_effector * gripper.tcp;
+    EXPECT_NEAR((tcp - Eigen::Vector3d(0.48, -0.2, 0.473)).norm(), 0.0, 1e-9);
+    EXPECT_NEAR(grasp.end_effector.linear().col(1).z(), 0.0, 1e-9);
+    EXPECT_NEAR(grasp.end_effector.linear().col(0).z(), 0.0, 1e-9);
+    EXPECT_NEAR(grasp.width, 0.024, 1e-12);
+  }
+  // The lab's grasp is the one along world +x: link7 at (0.41065, -0.189451, 0.472776).
+  const auto along_x = std::find_if(set.grasps.begin(), set.grasps.end(),
+                                    [](const auto& g) { return g.approach.x() > 0.999; });
+  ASSERT_NE(along_x, set.grasps.end());
+  EXPECT_LT(
+      (along_x->end_effector.translation() - Eigen::Vector3d(0.41065, -0.189451, 0.472776)).norm(),
+      0.002);
+}
+
+TEST(Grasps, WhatTheJawCannotHoldSaysWhy) {
+  planning::WorldObject wide{"can", planning::Isometry::Identity(), {}};
+  planning::Shape cylinder;
+  cylinder.type = planning::Shape::Type::cylinder;
+  cylinder.size = {0.03, 0.06, 0};
+  wide.shapes.push_back(cylinder);
+  const auto set = planning::primitive_grasps(wide, {}, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(set.grasps.empty());
+  EXPECT_NE(set.why_none.find("60 mm wide"), std::string::npos) << set.why_none;
+  planning::WorldObject box{"box", planning::Isometry::Identity(), {}};
+  planning::Shape slab;
+  slab.size = {0.01, 0.05, 0.05};  // 2 cm thick: held across x only, from both sides along y
+  box.shapes.push_back(slab);
+  const auto faces = planning::primitive_grasps(box, {}, Eigen::Vector3d(-1, 0, 0));
+  ASSERT_EQ(faces.grasps.size(), 2u);
+  for (const auto& grasp : faces.grasps) {
+    EXPECT_NEAR(std::abs(grasp.approach.y()), 1.0, 1e-9);
+    EXPECT_NEAR(grasp.width, 0.02, 1e-12);
+  }
 }
