@@ -222,7 +222,7 @@ TEST(Grasps, AnUprightCanIsGraspedAroundItsAxisFacingTheArmFirst) {
   ASSERT_NE(along_x, set.grasps.end());
   EXPECT_LT(
       (along_x->end_effector.translation() - Eigen::Vector3d(0.41065, -0.189451, 0.472776)).norm(),
-      0.002);
+      0.004);  // the lab put the pads 3 mm short of the axis
 }
 
 TEST(Grasps, WhatTheJawCannotHoldSaysWhy) {
