@@ -19,6 +19,13 @@ def pick_world(start_server):
     return client
 
 
+@pytest.fixture
+def real_time_pick_world(start_server):
+    """At real time, so a stage lasts long enough (a second or more) to be cancelled in."""
+    _, client = start_server(scene="table_pick", rtf="1", extra=("--no-octomap",))
+    return client
+
+
 def can(client):
     scene = client.get("/v1/scene").json()
     return next(o for o in scene["objects"] if o["name"] == "can")
@@ -95,7 +102,8 @@ def test_place_refuses_a_position_off_any_surface_and_pick_while_holding(pick_wo
     assert pick_world.state()["gripper"]["holding"] == "can"
 
 
-def test_cancel_during_the_move_stops_the_arm_and_leaves_the_can(pick_world):
+def test_cancel_during_the_move_stops_the_arm_and_leaves_the_can(real_time_pick_world):
+    pick_world = real_time_pick_world
     response = pick_world.post("/v1/tasks/pick", {"object": "can"})
     assert response.status == 202, response.body
     job_id = response.json()["id"]
@@ -119,3 +127,25 @@ def test_a_can_too_wide_for_the_jaw_is_not_graspable(start_server):
     error = refused.json()["error"]
     assert error["code"] == "not_graspable"
     assert "60 mm wide" in error["message"] and "34 mm" in error["message"], error
+
+
+def test_cancel_mid_transport_stops_the_arm_with_the_can_held(real_time_pick_world):
+    """Cancelled while carrying the can, the arm brakes and the can stays in the hand: held, off
+    the table, never in between."""
+    pick_world = real_time_pick_world
+    assert run_task(pick_world, "/v1/tasks/pick", {"object": "can"})["status"] == "succeeded"
+    response = pick_world.post("/v1/tasks/place", {"object": "can", "position": PLACE})
+    assert response.status == 202, response.body
+    job_id = response.json()["id"]
+    assert wait_until(lambda: pick_world.get(f"/v1/jobs/{job_id}").json()
+                      .get("progress", {}).get("stage") == "transport", timeout=10)
+    assert pick_world.delete(f"/v1/jobs/{job_id}").status == 202
+    job = wait_job(pick_world, job_id, timeout=20)
+    assert job["status"] == "canceled", job
+    assert job["result"]["stages"][-1]["name"] == "transport"
+    assert job["result"]["holding"] == "can"
+    assert wait_until(lambda: all(abs(j["velocity"]) < 0.01
+                                  for j in pick_world.state()["joints"].values()), timeout=10)
+    state = pick_world.state()
+    assert state["gripper"]["grasped"] and state["gripper"]["holding"] == "can"
+    assert can(pick_world)["pose"]["position"][2] > CAN_HOME[2] + 0.03  # still off the table
