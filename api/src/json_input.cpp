@@ -1,7 +1,12 @@
 #include "porthos/api/json_input.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "porthos/api/error.hpp"
 
@@ -14,6 +19,62 @@ const char* type_name(const Json& value) { return value.type_name(); }
 Error wrong_type(const std::string& field, const char* expected, const Json& value) {
   return Error(ErrorCode::invalid_type,
                "field '" + field + "' must be " + expected + ", got " + type_name(value));
+}
+
+// What people write for a field, and the field it usually is.
+constexpr std::pair<std::string_view, std::string_view> kSynonyms[] = {
+    {"time", "duration"},
+    {"seconds", "duration"},
+    {"speed", "v"},
+    {"velocity", "v"},
+    {"linear", "v"},
+    {"angular", "omega"},
+    {"angular_velocity", "omega"},
+    {"yaw_rate", "omega"},
+    {"rotation", "orientation"},
+    {"quaternion", "orientation"},
+    {"quat", "orientation"},
+    {"target", "goal"},
+    {"pos", "position"},
+    {"location", "position"},
+    {"name", "object"},
+    {"id", "plan"},
+    {"grip_force", "force"},
+    {"width", "opening"},
+};
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// The field `key` was probably meant to be, among those asked for.
+std::optional<std::string> meant(std::string_view key,
+                                 const std::set<std::string, std::less<>>& asked) {
+  for (const auto& [said, field] : kSynonyms) {
+    if (said == key && asked.count(field)) return std::string(field);
+  }
+  std::optional<std::string> best;
+  // A typo: at most one edit in three characters (none for one- or two-letter keys).
+  std::size_t best_distance = (key.size() + 1) / 3 + 1;
+  for (const auto& candidate : asked) {
+    const std::size_t d = edit_distance(key, candidate);
+    if (d < best_distance) {
+      best_distance = d;
+      best = candidate;
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -78,6 +139,7 @@ bool ObjectReader::has(std::string_view key) const {
 }
 
 const Json* ObjectReader::find(std::string_view key) {
+  asked_.emplace(key);
   auto it = object_.find(std::string(key));
   if (it == object_.end()) return nullptr;
   read_.emplace(key);
@@ -189,7 +251,14 @@ std::optional<double> ObjectReader::optional_angle(std::string_view key) {
 void ObjectReader::finish() const {
   for (const auto& [key, value] : object_.items()) {
     if (read_.find(key) == read_.end()) {
-      throw Error(ErrorCode::unknown_field, "unknown field '" + field(key) + "'");
+      std::string message = "unknown field '" + field(key) + "'";
+      if (const auto fix = meant(key, asked_)) message += ": did you mean '" + *fix + "'?";
+      if (!asked_.empty()) {
+        message += " (" + (path_.empty() ? std::string("the body") : path_) + " takes:";
+        for (const auto& name : asked_) message += " " + name;
+        message += ")";
+      }
+      throw Error(ErrorCode::unknown_field, message);
     }
   }
 }

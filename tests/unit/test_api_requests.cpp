@@ -29,6 +29,15 @@ std::string code_of(const std::function<void()>& fn) {
   return "";
 }
 
+std::string message_of(const std::function<void()>& fn) {
+  try {
+    fn();
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "";
+}
+
 }  // namespace
 
 TEST(ApiRequests, BaseVelocityParses) {
@@ -53,6 +62,21 @@ TEST(ApiRequests, WrongTypesMissingAndUnknownFieldsAre400) {
             "missing_field");
   EXPECT_EQ(code_of([] { parse_base_velocity(parse_object(R"({"v":0.1,"omega":0,"x":1})")); }),
             "unknown_field");
+}
+
+TEST(ApiRequests, AnUnknownFieldSuggestsTheFix) {
+  // A synonym, a typo, and nothing close: each lists the fields the object takes.
+  const auto synonym =
+      message_of([] { parse_base_velocity(parse_object(R"({"v":0.1,"omega":0,"time":2})")); });
+  EXPECT_EQ(synonym,
+            "unknown field 'time': did you mean 'duration'? (the body takes: duration omega v)");
+  const auto typo =
+      message_of([] { parse_base_velocity(parse_object(R"({"v":0.1,"omega":0,"durration":2})")); });
+  EXPECT_NE(typo.find("did you mean 'duration'?"), std::string::npos) << typo;
+  const auto nothing_close =
+      message_of([] { parse_base_velocity(parse_object(R"({"v":0.1,"omega":0,"x":1})")); });
+  EXPECT_EQ(nothing_close.find("did you mean"), std::string::npos) << nothing_close;
+  EXPECT_NE(nothing_close.find("(the body takes: duration omega v)"), std::string::npos);
 }
 
 TEST(ApiRequests, InfiniteNumbersAre400) {

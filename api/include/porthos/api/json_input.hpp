@@ -60,6 +60,9 @@ class ObjectReader {
   // Name of a field for messages: "goal.pose.position".
   std::string field(std::string_view key) const;
 
+  // 400 unknown_field for a key nothing read, with the fix when there is an obvious one ("did you
+  // mean 'duration'": a near spelling or a common synonym of a field asked for) and the fields
+  // this object takes.
   void finish() const;
 
  private:
@@ -69,6 +72,7 @@ class ObjectReader {
   const Json& object_;
   std::string path_;
   std::set<std::string, std::less<>> read_;
+  std::set<std::string, std::less<>> asked_;  // every key looked for, given or not
 };
 
 // A JSON value as a finite double, or a 400 naming `field`.
