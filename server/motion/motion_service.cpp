@@ -10,6 +10,7 @@
 #include "motion/base_path_monitor.hpp"
 #include "motion/job_listener.hpp"
 #include "porthos/planning/swept_path.hpp"
+#include "sim/command_checks.hpp"
 #include "world/planning_scene_builder.hpp"
 
 namespace porthos::motion {
@@ -41,7 +42,7 @@ std::vector<std::size_t> check_arm_trajectory(const model::RobotLayout& robot,
   for (const auto& name : request.joint_names) {
     const auto index = robot.joint_index(name);
     if (!index || robot.joints()[*index].group != model::JointGroup::arm) {
-      throw Error(ErrorCode::unknown_joint, "unknown arm joint '" + name + "'");
+      throw Error(ErrorCode::unknown_joint, sim::unknown_arm_joint(robot, name));
     }
     joints.push_back(*index);
   }

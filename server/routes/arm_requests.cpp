@@ -79,7 +79,10 @@ planning::JointVector with_joints(const planning::PlanningScene& scene,
   for (const auto& [name, value] : joints) {
     const int v = scene.robot->variable_index(name);
     if (v < 0 || std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
-      throw Error(ErrorCode::unknown_joint, "unknown joint '" + name + "' for this group");
+      std::string known;
+      for (int a : allowed) known += (known.empty() ? "" : ", ") + scene.robot->variables()[a].name;
+      throw Error(ErrorCode::unknown_joint,
+                  "unknown joint '" + name + "' for this group (its joints: " + known + ")");
     }
     q[v] = value;
   }

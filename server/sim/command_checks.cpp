@@ -37,11 +37,20 @@ void check_command(const model::Scene& scene, const BaseVelocityCommand& command
   }
 }
 
+std::string unknown_arm_joint(const model::RobotLayout& robot, const std::string& name) {
+  std::string known;
+  for (const auto& joint : robot.joints()) {
+    if (joint.group != model::JointGroup::arm) continue;
+    known += (known.empty() ? "" : ", ") + joint.name;
+  }
+  return "unknown arm joint '" + name + "' (arm joints: " + known + ")";
+}
+
 void check_command(const model::Scene& scene, const ArmTargetsCommand& command) {
   for (const auto& [name, position] : command.positions) {
     const model::ControlledJoint* joint = scene.robot.find_joint(name);
     if (joint == nullptr || joint->group != model::JointGroup::arm) {
-      throw Error(ErrorCode::unknown_joint, "unknown arm joint '" + name + "'");
+      throw Error(ErrorCode::unknown_joint, unknown_arm_joint(scene.robot, name));
     }
     if (position < joint->lower || position > joint->upper) {
       out_of_range("joint '" + name + "' target " + format(position) +
@@ -76,7 +85,16 @@ void check_control(const ControlSettings& settings) {
 
 void check_keyframe(const model::Scene& scene, const std::optional<std::string>& keyframe) {
   if (keyframe && model::find_keyframe(*scene.model, *keyframe) < 0) {
-    throw Error(ErrorCode::unknown_keyframe, "scene has no keyframe '" + *keyframe + "'");
+    const mjModel& m = *scene.model;
+    std::string known;
+    for (int k = 0; k < m.nkey; ++k) {
+      const char* name = mj_id2name(&m, mjOBJ_KEY, k);
+      if (name != nullptr && *name != '\0')
+        known += (known.empty() ? "" : ", ") + std::string(name);
+    }
+    throw Error(ErrorCode::unknown_keyframe,
+                "scene has no keyframe '" + *keyframe + "' (" +
+                    (known.empty() ? std::string("it has none") : "its keyframes: " + known) + ")");
   }
 }
 

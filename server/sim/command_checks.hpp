@@ -20,6 +20,9 @@ void check_keyframe(const model::Scene& scene, const std::optional<std::string>&
 void check_rate(const RateSetting& rate);
 void check_steps(std::int64_t steps);
 
+// "unknown arm joint 'elbow' (arm joints: shoulder_base, ..., wrist_pitch)", for messages.
+std::string unknown_arm_joint(const model::RobotLayout& robot, const std::string& name);
+
 constexpr double kMaxBaseCommandDuration = 3600.0;  // s
 // One step request holds the simulation thread for at most this many steps (100 s of simulated
 // time, about a second of wall time), and at most kMaxPendingSteps wait: more is 429.

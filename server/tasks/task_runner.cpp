@@ -208,8 +208,12 @@ jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
                 "the gripper holds '" + state->holding + "' already; place it first");
   }
   const auto* object = find_object(*scene, request.object);
-  if (object == nullptr)
-    throw Error(ErrorCode::unknown_object, "no object '" + request.object + "'");
+  if (object == nullptr) {
+    std::string names;
+    for (const auto& o : scene->objects) names += (names.empty() ? "" : ", ") + o.name;
+    throw Error(ErrorCode::unknown_object,
+                "no object '" + request.object + "' (objects: " + names + ")");
+  }
   if (!is_free_body(*state->scene->model, request.object)) {
     throw Error(ErrorCode::not_graspable,
                 "'" + request.object + "' is fixed in the scene; only free objects can be picked");

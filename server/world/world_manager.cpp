@@ -131,6 +131,15 @@ void refuse_out_of_grasp(const sim::StateSnapshot& state, const std::string& obj
   }
 }
 
+// " (objects: can, table)": what a request could have named.
+std::string known_objects(const sim::StateSnapshot& state) {
+  std::string names;
+  for (const auto& object : world_objects(*state.scene, state)) {
+    names += (names.empty() ? "" : ", ") + object.name;
+  }
+  return " (objects: " + (names.empty() ? std::string("none") : names) + ")";
+}
+
 bool has_object(const Composition& c, const std::string& name) {
   return std::any_of(c.objects.begin(), c.objects.end(),
                      [&](const SceneObject& o) { return o.name == name; });
@@ -220,7 +229,7 @@ void WorldManager::remove_object(const std::string& name) {
       throw Error(ErrorCode::not_removable,
                   "'" + name + "' belongs to the scene file; only added objects can be removed");
     }
-    throw Error(ErrorCode::unknown_object, "no object '" + name + "'");
+    throw Error(ErrorCode::unknown_object, "no object '" + name + "'" + known_objects(*state));
   }
   if (is_held(current, name)) {
     throw Error(ErrorCode::attached, "'" + name + "' is held; detach it first");
@@ -240,7 +249,9 @@ void WorldManager::attach(const std::string& object, const std::string& link,
   if (is_held(current, object))
     throw Error(ErrorCode::attached, "'" + object + "' is held already");
   const int body = mj_name2id(&m, mjOBJ_BODY, object.c_str());
-  if (body <= 0) throw Error(ErrorCode::unknown_object, "no object '" + object + "'");
+  if (body <= 0) {
+    throw Error(ErrorCode::unknown_object, "no object '" + object + "'" + known_objects(*state));
+  }
   const auto world = body_pose(*state, body);
   if (!world) throw Error(ErrorCode::not_attachable, "'" + object + "' is part of the robot");
   if (!has_object(current, object) && free_joint_of(m, body).empty()) {

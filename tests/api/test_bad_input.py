@@ -107,3 +107,19 @@ def test_garbage_on_the_socket_is_400_malformed_http(paused_server, host):
     assert response.error_code() == "malformed_http", response.body
     assert paused_server.get("/v1/health").status == 200
     assert paused_server.get("/v1/state").body == before
+
+
+@pytest.mark.parametrize("path,body,code,hint", [
+    ("/v1/base/velocity", {"v": 0.1, "omega": 0, "time": 1}, "unknown_field",
+     "did you mean 'duration'? (the body takes: duration omega v)"),
+    ("/v1/arm/joints", {"positions": {"elbow": 0.1}}, "unknown_joint",
+     "(arm joints: shoulder_base, shoulder_pitch, shoulder_yaw, elbow_pitch, wrist_roll, wrist_yaw, wrist_pitch)"),
+    ("/v1/sim/reset", {"keyframe": "nope"}, "unknown_keyframe", "(its keyframes: home)"),
+    ("/v1/scene/attach", {"object": "ghost"}, "unknown_object", "(objects: floor)"),
+    ("/v1/plan", {"goal": {"joints": {"elbow": 1}}}, "unknown_joint", "(its joints: shoulder_base"),
+], ids=["field", "joint", "keyframe", "object", "plan_joint"])
+def test_a_wrong_name_says_what_the_right_ones_are(paused_server, path, body, code, hint):
+    response = paused_server.post(path, body)
+    assert response.status in (400, 404, 422), response.body
+    error = response.json()["error"]
+    assert error["code"] == code and hint in error["message"], error
