@@ -183,6 +183,43 @@ struct TaskPlan {
   std::optional<Eigen::Vector3d> place_at;  // world
 };
 
+namespace {
+
+// The stages of a pick whose pre-grasp posture and grasp (link7, root frame) were checked.
+std::shared_ptr<TaskPlan> pick_plan(const PickRequest& request, const TaskSettings& settings,
+                                    std::vector<double> pre_grasp, const Isometry& grasp,
+                                    double min_fraction) {
+  auto plan = std::make_shared<TaskPlan>();
+  plan->kind = "pick";
+  plan->object = request.object;
+  plan->force = request.force;
+  plan->timeout = request.timeout;
+  plan->stages.push_back({"open", Stage::Kind::open});
+  Stage to_pre{"pre-grasp", Stage::Kind::move};
+  to_pre.joints = std::move(pre_grasp);
+  plan->stages.push_back(to_pre);
+  Stage approach{"approach", Stage::Kind::line};
+  approach.line.waypoints = {grasp};
+  approach.line.min_fraction = min_fraction;
+  approach.padding = settings.approach_padding;
+  plan->stages.push_back(approach);
+  plan->stages.push_back({"close", Stage::Kind::close});
+  // Off its support: the object touches the table as the line starts, so it is not checked.
+  Stage lift{"lift", Stage::Kind::line};
+  lift.rise = Eigen::Vector3d(0, 0, settings.lift);
+  lift.line.avoid_collisions = false;
+  plan->stages.push_back(lift);
+  return plan;
+}
+
+Error unknown_object(const planning::PlanningScene& scene, const std::string& name) {
+  std::string names;
+  for (const auto& object : scene.objects) names += (names.empty() ? "" : ", ") + object.name;
+  return Error(ErrorCode::unknown_object, "no object '" + name + "' (objects: " + names + ")");
+}
+
+}  // namespace
+
 TaskRunner::TaskRunner(sim::SimLoop& sim, motion::MotionService& motion, jobs::JobManager& jobs)
     : sim_(sim), motion_(motion), jobs_(jobs) {}
 
@@ -208,12 +245,7 @@ jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
                 "the gripper holds '" + state->holding + "' already; place it first");
   }
   const auto* object = find_object(*scene, request.object);
-  if (object == nullptr) {
-    std::string names;
-    for (const auto& o : scene->objects) names += (names.empty() ? "" : ", ") + o.name;
-    throw Error(ErrorCode::unknown_object,
-                "no object '" + request.object + "' (objects: " + names + ")");
-  }
+  if (object == nullptr) throw unknown_object(*scene, request.object);
   if (!is_free_body(*state->scene->model, request.object)) {
     throw Error(ErrorCode::not_graspable,
                 "'" + request.object + "' is fixed in the scene; only free objects can be picked");
@@ -256,26 +288,8 @@ jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
       ++out_of_reach;  // the straight approach leaves the joints' range, or touches something
       continue;
     }
-    auto plan = std::make_shared<TaskPlan>();
-    plan->kind = "pick";
-    plan->object = request.object;
-    plan->force = request.force;
-    plan->timeout = request.timeout;
-    plan->stages.push_back({"open", Stage::Kind::open});
-    Stage to_pre{"pre-grasp", Stage::Kind::move};
-    to_pre.joints = arm_values(robot, *pre_ik.solution);
-    plan->stages.push_back(to_pre);
-    Stage approach{"approach", Stage::Kind::line};
-    approach.line.waypoints = {at};
-    approach.line.min_fraction = min_fraction;
-    approach.padding = settings_.approach_padding;
-    plan->stages.push_back(approach);
-    plan->stages.push_back({"close", Stage::Kind::close});
-    // Off its support: the object touches the table as the line starts, so it is not checked.
-    Stage lift{"lift", Stage::Kind::line};
-    lift.rise = Eigen::Vector3d(0, 0, settings_.lift);
-    lift.line.avoid_collisions = false;
-    plan->stages.push_back(lift);
+    const auto plan =
+        pick_plan(request, settings_, arm_values(robot, *pre_ik.solution), at, min_fraction);
     return start(plan, std::move(echo));
   }
   throw Error(ErrorCode::goal_unreachable,
