@@ -114,6 +114,14 @@ void require_positive(double value, const std::string& field, double max, const 
   throw Error(ErrorCode::out_of_range, range.str());
 }
 
+std::array<double, 4> unit_quaternion(const Json& value, const std::string& field) {
+  auto q = numbers<4>(value, field);
+  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (norm < 1e-6) throw Error(ErrorCode::invalid_value, field + " must be a non-zero quaternion");
+  for (double& x : q) x /= norm;
+  return q;
+}
+
 double finite_number(const Json& value, const std::string& field) {
   if (!value.is_number()) throw wrong_type(field, "a number", value);
   const double x = value.get<double>();

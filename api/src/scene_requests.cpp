@@ -10,25 +10,6 @@ namespace porthos::api {
 
 namespace {
 
-template <std::size_t N>
-std::array<double, N> numbers(const Json& value, const std::string& field) {
-  if (!value.is_array() || value.size() != N) {
-    throw Error(ErrorCode::invalid_type,
-                "field '" + field + "' must be an array of " + std::to_string(N) + " numbers");
-  }
-  std::array<double, N> out{};
-  for (std::size_t i = 0; i < N; ++i) out[i] = finite_number(value[i], field);
-  return out;
-}
-
-std::array<double, 4> unit_quaternion(const Json& value, const std::string& field) {
-  auto q = numbers<4>(value, field);
-  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  if (norm < 1e-6) throw Error(ErrorCode::invalid_value, field + " must be a non-zero quaternion");
-  for (double& x : q) x /= norm;
-  return q;
-}
-
 std::array<double, 4> colour(const Json& value, const std::string& field) {
   auto c = numbers<4>(value, field);
   for (double x : c) {

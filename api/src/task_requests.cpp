@@ -26,9 +26,6 @@ PickTaskRequest parse_pick_task(const Json& body) {
   r.timeout = task_timeout(in);
   r.wait = in.optional_boolean("wait").value_or(false);
   in.finish();
-  if (!(r.force >= 0.5 && r.force <= 5.5)) {
-    throw Error(ErrorCode::out_of_range, "force must be in [0.5, 5.5] N (the claws' limit)");
-  }
   return r;
 }
 
@@ -36,11 +33,7 @@ PlaceTaskRequest parse_place_task(const Json& body) {
   ObjectReader in(body);
   PlaceTaskRequest r;
   r.object = in.string("object");
-  const Json& position = in.array("position");
-  if (position.size() != 3) {
-    throw Error(ErrorCode::invalid_type, "field 'position' must be an array of 3 numbers");
-  }
-  for (std::size_t i = 0; i < 3; ++i) r.position[i] = finite_number(position[i], "position");
+  r.position = numbers<3>(in.array("position"), in.field("position"));
   if (const auto frame = in.optional_string("frame"); frame && *frame != "world") {
     throw Error(ErrorCode::invalid_value, "frame must be 'world', got '" + *frame + "'");
   }

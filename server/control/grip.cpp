@@ -60,21 +60,13 @@ void Grip::carry_over(const Grip& previous) {
 void Grip::update(const FingerContacts& contacts, const mjData& data, ArmController& arm,
                   const model::RobotLayout& layout) {
   for (std::size_t f = 0; f < 2; ++f) {
-    const std::size_t joint = finger_joint(layout, f);
-    if (!closing_) {
-      arm.set_effort_override(joint, {});
-      pressed_[f] = -1;
-      continue;
-    }
-    if (contacts[f].body >= 0) {
+    if (closing_ && contacts[f].body >= 0) {
       steps_without_contact_[f] = 0;
       pressed_[f] = contacts[f].body;
-    } else if (pressed_[f] >= 0 && ++steps_without_contact_[f] >= kReleaseSteps) {
-      arm.set_effort_override(joint, {});
+    } else if (!closing_ || (pressed_[f] >= 0 && ++steps_without_contact_[f] >= kReleaseSteps)) {
       pressed_[f] = -1;
     }
   }
-  if (!closing_) return;
   // Both joints slide along link7's x: the fingers are symmetric when their positions cancel.
   double centring = 0.0;
   if (pressed_[0] >= 0 && pressed_[1] >= 0) {
@@ -85,7 +77,7 @@ void Grip::update(const FingerContacts& contacts, const mjData& data, ArmControl
     centring = -(kCentringStiffness * asymmetry + kCentringDamping * rate);
   }
   for (std::size_t f = 0; f < 2; ++f) {
-    // A finger touching nothing (yet, or any more) closes on its position setpoint.
+    // A finger not pressing (not closing, or touching nothing) follows its position setpoint.
     arm.set_effort_override(
         finger_joint(layout, f),
         pressed_[f] >= 0 ? std::optional(kClosingSign[f] * force_ + centring) : std::nullopt);

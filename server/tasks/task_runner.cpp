@@ -9,6 +9,7 @@
 
 #include "porthos/planning/ik.hpp"
 #include "porthos/planning/kinematics.hpp"
+#include "sim/command_checks.hpp"
 #include "world/planning_scene_builder.hpp"
 
 namespace porthos::tasks {
@@ -238,6 +239,7 @@ void TaskRunner::stop() {
 
 jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
   const auto state = sim_.latest();
+  sim::check_command(*state->scene, sim::GripperCommand{0.0, request.force});  // the grip force
   const auto scene = motion_.planning_scene();
   const auto& robot = *scene->robot;
   if (!state->holding.empty()) {

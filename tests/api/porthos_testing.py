@@ -3,6 +3,7 @@ validating every response against api/openapi.yaml (status documented, body matc
 
 import http.client
 import json
+import math
 import os
 import re
 import select
@@ -258,6 +259,17 @@ def wait_until(predicate, timeout=10.0, interval=0.02):
             return value
         time.sleep(interval)
     return predicate()
+
+
+def scene_object(client, name):
+    """Object `name` of GET /v1/scene (its simulated pose for a free body)."""
+    return next(o for o in client.get("/v1/scene").json()["objects"] if o["name"] == name)
+
+
+def tilt(quaternion):
+    """Angle (rad) of a body's z axis from the world's, for a quaternion [x, y, z, w]."""
+    x, y, _, _ = quaternion
+    return math.acos(max(-1.0, min(1.0, 1.0 - 2.0 * (x * x + y * y))))
 
 
 def wait_job(client, job_id, timeout=60):

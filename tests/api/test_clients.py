@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from porthos_testing import REPO
+from porthos_testing import REPO, scene_object
 from readers import read_png
 
 sys.path.insert(0, str(REPO / "clients"))
@@ -134,5 +134,5 @@ def test_pick_and_place_example_moves_the_can(start_server):
     for stage in ("open", "pre-grasp", "approach", "close", "lift", "transport", "lower", "release", "retreat"):
         assert f"  {stage} " in out.stdout, out.stdout
     assert "mm from the target in x, y" in out.stdout
-    can = next(o for o in client.get("/v1/scene").json()["objects"] if o["name"] == "can")
+    can = scene_object(client, "can")
     assert abs(can["pose"]["position"][0] - 0.50) < 0.01 and abs(can["pose"]["position"][1] + 0.08) < 0.01

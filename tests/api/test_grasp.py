@@ -2,12 +2,10 @@
 approach along the fingers in a straight line, close on the can (held by friction), lift it,
 put it back down and let go. Everything is checked from the simulated state."""
 
-import math
-
 import numpy as np
 import pytest
 
-from porthos_testing import wait_until
+from porthos_testing import scene_object, tilt, wait_until
 
 # The lab's grasp of the can (porthos_moves.cpp): link7 beside it, fingers along world +x.
 GRASP = [0.41065, -0.189451, 0.472776]
@@ -31,14 +29,7 @@ def plan_and_run(client, body):
 
 
 def can(client):
-    scene = client.get("/v1/scene").json()
-    return next(o for o in scene["objects"] if o["name"] == "can")
-
-
-def tilt(quaternion):
-    """Angle (rad) of the can's axis from the world's z, for a quaternion [x, y, z, w]."""
-    x, y, _, _ = quaternion
-    return math.acos(max(-1.0, min(1.0, 1.0 - 2.0 * (x * x + y * y))))
+    return scene_object(client, "can")
 
 
 def test_approach_close_lift_and_put_back(pick):

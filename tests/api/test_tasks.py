@@ -2,12 +2,10 @@
 leaves the table only between close and release, ends upright within 1 cm of the place
 position; refusals come before anything moves; cancel stops the robot safely."""
 
-import math
-
 import numpy as np
 import pytest
 
-from porthos_testing import wait_job, wait_until
+from porthos_testing import scene_object, tilt, wait_job, wait_until
 
 CAN_HOME = [0.48, -0.20, 0.44]
 PLACE = [0.50, -0.08, 0.44]
@@ -27,13 +25,22 @@ def real_time_pick_world(start_server):
 
 
 def can(client):
-    scene = client.get("/v1/scene").json()
-    return next(o for o in scene["objects"] if o["name"] == "can")
+    return scene_object(client, "can")
 
 
-def tilt(quaternion):
-    x, y, _, _ = quaternion
-    return math.acos(max(-1.0, min(1.0, 1.0 - 2.0 * (x * x + y * y))))
+def cancel_in_stage(client, path, body, stage):
+    """Starts a task, cancels it once it runs `stage`; the task's final job."""
+    response = client.post(path, body)
+    assert response.status == 202, response.body
+    job_id = response.json()["id"]
+    assert wait_until(lambda: client.get(f"/v1/jobs/{job_id}").json()
+                      .get("progress", {}).get("stage") == stage, timeout=10)
+    assert client.delete(f"/v1/jobs/{job_id}").status == 202
+    job = wait_job(client, job_id, timeout=20)
+    assert job["status"] == "canceled", job
+    assert wait_until(lambda: all(abs(j["velocity"]) < 0.01
+                                  for j in client.state()["joints"].values()), timeout=10)
+    return job
 
 
 def run_task(client, path, body):
@@ -104,19 +111,10 @@ def test_place_refuses_a_position_off_any_surface_and_pick_while_holding(pick_wo
 
 def test_cancel_during_the_move_stops_the_arm_and_leaves_the_can(real_time_pick_world):
     pick_world = real_time_pick_world
-    response = pick_world.post("/v1/tasks/pick", {"object": "can"})
-    assert response.status == 202, response.body
-    job_id = response.json()["id"]
-    assert wait_until(lambda: pick_world.get(f"/v1/jobs/{job_id}").json()
-                      .get("progress", {}).get("stage") == "pre-grasp", timeout=10)
-    assert pick_world.delete(f"/v1/jobs/{job_id}").status == 202
-    job = wait_job(pick_world, job_id, timeout=20)
-    assert job["status"] == "canceled", job
+    job = cancel_in_stage(pick_world, "/v1/tasks/pick", {"object": "can"}, "pre-grasp")
     stages = job["result"]["stages"]
     assert stages[-1]["name"] == "pre-grasp" and stages[-1]["status"] == "canceled", stages
     assert job["result"]["holding"] is None
-    assert wait_until(lambda: all(abs(j["velocity"]) < 0.01
-                                  for j in pick_world.state()["joints"].values()), timeout=10)
     assert np.linalg.norm(np.array(can(pick_world)["pose"]["position"]) - CAN_HOME) < 0.002
 
 
@@ -134,18 +132,10 @@ def test_cancel_mid_transport_stops_the_arm_with_the_can_held(real_time_pick_wor
     the table, never in between."""
     pick_world = real_time_pick_world
     assert run_task(pick_world, "/v1/tasks/pick", {"object": "can"})["status"] == "succeeded"
-    response = pick_world.post("/v1/tasks/place", {"object": "can", "position": PLACE})
-    assert response.status == 202, response.body
-    job_id = response.json()["id"]
-    assert wait_until(lambda: pick_world.get(f"/v1/jobs/{job_id}").json()
-                      .get("progress", {}).get("stage") == "transport", timeout=10)
-    assert pick_world.delete(f"/v1/jobs/{job_id}").status == 202
-    job = wait_job(pick_world, job_id, timeout=20)
-    assert job["status"] == "canceled", job
+    job = cancel_in_stage(pick_world, "/v1/tasks/place", {"object": "can", "position": PLACE},
+                          "transport")
     assert job["result"]["stages"][-1]["name"] == "transport"
     assert job["result"]["holding"] == "can"
-    assert wait_until(lambda: all(abs(j["velocity"]) < 0.01
-                                  for j in pick_world.state()["joints"].values()), timeout=10)
     state = pick_world.state()
     assert state["gripper"]["grasped"] and state["gripper"]["holding"] == "can"
     assert can(pick_world)["pose"]["position"][2] > CAN_HOME[2] + 0.03  # still off the table

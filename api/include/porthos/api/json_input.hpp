@@ -2,6 +2,8 @@
 // Strict reading of JSON request bodies: wrong types, non-finite numbers, missing or unknown fields
 // become 400 errors that name the offending field.
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -77,6 +79,21 @@ class ObjectReader {
 
 // A JSON value as a finite double, or a 400 naming `field`.
 double finite_number(const Json& value, const std::string& field);
+
+// An array of exactly N finite numbers, or a 400 naming `field`.
+template <std::size_t N>
+std::array<double, N> numbers(const Json& value, const std::string& field) {
+  if (!value.is_array() || value.size() != N) {
+    throw Error(ErrorCode::invalid_type,
+                "field '" + field + "' must be an array of " + std::to_string(N) + " numbers");
+  }
+  std::array<double, N> out{};
+  for (std::size_t i = 0; i < N; ++i) out[i] = finite_number(value[i], field);
+  return out;
+}
+
+// A quaternion [x, y, z, w] normalised; 400 for a wrong shape, 422 for a zero one.
+std::array<double, 4> unit_quaternion(const Json& value, const std::string& field);
 
 // Error out_of_range naming `field` (and `unit`) unless 0 < value <= max.
 void require_positive(double value, const std::string& field,

@@ -10,7 +10,7 @@ namespace porthos::api {
 
 struct PickTaskRequest {
   std::string object;
-  double force = 3.0;     // N per finger, [0.5, 5.5]
+  double force = 3.0;     // N per finger (checked as a gripper command's)
   double timeout = 60.0;  // s of simulated time, (0, 600]
   bool wait = false;
 };
