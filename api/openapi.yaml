@@ -958,10 +958,16 @@ paths:
         The job's progress names the stage; its result lists every stage with its planning time,
         execution time and figures. Cancel brakes the arm along its path; a gripper stage always
         finishes, so the object ends held or not, never in between.
+        When no grasp is in reach from where the base stands, the task drives first: stages
+        `base placement` (base poses around the object tried nearest first, kept when the robot
+        stands there collision-free and a grasp is in reach; its figures give the pose, travel
+        and the poses tried), `carry` (the arm to its home posture), `drive` (a Reeds-Shepp base
+        plan with the arm as it stands, followed by the smooth controller; figures path_length,
+        position_error, yaw_error), then the grasp is checked again from where the base stopped
+        and the pick goes on. Such a job's group is whole_body.
         Refused before anything moves: 404 unknown_object, 409 holding (the gripper holds
         something), 409 conflict (a task runs), 422 not_graspable (fixed, too wide, not upright),
-        422 goal_unreachable (no grasp reachable from where the base stands: driving the base
-        there is not built yet).
+        422 goal_unreachable (no grasp in reach from here nor from any base pose tried).
       operationId: postTaskPick
       requestBody:
         required: true
@@ -1003,8 +1009,10 @@ paths:
         (placement_error_xy, placement_error_z, m) and the object's tilt (rad) as simulated.
         Refused before anything moves: 409 not_attached (the gripper does not hold it), 422
         not_graspable (it is welded by POST /v1/scene/attach, not held by the fingers: detach
-        it), 422 invalid_goal (no surface under the position), 422 goal_unreachable (out of the
-        arm's reach from where the base stands, or no straight lowering from above it).
+        it), 422 invalid_goal (no surface under the position), 422 goal_unreachable (no
+        straight lowering from above it in reach, from here or from any base pose tried).
+        Out of reach from where the base stands, the place drives first as a pick does (stages
+        base placement, carry, drive), carrying the object pulled in over the base, upright.
       operationId: postTaskPlace
       requestBody:
         required: true
@@ -2329,7 +2337,11 @@ components:
             additionalProperties: false
             required: [name, status, error, planning_time, execution_time, sim_time_start, sim_time_end, figures]
             properties:
-              name: {type: string}
+              name:
+                type: string
+                description: >-
+                  base placement, carry, drive (when the base must move first); open, pre-grasp,
+                  approach, close, lift (pick); transport, lower, release, retreat (place)
               status: {type: string, enum: [succeeded, failed, canceled]}
               error: {type: string}
               planning_time: {type: number, description: s of wall time}
@@ -2338,7 +2350,11 @@ components:
               sim_time_end: {type: number}
               figures:
                 type: object
-                description: path_length (m), fraction (Cartesian stages), max_tracking_error (rad)
+                description: >-
+                  arm stages: path_length (m), fraction (Cartesian stages), max_tracking_error
+                  (rad); base placement: x, y (m), theta (rad), travel (m), turn (rad),
+                  poses_tried, search_time (s); drive: path_length, position_error (m),
+                  yaw_error (rad), max_cross_track_error (m)
                 additionalProperties: {type: number}
         figures:
           type: object
@@ -2354,7 +2370,7 @@ components:
       properties:
         id: {type: string}
         kind: {type: string, enum: [plan, execute, task]}
-        group: {type: string, enum: [arm, base]}
+        group: {type: string, enum: [arm, base, whole_body], description: 'whole_body: a task that drives the base and moves the arm'}
         status: {type: string, enum: [queued, running, succeeded, failed, canceled]}
         created_at: {type: number, description: unix time (s)}
         started_at: {type: number}
@@ -2378,7 +2394,7 @@ components:
       properties:
         id: {type: string}
         kind: {type: string, enum: [plan, execute, task]}
-        group: {type: string, enum: [arm, base]}
+        group: {type: string, enum: [arm, base, whole_body], description: 'whole_body: a task that drives the base and moves the arm'}
         status: {type: string, enum: [queued, running, succeeded, failed, canceled]}
         created_at: {type: number, description: unix time (s)}
         started_at: {type: number}

@@ -1,11 +1,14 @@
 #!/usr/bin/python3
-"""Pick-and-place figures (docs/BENCHMARKS.md): N cycles in table_pick, each picking the can
-where the last cycle left it and placing it at a random position on the table (seeded), against a
-real server (--rtf max, objects only: --no-octomap). Prints one JSON object: success rate,
-simulated time per cycle, planning time per stage (wall), placement errors and tilt, and the
-targets refused before anything moved (out of the arm's reach from where the base stands).
+"""Pick-and-place figures (docs/BENCHMARKS.md): N cycles against a real server (--rtf max, objects
+only: --no-octomap), each picking the can where the last cycle left it and placing it at a random
+position (seeded). In two_tables (the default) the places alternate between the two tables, 2.9 m
+apart, so every pick and every place drives the base first; in table_pick they are on the one
+table, in reach. Prints one JSON object: success rate, simulated time per cycle, planning time
+per stage (wall), drive errors, placement errors and tilt, and the targets refused before anything
+moved.
 
     /usr/bin/python3 bench/bench_pick_place.py [--server build/bin/porthos-server] [--cycles 20]
+        [--scene two_tables|table_pick]
 """
 
 import argparse
@@ -20,14 +23,18 @@ import sys
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "clients"))
 from porthos_client import Porthos, PorthosError  # noqa: E402
 
-# Where targets are drawn: the table's near part, the can's centre at its height above the top.
-X_RANGE = (0.45, 0.52)
-Y_RANGE = (-0.30, -0.05)
+# Where targets are drawn, per scene: (x range, y range) of each table's near part, in turn; the
+# can's centre at its height above the tops (all 0.38 m high).
+TARGETS = {
+    "table_pick": [((0.45, 0.52), (-0.30, -0.05))],
+    "two_tables": [((-0.30, 0.30), (2.23, 2.33)),   # table_b, its edge at y = 2.125
+                   ((1.73, 1.83), (-0.30, 0.30))],  # table_a, its edge at x = 1.625
+}
 CAN_Z = 0.44
 
 
-def start_server(binary):
-    process = subprocess.Popen([binary, "--port", "0", "--scene", "table_pick", "--rtf", "max",
+def start_server(binary, scene):
+    process = subprocess.Popen([binary, "--port", "0", "--scene", scene, "--rtf", "max",
                                 "--no-octomap"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
                                text=True)
     port = int(re.search(r":(\d+)$", process.stdout.readline().strip()).group(1))
@@ -45,15 +52,17 @@ def main(argv=None):
     parser.add_argument("--server", default="build/bin/porthos-server")
     parser.add_argument("--cycles", type=int, default=20)
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--scene", choices=sorted(TARGETS), default="two_tables")
     args = parser.parse_args(argv)
     rng = random.Random(args.seed)
-    process, port = start_server(args.server)
+    process, port = start_server(args.server, args.scene)
     client = Porthos(f"http://127.0.0.1:{port}", timeout=300)
     cycles, refused, failures = [], 0, []
-    planning = {}
+    planning, drives = {}, []
     try:
         while len(cycles) + len(failures) < args.cycles:
-            target = [rng.uniform(*X_RANGE), rng.uniform(*Y_RANGE), CAN_Z]
+            x_range, y_range = TARGETS[args.scene][len(cycles) % len(TARGETS[args.scene])]
+            target = [rng.uniform(*x_range), rng.uniform(*y_range), CAN_Z]
             try:
                 pick = client.pick("can", wait=True)
             except PorthosError as error:
@@ -75,6 +84,10 @@ def main(argv=None):
                 for stage in job["result"]["stages"]:
                     if stage["planning_time"] > 0:
                         planning.setdefault(stage["name"], []).append(stage["planning_time"] * 1000)
+                    if stage["name"] == "drive":
+                        drives.append(stage["figures"]["position_error"])
+                    if stage["name"] == "base placement":
+                        planning.setdefault("base placement", []).append(stage["figures"]["search_time"] * 1000)
             figures = place["result"]["figures"]
             cycles.append({"sim_time": pick["result"]["figures"]["sim_time"] + figures["sim_time"],
                            "error_xy": figures["placement_error_xy"],
@@ -89,7 +102,10 @@ def main(argv=None):
         "succeeded": len(cycles),
         "success_rate": len(cycles) / attempted if attempted else 0.0,
         "failures": failures,
+        "scene": args.scene,
         "targets_refused_out_of_reach": refused,
+        "drives": len(drives),
+        "drive_position_error_mm": summary([d * 1000 for d in drives]),
         "sim_time_per_cycle_s": summary([c["sim_time"] for c in cycles]),
         "placement_error_xy_mm": summary([c["error_xy"] * 1000 for c in cycles]),
         "placement_error_z_mm": summary([c["error_z"] * 1000 for c in cycles]),

@@ -4,6 +4,7 @@ add_library(porthos_planning
   src/acm.cpp
   src/arm_planner.cpp
   src/base_collision.cpp
+  src/base_placement.cpp
   src/base_planner.cpp
   src/base_trajectory.cpp
   src/cartesian_path.cpp

@@ -52,10 +52,10 @@ porthos_layer(jobs
   SOURCES jobs/job.cpp jobs/job_manager.cpp
   DEPENDS porthos_execution nlohmann_json::nlohmann_json)
 porthos_layer(motion
-  SOURCES motion/base_path_monitor.cpp motion/motion_service.cpp
+  SOURCES motion/base_defaults.cpp motion/base_path_monitor.cpp motion/motion_service.cpp
   DEPENDS porthos_jobs porthos_world porthos_perception Boost::headers)
 porthos_layer(tasks
-  SOURCES tasks/task_runner.cpp
+  SOURCES tasks/task_run.cpp tasks/task_runner.cpp tasks/task_stages.cpp
   DEPENDS porthos_motion)
 porthos_layer(http
   SOURCES http/access_policy.cpp http/framing.cpp http/message.cpp http/router.cpp http/server.cpp

@@ -3,11 +3,13 @@
 somewhere else, print each stage and the final placement error.
 
     /usr/bin/python3 clients/examples/pick_and_place.py --url http://127.0.0.1:8080 \\
-        --object can --to 0.50 -0.08 0.44
+        --object can --to 0.10 2.28 0.44
 
-Against a server started with `--scene table_pick` (the lab's can on the thesis table). The
-place position is where the object's centre should end, upright on the table; both must be in
-the arm's reach from where the base stands (driving the base there is not built yet)."""
+Against a server started with `--scene two_tables`: the can stands on a table 1.8 m ahead, out of
+the arm's reach, so the pick drives there first; the default place is on the other table, 2.3 m
+to the left, so the place drives again, carrying the can. The place position is where the
+object's centre should end, upright on a table. With `--scene table_pick` (the lab's can on the
+thesis table) try `--to 0.50 -0.08 0.44`: everything is in reach and the base stays put."""
 
 import argparse
 import pathlib
@@ -20,7 +22,7 @@ from porthos_client import Porthos, PorthosError  # noqa: E402
 def print_stages(job):
     for stage in job["result"]["stages"]:
         figures = ", ".join(f"{k} {v:.3f}" for k, v in sorted(stage["figures"].items()))
-        print(f"  {stage['name']:<10} {stage['status']:<9} planning {stage['planning_time'] * 1000:6.1f} ms"
+        print(f"  {stage['name']:<14} {stage['status']:<9} planning {stage['planning_time'] * 1000:6.1f} ms"
               f"  moving {stage['execution_time']:5.2f} s  {figures}  {stage['error']}")
 
 
@@ -28,7 +30,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--url", default="http://127.0.0.1:8080")
     parser.add_argument("--object", default="can")
-    parser.add_argument("--to", nargs=3, type=float, default=[0.50, -0.08, 0.44], metavar=("X", "Y", "Z"))
+    parser.add_argument("--to", nargs=3, type=float, default=[0.10, 2.28, 0.44], metavar=("X", "Y", "Z"))
     args = parser.parse_args(argv)
     client = Porthos(args.url)
     try:

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "motion/base_defaults.hpp"
 #include "porthos/api/base_requests.hpp"
 #include "porthos/api/error.hpp"
 #include "routes/arm_requests.hpp"
@@ -10,9 +11,6 @@
 namespace porthos::routes {
 
 namespace {
-
-// Planned speeds and the timing leave the drive this much of its limits for feedback.
-constexpr double kTimingShare = 0.7;
 
 double within(std::optional<double> value, double fallback, double low, double high,
               const std::string& field) {
@@ -35,8 +33,8 @@ planning::BasePlanRequest base_plan_request(const api::PlanRequest& request, con
     throw Error(ErrorCode::wrong_group, "path constraints apply to the arm only");
   }
   const auto o = api::parse_base_plan_options(request.base_options);
-  planning::BasePlanRequest r;
-  r.goal = {request.pose2d->x, request.pose2d->y, request.pose2d->theta};
+  planning::BasePlanRequest r = motion::default_base_plan(
+      {request.pose2d->x, request.pose2d->y, request.pose2d->theta}, limits);
   r.planner = request.planner;
   r.params = request.params;
   if (body.contains("timeout")) r.timeout = request.timeout;
@@ -83,8 +81,6 @@ planning::BasePlanRequest base_plan_request(const api::PlanRequest& request, con
   r.collision.padding = collision.padding;
   r.limits.max_v = r.max_v;
   r.limits.max_omega = r.max_omega;
-  r.limits.max_accel = kTimingShare * limits.max_accel;
-  r.limits.max_alpha = kTimingShare * limits.max_alpha;
   return r;
 }
 
@@ -92,24 +88,18 @@ motion::BaseExecutionRequest base_execution_request(
     const api::ExecuteRequest& request, std::shared_ptr<const planning::BasePlanResult> plan_ptr,
     const model::DriveLimits& limits) {
   const auto o = api::parse_base_execute_options(request.base_options);
-  const auto& plan = *plan_ptr;
-  motion::BaseExecutionRequest out;
-  out.plan = std::move(plan_ptr);
+  motion::BaseExecutionRequest out = motion::default_base_execution(std::move(plan_ptr), limits);
   out.monitor = o.monitor.value_or(true);
   execution::BaseExecutionSettings& s = out.settings;
   s.controller = request.controller.value_or(BaseController::smooth);
-  s.goal = plan.goal;
   // The waypoint controller (the thesis's) stops within 3 cm of the path's last state.
   const bool waypoint = s.controller == BaseController::waypoint;
   s.position_tolerance = within(o.position_tolerance, waypoint ? 0.05 : s.position_tolerance, 0.0,
                                 0.5, "base.position_tolerance");
   s.yaw_tolerance =
       within(o.yaw_tolerance, waypoint ? 0.01 : s.yaw_tolerance, 0.0, 0.5, "base.yaw_tolerance");
-  s.max_v = limits.max_v;
-  s.max_omega = limits.max_omega;
   // Generous by default: the waypoint controller stops and turns at every state.
-  const double expected = plan.trajectory.duration() + 3.0 * plan.path.size() + 30.0;
-  s.timeout = within(o.timeout, expected, 0.0, 3600.0, "base.timeout");
+  s.timeout = within(o.timeout, s.timeout, 0.0, 3600.0, "base.timeout");
   return out;
 }
 

@@ -7,6 +7,10 @@
 // the object (known, free to move, graspable by the jaw), a grasp with IK solutions for the
 // pre-grasp and the grasp, what the gripper holds, the surface under a place position.
 //
+// Out of the arm's reach from where the base stands, the task first finds a base pose from which
+// it is in reach (planning/base_placement.hpp), puts the arm in its carry posture, drives there,
+// and checks the arm's stages again from where the base stopped.
+//
 // Cancel stops the robot safely between or during the motions (an execution brakes along its
 // path); a gripper stage always finishes, so the object is held or released, never in between.
 //
@@ -15,7 +19,6 @@
 
 #include <array>
 #include <atomic>
-#include <chrono>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -24,6 +27,7 @@
 
 #include "motion/motion_service.hpp"
 #include "porthos/planning/grasps.hpp"
+#include "tasks/task_plan.hpp"
 
 namespace porthos::tasks {
 
@@ -38,19 +42,6 @@ struct PlaceRequest {
   std::array<double, 3> position{};  // where the object's centre ends, world frame
   double timeout = 60.0;
 };
-
-// The lab's numbers (ROBOT.md section 8): approach along the fingers 0.06 m (0.04 at least), lift
-// straight up after grasping; after releasing, back off along the fingers (or rise).
-struct TaskSettings {
-  double approach = 0.06;           // m
-  double min_approach = 0.04;       // m
-  double lift = 0.05;               // m above the support after grasping, and before placing
-  double retreat_up = 0.08;         // m up after releasing, where backing off cannot be planned
-  double approach_padding = 0.001;  // m: the open pads pass the object a few mm away
-  double gripper_timeout = 3.0;     // s of simulated time for the fingers to close or open
-};
-
-struct TaskPlan;  // the checked stages of one task (task_runner.cpp)
 
 class TaskRunner {
  public:
@@ -68,12 +59,8 @@ class TaskRunner {
   // Cancels the running task and waits for its thread.
   void stop();
 
-  // How long a stopping task waits for the motion it cancelled (the simulation may be paused).
-  static constexpr std::chrono::seconds kStopWait{2};
-
  private:
   jobs::JobPtr start(const std::shared_ptr<const TaskPlan>& plan, nlohmann::json echo);
-  void run(const jobs::JobPtr& job, const TaskPlan& plan);
 
   sim::SimLoop& sim_;
   motion::MotionService& motion_;

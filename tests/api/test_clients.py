@@ -124,15 +124,17 @@ def test_python_client_plans_and_drives_the_base(server):
 
 
 def test_pick_and_place_example_moves_the_can(start_server):
-    """clients/examples/pick_and_place.py in table_pick: it prints every stage and the final
-    error, and the simulation agrees that the can stands at the target."""
-    _, client = start_server(scene="table_pick", rtf="max", extra=("--no-octomap",))
+    """clients/examples/pick_and_place.py in two_tables, as its help says: it drives to the can,
+    picks it, drives it to the other table and places it, printing every stage and the final
+    error; the simulation agrees that the can stands at the default target (0.10, 2.28)."""
+    _, client = start_server(scene="two_tables", rtf="max", extra=("--no-octomap",))
     script = str(REPO / "clients" / "examples" / "pick_and_place.py")
-    out = subprocess.run([sys.executable, script, "--url", f"http://127.0.0.1:{client.port}", "--to", "0.50", "-0.08", "0.44"],
-                         capture_output=True, text=True, timeout=120)
+    out = subprocess.run([sys.executable, script, "--url", f"http://127.0.0.1:{client.port}"],
+                         capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stdout + out.stderr
-    for stage in ("open", "pre-grasp", "approach", "close", "lift", "transport", "lower", "release", "retreat"):
+    for stage in ("base placement", "carry", "drive", "open", "pre-grasp", "approach", "close", "lift",
+                  "transport", "lower", "release", "retreat"):
         assert f"  {stage} " in out.stdout, out.stdout
     assert "mm from the target in x, y" in out.stdout
     can = scene_object(client, "can")
-    assert abs(can["pose"]["position"][0] - 0.50) < 0.01 and abs(can["pose"]["position"][1] + 0.08) < 0.01
+    assert abs(can["pose"]["position"][0] - 0.10) < 0.01 and abs(can["pose"]["position"][1] - 2.28) < 0.01

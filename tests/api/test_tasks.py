@@ -139,3 +139,58 @@ def test_cancel_mid_transport_stops_the_arm_with_the_can_held(real_time_pick_wor
     state = pick_world.state()
     assert state["gripper"]["grasped"] and state["gripper"]["holding"] == "can"
     assert can(pick_world)["pose"]["position"][2] > CAN_HOME[2] + 0.03  # still off the table
+
+
+# two_tables: the can 1.8 m ahead on table_a, out of reach from the start; table_b 2.5 m to the left.
+CAN_A = [1.78, -0.20, 0.44]
+PLACE_B = [0.10, 2.28, 0.44]
+
+
+@pytest.fixture
+def two_tables(start_server):
+    _, client = start_server(scene="two_tables", rtf="max", extra=("--no-octomap",))
+    return client
+
+
+def stage_named(job, name):
+    return next(s for s in job["result"]["stages"] if s["name"] == name)
+
+
+def test_out_of_reach_the_tasks_drive_the_base_first(two_tables):
+    """Pick drives to table_a, place drives the held can to table_b: base placement, carry and
+    drive come first, the arm's stages follow from where the base stopped, and the can ends
+    upright within 1 cm of the place on the other table."""
+    picked = run_task(two_tables, "/v1/tasks/pick", {"object": "can"})
+    assert picked["status"] == "succeeded", picked
+    assert picked["group"] == "whole_body"
+    assert [s["name"] for s in picked["result"]["stages"]] == [
+        "base placement", "carry", "drive", "open", "pre-grasp", "approach", "close", "lift"]
+    placement = stage_named(picked, "base placement")["figures"]
+    drive = stage_named(picked, "drive")["figures"]
+    assert 1.0 < placement["travel"] < 1.6, placement
+    assert drive["position_error"] < 0.02 and drive["yaw_error"] < 0.02, drive
+    pose = two_tables.state()["base"]["pose"]
+    assert np.hypot(pose["x"] - placement["x"], pose["y"] - placement["y"]) < 0.03, (pose, placement)
+    assert pose["x"] + 0.25 < 1.625  # stopped short of table_a's edge
+    assert two_tables.state()["gripper"]["holding"] == "can"
+    assert scene_object(two_tables, "can")["pose"]["position"][2] > CAN_A[2] + 0.045
+
+    # The middle of table_b is 0.375 m from every edge: no base pose reaches it. Refused, unmoved.
+    before = two_tables.state()["base"]["pose"]
+    far = two_tables.post("/v1/tasks/place", {"object": "can", "position": [0.0, 2.5, 0.44]})
+    assert far.status == 422 and far.json()["error"]["code"] == "goal_unreachable", far.body
+    assert "base poses" in far.json()["error"]["message"], far.body
+    after = two_tables.state()["base"]["pose"]
+    assert np.hypot(after["x"] - before["x"], after["y"] - before["y"]) < 1e-3
+
+    placed = run_task(two_tables, "/v1/tasks/place", {"object": "can", "position": PLACE_B})
+    assert placed["status"] == "succeeded", placed
+    assert [s["name"] for s in placed["result"]["stages"]] == [
+        "base placement", "carry", "drive", "transport", "lower", "release", "retreat"]
+    assert placed["result"]["figures"]["placement_error_xy"] < 0.01
+    assert placed["result"]["figures"]["tilt"] < 0.05
+    assert wait_until(lambda: two_tables.state()["gripper"]["holding"] is None, timeout=5)
+    final = scene_object(two_tables, "can")["pose"]
+    assert np.linalg.norm(np.array(final["position"][:2]) - PLACE_B[:2]) < 0.01
+    assert abs(final["position"][2] - PLACE_B[2]) < 0.003
+    assert tilt(final["orientation"]) < 0.05

@@ -1,0 +1,141 @@
+// The checks a pick or place task makes before anything moves, on the real model: base placement
+// (planning/base_placement.hpp) and the arm's stages from a placed base (server/tasks/).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "porthos/planning/base_collision.hpp"
+#include "porthos/planning/base_placement.hpp"
+#include "porthos/planning/ik.hpp"
+#include "porthos/planning/kinematics.hpp"
+#include "tasks/task_stages.hpp"
+#include "test_support.hpp"
+#include "world/planning_scene_builder.hpp"
+
+using namespace porthos;
+
+namespace {
+
+struct TwoTables {
+  model::ScenePtr model = test::scene("two_tables");
+  sim::Simulation simulation{model};
+  planning::PlanningScenePtr scene =
+      world::build_planning_scene(test::snapshot(simulation), nullptr);
+  const planning::WorldObject& can = *scene->find_object("can");
+  Eigen::Vector2d can_xy = can.pose.translation().head<2>();
+};
+
+double shoulder_distance(const planning::PlanningScene& scene, const Eigen::Vector2d& target) {
+  const auto& robot = *scene.robot;
+  const Eigen::Vector3d shoulder =
+      scene.base_pose *
+      planning::link_pose(robot, scene.current, robot.link_index("link1")).translation();
+  return (shoulder.head<2>() - target).norm();
+}
+
+}  // namespace
+
+TEST(BasePlacement, TheNearestCollisionFreePoseWithTheTargetInReach) {
+  TwoTables world;
+  int asked = 0;
+  const auto placement = planning::place_base(
+      world.scene, world.can_xy, [&](const planning::PlanningScenePtr&) { return ++asked == 3; });
+  ASSERT_TRUE(placement);
+  EXPECT_EQ(placement->tried, 3);  // the first two candidates refused by `works`
+  EXPECT_EQ(asked, 3);
+  const auto there = planning::with_base_at(*world.scene, placement->pose);
+  planning::BaseCollisionOptions padded;
+  padded.padding = 0.05;
+  planning::BaseCollisionChecker checker(world.scene, padded);
+  EXPECT_TRUE(checker.valid(placement->pose));
+  const double reach = shoulder_distance(*there, world.can_xy);
+  EXPECT_GE(reach, 0.26 - 1e-9);
+  EXPECT_LE(reach, 0.38 + 1e-9);
+  // The can is 1.8 m ahead and table_a's edge 1.625 m: the base stops short of the edge.
+  EXPECT_GT(placement->travel, 1.0);
+  EXPECT_LT(placement->travel, 1.6);
+  EXPECT_LT(placement->pose.x + 0.25, 1.625);
+}
+
+TEST(BasePlacement, NothingWorksSaysHowHardItLooked) {
+  TwoTables world;
+  planning::BasePlacementOptions options;
+  options.max_tried = 7;
+  planning::BasePlacement searched;
+  const auto placement = planning::place_base(
+      world.scene, world.can_xy, [](const planning::PlanningScenePtr&) { return false; }, options,
+      &searched);
+  EXPECT_FALSE(placement);
+  EXPECT_EQ(searched.tried, 7);
+  EXPECT_EQ(searched.candidates, 32 * 4 * 6);
+}
+
+TEST(TaskStages, TheTwoTablesCanIsPickedAfterDrivingToAPlacedBase) {
+  TwoTables world;
+  const auto gripper = tasks::gripper_geometry(*world.model);
+  const tasks::TaskSettings settings;
+  tasks::StageSearch here;
+  EXPECT_FALSE(tasks::pick_stages(world.scene, world.can, gripper, settings, here));
+  EXPECT_GT(here.tried, 0);
+  EXPECT_EQ(here.tried, here.out_of_reach + here.in_collision);
+
+  const auto carry = tasks::carry_posture(world.scene, nullptr);
+  ASSERT_TRUE(carry);
+  const auto carrying = tasks::with_arm_at(*world.scene, *carry);
+  std::optional<std::vector<tasks::Stage>> stages;
+  const auto placement =
+      planning::place_base(carrying, world.can_xy, [&](const planning::PlanningScenePtr& there) {
+        tasks::StageSearch search;
+        stages = tasks::pick_stages(there, world.can, gripper, settings, search);
+        return stages.has_value();
+      });
+  ASSERT_TRUE(placement);
+  ASSERT_TRUE(stages);
+  std::vector<std::string> names;
+  for (const auto& stage : *stages) names.push_back(stage.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"open", "pre-grasp", "approach", "close", "lift"}));
+  EXPECT_LT(placement->tried, 20);
+}
+
+TEST(TaskStages, HoldingTheCanTheArmCarriesItUprightPulledInOverTheBase) {
+  // table_pick's can in the hand, lifted 5 cm as the pick leaves it.
+  sim::Simulation simulation(test::scene("table_pick"));
+  const auto scene = world::build_planning_scene(test::snapshot(simulation), nullptr);
+  const auto& robot = *scene->robot;
+  const auto& can = *scene->find_object("can");
+  tasks::StageSearch search;
+  const auto stages = tasks::pick_stages(scene, can, tasks::gripper_geometry(simulation.scene()),
+                                         tasks::TaskSettings{}, search);
+  ASSERT_TRUE(stages);
+  planning::IkRequest ik;
+  ik.target = (*stages)[2].line.waypoints.front();  // the approach's end: link7 at the grasp
+  ik.target.translation().z() += 0.05;
+  const auto grasp = planning::solve_ik(robot, robot.group("arm"), scene->current, ik);
+  ASSERT_FALSE(grasp.solutions.empty());
+  auto held_scene = std::make_shared<planning::PlanningScene>(*scene);
+  held_scene->current = grasp.solutions.front();
+  const int link7 = robot.link_index("link7");
+  planning::AttachedObject held{
+      "can", link7, {}, can.shapes, {link7, robot.link_index("claw1"), robot.link_index("claw2")}};
+  held.link_to_object =
+      (*stages)[2].line.waypoints.front().inverse() * scene->base_pose.inverse() * can.pose;
+  held_scene->attached.push_back(held);
+  std::erase_if(held_scene->objects, [](const auto& o) { return o.name == "can"; });
+
+  const auto carry = tasks::carry_posture(held_scene, &held);
+  ASSERT_TRUE(carry);
+  const auto carrying = tasks::with_arm_at(*held_scene, *carry);
+  const planning::Isometry object =
+      planning::link_pose(robot, carrying->current, link7) * held.link_to_object;
+  EXPECT_LT(std::acos(std::clamp(object.linear()(2, 2), -1.0, 1.0)), 0.02);  // upright
+  const Eigen::Vector3d shoulder =
+      planning::link_pose(robot, carrying->current, robot.link_index("link1")).translation();
+  EXPECT_LE((object.translation() - shoulder).head<2>().norm(), 0.34 + 1e-3);
+  // Closer in than where it was picked (0.36 m from the shoulder).
+  const planning::Isometry picked_at =
+      planning::link_pose(robot, held_scene->current, link7) * held.link_to_object;
+  EXPECT_LT((object.translation() - shoulder).head<2>().norm(),
+            (picked_at.translation() - shoulder).head<2>().norm());
+}
