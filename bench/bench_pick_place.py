@@ -78,7 +78,8 @@ def main(argv=None):
                 client.place("can", pick_origin(pick, client), wait=True)
                 continue
             if place["status"] != "succeeded":
-                failures.append({"stage": "place", "error": place.get("error")})
+                failures.append({"stage": "place", "error": place.get("error"), "target": target,
+                                 "stages": place["result"]["stages"]})
                 break
             for job in (pick, place):
                 for stage in job["result"]["stages"]:

@@ -24,8 +24,12 @@ Twist2D kanayama(const Pose2D& actual, const Pose2D& reference, const Twist2D& r
   const double e_y = -s * dx + c * dy;
   const double e_theta = wrap_angle(reference.theta - actual.theta);
   const double v_r = reference_twist.v;
+  // The heading term scales with |v_r|: with v_r it pushes the heading away from the reference
+  // whenever the path runs backwards (Reeds-Shepp), and the base spins off it. The lateral term
+  // keeps v_r's sign: steering while reversing moves the base sideways the other way.
   return {v_r * std::cos(e_theta) + gains.k_x * e_x,
-          reference_twist.omega + v_r * (gains.k_y * e_y + gains.k_theta * std::sin(e_theta))};
+          reference_twist.omega + v_r * gains.k_y * e_y +
+              std::abs(v_r) * gains.k_theta * std::sin(e_theta)};
 }
 
 WaypointFollower::WaypointFollower(std::vector<Pose2D> waypoints, double final_yaw,

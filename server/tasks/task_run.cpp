@@ -15,6 +15,10 @@ using planning::Isometry;
 
 namespace {
 
+constexpr double kTaskDriveSpeed = 0.5;               // m/s
+constexpr double kTaskDrivePositionTolerance = 0.03;  // m
+constexpr double kTaskDriveYawTolerance = 0.02;       // rad
+
 // One task's run, on the runner's thread: its stages in order, the report, the job's end.
 class TaskRun {
  public:
@@ -256,6 +260,9 @@ class TaskRun {
     request.reverse = true;
     request.seed = 1;
     request.timeout = 10.0;
+    // Carrying, and backing away from tables: at the drive's full 1 m/s in reverse the tracking
+    // loses the path (0.5 m off, spinning); at half of it, it keeps within centimetres.
+    request.max_v = request.limits.max_v = std::min(kTaskDriveSpeed, limits.max_v);
     const nlohmann::json echo = {{"task", job_->id()}, {"stage", stage.name}};
     auto planned = accepted([&](const motion::MotionService::Accepted& reply) {
       motion_.plan_base(motion_.planning_scene(), request, echo, reply);
@@ -270,8 +277,14 @@ class TaskRun {
     if (result == nullptr || !*result) return ended(plan_view, stage, error);
     done.planning_time = (*result)->planning_time + (*result)->simplify_time;
     done.figures["path_length"] = (*result)->path_length;
+    auto execution = motion::default_base_execution(*result, limits);
+    // The arm's stages are checked again where the base stops, so it need not stop as close as
+    // a client's default asks: the final correction turns in place to face a goal a centimetre
+    // to the side, and turning in place beside a table may hit it.
+    execution.settings.position_tolerance = kTaskDrivePositionTolerance;
+    execution.settings.yaw_tolerance = kTaskDriveYawTolerance;
     auto executed = accepted([&](const motion::MotionService::Accepted& reply) {
-      motion_.execute_base(motion::default_base_execution(*result, limits), echo, reply);
+      motion_.execute_base(execution, echo, reply);
     });
     if (!executed.ok()) {
       error = stage.name + ": " + executed.error().what();

@@ -4,6 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "porthos/planning/base_collision.hpp"
 #include "porthos/planning/base_placement.hpp"
 #include "porthos/planning/kinematics.hpp"
 #include "sim/command_checks.hpp"
@@ -14,6 +15,9 @@
 namespace porthos::tasks {
 
 namespace {
+
+// How often a task places the base again when the arm's stages fail where it stopped.
+constexpr int kMaxReplacements = 1;
 
 bool is_free_body(const mjModel& m, const std::string& name) {
   const int body = mj_name2id(&m, mjOBJ_BODY, name.c_str());
@@ -43,12 +47,17 @@ std::string pose_text(const planning::Pose2D& pose) {
   return "(" + metres(pose.x) + ", " + metres(pose.y) + ", " + std::to_string(pose.theta) + " rad)";
 }
 
-// Puts base placement, carry and drive stages first in `plan` (whose arm stages from here were
-// not found, `why_not_here`), or throws goal_unreachable saying how the search went.
-void add_drive(TaskPlan& plan, const planning::PlanningScenePtr& scene,
-               const planning::AttachedObject* held, const Eigen::Vector2d& target,
-               const std::function<bool(const planning::PlanningScenePtr&)>& works,
-               const std::string& why_not_here) {
+// The arm's stages of a task from where the base stands in a scene (pick_stages or place_stages
+// with what they need bound), or nullopt; `hint` seeds its IK, `found` gets where it found them.
+using ArmStages = std::function<std::optional<std::vector<Stage>>(
+    const planning::PlanningScenePtr& scene, const IkHint& hint, IkHint& found)>;
+
+// Base placement, carry and drive stages towards a pose from which `arm` finds its stages (and
+// where, in `found`), or throws goal_unreachable: `why_not_here` and how the search went.
+std::vector<Stage> drive_stages(const std::string& task, const planning::PlanningScenePtr& scene,
+                                const planning::AttachedObject* held, const Eigen::Vector2d& target,
+                                const ArmStages& arm, IkHint& found,
+                                const std::string& why_not_here) {
   const auto carry = carry_posture(scene, held);
   if (!carry) {
     throw Error(ErrorCode::goal_unreachable,
@@ -57,6 +66,9 @@ void add_drive(TaskPlan& plan, const planning::PlanningScenePtr& scene,
   const auto carrying = with_arm_at(*scene, *carry);
   const auto started = std::chrono::steady_clock::now();
   planning::BasePlacement searched;
+  const auto works = [&](const planning::PlanningScenePtr& there) {
+    return arm(there, std::nullopt, found).has_value();
+  };
   const auto placement = planning::place_base(carrying, target, works, {}, &searched);
   const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - started;
   if (!placement) {
@@ -74,10 +86,42 @@ void add_drive(TaskPlan& plan, const planning::PlanningScenePtr& scene,
   carry_stage.joints = *carry;
   Stage drive{"drive", Stage::Kind::drive};
   drive.drive_to = placement->pose;
-  plan.stages = {note, carry_stage, drive};
-  plan.stage_count += plan.stages.size();
-  spdlog::info("{} '{}': driving to {} first ({} poses tried in {:.2f} s)", plan.kind, plan.object,
+  spdlog::info("{}: driving to {} first ({} poses tried in {:.2f} s)", task,
                pose_text(placement->pose), placement->tried, seconds.count());
+  return {note, carry_stage, drive};
+}
+
+const planning::AttachedObject* attached(const planning::PlanningScene& scene,
+                                         const std::string& name) {
+  for (const auto& object : scene.attached) {
+    if (object.name == name) return &object;
+  }
+  return nullptr;
+}
+
+// Starts `plan` with the drive towards where `arm` works, and has it check `arm` again where the
+// base stopped: a centimetre off the placement may be just out of reach, so once it places and
+// drives again from there before it gives up.
+void drive_first(TaskPlan& plan, const planning::PlanningScenePtr& scene, const std::string& held,
+                 const Eigen::Vector2d& target, const ArmStages& arm,
+                 const std::function<planning::PlanningScenePtr()>& scene_now,
+                 const std::string& why_not_here) {
+  auto hint = std::make_shared<IkHint>();
+  const std::string task = plan.kind + " '" + plan.object + "'";
+  plan.stages = drive_stages(task, scene, attached(*scene, held), target, arm, *hint, why_not_here);
+  plan.stage_count += plan.stages.size();
+  auto again = std::make_shared<int>(kMaxReplacements);
+  plan.after_drive = [hint, again, task, kind = plan.kind, arm, scene_now, held, target] {
+    const auto there = scene_now();
+    IkHint found;
+    if (auto stages = arm(there, *hint, found)) return std::move(*stages);
+    const std::string why = "from where the base stopped (" +
+                            pose_text(planning::base_pose_2d(*there)) + "), the " + kind +
+                            " is out of the arm's reach";
+    if ((*again)-- <= 0) throw Error(ErrorCode::goal_unreachable, why);
+    spdlog::info("{}: {}; placing the base again", task, why);
+    return drive_stages(task, there, attached(*there, held), target, arm, *hint, why);
+  };
 }
 
 }  // namespace
@@ -128,26 +172,21 @@ jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
     plan->stages = std::move(*stages);
     return start(plan, std::move(echo));
   }
-  const auto works = [&](const planning::PlanningScenePtr& there) {
-    StageSearch search;
-    return pick_stages(there, *object, gripper, settings_, search).has_value();
-  };
-  add_drive(*plan, scene, nullptr, object->pose.translation().head<2>(), works,
-            "no grasp of '" + request.object + "' can be reached from where the base stands (" +
-                here.summary() + ")");
-  plan->after_drive = [this, name = request.object, gripper] {
-    const auto there = motion_.planning_scene();
+  const ArmStages arm = [name = request.object, gripper, settings = settings_](
+                            const planning::PlanningScenePtr& there, const IkHint& hint,
+                            IkHint& found) -> std::optional<std::vector<Stage>> {
     const auto* object = there->find_object(name);
     if (object == nullptr) throw unknown_object(*there, name);
     StageSearch search;
-    auto stages = pick_stages(there, *object, gripper, settings_, search);
-    if (!stages) {
-      throw Error(ErrorCode::goal_unreachable,
-                  "no grasp of '" + name + "' can be reached from where the base stopped (" +
-                      search.summary() + ")");
-    }
-    return std::move(*stages);
+    auto stages = pick_stages(there, *object, gripper, settings, search, hint);
+    if (stages) found = (*stages)[1].joints;  // the pre-grasp
+    return stages;
   };
+  drive_first(
+      *plan, scene, "", object->pose.translation().head<2>(), arm,
+      [this] { return motion_.planning_scene(); },
+      "no grasp of '" + request.object + "' can be reached from where the base stands (" +
+          here.summary() + ")");
   return start(plan, std::move(echo));
 }
 
@@ -187,27 +226,23 @@ jobs::JobPtr TaskRunner::place(const PlaceRequest& request, nlohmann::json echo)
     plan->stages = std::move(*stages);
     return start(plan, std::move(echo));
   }
-  const auto works = [&](const planning::PlanningScenePtr& there) {
-    StageSearch search;
-    return place_stages(there, *held, target, settings_, search).has_value();
-  };
-  add_drive(*plan, scene, &*held, target.head<2>(), works,
-            "placing '" + request.object + "' there is out of the arm's reach from where the " +
-                "base stands" + (here.in_collision > 0 ? " (or only in collision)" : ""));
-  plan->after_drive = [this, name = request.object, target] {
-    const auto now = sim_.latest();
-    const auto held = world::grasped_object(*now->scene, *now);
-    if (now->holding != name || !held) {
+  const ArmStages arm = [name = request.object, target, settings = settings_](
+                            const planning::PlanningScenePtr& there, const IkHint& hint,
+                            IkHint& found) -> std::optional<std::vector<Stage>> {
+    const auto* held = attached(*there, name);
+    if (held == nullptr) {
       throw Error(ErrorCode::not_attached, "the gripper lost '" + name + "' on the way");
     }
     StageSearch search;
-    auto stages = place_stages(motion_.planning_scene(), *held, target, settings_, search);
-    if (!stages) {
-      throw Error(ErrorCode::goal_unreachable,
-                  "placing '" + name + "' there is out of reach from where the base stopped");
-    }
-    return std::move(*stages);
+    auto stages = place_stages(there, *held, target, settings, search, hint);
+    if (stages) found = stages->front().joints;  // above the place
+    return stages;
   };
+  drive_first(
+      *plan, scene, request.object, target.head<2>(), arm,
+      [this] { return motion_.planning_scene(); },
+      "placing '" + request.object + "' there is out of the arm's reach from where the " +
+          "base stands" + (here.in_collision > 0 ? " (or only in collision)" : ""));
   return start(plan, std::move(echo));
 }
 

@@ -35,6 +35,15 @@ planning::JointVector with_open_fingers(const planning::RobotModel& robot,
   return q;
 }
 
+// `q` with the arm at `hint`, when there is one.
+planning::JointVector hinted(const planning::RobotModel& robot, planning::JointVector q,
+                             const IkHint& hint) {
+  if (!hint) return q;
+  const auto& group = robot.group("arm");
+  for (std::size_t i = 0; i < group.size() && i < hint->size(); ++i) q[group[i]] = (*hint)[i];
+  return q;
+}
+
 struct IkOutcome {
   std::optional<planning::JointVector> solution;  // the first of `solutions`
   std::vector<planning::JointVector> solutions;
@@ -132,7 +141,9 @@ std::vector<Stage> place_sequence(const TaskSettings& settings, std::vector<doub
   stages.push_back(transport);
   Stage lower{"lower", Stage::Kind::line};
   lower.line.waypoints = {at};
-  lower.line.avoid_collisions = false;  // it ends touching the table
+  // Checked unpadded: the object ends 2 mm above the table, and the arm reaching over a table's
+  // edge must not be lowered onto it.
+  lower.padding = 0.0;
   stages.push_back(lower);
   stages.push_back({"release", Stage::Kind::open});
   // Back along the fingers, or (where the wrist cannot) straight up out of the pads' reach.
@@ -181,13 +192,14 @@ planning::PlanningScenePtr with_arm_at(const planning::PlanningScene& scene,
 std::optional<std::vector<Stage>> pick_stages(const planning::PlanningScenePtr& scene,
                                               const planning::WorldObject& object,
                                               const planning::GripperGeometry& gripper,
-                                              const TaskSettings& settings, StageSearch& search) {
+                                              const TaskSettings& settings, StageSearch& search,
+                                              const IkHint& hint) {
   const auto& robot = *scene->robot;
   const Eigen::Vector3d shoulder =
       scene->base_pose *
       planning::link_pose(robot, scene->current, robot.link_index("link1")).translation();
   const auto grasps = planning::primitive_grasps(object, gripper, shoulder);
-  const auto open = with_open_fingers(robot, scene->current);
+  const auto open = with_open_fingers(robot, hinted(robot, scene->current, hint));
   for (const auto& grasp : grasps.grasps) {
     ++search.tried;
     const Isometry at = scene->base_pose.inverse() * grasp.end_effector;
@@ -225,7 +237,8 @@ std::optional<std::vector<Stage>> pick_stages(const planning::PlanningScenePtr& 
 std::optional<std::vector<Stage>> place_stages(const planning::PlanningScenePtr& scene,
                                                const planning::AttachedObject& held,
                                                const Eigen::Vector3d& target,
-                                               const TaskSettings& settings, StageSearch& search) {
+                                               const TaskSettings& settings, StageSearch& search,
+                                               const IkHint& hint) {
   const auto& robot = *scene->robot;
   // Upright at the target with the yaw it has in the hand now; link7 where that puts it.
   const Isometry link7_now = planning::link_pose(robot, scene->current, robot.link_index("link7"));
@@ -237,10 +250,10 @@ std::optional<std::vector<Stage>> place_stages(const planning::PlanningScenePtr&
   const Isometry at = scene->base_pose.inverse() * object_at * held.link_to_object.inverse();
   const Isometry above = translated(at, Eigen::Vector3d(0, 0, settings.lift));
   // A posture above the place from which lowering it in a straight line works.
-  const auto above_ik = solve(scene, above, scene->current, 0.01, 4);
+  const auto above_ik = solve(scene, above, hinted(robot, scene->current, hint), 0.01, 4);
   ++search.tried;
   for (const auto& q : above_ik.solutions) {
-    if (line_works(scene, q, at, 0.0, false, 1.0)) {
+    if (line_works(scene, q, at, 0.0, true, 1.0)) {
       return place_sequence(settings, arm_values(robot, q), at);
     }
   }
@@ -255,16 +268,17 @@ std::optional<std::vector<double>> carry_posture(const planning::PlanningScenePt
     planning::JointVector home = robot.default_positions();
     return arm_values(robot, home);
   }
-  // The object as it is held (root frame), moved in over the front of the base at or a little
-  // above its height and turned about the vertical (it stays upright), the fingers pointing
-  // ahead first: the first of these with a collision-free IK solution.
+  // The object as it is held (root frame), moved in over the front of the base 5 cm above its
+  // height (clear of the table it was lifted from, with the base's 5 cm placement margin), or
+  // 10 or 0, and turned about the vertical (it stays upright), the fingers pointing ahead first:
+  // the first of these with a collision-free IK solution.
   const Isometry link7_now = planning::link_pose(robot, scene->current, robot.link_index("link7"));
   const Isometry object_now = link7_now * held->link_to_object;
   const Eigen::Vector3d shoulder =
       planning::link_pose(robot, scene->current, robot.link_index("link1")).translation();
   const Eigen::Vector3d fingers = link7_now.linear().col(1);
   const double ahead_first = -std::atan2(fingers.y(), fingers.x());
-  for (const double rise : {0.0, 0.05, 0.10}) {
+  for (const double rise : {0.05, 0.10, 0.0}) {  // clear of a table top first
     for (const double ahead : {0.22, 0.28, 0.34}) {
       for (const double turn : {0.0, -0.4, 0.4, -0.8, 0.8, -1.2, 1.2}) {
         Isometry object_at = object_now;

@@ -25,18 +25,24 @@ struct StageSearch {
 // The gripper's geometry from the model: the tool centre point in link7, the jaw's opening.
 planning::GripperGeometry gripper_geometry(const model::Scene& scene);
 
+// Arm joints (group order) IK starts from instead of the current posture: where the same stages
+// were found from a base pose a centimetre away (the placement the base drove to).
+using IkHint = std::optional<std::vector<double>>;
+
 // open, pre-grasp, approach, close, lift: the most direct grasp of `object` whose pre-grasp and
 // grasp have collision-free IK solutions and whose approach can be followed.
 std::optional<std::vector<Stage>> pick_stages(const planning::PlanningScenePtr& scene,
                                               const planning::WorldObject& object,
                                               const planning::GripperGeometry& gripper,
-                                              const TaskSettings& settings, StageSearch& search);
+                                              const TaskSettings& settings, StageSearch& search,
+                                              const IkHint& hint = std::nullopt);
 
 // transport, lower, release, retreat: `held` upright with its centre at `target` (world).
 std::optional<std::vector<Stage>> place_stages(const planning::PlanningScenePtr& scene,
                                                const planning::AttachedObject& held,
                                                const Eigen::Vector3d& target,
-                                               const TaskSettings& settings, StageSearch& search);
+                                               const TaskSettings& settings, StageSearch& search,
+                                               const IkHint& hint = std::nullopt);
 
 // The arm's joints (group order) to drive with: the home posture with an empty hand; holding
 // something, the object pulled in over the base at the height it is at, upright.

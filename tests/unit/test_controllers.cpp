@@ -6,6 +6,7 @@
 #include <cstring>
 #include <numbers>
 
+#include "control/base_tracking.hpp"
 #include "test_support.hpp"
 
 using namespace porthos;
@@ -236,4 +237,29 @@ TEST(Simulation, ADivergenceIsSurvivedAndLogged) {
   EXPECT_EQ(state.instability_resets, 1);
   EXPECT_NEAR(state.base_pose.x, 0.0, 0.01);
   for (double q : state.qpos) EXPECT_TRUE(std::isfinite(q));
+}
+
+// The tracking law alone on an ideal unicycle: off the path by 5 cm and 0.2 rad, it converges onto
+// a path driven forwards and onto the same path driven backwards (Reeds-Shepp plans reverse).
+TEST(Controllers, KanayamaTrackingConvergesForwardsAndInReverse) {
+  for (const double v : {0.5, -0.5}) {
+    for (const double omega : {0.0, 0.4}) {
+      planning::Pose2D reference{0, 0, 0};
+      planning::Pose2D actual{0, 0.05, 0.2};
+      const double dt = 0.005;
+      for (int i = 0; i < 1600; ++i) {  // 8 s
+        const auto twist = control::kanayama(actual, reference, {v, omega}, {});
+        actual.x += twist.v * std::cos(actual.theta) * dt;
+        actual.y += twist.v * std::sin(actual.theta) * dt;
+        actual.theta += twist.omega * dt;
+        reference.x += v * std::cos(reference.theta) * dt;
+        reference.y += v * std::sin(reference.theta) * dt;
+        reference.theta += omega * dt;
+      }
+      EXPECT_LT(std::hypot(actual.x - reference.x, actual.y - reference.y), 0.005)
+          << "v " << v << " omega " << omega;
+      EXPECT_LT(std::abs(test::angle_difference(actual.theta, reference.theta)), 0.01)
+          << "v " << v << " omega " << omega;
+    }
+  }
 }

@@ -51,7 +51,7 @@ TEST(BasePlacement, TheNearestCollisionFreePoseWithTheTargetInReach) {
   planning::BaseCollisionChecker checker(world.scene, padded);
   EXPECT_TRUE(checker.valid(placement->pose));
   const double reach = shoulder_distance(*there, world.can_xy);
-  EXPECT_GE(reach, 0.26 - 1e-9);
+  EXPECT_GE(reach, 0.22 - 1e-9);
   EXPECT_LE(reach, 0.38 + 1e-9);
   // The can is 1.8 m ahead and table_a's edge 1.625 m: the base stops short of the edge.
   EXPECT_GT(placement->travel, 1.0);
@@ -69,7 +69,7 @@ TEST(BasePlacement, NothingWorksSaysHowHardItLooked) {
       &searched);
   EXPECT_FALSE(placement);
   EXPECT_EQ(searched.tried, 7);
-  EXPECT_EQ(searched.candidates, 32 * 4 * 6);
+  EXPECT_EQ(searched.candidates, 32 * 5 * 6);
 }
 
 TEST(TaskStages, TheTwoTablesCanIsPickedAfterDrivingToAPlacedBase) {

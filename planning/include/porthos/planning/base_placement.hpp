@@ -23,7 +23,7 @@ namespace porthos::planning {
 struct BasePlacementOptions {
   // The target's horizontal distance from the arm's shoulder (link1), m, and its bearing in the
   // base frame, rad (0 = straight ahead): where the Cyton's 0.5 m reach leaves room to approach.
-  std::vector<double> reach{0.26, 0.30, 0.34, 0.38};
+  std::vector<double> reach{0.22, 0.26, 0.30, 0.34, 0.38};
   std::vector<double> bearings{-0.6, -0.4, -0.2, 0.0, 0.2, 0.4};
   int headings = 32;          // base headings tried around the target, evenly spread
   double padding = 0.05;      // m around the robot's shapes at the candidate pose
