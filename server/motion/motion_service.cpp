@@ -38,6 +38,10 @@ std::string format(double value) {
 std::vector<std::size_t> check_arm_trajectory(const model::RobotLayout& robot,
                                               const ArmExecutionRequest& request) {
   const auto& t = request.trajectory;
+  // A failed or cancelled plan carries no points: nothing to follow (and nothing to index).
+  if (t.positions.empty() || t.time.size() != t.positions.size()) {
+    throw Error(ErrorCode::empty, "the trajectory has no points to follow");
+  }
   std::vector<std::size_t> joints;
   for (const auto& name : request.joint_names) {
     const auto index = robot.joint_index(name);
@@ -47,6 +51,11 @@ std::vector<std::size_t> check_arm_trajectory(const model::RobotLayout& robot,
     joints.push_back(*index);
   }
   for (std::size_t k = 0; k < t.positions.size(); ++k) {
+    if (t.positions[k].size() != joints.size()) {
+      throw Error(ErrorCode::invalid_value,
+                  "point " + std::to_string(k) + " has " + std::to_string(t.positions[k].size()) +
+                      " positions for " + std::to_string(joints.size()) + " joints");
+    }
     for (std::size_t j = 0; j < joints.size(); ++j) {
       const auto& joint = robot.joints()[joints[j]];
       const double q = t.positions[k][j];

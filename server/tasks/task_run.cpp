@@ -225,7 +225,8 @@ class TaskRun {
     const auto* result =
         std::get_if<std::shared_ptr<const planning::ArmPlanResult>>(&plan_view.result);
     done.planning_time = result != nullptr && *result ? (*result)->planning_time : 0.0;
-    if (result == nullptr || !*result) return ended(plan_view, stage, error);
+    if (plan_view.state != jobs::JobState::succeeded) return ended(plan_view, stage, error);
+    if (result == nullptr || !*result) return no_plan(stage, error);
     done.figures["path_length"] = (*result)->ee_path_length;
     if ((*result)->planner == "cartesian") done.figures["fraction"] = (*result)->fraction;
     auto executed = accepted([&](const motion::MotionService::Accepted& reply) {
@@ -243,7 +244,14 @@ class TaskRun {
     return ended(run_view, stage, error);
   }
 
+  static jobs::JobState no_plan(const Stage& stage, std::string& error) {
+    error = stage.name + ": the plan job ended without a plan";
+    return jobs::JobState::failed;
+  }
+
   // The stage's outcome from the job it waited for; its error, unless it succeeded.
+  // A plan job that ends cancelled or failed may still hold a result (its partial path): only
+  // a succeeded one is executed.
   static jobs::JobState ended(const jobs::JobView& view, const Stage& stage, std::string& error) {
     if (view.state == jobs::JobState::succeeded) return jobs::JobState::succeeded;
     error = stage.name + ": " + view.error;
@@ -274,7 +282,8 @@ class TaskRun {
     const auto plan_view = wait_for(planned.value());
     const auto* result =
         std::get_if<std::shared_ptr<const planning::BasePlanResult>>(&plan_view.result);
-    if (result == nullptr || !*result) return ended(plan_view, stage, error);
+    if (plan_view.state != jobs::JobState::succeeded) return ended(plan_view, stage, error);
+    if (result == nullptr || !*result) return no_plan(stage, error);
     done.planning_time = (*result)->planning_time + (*result)->simplify_time;
     done.figures["path_length"] = (*result)->path_length;
     auto execution = motion::default_base_execution(*result, limits);

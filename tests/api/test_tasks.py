@@ -194,3 +194,25 @@ def test_out_of_reach_the_tasks_drive_the_base_first(two_tables):
     assert np.linalg.norm(np.array(final["position"][:2]) - PLACE_B[:2]) < 0.01
     assert abs(final["position"][2] - PLACE_B[2]) < 0.003
     assert tilt(final["orientation"]) < 0.05
+
+
+def test_cancel_while_driving_stops_the_base(start_server):
+    """Cancelled on its way to table_a at speed, the base brakes to a stop; nothing was grasped."""
+    _, client = start_server(scene="two_tables", rtf="1", extra=("--no-octomap",))
+    response = client.post("/v1/tasks/pick", {"object": "can"})
+    assert response.status == 202, response.body
+    job_id = response.json()["id"]
+    assert wait_until(lambda: client.get(f"/v1/jobs/{job_id}").json()
+                      .get("progress", {}).get("stage") == "drive", timeout=10)
+    assert wait_until(lambda: client.state()["base"]["twist"]["v"] > 0.2, timeout=10)
+    assert client.delete(f"/v1/jobs/{job_id}").status == 202
+    job = wait_job(client, job_id, timeout=20)
+    assert job["status"] == "canceled", job
+    stages = job["result"]["stages"]
+    assert [s["name"] for s in stages] == ["base placement", "carry", "drive"], stages
+    assert stages[-1]["status"] == "canceled", stages
+    assert job["result"]["holding"] is None
+    assert wait_until(lambda: abs(client.state()["base"]["twist"]["v"]) < 0.01, timeout=10)
+    stopped = client.state()["base"]["pose"]
+    assert 0.05 < stopped["x"] < 1.2, stopped  # on its way, short of the placement
+    assert np.linalg.norm(np.array(can(client)["pose"]["position"]) - CAN_A) < 0.002
