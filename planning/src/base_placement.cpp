@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "porthos/planning/base_collision.hpp"
 
@@ -66,12 +67,23 @@ std::optional<BasePlacement> place_base(const PlanningScenePtr& scene,
   BaseCollisionOptions collision;
   collision.padding = options.padding;
   BaseCollisionChecker checker(scene, collision);
+  // The poses the base may stop at around `pose`, then `pose` itself.
+  const auto works_around = [&](const Pose2D& pose) {
+    if (options.stop_error > 0) {
+      const double c = std::cos(pose.theta) * options.stop_error;
+      const double s = std::sin(pose.theta) * options.stop_error;
+      for (const auto& [dx, dy] : {std::pair{c, s}, {-c, -s}, {-s, c}, {s, -c}}) {
+        if (!works(with_base_at(*scene, {pose.x + dx, pose.y + dy, pose.theta}))) return false;
+      }
+    }
+    return works(with_base_at(*scene, pose));
+  };
   std::optional<BasePlacement> found;
   for (const auto& candidate : candidates) {
     if (out.tried >= options.max_tried) break;
     if (!checker.valid(candidate.pose)) continue;
     ++out.tried;
-    if (!works(with_base_at(*scene, candidate.pose))) continue;
+    if (!works_around(candidate.pose)) continue;
     out.pose = candidate.pose;
     out.travel = std::hypot(candidate.pose.x - here.x, candidate.pose.y - here.y);
     out.turn = angle_between(candidate.pose.theta, here.theta);

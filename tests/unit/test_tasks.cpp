@@ -40,8 +40,11 @@ double shoulder_distance(const planning::PlanningScene& scene, const Eigen::Vect
 TEST(BasePlacement, TheNearestCollisionFreePoseWithTheTargetInReach) {
   TwoTables world;
   int asked = 0;
+  planning::BasePlacementOptions exact;
+  exact.stop_error = 0.0;
   const auto placement = planning::place_base(
-      world.scene, world.can_xy, [&](const planning::PlanningScenePtr&) { return ++asked == 3; });
+      world.scene, world.can_xy, [&](const planning::PlanningScenePtr&) { return ++asked == 3; },
+      exact);
   ASSERT_TRUE(placement);
   EXPECT_EQ(placement->tried, 3);  // the first two candidates refused by `works`
   EXPECT_EQ(asked, 3);
@@ -57,6 +60,24 @@ TEST(BasePlacement, TheNearestCollisionFreePoseWithTheTargetInReach) {
   EXPECT_GT(placement->travel, 1.0);
   EXPECT_LT(placement->travel, 1.6);
   EXPECT_LT(placement->pose.x + 0.25, 1.625);
+}
+
+TEST(BasePlacement, ACandidateMustAlsoWorkWhereTheBaseMayStopAroundIt) {
+  TwoTables world;
+  std::vector<planning::Pose2D> asked;
+  const auto placement =
+      planning::place_base(world.scene, world.can_xy, [&](const planning::PlanningScenePtr& at) {
+        asked.push_back(planning::base_pose_2d(*at));
+        return true;
+      });
+  ASSERT_TRUE(placement);
+  ASSERT_EQ(asked.size(), 5u);  // ahead, behind, left, right of it, then the candidate itself
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(std::hypot(asked[i].x - placement->pose.x, asked[i].y - placement->pose.y), 0.02,
+                1e-6);
+  }
+  EXPECT_NEAR(asked[4].x, placement->pose.x, 1e-9);
+  EXPECT_NEAR(asked[4].y, placement->pose.y, 1e-9);
 }
 
 TEST(BasePlacement, NothingWorksSaysHowHardItLooked) {

@@ -5,7 +5,8 @@
 // distance), tried nearest first: the travel from where the robot stands plus its turning. A
 // candidate is kept when the whole robot standing there, in its current posture and holding what
 // it holds, is collision-free with the known objects (with a margin so the drive can get there),
-// and when `works` accepts the scene with the base moved there (e.g. IK of a grasp).
+// and when `works` accepts the scene with the base moved there (e.g. IK of a grasp), and moved
+// by the drive's stopping error around there; `works` sees the candidate itself last.
 //
 // Pure planning: no simulation, no server (the pick and place tasks use it, server/tasks/).
 
@@ -29,6 +30,9 @@ struct BasePlacementOptions {
   double padding = 0.05;      // m around the robot's shapes at the candidate pose
   double turn_weight = 0.25;  // m of travel one radian of turning costs
   int max_tried = 60;         // collision-free candidates handed to `works` at most
+  // The base stops about this far from a goal (m): a candidate must also work from the poses
+  // this far ahead of it, behind, left and right. 0: the candidate alone.
+  double stop_error = 0.02;
 };
 
 struct BasePlacement {
