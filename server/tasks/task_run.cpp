@@ -15,7 +15,6 @@ using planning::Isometry;
 
 namespace {
 
-constexpr double kTaskDriveSpeed = 0.5;               // m/s
 constexpr double kTaskDrivePositionTolerance = 0.03;  // m
 constexpr double kTaskDriveYawTolerance = 0.02;       // rad
 
@@ -263,14 +262,7 @@ class TaskRun {
   // base may back away from a table, and follows them exactly), and drives it there.
   jobs::JobState drive_stage(const Stage& stage, jobs::TaskStage& done, std::string& error) const {
     const auto& limits = sim_.latest()->scene->robot.drive_limits();
-    auto request = motion::default_base_plan(stage.drive_to, limits);
-    request.mode = planning::BasePlanRequest::Mode::reeds_shepp;
-    request.reverse = true;
-    request.seed = 1;
-    request.timeout = 10.0;
-    // Carrying, and backing away from tables: at the drive's full 1 m/s in reverse the tracking
-    // loses the path (0.5 m off, spinning); at half of it, it keeps within centimetres.
-    request.max_v = request.limits.max_v = std::min(kTaskDriveSpeed, limits.max_v);
+    const auto request = task_drive_request(stage.drive_to, limits);
     const nlohmann::json echo = {{"task", job_->id()}, {"stage", stage.name}};
     auto planned = accepted([&](const motion::MotionService::Accepted& reply) {
       motion_.plan_base(motion_.planning_scene(), request, echo, reply);
@@ -345,6 +337,19 @@ class TaskRun {
 };
 
 }  // namespace
+
+planning::BasePlanRequest task_drive_request(const planning::Pose2D& goal,
+                                             const model::DriveLimits& limits) {
+  auto request = motion::default_base_plan(goal, limits);
+  request.mode = planning::BasePlanRequest::Mode::reeds_shepp;
+  request.reverse = true;
+  request.seed = 1;
+  request.timeout = 10.0;
+  // Carrying, and backing away from tables: at the drive's full 1 m/s in reverse the tracking
+  // loses the path (0.5 m off, spinning); at half of it, it keeps within centimetres.
+  request.max_v = request.limits.max_v = std::min(kTaskDriveSpeed, limits.max_v);
+  return request;
+}
 
 void run_task(sim::SimLoop& sim, motion::MotionService& motion, const TaskSettings& settings,
               const std::atomic<bool>& stopping, const jobs::JobPtr& job, const TaskPlan& plan) {

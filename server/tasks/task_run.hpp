@@ -6,13 +6,23 @@
 #include <atomic>
 #include <chrono>
 
+#include "model/robot_layout.hpp"
 #include "motion/motion_service.hpp"
+#include "porthos/planning/base_planner.hpp"
 #include "tasks/task_plan.hpp"
 
 namespace porthos::tasks {
 
 // How long a stopping task waits for the motion it cancelled (the simulation may be paused).
 constexpr std::chrono::seconds kTaskStopWait{2};
+
+// How fast a task drives the base (m/s), at most.
+constexpr double kTaskDriveSpeed = 0.5;
+
+// A drive stage's base plan: Reeds-Shepp curves (the base may back away from a table, and follows
+// them exactly), seeded, at the task's speed within the drive's limits.
+planning::BasePlanRequest task_drive_request(const planning::Pose2D& goal,
+                                             const model::DriveLimits& limits);
 
 // Runs `plan` on the calling thread until it ends, is cancelled (the job's cancel, or `stopping`)
 // or times out, and ends `job` with the report.

@@ -6,6 +6,7 @@
 
 #include "porthos/planning/base_collision.hpp"
 #include "porthos/planning/base_placement.hpp"
+#include "porthos/planning/base_planner.hpp"
 #include "porthos/planning/kinematics.hpp"
 #include "sim/command_checks.hpp"
 #include "tasks/task_run.hpp"
@@ -55,6 +56,7 @@ using ArmStages = std::function<std::optional<std::vector<Stage>>(
 // Base placement, carry and drive stages towards a pose from which `arm` finds its stages (and
 // where, in `found`), or throws goal_unreachable: `why_not_here` and how the search went.
 std::vector<Stage> drive_stages(const std::string& task, const planning::PlanningScenePtr& scene,
+                                const model::DriveLimits& limits,
                                 const planning::AttachedObject* held, const Eigen::Vector2d& target,
                                 const ArmStages& arm, IkHint& found,
                                 const std::string& why_not_here) {
@@ -76,6 +78,19 @@ std::vector<Stage> drive_stages(const std::string& task, const planning::Plannin
                 why_not_here + ", and from none of the " + std::to_string(searched.tried) +
                     " nearest collision-free base poses around it either (of " +
                     std::to_string(searched.candidates) + ")");
+  }
+  // The drive itself, planned once here so a base that cannot get there is refused before
+  // anything moves (the stage plans it again from where the base is then).
+  std::string no_drive;
+  try {
+    const auto drive = planning::plan_base(carrying, task_drive_request(placement->pose, limits));
+    if (!drive.success) no_drive = drive.error;
+  } catch (const Error& refused) {
+    no_drive = refused.what();
+  }
+  if (!no_drive.empty()) {
+    throw Error(ErrorCode::goal_unreachable, why_not_here + ", and the base cannot drive to " +
+                                                 pose_text(placement->pose) + ": " + no_drive);
   }
   Stage note{"base placement", Stage::Kind::note};
   note.figures = {{"x", placement->pose.x},         {"y", placement->pose.y},
@@ -102,16 +117,18 @@ const planning::AttachedObject* attached(const planning::PlanningScene& scene,
 // Starts `plan` with the drive towards where `arm` works, and has it check `arm` again where the
 // base stopped: a centimetre off the placement may be just out of reach, so once it places and
 // drives again from there before it gives up.
-void drive_first(TaskPlan& plan, const planning::PlanningScenePtr& scene, const std::string& held,
+void drive_first(TaskPlan& plan, const planning::PlanningScenePtr& scene,
+                 const model::DriveLimits& limits, const std::string& held,
                  const Eigen::Vector2d& target, const ArmStages& arm,
                  const std::function<planning::PlanningScenePtr()>& scene_now,
                  const std::string& why_not_here) {
   auto hint = std::make_shared<IkHint>();
   const std::string task = plan.kind + " '" + plan.object + "'";
-  plan.stages = drive_stages(task, scene, attached(*scene, held), target, arm, *hint, why_not_here);
+  plan.stages =
+      drive_stages(task, scene, limits, attached(*scene, held), target, arm, *hint, why_not_here);
   plan.stage_count += plan.stages.size();
   auto again = std::make_shared<int>(kMaxReplacements);
-  plan.after_drive = [hint, again, task, kind = plan.kind, arm, scene_now, held, target] {
+  plan.after_drive = [hint, again, task, kind = plan.kind, arm, scene_now, limits, held, target] {
     const auto there = scene_now();
     IkHint found;
     if (auto stages = arm(there, *hint, found)) return std::move(*stages);
@@ -120,7 +137,7 @@ void drive_first(TaskPlan& plan, const planning::PlanningScenePtr& scene, const 
                             " is out of the arm's reach";
     if ((*again)-- <= 0) throw Error(ErrorCode::goal_unreachable, why);
     spdlog::info("{}: {}; placing the base again", task, why);
-    return drive_stages(task, there, attached(*there, held), target, arm, *hint, why);
+    return drive_stages(task, there, limits, attached(*there, held), target, arm, *hint, why);
   };
 }
 
@@ -183,8 +200,8 @@ jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
     return stages;
   };
   drive_first(
-      *plan, scene, "", object->pose.translation().head<2>(), arm,
-      [this] { return motion_.planning_scene(); },
+      *plan, scene, state->scene->robot.drive_limits(), "", object->pose.translation().head<2>(),
+      arm, [this] { return motion_.planning_scene(); },
       "no grasp of '" + request.object + "' can be reached from where the base stands (" +
           here.summary() + ")");
   return start(plan, std::move(echo));
@@ -239,7 +256,7 @@ jobs::JobPtr TaskRunner::place(const PlaceRequest& request, nlohmann::json echo)
     return stages;
   };
   drive_first(
-      *plan, scene, request.object, target.head<2>(), arm,
+      *plan, scene, state->scene->robot.drive_limits(), request.object, target.head<2>(), arm,
       [this] { return motion_.planning_scene(); },
       "placing '" + request.object + "' there is out of the arm's reach from where the " +
           "base stands" + (here.in_collision > 0 ? " (or only in collision)" : ""));
