@@ -2050,7 +2050,7 @@ components:
             pose: {$ref: '#/components/schemas/PoseGoal'}
             pose2d: {$ref: '#/components/schemas/Pose2DRequest'}
         cartesian: {$ref: '#/components/schemas/CartesianPath'}
-        planner: {type: string, description: 'arm default RRTConnect, base RRT (control) or RRTConnect (dubins, reeds_shepp); GET /v1/planners'}
+        planner: {type: string, description: 'arm default RRTConnect, base RRT (control) or RRTConnect (dubins, reeds_shepp); GET /v1/planners; any letter case (rrtconnect is RRTConnect, as the result reports it)'}
         params:
           type: object
           description: Planner parameters, passed through to OMPL.

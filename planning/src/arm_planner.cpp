@@ -56,7 +56,18 @@ using detail::full_vector;
 
 namespace {
 
-constexpr double kLimitSlack = 0.02;   // rad: measured joints may sit a little past a limit
+constexpr double kLimitSlack = 0.02;     // rad: measured joints may sit a little past a limit
+constexpr double kFarBeyondReach = 5.0;  // m from the base: no arm's goal, a unit mistake
+
+// "goal: joint 'elbow_pitch' at 5 rad is outside its limits [-1.9, 1.9] rad"
+std::string outside_limits(const std::string& which, const std::string& joint, double value,
+                           double lower, double upper) {
+  std::ostringstream out;
+  out.precision(4);
+  out << which << ": joint '" << joint << "' at " << value << " rad is outside its limits ["
+      << lower << ", " << upper << "] rad";
+  return out.str();
+}
 constexpr double kBlendRadius = 0.15;  // rad, joint-space distance of a corner blend
 
 // The end effector's orientation error against the constraint, in the target's axes.
@@ -141,7 +152,8 @@ JointVector prepare_start(const ArmPlanProblem& problem, CollisionChecker& check
     if (value < variable.limits.lower - kLimitSlack ||
         value > variable.limits.upper + kLimitSlack) {
       throw PlanRequestError(ErrorCode::start_out_of_limits,
-                             "start: joint '" + variable.name + "' is outside its limits");
+                             outside_limits("start", variable.name, value, variable.limits.lower,
+                                            variable.limits.upper));
     }
     value = std::clamp(value, variable.limits.lower, variable.limits.upper);
   }
@@ -172,7 +184,8 @@ JointVector joint_goal(const ArmPlanProblem& problem, const JointGoal& goal,
     const double value = goal.positions[k];
     if (!std::isfinite(value) || value < variable.limits.lower || value > variable.limits.upper) {
       throw PlanRequestError(ErrorCode::out_of_range,
-                             "goal: joint '" + variable.name + "' is outside its limits");
+                             outside_limits("goal", variable.name, value, variable.limits.lower,
+                                            variable.limits.upper));
     }
     q[vars[k]] = value;
   }
@@ -185,6 +198,18 @@ JointVector joint_goal(const ArmPlanProblem& problem, const JointGoal& goal,
                            "the goal's gripper orientation is outside the path constraint");
   }
   return q;
+}
+
+// A goal metres beyond anything the arm could reach is refused before IK spends its attempts on
+// it, saying how far it is: usually millimetres sent as metres.
+void check_within_reach(const PoseGoal& pose) {
+  const double distance = pose.target.translation().norm();  // the target is in the root frame
+  if (distance <= kFarBeyondReach) return;
+  std::ostringstream message;
+  message.precision(4);
+  message << "the goal is " << distance << " m from the robot's base, far beyond the arm's "
+          << "reach: positions are in metres (were millimetres sent?)";
+  throw PlanRequestError(ErrorCode::goal_unreachable, message.str());
 }
 
 // IK solutions of a pose goal that `checker` accepts, within the path constraint.
@@ -235,7 +260,9 @@ std::vector<JointVector> pose_goals(const ArmPlanProblem& problem, const PoseGoa
 
 }  // namespace
 
-ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanRequest& request) {
+ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanRequest& asked) {
+  ArmPlanRequest request = asked;
+  request.planner = canonical_planner_name(request.planner, geometric_planner_names());
   check_request(*scene->robot, request);
   auto problem = std::make_shared<ArmPlanProblem>();
   problem->scene = scene;
@@ -248,6 +275,7 @@ ArmPlanProblemPtr prepare_arm_plan(const PlanningScenePtr& scene, const ArmPlanR
   } else if (const auto* line = std::get_if<CartesianGoal>(&request.goal)) {
     detail::check_cartesian(*problem, *line);
   } else {
+    check_within_reach(std::get<PoseGoal>(request.goal));
     problem->goals = pose_goals(*problem, std::get<PoseGoal>(request.goal), checker);
   }
   return problem;

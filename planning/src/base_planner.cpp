@@ -447,6 +447,7 @@ void check_base_request(BasePlanRequest& r) {
   const bool control = r.mode == BasePlanRequest::Mode::control;
   if (r.planner.empty()) r.planner = control ? "RRT" : "RRTConnect";
   const auto& names = control ? kinodynamic_planner_names() : geometric_planner_names();
+  r.planner = canonical_planner_name(r.planner, names);
   if (std::find(names.begin(), names.end(), r.planner) == names.end()) {
     throw PlanRequestError(ErrorCode::unknown_planner,
                            "unknown " + std::string(control ? "control" : "geometric") +

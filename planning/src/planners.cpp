@@ -4,6 +4,7 @@
 #include "porthos/planning/plan_request_error.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -169,6 +170,19 @@ const std::vector<std::pair<std::string, ControlFactory>>& control_registry() {
 }
 
 }  // namespace
+
+std::string canonical_planner_name(const std::string& name, const std::vector<std::string>& names) {
+  const auto lower = [](std::string text) {
+    std::transform(text.begin(), text.end(), text.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return text;
+  };
+  const std::string wanted = lower(name);
+  for (const auto& known : names) {
+    if (lower(known) == wanted) return known;
+  }
+  return name;
+}
 
 ob::PlannerPtr make_geometric_planner(const std::string& name, const ob::SpaceInformationPtr& si,
                                       const PlannerParams& params) {

@@ -123,3 +123,29 @@ def test_a_wrong_name_says_what_the_right_ones_are(paused_server, path, body, co
     assert response.status in (400, 404, 422), response.body
     error = response.json()["error"]
     assert error["code"] == code and hint in error["message"], error
+
+
+@pytest.mark.parametrize("body,code,says", [
+    ({"goal": {"joints": {"shoulder_pitch": 5.0}}}, "out_of_range",
+     "goal: joint 'shoulder_pitch' at 5 rad is outside its limits [-1.484, 1.484] rad"),
+    ({"goal": {"pose": {"position": [480, -200, 440]}}}, "goal_unreachable",
+     "m from the robot's base, far beyond the arm's reach: positions are in metres (were millimetres sent?)"),
+], ids=["joint_limit", "millimetres"])
+def test_a_plan_refusal_gives_the_numbers(paused_server, body, code, says):
+    response = paused_server.post("/v1/plan", {**body, "wait": True})
+    assert response.status == 422, response.body
+    error = response.json()["error"]
+    assert error["code"] == code and says in error["message"], error
+
+
+def test_planner_names_ignore_case(start_server):
+    _, client = start_server(scene="empty", rtf="max", extra=("--no-octomap",))
+    arm = client.post("/v1/plan", {"goal": {"joints": {"shoulder_pitch": 0.5}}, "planner": "rrtconnect",
+                                   "seed": 1, "wait": True})
+    assert arm.status == 200 and arm.json()["status"] == "succeeded", arm.body
+    assert arm.json()["result"]["planner"] == "RRTConnect"
+    base = client.post("/v1/plan", {"group": "base", "goal": {"pose2d": {"x": 0.5, "y": 0, "theta": 0}},
+                                    "planner": "kpiece1", "seed": 1, "wait": True})
+    assert base.status == 200 and base.json()["result"]["planner"] == "KPIECE1", base.body
+    unknown = client.post("/v1/plan", {"goal": {"joints": {"shoulder_pitch": 0.5}}, "planner": "rrtx"})
+    assert unknown.status == 422 and unknown.json()["error"]["code"] == "unknown_planner", unknown.body

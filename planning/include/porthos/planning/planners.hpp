@@ -20,6 +20,10 @@ using PlannerParams = std::map<std::string, std::string>;
 // The geometric planners that apply to a joint space (single-threaded, no extra inputs).
 const std::vector<std::string>& geometric_planner_names();
 
+// `name` spelled as in `names` when it matches one of them ignoring case ("rrtconnect" ->
+// "RRTConnect"), else `name` as it is.
+std::string canonical_planner_name(const std::string& name, const std::vector<std::string>& names);
+
 // Throws std::invalid_argument for an unknown name, an unknown parameter or a refused value.
 ompl::base::PlannerPtr make_geometric_planner(const std::string& name,
                                               const ompl::base::SpaceInformationPtr& si,
