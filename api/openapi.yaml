@@ -2312,6 +2312,19 @@ components:
       required: [object]
       properties:
         object: {type: string, description: a free body of the scene or an added dynamic object}
+        grasp:
+          type: object
+          additionalProperties: false
+          required: [position, orientation]
+          description: >-
+            The grasp to use instead of generated ones: the tool centre point (between the pads)
+            when the fingers close, in the world frame. The fingers point along the orientation's
+            y axis (the approach runs along it) and close along its x axis. The point must lie in
+            the object (within 5 mm; 422 invalid_goal with the distance otherwise).
+          properties:
+            position: {$ref: '#/components/schemas/Vector3'}
+            orientation: {$ref: '#/components/schemas/Quaternion'}
+            frame: {type: string, enum: [world], default: world}
         force: {type: number, minimum: 0.5, maximum: 5.5, default: 3.0, description: grip force per finger (N)}
         timeout: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 600, default: 60, description: s of simulated time}
         wait: {type: boolean, default: false}

@@ -22,6 +22,18 @@ PickTaskRequest parse_pick_task(const Json& body) {
   ObjectReader in(body);
   PickTaskRequest r;
   r.object = in.string("object");
+  if (const auto* grasp = in.optional_object("grasp")) {
+    ObjectReader pose(*grasp, in.field("grasp"));
+    GraspPose g;
+    g.position = numbers<3>(pose.array("position"), pose.field("position"));
+    g.orientation = unit_quaternion(pose.array("orientation"), pose.field("orientation"));
+    if (const auto frame = pose.optional_string("frame"); frame && *frame != "world") {
+      throw Error(ErrorCode::invalid_value,
+                  pose.field("frame") + " must be 'world', got '" + *frame + "'");
+    }
+    pose.finish();
+    r.grasp = g;
+  }
   r.force = in.optional_number("force").value_or(r.force);
   r.timeout = task_timeout(in);
   r.wait = in.optional_boolean("wait").value_or(false);

@@ -35,7 +35,17 @@ void add_task_routes(http::Router& router, Context& context) {
         const auto body = json_body(request);
         const auto spec = api::parse_pick_task(body);
         auto& tasks = runner(context);
-        tasks::PickRequest pick{spec.object, spec.force, spec.timeout};
+        tasks::PickRequest pick;
+        pick.object = spec.object;
+        pick.force = spec.force;
+        pick.timeout = spec.timeout;
+        if (spec.grasp) {
+          const auto& [p, q] = *spec.grasp;
+          planning::Isometry tcp = planning::Isometry::Identity();
+          tcp.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+          tcp.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).toRotationMatrix();
+          pick.grasp = tcp;
+        }
         start_task(
             context, [&tasks, pick, body] { return tasks.pick(pick, body); }, spec.wait, respond);
       });

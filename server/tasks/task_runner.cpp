@@ -1,6 +1,7 @@
 #include "tasks/task_runner.hpp"
 
 #include <chrono>
+#include <limits>
 
 #include <spdlog/spdlog.h>
 
@@ -8,6 +9,7 @@
 #include "porthos/planning/base_placement.hpp"
 #include "porthos/planning/base_planner.hpp"
 #include "porthos/planning/kinematics.hpp"
+#include "porthos/planning/shape_distance.hpp"
 #include "sim/command_checks.hpp"
 #include "tasks/task_run.hpp"
 #include "tasks/task_stages.hpp"
@@ -19,6 +21,8 @@ namespace {
 
 // How often a task places the base again when the arm's stages fail where it stopped.
 constexpr int kMaxReplacements = 1;
+// How far (m) a given grasp's tool centre point may be outside the object.
+constexpr double kGraspSlack = 0.005;
 
 bool is_free_body(const mjModel& m, const std::string& name) {
   const int body = mj_name2id(&m, mjOBJ_BODY, name.c_str());
@@ -176,6 +180,21 @@ jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
   const auto gripper = gripper_geometry(*state->scene);
   const auto grasps = planning::primitive_grasps(*object, gripper, scene->base_pose.translation());
   if (grasps.grasps.empty()) throw Error(ErrorCode::not_graspable, grasps.why_none);
+  std::optional<planning::Grasp> given;
+  if (request.grasp) {
+    // The pads close on what lies between them: the tool centre point must be in the object.
+    double away = std::numeric_limits<double>::infinity();
+    for (const auto& shape : object->shapes) {
+      away = std::min(away, planning::point_to_shape_distance(shape, object->pose,
+                                                              request.grasp->translation()));
+    }
+    if (away > kGraspSlack) {
+      throw Error(ErrorCode::invalid_goal, "the grasp's tool centre point is " + metres(away) +
+                                               " from '" + request.object +
+                                               "': it must be in the object, between the pads");
+    }
+    given = grasp_at(*request.grasp, gripper);
+  }
 
   auto plan = std::make_shared<TaskPlan>();
   plan->kind = "pick";
@@ -183,19 +202,19 @@ jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
   plan->force = request.force;
   plan->timeout = request.timeout;
   StageSearch here;
-  auto stages = pick_stages(scene, *object, gripper, settings_, here);
+  auto stages = pick_stages(scene, *object, gripper, given, settings_, here);
   plan->stage_count = 5;  // open, pre-grasp, approach, close, lift
   if (stages) {
     plan->stages = std::move(*stages);
     return start(plan, std::move(echo));
   }
-  const ArmStages arm = [name = request.object, gripper, settings = settings_](
+  const ArmStages arm = [name = request.object, gripper, given, settings = settings_](
                             const planning::PlanningScenePtr& there, const IkHint& hint,
                             IkHint& found) -> std::optional<std::vector<Stage>> {
     const auto* object = there->find_object(name);
     if (object == nullptr) throw unknown_object(*there, name);
     StageSearch search;
-    auto stages = pick_stages(there, *object, gripper, settings, search, hint);
+    auto stages = pick_stages(there, *object, gripper, given, settings, search, hint);
     if (stages) found = (*stages)[1].joints;  // the pre-grasp
     return stages;
   };

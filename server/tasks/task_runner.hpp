@@ -33,6 +33,9 @@ namespace porthos::tasks {
 
 struct PickRequest {
   std::string object;
+  // The tool centre point's pose (world) when the fingers close, fingers along its y axis;
+  // default: grasps generated for the object's shape.
+  std::optional<planning::Isometry> grasp;
   double force = 3.0;     // N per finger
   double timeout = 60.0;  // s of simulated time for the whole task
 };

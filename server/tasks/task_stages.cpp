@@ -180,6 +180,14 @@ planning::GripperGeometry gripper_geometry(const model::Scene& scene) {
   return gripper;
 }
 
+planning::Grasp grasp_at(const Isometry& tcp, const planning::GripperGeometry& gripper) {
+  planning::Grasp grasp;
+  grasp.kind = "given";
+  grasp.end_effector = tcp * translated(Isometry::Identity(), -gripper.tcp);
+  grasp.approach = tcp.linear().col(1);
+  return grasp;
+}
+
 planning::PlanningScenePtr with_arm_at(const planning::PlanningScene& scene,
                                        const std::vector<double>& arm) {
   auto moved = std::make_shared<planning::PlanningScene>(scene);
@@ -192,15 +200,17 @@ planning::PlanningScenePtr with_arm_at(const planning::PlanningScene& scene,
 std::optional<std::vector<Stage>> pick_stages(const planning::PlanningScenePtr& scene,
                                               const planning::WorldObject& object,
                                               const planning::GripperGeometry& gripper,
+                                              const std::optional<planning::Grasp>& given,
                                               const TaskSettings& settings, StageSearch& search,
                                               const IkHint& hint) {
   const auto& robot = *scene->robot;
   const Eigen::Vector3d shoulder =
       scene->base_pose *
       planning::link_pose(robot, scene->current, robot.link_index("link1")).translation();
-  const auto grasps = planning::primitive_grasps(object, gripper, shoulder);
+  const auto grasps = given ? std::vector<planning::Grasp>{*given}
+                            : planning::primitive_grasps(object, gripper, shoulder).grasps;
   const auto open = with_open_fingers(robot, hinted(robot, scene->current, hint));
-  for (const auto& grasp : grasps.grasps) {
+  for (const auto& grasp : grasps) {
     ++search.tried;
     const Isometry at = scene->base_pose.inverse() * grasp.end_effector;
     const Eigen::Vector3d back = scene->base_pose.linear().transpose() * -grasp.approach;

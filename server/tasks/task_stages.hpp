@@ -25,15 +25,19 @@ struct StageSearch {
 // The gripper's geometry from the model: the tool centre point in link7, the jaw's opening.
 planning::GripperGeometry gripper_geometry(const model::Scene& scene);
 
+// The grasp whose tool centre point is at `tcp` (world), the fingers along its y axis.
+planning::Grasp grasp_at(const planning::Isometry& tcp, const planning::GripperGeometry& gripper);
+
 // Arm joints (group order) IK starts from instead of the current posture: where the same stages
 // were found from a base pose a centimetre away (the placement the base drove to).
 using IkHint = std::optional<std::vector<double>>;
 
-// open, pre-grasp, approach, close, lift: the most direct grasp of `object` whose pre-grasp and
-// grasp have collision-free IK solutions and whose approach can be followed.
+// open, pre-grasp, approach, close, lift: the most direct grasp of `object` (or the `given` one)
+// whose pre-grasp and grasp have collision-free IK solutions and whose approach can be followed.
 std::optional<std::vector<Stage>> pick_stages(const planning::PlanningScenePtr& scene,
                                               const planning::WorldObject& object,
                                               const planning::GripperGeometry& gripper,
+                                              const std::optional<planning::Grasp>& given,
                                               const TaskSettings& settings, StageSearch& search,
                                               const IkHint& hint = std::nullopt);
 

@@ -216,3 +216,25 @@ def test_cancel_while_driving_stops_the_base(start_server):
     stopped = client.state()["base"]["pose"]
     assert 0.05 < stopped["x"] < 1.2, stopped  # on its way, short of the placement
     assert np.linalg.norm(np.array(can(client)["pose"]["position"]) - CAN_A) < 0.002
+
+
+def test_a_pick_takes_the_grasp_it_is_given(pick_world):
+    """The lab's grasp given in the request (the pads 3.3 cm above the can's centre, the fingers
+    along world +x): the gripper closes there; a grasp beside the object is refused unmoved."""
+    # The fingers (link7's y axis) along world +x, closing along y, link7's z down.
+    fingers_along_x = [0.7071068, 0.7071068, 0, 0]
+    beside = pick_world.post("/v1/tasks/pick", {"object": "can", "grasp": {
+        "position": [0.48, -0.10, 0.473], "orientation": fingers_along_x}})
+    assert beside.status == 422 and beside.json()["error"]["code"] == "invalid_goal", beside.body
+    assert "0.088 m from 'can'" in beside.json()["error"]["message"], beside.body
+    grasp = [0.48, -0.20, 0.473]
+    picked = run_task(pick_world, "/v1/tasks/pick", {"object": "can", "grasp": {
+        "position": grasp, "orientation": fingers_along_x}})
+    assert picked["status"] == "succeeded", picked
+    assert [s["name"] for s in picked["result"]["stages"]] == ["open", "pre-grasp", "approach", "close", "lift"]
+    state = pick_world.state()
+    assert state["gripper"]["holding"] == "can"
+    # Lifted 5 cm straight up from where it closed: the tool centre point over the given one.
+    tcp = np.array(state["gripper"]["tcp"]["position"])
+    assert np.linalg.norm(tcp[:2] - grasp[:2]) < 0.01, tcp
+    assert abs(tcp[2] - (grasp[2] + 0.05)) < 0.01, tcp

@@ -98,7 +98,7 @@ TEST(TaskStages, TheTwoTablesCanIsPickedAfterDrivingToAPlacedBase) {
   const auto gripper = tasks::gripper_geometry(*world.model);
   const tasks::TaskSettings settings;
   tasks::StageSearch here;
-  EXPECT_FALSE(tasks::pick_stages(world.scene, world.can, gripper, settings, here));
+  EXPECT_FALSE(tasks::pick_stages(world.scene, world.can, gripper, std::nullopt, settings, here));
   EXPECT_GT(here.tried, 0);
   EXPECT_EQ(here.tried, here.out_of_reach + here.in_collision);
 
@@ -109,7 +109,7 @@ TEST(TaskStages, TheTwoTablesCanIsPickedAfterDrivingToAPlacedBase) {
   const auto placement =
       planning::place_base(carrying, world.can_xy, [&](const planning::PlanningScenePtr& there) {
         tasks::StageSearch search;
-        stages = tasks::pick_stages(there, world.can, gripper, settings, search);
+        stages = tasks::pick_stages(there, world.can, gripper, std::nullopt, settings, search);
         return stages.has_value();
       });
   ASSERT_TRUE(placement);
@@ -128,7 +128,7 @@ TEST(TaskStages, HoldingTheCanTheArmCarriesItUprightPulledInOverTheBase) {
   const auto& can = *scene->find_object("can");
   tasks::StageSearch search;
   const auto stages = tasks::pick_stages(scene, can, tasks::gripper_geometry(simulation.scene()),
-                                         tasks::TaskSettings{}, search);
+                                         std::nullopt, tasks::TaskSettings{}, search);
   ASSERT_TRUE(stages);
   planning::IkRequest ik;
   ik.target = (*stages)[2].line.waypoints.front();  // the approach's end: link7 at the grasp
