@@ -37,6 +37,15 @@ Isometry horizontal_grasp(const Eigen::Vector3d& tcp_world, const Eigen::Vector3
   return pose;
 }
 
+Isometry top_grasp(const Eigen::Vector3d& tcp_world, double angle, const GripperGeometry& gripper) {
+  Isometry pose = Isometry::Identity();
+  pose.linear().col(0) = Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);  // closing
+  pose.linear().col(1) = -Eigen::Vector3d::UnitZ();                               // fingers down
+  pose.linear().col(2) = Eigen::Vector3d(-std::sin(angle), std::cos(angle), 0.0);
+  pose.translation() = tcp_world - pose.linear() * gripper.tcp;
+  return pose;
+}
+
 GraspSet primitive_grasps(const WorldObject& object, const GripperGeometry& gripper,
                           const Eigen::Vector3d& from, int directions, double height_above_centre) {
   GraspSet out;
@@ -63,6 +72,15 @@ GraspSet primitive_grasps(const WorldObject& object, const GripperGeometry& grip
         const double angle = 2.0 * std::numbers::pi * k / directions;
         const Eigen::Vector3d approach(std::cos(angle), std::sin(angle), 0.0);
         out.grasps.push_back({"side", horizontal_grasp(tcp, approach, gripper), approach, width});
+      }
+      // From above: the fingers pointing down, the pads on the top of its side, the closing
+      // axis turned about the vertical every 720/`directions` degrees.
+      const Eigen::Vector3d top =
+          centre + Eigen::Vector3d(0, 0, std::max(0.0, shape.size.y() - kTopGraspDepth));
+      for (int k = 0; k < directions / 2; ++k) {
+        const double angle = 4.0 * std::numbers::pi * k / directions;
+        out.grasps.push_back(
+            {"top", top_grasp(top, angle, gripper), -Eigen::Vector3d::UnitZ(), width});
       }
     } else if (shape.type == Shape::Type::box) {
       const double reach = std::max(0.0, shape.size.z() - gripper.pad_half_height);
@@ -95,9 +113,12 @@ GraspSet primitive_grasps(const WorldObject& object, const GripperGeometry& grip
   Eigen::Vector3d facing = centre - from;
   facing.z() = 0.0;
   if (facing.norm() > 1e-9) facing.normalize();
-  std::stable_sort(out.grasps.begin(), out.grasps.end(), [&](const Grasp& a, const Grasp& b) {
-    return a.approach.dot(facing) > b.approach.dot(facing);
-  });
+  // Grasps from above after every grasp from the side.
+  const auto directness = [&](const Grasp& g) {
+    return g.kind == "top" ? -2.0 : g.approach.dot(facing);
+  };
+  std::stable_sort(out.grasps.begin(), out.grasps.end(),
+                   [&](const Grasp& a, const Grasp& b) { return directness(a) > directness(b); });
   if (!out.grasps.empty()) out.why_none.clear();
   return out;
 }

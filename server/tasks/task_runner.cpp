@@ -78,10 +78,15 @@ std::vector<Stage> drive_stages(const std::string& task, const planning::Plannin
   const auto placement = planning::place_base(carrying, target, works, {}, &searched);
   const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - started;
   if (!placement) {
-    throw Error(ErrorCode::goal_unreachable,
-                why_not_here + ", and from none of the " + std::to_string(searched.tried) +
-                    " nearest collision-free base poses around it either (of " +
-                    std::to_string(searched.candidates) + ")");
+    const std::string candidates = std::to_string(searched.candidates);
+    throw Error(
+        ErrorCode::goal_unreachable,
+        why_not_here +
+            (searched.tried == 0
+                 ? ", and no base pose around it is collision-free (" + candidates + " tried)"
+                 : ", and from none of the " + std::to_string(searched.tried) +
+                       " nearest collision-free base poses around it either (of " + candidates +
+                       ")"));
   }
   // The drive itself, planned once here so a base that cannot get there is refused before
   // anything moves (the stage plans it again from where the base is then).

@@ -179,7 +179,7 @@ def test_out_of_reach_the_tasks_drive_the_base_first(two_tables):
     before = two_tables.state()["base"]["pose"]
     far = two_tables.post("/v1/tasks/place", {"object": "can", "position": [0.0, 2.5, 0.44]})
     assert far.status == 422 and far.json()["error"]["code"] == "goal_unreachable", far.body
-    assert "base poses" in far.json()["error"]["message"], far.body
+    assert "no base pose around it is collision-free" in far.json()["error"]["message"], far.body
     after = two_tables.state()["base"]["pose"]
     assert np.hypot(after["x"] - before["x"], after["y"] - before["y"]) < 1e-3
 

@@ -203,12 +203,26 @@ TEST(Grasps, AnUprightCanIsGraspedAroundItsAxisFacingTheArmFirst) {
   const planning::GripperGeometry gripper;
   const Eigen::Vector3d shoulder(0.182, 0.0, 0.35);
   const auto set = planning::primitive_grasps(can, gripper, shoulder);
-  ASSERT_EQ(set.grasps.size(), 16u);
+  ASSERT_EQ(set.grasps.size(), 24u);  // 16 around the axis, 8 from above
   EXPECT_TRUE(set.why_none.empty());
   // The first approaches along the shoulder-to-can direction (within half a 22.5 degree step).
   const Eigen::Vector3d facing = Eigen::Vector3d(0.48 - 0.182, -0.2, 0).normalized();
   EXPECT_GT(set.grasps.front().approach.dot(facing), std::cos(0.2));
-  for (const auto& grasp : set.grasps) {
+  for (std::size_t i = 16; i < set.grasps.size(); ++i) {
+    // From above, after every side grasp: the tool centre point on the axis 1.5 cm below the top,
+    // the fingers pointing down, closing horizontally.
+    const auto& grasp = set.grasps[i];
+    EXPECT_EQ(grasp.kind, "top");
+    const Eigen::Vector3d tcp = grasp.end_effector * gripper.tcp;
+    EXPECT_NEAR((tcp - Eigen::Vector3d(0.48, -0.2, 0.485)).norm(), 0.0, 1e-9);
+    EXPECT_NEAR(grasp.end_effector.linear().col(1).z(), -1.0, 1e-9);
+    EXPECT_NEAR(grasp.end_effector.linear().col(0).z(), 0.0, 1e-9);
+    EXPECT_NEAR(grasp.approach.z(), -1.0, 1e-12);
+    EXPECT_NEAR(grasp.end_effector.linear().determinant(), 1.0, 1e-9);
+  }
+  for (std::size_t i = 0; i < 16; ++i) {
+    const auto& grasp = set.grasps[i];
+    EXPECT_EQ(grasp.kind, "side");
     // The tool centre point is on the can's axis, 3.3 cm above its centre; fingers horizontal.
     const Eigen::Vector3d tcp = grasp.end_effector * gripper.tcp;
     EXPECT_NEAR((tcp - Eigen::Vector3d(0.48, -0.2, 0.473)).norm(), 0.0, 1e-9);

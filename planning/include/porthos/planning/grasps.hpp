@@ -23,8 +23,11 @@ struct GripperGeometry {
   double clearance = 0.002;  // m the open pads must leave on each side of the object
 };
 
+// How far below a cylinder's top the pads' centre is in a grasp from above (m).
+constexpr double kTopGraspDepth = 0.015;
+
 struct Grasp {
-  std::string kind;          // "side" (around a vertical axis), "face" (a box's sides)
+  std::string kind;  // "side" (around a vertical axis), "top" (from above), "face" (a box's sides)
   Isometry end_effector;     // link7 in the world
   Eigen::Vector3d approach;  // unit, world: the direction the fingers move in
   double width = 0.0;        // m between the pads when they touch the object
@@ -32,9 +35,11 @@ struct Grasp {
 
 // The grasps of `object` (world frame), or why there are none ("the can is 0.06 m wide; the
 // gripper opens 0.034 m"). Upright cylinders: around the axis every 360/`directions` degrees, the
-// pads `height_above_centre` above the centre (kept on the object). Upright boxes: through each
-// pair of opposite side faces narrower than the jaw, from both sides. Ordered by how directly
-// they face `from` (e.g. the arm's shoulder), most direct first.
+// pads `height_above_centre` above the centre (kept on the object), and from above (kind "top",
+// the pads' centre kTopGraspDepth below the top) with the closing axis every 720/`directions`
+// degrees. Upright boxes: through each pair of opposite side faces narrower than the jaw, from
+// both sides. Side grasps ordered by how directly they face `from` (e.g. the arm's shoulder),
+// most direct first; grasps from above last.
 struct GraspSet {
   std::vector<Grasp> grasps;
   std::string why_none;
@@ -42,6 +47,10 @@ struct GraspSet {
 GraspSet primitive_grasps(const WorldObject& object, const GripperGeometry& gripper,
                           const Eigen::Vector3d& from, int directions = 16,
                           double height_above_centre = 0.033);
+
+// link7 where its tool centre point is at `tcp_world`, fingers pointing down, closing along the
+// horizontal direction at `angle` (rad) from world x.
+Isometry top_grasp(const Eigen::Vector3d& tcp_world, double angle, const GripperGeometry& gripper);
 
 // link7 where its tool centre point is at `tcp_world`, fingers along `approach` (horizontal),
 // closing horizontally.
