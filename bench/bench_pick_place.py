@@ -58,7 +58,7 @@ def main(argv=None):
     process, port = start_server(args.server, args.scene)
     client = Porthos(f"http://127.0.0.1:{port}", timeout=300)
     cycles, refused, failures = [], 0, []
-    planning, drives = {}, []
+    planning, drives, first_cycle = {}, [], []
     try:
         while len(cycles) + len(failures) < args.cycles:
             x_range, y_range = TARGETS[args.scene][len(cycles) % len(TARGETS[args.scene])]
@@ -89,6 +89,13 @@ def main(argv=None):
                         drives.append(stage["figures"]["position_error"])
                     if stage["name"] == "base placement":
                         planning.setdefault("base placement", []).append(stage["figures"]["search_time"] * 1000)
+            if not first_cycle:
+                first_cycle = [{"task": name, "stage": stage["name"], "status": stage["status"],
+                                "planning_ms": stage["planning_time"] * 1000,
+                                "moving_s": stage["execution_time"],
+                                "sim_s": stage["sim_time_end"] - stage["sim_time_start"]}
+                               for name, job in (("pick", pick), ("place", place))
+                               for stage in job["result"]["stages"]]
             figures = place["result"]["figures"]
             cycles.append({"sim_time": pick["result"]["figures"]["sim_time"] + figures["sim_time"],
                            "error_xy": figures["placement_error_xy"],
@@ -112,6 +119,7 @@ def main(argv=None):
         "placement_error_z_mm": summary([c["error_z"] * 1000 for c in cycles]),
         "tilt_rad": summary([c["tilt"] for c in cycles]),
         "planning_ms_per_stage": {name: summary(v) for name, v in sorted(planning.items())},
+        "first_cycle": first_cycle,
     }, indent=1))
     return 0 if not failures else 1
 

@@ -2,7 +2,8 @@
 # Regenerates docs/REPRODUCTION.md and docs/figures/ from live runs: the thesis's experiment 2
 # (base around the cylinder, both controllers), table 4.1 (base planners, narrow passage),
 # table 4.2 (arm planners, OctoMap only, with and without the orientation constraint),
-# figures 4.1-4.8 (arm tracking in both arm modes), fig 4.11 (narrow-passage paths) and headless
+# figures 4.1-4.8 (arm tracking in both arm modes), fig 4.11 (narrow-passage paths), the
+# pick-and-place cycle (bench/bench_pick_place.py in two_tables and table_pick) and headless
 # snapshots of every scene. Every number in the report comes from this run.
 #
 # Needs a built tree (scripts/build.sh; this script does not build) and Debian's python3 with

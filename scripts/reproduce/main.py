@@ -15,13 +15,14 @@ matplotlib.use("Agg")
 import base_experiments  # noqa: E402
 import bench_tables  # noqa: E402
 import report  # noqa: E402
+import pick_place  # noqa: E402
 import snapshots  # noqa: E402
 import tracking  # noqa: E402
 from common import BIN, REPO, SERVER, machine  # noqa: E402
 
 # Names of the files this script writes into the figures directory (older ones are replaced).
 OWN_PATTERNS = ("fig_4_*.png", "scene_*.png", "table_4_*.png", "experiment_2_*.png",
-                "tracking_*.png", "reproduction.json")
+                "tracking_*.png", "pick_place_*.png", "reproduction.json")
 
 
 def settings_for(quick):
@@ -34,6 +35,7 @@ def settings_for(quick):
         "tracking_goals": 8,                         # one random goal per thesis figure 4.1-4.8
         "tracking_seed": 2014,
         "narrow_passage_seed": 1,
+        "pick_place_cycles": 3 if quick else 20,     # per scene (two_tables, table_pick)
         "base_bench_timeout": 600,                   # s, wall; the step fails beyond it
         "arm_bench_timeout": 600,
     }
@@ -142,6 +144,12 @@ def main():
     step("experiment_2", experiment_2)
     step("fig_4_11", narrow_passage)
     step("tracking", track)
+    def pick_place_cycles():
+        data = pick_place.pick_and_place(raw, settings["pick_place_cycles"], timeout=600)
+        data["figure"] = pick_place.plot_first_cycle(data, figures)
+        return data
+
+    step("pick_and_place", pick_place_cycles)
     step("snapshots", lambda: snapshots.snapshots(figures))
 
     results["wall"] = time.monotonic() - began

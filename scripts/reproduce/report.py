@@ -84,7 +84,7 @@ def render(results, figures, report_path):
       f"{', '.join(map(str, s['exp2_seeds']))} (figure: seed {s['exp2_main_seed']}); "
       f"{s['tracking_goals']} random arm goals (seed {s['tracking_seed']}) for figures 4.1-4.8; "
       f"time limits {s['base_bench_timeout']} s (table 4.1) and {s['arm_bench_timeout']} s "
-      "(table 4.2).")
+      f"(table 4.2); {s.get('pick_place_cycles', '?')} pick-and-place cycles per scene (seed 1).")
     if results.get("rebuilt_during_run"):
         w(f"- **Warning**: {', '.join(results['rebuilt_during_run'])} changed on disk during "
           "the run (rebuilt): later steps may have run a different build.")
@@ -108,10 +108,7 @@ def render(results, figures, report_path):
     table_42_section(results, figures, report_path, w)
     tracking_section(results, figures, report_path, w)
 
-    w("## Pick and place\n")
-    w("Not yet implemented: the server has no pick-and-place task yet (its own issue), so there "
-      "are no stages or timings to report. This section will be filled by this script once the "
-      "task exists.\n")
+    pick_place_section(results, figures, report_path, w)
 
     snapshots_section(results, figures, report_path, w)
 
@@ -125,6 +122,7 @@ def render(results, figures, report_path):
             "experiment_2": "`porthos-server --scene cylinder --paused`: plan, execute x2 per seed",
             "fig_4_11": "`porthos-server --scene narrow_passage`: one plan per planner",
             "tracking": "`porthos-server --scene empty --paused`: plan, execute in both arm modes",
+            "pick_and_place": "`bench/bench_pick_place.py` in two_tables and table_pick",
             "snapshots": "`porthos-snapshot` per scene"}
     for name, seconds in results["steps"].items():
         status = " (failed)" if name in results["failed"] else ""
@@ -509,3 +507,65 @@ def snapshots_section(results, figures, report_path, w):
         w(f"**{shot['scene']}**\n")
         w(image(figures, shot["file"], report_path, shot["scene"]))
         w("")
+
+
+def pick_place_section(results, figures, report_path, w):
+    w("## Pick and place\n")
+    w("`bench/bench_pick_place.py --scene SCENE --cycles N` against a real server (`--rtf max "
+      "--no-octomap`): each cycle picks the can where the last one left it and places it at a "
+      "random position (seed 1). In `two_tables` the places alternate between the two tables "
+      "2.9 m apart, so every place drives the base (base placement, carry, drive) with the can "
+      "in the hand; in `table_pick` the base stands still. Targets refused before anything "
+      "moved (out of reach from every base pose tried) are drawn again and counted. The thesis "
+      "reports no pick-and-place figures; the lab's own test (ROBOT.md section 8) had no "
+      "figures either.\n")
+    if "pick_and_place" in results["failed"]:
+        w(failed_line(results, "pick_and_place"))
+    data = results.get("pick_and_place")
+    if not data:
+        return
+    rows = [("cycles succeeded", lambda d: f"{d['succeeded']} of {d['cycles']}"),
+            ("targets refused before moving", lambda d: str(d["targets_refused_out_of_reach"])),
+            ("base drives", lambda d: str(d.get("drives", 0))),
+            ("drive stop error (median / max)",
+             lambda d: spread(d.get("drive_position_error_mm"), "mm")),
+            ("simulated time per cycle (median / max)",
+             lambda d: spread(d["sim_time_per_cycle_s"], "s")),
+            ("placement error x, y (median / max)",
+             lambda d: spread(d["placement_error_xy_mm"], "mm")),
+            ("tilt of the placed can (median / max)", lambda d: spread(d["tilt_rad"], "rad", 4))]
+    w("| figure | two_tables | table_pick |")
+    w("|---|---|---|")
+    for label, cell in rows:
+        w(f"| {label} | {cell(data['two_tables'])} | {cell(data['table_pick'])} |")
+    w("")
+    w("Planning time per stage (wall, median over the cycles):\n")
+    w("| stage | two_tables | table_pick |")
+    w("|---|---|---|")
+    names = sorted(set(data["two_tables"]["planning_ms_per_stage"])
+                   | set(data["table_pick"]["planning_ms_per_stage"]))
+    for name in names:
+        cells = []
+        for scene in ("two_tables", "table_pick"):
+            figure = data[scene]["planning_ms_per_stage"].get(name)
+            cells.append(f"{figure['median']:.2f} ms" if figure else "-")
+        w(f"| {name} | {cells[0]} | {cells[1]} |")
+    w("")
+    first = data["two_tables"].get("first_cycle") or []
+    if first:
+        w("The first completed `two_tables` cycle (after any refused targets), stage by stage:\n")
+        w("| task | stage | planning | moving | simulated time |")
+        w("|---|---|---|---|---|")
+        for stage in first:
+            w(f"| {stage['task']} | {stage['stage']} | {stage['planning_ms']:.2f} ms | "
+              f"{stage['moving_s']:.2f} s | {stage['sim_s']:.2f} s |")
+        w("")
+    if data.get("figure"):
+        w(image(figures, data["figure"], report_path, "pick-and-place stages"))
+        w("")
+
+
+def spread(summary, unit, digits=1):
+    if not summary:
+        return "-"
+    return f"{summary['median']:.{digits}f} / {summary['max']:.{digits}f} {unit}"

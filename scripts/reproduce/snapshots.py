@@ -11,6 +11,10 @@ VIEWS = {
     "narrow_passage": ["--lookat", "10,10,0", "--distance", "28", "--elevation", "-60"],
     "table_can": ["--lookat", "0.5,0,0.4", "--distance", "2", "--azimuth", "150",
                   "--elevation", "-30"],
+    "table_pick": ["--lookat", "0.5,-0.1,0.4", "--distance", "1.6", "--azimuth", "150",
+                   "--elevation", "-30"],
+    "two_tables": ["--lookat", "0.9,1.1,0.2", "--distance", "5", "--azimuth", "225",
+                   "--elevation", "-45"],
 }
 
 
