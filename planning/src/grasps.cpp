@@ -75,8 +75,10 @@ GraspSet primitive_grasps(const WorldObject& object, const GripperGeometry& grip
       }
       // From above: the fingers pointing down, the pads on the top of its side, the closing
       // axis turned about the vertical every 720/`directions` degrees.
+      const double half_height =
+          shape.size.y() + (shape.type == Shape::Type::capsule ? shape.size.x() : 0.0);
       const Eigen::Vector3d top =
-          centre + Eigen::Vector3d(0, 0, std::max(0.0, shape.size.y() - kTopGraspDepth));
+          centre + Eigen::Vector3d(0, 0, std::max(0.0, half_height - kTopGraspDepth));
       for (int k = 0; k < directions / 2; ++k) {
         const double angle = 4.0 * std::numbers::pi * k / directions;
         out.grasps.push_back(

@@ -83,15 +83,15 @@ def main():
     figures, raw = Path(args.figures), Path(args.raw)
     figures.mkdir(parents=True, exist_ok=True)
     raw.mkdir(parents=True, exist_ok=True)
-    if not args.only:  # a whole run replaces every figure it made before
-        for pattern in OWN_PATTERNS:
-            for old in figures.glob(pattern):
-                old.unlink()
-
+    # The tree as it is before this run replaces its own figures (their deletion is no change).
     settings = settings_for(args.quick)
     results = {"machine": machine(), "settings": settings, "stale": stale_sources(),
                "note": args.note,
                "started": time.strftime("%Y-%m-%d %H:%M:%S %Z"), "steps": {}, "failed": {}}
+    if not args.only:  # a whole run replaces every figure it made before
+        for pattern in OWN_PATTERNS:
+            for old in figures.glob(pattern):
+                old.unlink()
     began = time.monotonic()
     began_wall = time.time()
 

@@ -39,8 +39,13 @@ std::vector<std::size_t> check_arm_trajectory(const model::RobotLayout& robot,
                                               const ArmExecutionRequest& request) {
   const auto& t = request.trajectory;
   // A failed or cancelled plan carries no points: nothing to follow (and nothing to index).
-  if (t.positions.empty() || t.time.size() != t.positions.size()) {
-    throw Error(ErrorCode::empty, "the trajectory has no points to follow");
+  if (t.positions.empty() || request.joint_names.empty()) {
+    throw Error(ErrorCode::empty, "the trajectory has no points or no joints to follow");
+  }
+  if (t.time.size() != t.positions.size()) {
+    throw Error(ErrorCode::invalid_value, "the trajectory has " + std::to_string(t.time.size()) +
+                                              " times for " + std::to_string(t.positions.size()) +
+                                              " points");
   }
   std::vector<std::size_t> joints;
   for (const auto& name : request.joint_names) {

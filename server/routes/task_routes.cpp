@@ -1,5 +1,5 @@
-// POST /v1/tasks/pick and /v1/tasks/place: parse -> check (off the I/O threads: IK) -> start the
-// task's job -> 202 with it (or its end with "wait": true).
+// POST /v1/tasks/pick and /v1/tasks/place: parse -> check (on the task runner's checking thread:
+// IK, base placement) -> start the task's job -> 202 with it (or its end with "wait": true).
 
 #include "porthos/api/task_requests.hpp"
 #include "routes/job_views.hpp"
@@ -14,12 +14,11 @@ using http::Responder;
 
 namespace {
 
-// Runs `start` on the validation pool and answers with the job it starts, or its Error.
-void start_task(Context& context, std::function<jobs::JobPtr()> start, bool wait,
+// Runs `start` on the task runner's checking thread and answers with the job it starts, or
+// its Error.
+void start_task(tasks::TaskRunner& tasks, std::function<jobs::JobPtr()> start, bool wait,
                 const Responder& respond) {
-  auto accepted = respond_job(respond, wait);
-  context.motion.post_checked([start = std::move(start), accepted] { accepted(start()); },
-                              [accepted](const Error& error) { accepted(error); });
+  tasks.submit(std::move(start), respond_job(respond, wait));
 }
 
 tasks::TaskRunner& runner(Context& context) {
@@ -47,7 +46,7 @@ void add_task_routes(http::Router& router, Context& context) {
           pick.grasp = tcp;
         }
         start_task(
-            context, [&tasks, pick, body] { return tasks.pick(pick, body); }, spec.wait, respond);
+            tasks, [&tasks, pick, body] { return tasks.pick(pick, body); }, spec.wait, respond);
       });
 
   router.add(Method::post, "/v1/tasks/place",
@@ -57,7 +56,7 @@ void add_task_routes(http::Router& router, Context& context) {
                auto& tasks = runner(context);
                tasks::PlaceRequest place{spec.object, spec.position, spec.timeout};
                start_task(
-                   context, [&tasks, place, body] { return tasks.place(place, body); }, spec.wait,
+                   tasks, [&tasks, place, body] { return tasks.place(place, body); }, spec.wait,
                    respond);
              });
 }

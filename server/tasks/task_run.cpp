@@ -45,31 +45,43 @@ class TaskRun {
       std::string error;
       jobs::JobState outcome = run_stage(stage, done, error);
       if (!error.empty() && outcome == jobs::JobState::succeeded) outcome = jobs::JobState::failed;
-      // Where the base stopped, the arm's stages are checked again before they run.
-      if (outcome == jobs::JobState::succeeded && stage.kind == Stage::Kind::drive &&
-          plan_.after_drive) {
-        try {
-          const auto more = plan_.after_drive();
-          stages.insert(stages.end(), more.begin(), more.end());
-        } catch (const Error& refused) {
-          outcome = jobs::JobState::failed;
-          error = "after driving: " + std::string(refused.what());
-        }
+      if (outcome == jobs::JobState::succeeded && stage.kind == Stage::Kind::drive) {
+        outcome = after_drive(stages, error);
+      }
+      // A sub-job the task cancelled because it ran out of time: a timeout, not a cancel.
+      if (outcome != jobs::JobState::succeeded && overdue() && !cancelled()) {
+        outcome = jobs::JobState::failed;
+        error = timed_out("in " + stage.name);
       }
       done.state = outcome;
       done.error = error;
       done.sim_time_end = sim_.latest()->sim_time;
       report_->stages.push_back(done);
-      if (outcome != jobs::JobState::succeeded) {
-        if (outcome == jobs::JobState::failed && overdue()) error = timed_out("in " + stage.name);
-        return finish(outcome, error);
-      }
+      if (outcome != jobs::JobState::succeeded) return finish(outcome, error);
     }
     finish(jobs::JobState::succeeded, "");
   }
 
  private:
   static constexpr std::chrono::milliseconds kPoll{5};
+
+  // Where the base stopped, the arm's stages are checked again (or the base placed once more),
+  // and appended to `stages`; a refusal fails the drive's stage.
+  jobs::JobState after_drive(std::vector<Stage>& stages, std::string& error) const {
+    if (!plan_.after_drive) return jobs::JobState::succeeded;
+    if (cancelled()) {
+      error = "canceled after driving";
+      return jobs::JobState::canceled;
+    }
+    try {
+      const auto more = plan_.after_drive();
+      stages.insert(stages.end(), more.begin(), more.end());
+      return jobs::JobState::succeeded;
+    } catch (const std::exception& refused) {  // Error, or IK's and OMPL's own
+      error = "after driving: " + std::string(refused.what());
+      return jobs::JobState::failed;
+    }
+  }
 
   jobs::JobState run_stage(const Stage& stage, jobs::TaskStage& done, std::string& error) const {
     const double max_opening = sim_.latest()->scene->robot.max_gripper_opening();
@@ -261,7 +273,8 @@ class TaskRun {
   // Plans the base's way to the stage's goal with the arm as it stands (Reeds-Shepp curves: the
   // base may back away from a table, and follows them exactly), and drives it there.
   jobs::JobState drive_stage(const Stage& stage, jobs::TaskStage& done, std::string& error) const {
-    const auto& limits = sim_.latest()->scene->robot.drive_limits();
+    const model::DriveLimits limits = sim_.latest()->scene->robot.drive_limits();  // a copy: the
+    // snapshot holding the scene is gone at the end of this line
     const auto request = task_drive_request(stage.drive_to, limits);
     const nlohmann::json echo = {{"task", job_->id()}, {"stage", stage.name}};
     auto planned = accepted([&](const motion::MotionService::Accepted& reply) {

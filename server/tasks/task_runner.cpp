@@ -1,6 +1,8 @@
 #include "tasks/task_runner.hpp"
 
 #include <chrono>
+
+#include <boost/asio/post.hpp>
 #include <limits>
 
 #include <spdlog/spdlog.h>
@@ -159,6 +161,7 @@ TaskRunner::~TaskRunner() { stop(); }
 
 void TaskRunner::stop() {
   stopping_ = true;
+  checks_.join();  // a check under way finishes; queued ones refuse (the server is stopping)
   std::thread thread;
   {
     std::lock_guard lock(mutex_);
@@ -168,7 +171,38 @@ void TaskRunner::stop() {
   if (thread.joinable()) thread.join();
 }
 
+void TaskRunner::submit(std::function<jobs::JobPtr()> check_and_start, Done done) {
+  if (stopping_) return done(Error(ErrorCode::unavailable, "the server is stopping"));
+  if (pending_checks_.fetch_add(1) >= kMaxPendingChecks) {
+    pending_checks_.fetch_sub(1);
+    return done(Error(ErrorCode::queue_full, "too many tasks are waiting to be checked"));
+  }
+  boost::asio::post(checks_, [this, work = std::move(check_and_start), done = std::move(done)] {
+    try {
+      done(work());
+    } catch (const Error& error) {
+      done(error);
+    } catch (const std::exception& error) {
+      done(Error(ErrorCode::internal, error.what()));
+    }
+    pending_checks_.fetch_sub(1);
+  });
+}
+
+void TaskRunner::check_idle() {
+  std::lock_guard lock(mutex_);
+  refuse_unless_idle();
+}
+
+void TaskRunner::refuse_unless_idle() const {
+  if (stopping_) throw Error(ErrorCode::unavailable, "the server is stopping");
+  if (running_ && !jobs::finished(running_->state())) {
+    throw Error(ErrorCode::conflict, "task '" + running_->id() + "' is running; cancel it first");
+  }
+}
+
 jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
+  check_idle();  // before the checks, which may search base poses for seconds
   const auto state = sim_.latest();
   sim::check_command(*state->scene, sim::GripperCommand{0.0, request.force});  // the grip force
   const auto scene = motion_.planning_scene();
@@ -232,6 +266,7 @@ jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
 }
 
 jobs::JobPtr TaskRunner::place(const PlaceRequest& request, nlohmann::json echo) {
+  check_idle();
   const auto state = sim_.latest();
   const auto scene = motion_.planning_scene();
   if (state->holding != request.object) {
@@ -289,10 +324,7 @@ jobs::JobPtr TaskRunner::place(const PlaceRequest& request, nlohmann::json echo)
 
 jobs::JobPtr TaskRunner::start(const std::shared_ptr<const TaskPlan>& plan, nlohmann::json echo) {
   std::lock_guard lock(mutex_);
-  if (stopping_) throw Error(ErrorCode::unavailable, "the server is stopping");
-  if (running_ && !jobs::finished(running_->state())) {
-    throw Error(ErrorCode::conflict, "task '" + running_->id() + "' is running; cancel it first");
-  }
+  refuse_unless_idle();                    // again: another task may have started during the checks
   if (thread_.joinable()) thread_.join();  // the last task's thread has finished its job
   const auto group = plan->after_drive ? MotionGroup::whole_body : MotionGroup::arm;
   auto job = jobs_.add(jobs::JobKind::task, group, std::move(echo));

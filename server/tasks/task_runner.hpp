@@ -25,7 +25,10 @@
 #include <string>
 #include <thread>
 
+#include <boost/asio/thread_pool.hpp>
+
 #include "motion/motion_service.hpp"
+#include "porthos/common/result.hpp"
 #include "porthos/planning/grasps.hpp"
 #include "tasks/task_plan.hpp"
 
@@ -54,16 +57,27 @@ class TaskRunner {
   TaskRunner& operator=(const TaskRunner&) = delete;
 
   // Check the request (Error: unknown_object 404, holding / conflict 409, not_graspable /
-  // goal_unreachable / invalid_goal 422) and start the task; blocking (IK), so call them off
-  // the I/O threads.
+  // goal_unreachable / invalid_goal 422) and start the task; blocking (IK, base placement), so
+  // call them through submit().
   jobs::JobPtr pick(const PickRequest& request, nlohmann::json echo);
   jobs::JobPtr place(const PlaceRequest& request, nlohmann::json echo);
 
-  // Cancels the running task and waits for its thread.
+  // Runs `check_and_start` (a pick or place) on the runner's own checking thread, not the
+  // server's validation pool: a base placement search may take seconds, and plan and execute
+  // checks (and a running drive's path monitor) must not wait behind it. `done` gets the job or
+  // the Error; at most kMaxPendingChecks wait (queue_full beyond).
+  using Done = std::function<void(Result<jobs::JobPtr>)>;
+  void submit(std::function<jobs::JobPtr()> check_and_start, Done done);
+  static constexpr int kMaxPendingChecks = 4;
+
+  // Cancels the running task, waits for its thread and for the checks under way.
   void stop();
 
  private:
   jobs::JobPtr start(const std::shared_ptr<const TaskPlan>& plan, nlohmann::json echo);
+  // Error unavailable while stopping, conflict while a task runs; the second with mutex_ held.
+  void check_idle();
+  void refuse_unless_idle() const;
 
   sim::SimLoop& sim_;
   motion::MotionService& motion_;
@@ -73,6 +87,8 @@ class TaskRunner {
   std::thread thread_;
   jobs::JobPtr running_;
   std::atomic<bool> stopping_{false};
+  std::atomic<int> pending_checks_{0};
+  boost::asio::thread_pool checks_{1};  // last: its thread uses the members above
 };
 
 }  // namespace porthos::tasks

@@ -286,7 +286,9 @@ std::optional<std::vector<double>> carry_posture(const planning::PlanningScenePt
   const Isometry object_now = link7_now * held->link_to_object;
   const Eigen::Vector3d shoulder =
       planning::link_pose(robot, scene->current, robot.link_index("link1")).translation();
-  const Eigen::Vector3d fingers = link7_now.linear().col(1);
+  // The fingers' horizontal direction; held from above they point down: then the closing axis's.
+  Eigen::Vector3d fingers = link7_now.linear().col(1);
+  if (std::abs(fingers.z()) > 0.9) fingers = link7_now.linear().col(0);
   const double ahead_first = -std::atan2(fingers.y(), fingers.x());
   for (const double rise : {0.05, 0.10, 0.0}) {  // clear of a table top first
     for (const double ahead : {0.22, 0.28, 0.34}) {

@@ -238,3 +238,16 @@ def test_a_pick_takes_the_grasp_it_is_given(pick_world):
     tcp = np.array(state["gripper"]["tcp"]["position"])
     assert np.linalg.norm(tcp[:2] - grasp[:2]) < 0.01, tcp
     assert abs(tcp[2] - (grasp[2] + 0.05)) < 0.01, tcp
+
+
+def test_a_task_past_its_timeout_fails_saying_so(pick_world):
+    """Out of simulated time mid-stage, the task stops its motion and fails (not 'canceled')."""
+    job = run_task(pick_world, "/v1/tasks/pick", {"object": "can", "timeout": 2.0})
+    assert job["status"] == "failed", job
+    assert "ran past its timeout" in job["error"], job
+    stages = job["result"]["stages"]
+    assert [s["name"] for s in stages] == ["open", "pre-grasp"], stages  # 3.5 s of moving
+    assert stages[-1]["status"] == "failed", stages
+    assert job["result"]["holding"] is None
+    assert wait_until(lambda: all(abs(j["velocity"]) < 0.01
+                                  for j in pick_world.state()["joints"].values()), timeout=10)
