@@ -624,12 +624,16 @@ ArmPlanResult solve_arm_plan(const ArmPlanProblemPtr& problem,
   }
   const auto start = std::chrono::steady_clock::now();
   auto result = solve_once(problem, 1.0, request.timeout, cancelled);
-  // A path that collides between the planner's checks: plan again with checks twice as fine.
-  const double spent =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!result.success && !result.trajectory.empty() && !result.valid && spent < request.timeout &&
-      !(cancelled && cancelled())) {
-    auto retry = solve_once(problem, 2.0, request.timeout - spent, cancelled);
+  // A path that collides between the planner's checks: plan again with checks twice as fine,
+  // then four times, within the request's time.
+  for (const double refinement : {2.0, 4.0}) {
+    const double spent =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (result.success || result.trajectory.empty() || result.valid || spent >= request.timeout ||
+        (cancelled && cancelled())) {
+      break;
+    }
+    auto retry = solve_once(problem, refinement, request.timeout - spent, cancelled);
     retry.planning_time += result.planning_time;
     retry.simplify_time += result.simplify_time;
     retry.validity_checks += result.validity_checks;
