@@ -247,14 +247,19 @@ paths:
           (meshes as their bounding boxes), on subscription and every second;
         - `/octomap` (`foxglove.SceneUpdate`): the occupied voxels as cubes, when the map changes
           (at most twice a second);
-        - `/jobs` (`porthos.JobEvent`): job events as on `/v1/stream`.
-        Clients `subscribe` and `unsubscribe`; nothing is serialised for a channel nobody
-        subscribes to. Without the subprotocol: 400. Authentication and slow readers as
+        - `/jobs` (`porthos.JobEvent`): job events as on `/v1/stream`;
+        - `/kinect/rgb` and `/kinect/depth` (`foxglove.RawImage`, 640 x 480, `rgb8` and `16UC1`
+          millimetres with 0 = no reading, the Kinect model applied as on `/v1/render`, data
+          base64) and `/kinect/calibration` (`foxglove.CameraCalibration`), in frame
+          `kinect_optical`, at `image_rate`: rendered only while someone subscribes.
+        Clients `subscribe` and `unsubscribe`; nothing is rendered or serialised for a channel
+        nobody subscribes to. Without the subprotocol: 400. Authentication and slow readers as
         `/v1/stream`.
       operationId: getFoxglove
       security: [{bearer: []}, {query_token: []}]
       parameters:
         - {name: rate, in: query, schema: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 500, default: 50}, description: 'Hz, /tf and /joint_states'}
+        - {name: image_rate, in: query, schema: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 30, default: 5}, description: 'Hz, the /kinect channels'}
         - {name: token, in: query, schema: {type: string}, description: 'the bearer token, for browsers'}
       responses:
         '101': {description: Switching to the WebSocket protocol.}

@@ -67,12 +67,25 @@ porthos_layer(routes
           routes/meta_routes.cpp routes/octomap_routes.cpp routes/plan_routes.cpp
           routes/render_routes.cpp routes/scene_routes.cpp routes/sim_routes.cpp
           routes/state_routes.cpp routes/stream_routes.cpp routes/foxglove_routes.cpp
-          routes/foxglove_messages.cpp routes/live_hub.cpp routes/viewer_routes.cpp
+          routes/foxglove_messages.cpp routes/foxglove_images.cpp routes/live_hub.cpp routes/viewer_routes.cpp
           routes/task_routes.cpp
   DEPENDS porthos_http porthos_motion porthos_tasks)
 target_compile_definitions(porthos_routes PUBLIC PORTHOS_VERSION="${PROJECT_VERSION}")
 porthos_embed(porthos_routes ${PROJECT_SOURCE_DIR}/viewer/index.html viewer_index_html)
 porthos_embed(porthos_routes ${PROJECT_SOURCE_DIR}/viewer/viewer.js viewer_js)
+porthos_embed(porthos_routes ${PROJECT_SOURCE_DIR}/viewer/scene3d.js viewer_scene3d_js)
+# The page's 3-D view uses three.js, from npm with the committed lock file (viewer/install.sh,
+# a no-op when installed), compiled in so the page needs no network besides the server.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PROJECT_SOURCE_DIR}/viewer/package-lock.json)
+execute_process(COMMAND bash ${PROJECT_SOURCE_DIR}/viewer/install.sh RESULT_VARIABLE three_installed)
+set(three ${PROJECT_SOURCE_DIR}/viewer/node_modules/three)
+if(NOT three_installed EQUAL 0 OR NOT EXISTS ${three}/build/three.core.js)
+  message(FATAL_ERROR "viewer/install.sh failed: the live page needs three.js from npm")
+endif()
+porthos_embed(porthos_routes ${three}/build/three.module.js three_module_js)
+porthos_embed(porthos_routes ${three}/build/three.core.js three_core_js)
+porthos_embed(porthos_routes ${three}/examples/jsm/controls/OrbitControls.js orbit_controls_js)
 
 # Everything the binaries, tests and benchmarks link.
 add_library(porthos_server INTERFACE)

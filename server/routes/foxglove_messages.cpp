@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "routes/foxglove_images.hpp"
+
 namespace porthos::routes {
 
 using nlohmann::json;
@@ -244,6 +246,10 @@ const std::vector<FoxgloveChannel>& foxglove_channels() {
         {kSceneChannel, "/scene", "foxglove.SceneUpdate", dump(scene_update_schema())},
         {kOctomapChannel, "/octomap", "foxglove.SceneUpdate", dump(scene_update_schema())},
         {kJobsChannel, "/jobs", "porthos.JobEvent", dump(job_event_schema())},
+        {kKinectRgbChannel, "/kinect/rgb", "foxglove.RawImage", raw_image_schema()},
+        {kKinectDepthChannel, "/kinect/depth", "foxglove.RawImage", raw_image_schema()},
+        {kKinectCalibrationChannel, "/kinect/calibration", "foxglove.CameraCalibration",
+         camera_calibration_schema()},
     };
   }();
   return channels;

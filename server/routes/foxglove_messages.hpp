@@ -31,7 +31,10 @@ enum FoxgloveChannelId {
   kJointStatesChannel,
   kSceneChannel,
   kOctomapChannel,
-  kJobsChannel
+  kJobsChannel,
+  kKinectRgbChannel,
+  kKinectDepthChannel,
+  kKinectCalibrationChannel
 };
 
 // `posed`: mj_kinematics of the snapshot's qpos on its scene's model.

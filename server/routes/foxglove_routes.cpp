@@ -5,15 +5,21 @@
 // unsubscribe; each subscribed channel's messages go out as binary Message Data frames with the
 // subscription id and the simulated time. /tf and /joint_states follow the `rate` (Hz, default 50),
 // /scene is sent on subscription and every second, /octomap whenever the map changes (at most
-// twice a second), /jobs as jobs change.
+// twice a second), /jobs as jobs change. /kinect/rgb, /kinect/depth and /kinect/calibration
+// follow `image_rate` (Hz, default 5): the Kinect is rendered on the render thread only while a
+// client subscribes to one of them, one frame at a time per client (a slow renderer lowers the
+// rate, it never queues frames).
 
 #include <chrono>
 #include <map>
 #include <mutex>
 #include <sstream>
 
+#include "perception/kinect_settings.hpp"
 #include "porthos/api/json_input.hpp"
 #include "porthos/api/query_input.hpp"
+#include "render/render_service.hpp"
+#include "routes/foxglove_images.hpp"
 #include "routes/foxglove_messages.hpp"
 #include "routes/live_hub.hpp"
 #include "routes/routes.hpp"
@@ -24,9 +30,11 @@ namespace {
 
 constexpr const char* kSubprotocol = "foxglove.websocket.v1";
 constexpr double kDefaultRate = 50.0;
-constexpr double kScenePeriod = 1.0;    // s
-constexpr double kOctomapPeriod = 0.5;  // s, at most
-constexpr double kSlowPeriod = 0.1;     // s: ticks when only slow channels are subscribed
+constexpr double kDefaultImageRate = 5.0;  // Hz
+constexpr double kMaxImageRate = 30.0;     // Hz: the Kinect's
+constexpr double kScenePeriod = 1.0;       // s
+constexpr double kOctomapPeriod = 0.5;     // s, at most
+constexpr double kSlowPeriod = 0.1;        // s: ticks when only slow channels are subscribed
 
 using nlohmann::json;
 
@@ -75,10 +83,28 @@ bool offers_subprotocol(const http::Request& request) {
   return false;
 }
 
-class FoxgloveClient : public LiveSubscriber {
+bool is_image_channel(int channel) {
+  return channel == kKinectRgbChannel || channel == kKinectDepthChannel ||
+         channel == kKinectCalibrationChannel;
+}
+
+// One rendered Kinect frame's messages (empty: not wanted).
+struct KinectMessages {
+  std::uint64_t timestamp = 0;  // ns, simulated time of the rendered state
+  std::string rgb, depth, calibration;
+};
+
+// Where a client's Kinect images come from: the render thread and the Kinect model's settings.
+struct ImageSource {
+  render::RenderService& render;
+  perception::KinectSettings& kinect;
+  double rate = kDefaultImageRate;  // Hz
+};
+
+class FoxgloveClient : public LiveSubscriber, public std::enable_shared_from_this<FoxgloveClient> {
  public:
-  FoxgloveClient(http::WebSocketConnectionPtr connection, double rate)
-      : connection_(std::move(connection)), rate_(rate) {}
+  FoxgloveClient(http::WebSocketConnectionPtr connection, double rate, ImageSource images)
+      : connection_(std::move(connection)), rate_(rate), images_(images) {}
 
   void greet(const std::string& scene_name) {
     connection_->send(dump({{"op", "serverInfo"},
@@ -102,11 +128,15 @@ class FoxgloveClient : public LiveSubscriber {
   double period() const override {
     std::lock_guard lock(mutex_);
     bool fast = false;
+    bool images = false;
     for (const auto& [id, channel] : subscriptions_) {
       fast = fast || channel == kTfChannel || channel == kJointStatesChannel;
+      images = images || is_image_channel(channel);
     }
-    if (fast) return 1.0 / rate_;
-    return subscriptions_.empty() ? 0.0 : kSlowPeriod;
+    double period = subscriptions_.empty() ? 0.0 : kSlowPeriod;
+    if (fast) period = 1.0 / rate_;
+    if (images) period = std::min(period, 1.0 / images_.rate);
+    return period;
   }
 
   void tick(LiveFrame& frame, double now) override {
@@ -142,6 +172,12 @@ class FoxgloveClient : public LiveSubscriber {
       sent = true;
     }
     if (sent) connection_->send(time_message(t), true, kTimeSlot);
+    if (images_wanted() && !image_in_flight_ && now >= next_image_) {
+      const double period = 1.0 / images_.rate;
+      // On schedule, or (first frame, a slow render) a new schedule from now.
+      next_image_ = next_image_ + period < now ? now + period : next_image_ + period;
+      request_images(frame.snapshot_ptr());
+    }
   }
 
   void job_event(const JobEvent& event) override {
@@ -180,6 +216,67 @@ class FoxgloveClient : public LiveSubscriber {
     return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(
                               std::chrono::system_clock::now().time_since_epoch())
                               .count());
+  }
+
+  bool subscribed(int channel) const {
+    for (const auto& [id, c] : subscriptions_) {
+      if (c == channel) return true;
+    }
+    return false;
+  }
+
+  bool images_wanted() const {
+    return subscribed(kKinectRgbChannel) || subscribed(kKinectDepthChannel) ||
+           subscribed(kKinectCalibrationChannel);
+  }
+
+  // Queues one Kinect frame of `snapshot` for the subscribed image channels (mutex_ held).
+  void request_images(const sim::SnapshotPtr& snapshot) {
+    const int camera = snapshot->scene->robot.kinect_camera();
+    if (camera < 0) return;
+    render::RenderRequest request;
+    request.view.camera_id = camera;
+    request.rgb = subscribed(kKinectRgbChannel);
+    request.depth = subscribed(kKinectDepthChannel) || !request.rgb;  // calibration alone
+    const bool calibration = subscribed(kKinectCalibrationChannel);
+    const auto kinect = images_.kinect.get();
+    const std::uint64_t index = kinect.enabled ? images_.kinect.next_frame() : 0;
+    std::weak_ptr<FoxgloveClient> self = weak_from_this();
+    image_in_flight_ = images_.render.submit(
+        [self, snapshot, request, kinect, index, calibration](render::Renderer& renderer) {
+          auto frame = renderer.render(*snapshot, request);
+          KinectMessages messages;
+          messages.timestamp = static_cast<std::uint64_t>(std::llround(frame.sim_time * 1e9));
+          if (request.rgb) messages.rgb = rgb_image_json(frame);
+          if (request.depth && kinect.enabled) kinect.apply(frame.depth, index);
+          if (request.depth) messages.depth = depth_image_json(frame);
+          if (calibration) messages.calibration = camera_calibration_json(frame);
+          if (auto client = self.lock()) client->deliver(messages);
+        },
+        [self](const std::string& error) {
+          if (auto client = self.lock()) client->image_failed(error);
+        });
+  }
+
+  // On the render thread: the frame's messages to whoever still subscribes to them.
+  void deliver(const KinectMessages& messages) {
+    std::lock_guard lock(mutex_);
+    image_in_flight_ = false;
+    for (const auto& [id, channel] : subscriptions_) {
+      const std::string* payload = nullptr;
+      if (channel == kKinectRgbChannel) payload = &messages.rgb;
+      if (channel == kKinectDepthChannel) payload = &messages.depth;
+      if (channel == kKinectCalibrationChannel) payload = &messages.calibration;
+      if (payload == nullptr || payload->empty()) continue;
+      connection_->send(message_data(id, messages.timestamp, *payload), true, static_cast<int>(id));
+    }
+  }
+
+  void image_failed(const std::string& error) {
+    std::lock_guard lock(mutex_);
+    image_in_flight_ = false;
+    if (!image_failure_told_) connection_->send(status(2, "Kinect rendering failed: " + error));
+    image_failure_told_ = true;
   }
 
   void subscribe(const json& message) {
@@ -222,6 +319,10 @@ class FoxgloveClient : public LiveSubscriber {
   double next_octomap_ = 0.0;
   std::uint64_t last_step_ = ~std::uint64_t{0};
   std::uint64_t octomap_version_ = ~std::uint64_t{0};
+  const ImageSource images_;
+  double next_image_ = 0.0;
+  bool image_in_flight_ = false;  // a frame queued or rendering: at most one per client
+  bool image_failure_told_ = false;
 };
 
 }  // namespace
@@ -234,12 +335,17 @@ void add_foxglove_routes(http::Router& router, Context& context) {
     }
     api::QueryReader query(request.query);
     const double rate = LiveHub::checked_rate(query.number("rate").value_or(kDefaultRate));
+    const double image_rate = query.number("image_rate").value_or(kDefaultImageRate);
+    if (!(image_rate > 0.0 && image_rate <= kMaxImageRate)) {
+      throw Error(ErrorCode::out_of_range, "image_rate must be in (0, 30] Hz");
+    }
     query.string("token");  // checked by the server
     query.finish();
     http::WebSocketAccept accept;
     accept.subprotocol = kSubprotocol;
-    accept.open = [&context, rate](const http::WebSocketConnectionPtr& connection) {
-      auto client = std::make_shared<FoxgloveClient>(connection, rate);
+    accept.open = [&context, rate, image_rate](const http::WebSocketConnectionPtr& connection) {
+      auto client = std::make_shared<FoxgloveClient>(
+          connection, rate, ImageSource{context.render, context.kinect, image_rate});
       client->greet(context.sim.latest()->scene->name);
       return context.live->connect(client);
     };

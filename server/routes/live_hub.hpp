@@ -49,6 +49,7 @@ class LiveFrame {
             const perception::OctomapService* octomap, std::shared_ptr<const Path> plan_path);
 
   const sim::StateSnapshot& snapshot() const { return *snapshot_; }
+  const sim::SnapshotPtr& snapshot_ptr() const { return snapshot_; }
   std::uint64_t timestamp_ns() const;  // the snapshot's simulated time
   const std::string& state_message();  // {"topic":"state","data":<the /v1/state document>}
   const std::string& transforms();     // foxglove.FrameTransforms

@@ -1,8 +1,10 @@
-// GET / (the live page, viewer/index.html) and GET /viewer.js, compiled into the binary like the
-// spec. Public: a browser cannot send the bearer token when it opens a page, and the files hold
-// no data (the page takes the token as #token=... and sends it on its own requests).
+// GET / (the live page, viewer/index.html), its scripts (/viewer.js, /scene3d.js) and three.js
+// (/vendor/..., viewer/node_modules), compiled into the binary like the spec. Public: a browser
+// cannot send the bearer token when it opens a page, and the files hold no data (the page takes the
+// token as #token=... and sends it on its own requests).
 
 #include <string_view>
+#include <utility>
 
 #include "routes/routes.hpp"
 
@@ -10,6 +12,10 @@ namespace porthos {
 namespace embedded {
 extern const std::string_view viewer_index_html;
 extern const std::string_view viewer_js;
+extern const std::string_view viewer_scene3d_js;
+extern const std::string_view three_module_js;
+extern const std::string_view three_core_js;
+extern const std::string_view orbit_controls_js;
 }  // namespace embedded
 
 namespace routes {
@@ -32,8 +38,16 @@ void add_viewer_routes(http::Router& router, Context&) {
   options.public_route = true;
   router.add(http::Method::get, "/", serve(embedded::viewer_index_html, "text/html; charset=utf-8"),
              options);
-  router.add(http::Method::get, "/viewer.js",
-             serve(embedded::viewer_js, "text/javascript; charset=utf-8"), options);
+  const std::pair<const char*, std::string_view> scripts[] = {
+      {"/viewer.js", embedded::viewer_js},
+      {"/scene3d.js", embedded::viewer_scene3d_js},
+      {"/vendor/three.module.js", embedded::three_module_js},
+      {"/vendor/three.core.js", embedded::three_core_js},
+      {"/vendor/OrbitControls.js", embedded::orbit_controls_js},
+  };
+  for (const auto& [path, body] : scripts) {
+    router.add(http::Method::get, path, serve(body, "text/javascript; charset=utf-8"), options);
+  }
 }
 
 }  // namespace routes

@@ -5,8 +5,10 @@
 //   node client_check.mjs <ws-url> <http-base-url> [token]
 //   node client_check.mjs ws://127.0.0.1:8765/v1/foxglove http://127.0.0.1:8765
 //
-// Connects, expects serverInfo, requires the /tf (foxglove.FrameTransforms) and /joint_states
-// (porthos.JointState) channels with JSON payloads and JSON Schemas, subscribes to both, checks
+// Connects, expects serverInfo, requires the /tf (foxglove.FrameTransforms), /joint_states
+// (porthos.JointState), /kinect/rgb and /kinect/depth (foxglove.RawImage: rgb8 and 16UC1 mm,
+// base64) channels with JSON payloads and JSON Schemas, subscribes to all, decodes the images,
+// checks
 // every message's shape and timestamps, and once each channel has delivered MIN_MESSAGES (over
 // at least MIN_COLLECT_MS) compares the latest values with GET <http-base-url>/v1/state (the robot must be at rest).
 // Then unsubscribes, checks that the messages stop, closes, and prints a one-line summary.
@@ -28,6 +30,11 @@ const QUATERNION_NORM_TOLERANCE = 1e-3;
 const UNSUBSCRIBE_GRACE_MS = 300; // messages already in flight when unsubscribing
 const UNSUBSCRIBE_QUIET_MS = 300; // then none may arrive for this long
 
+const IMAGE_PROPERTIES = ["timestamp", "frame_id", "width", "height", "encoding", "step", "data"];
+const KINECT_SIZE = [640, 480]; // px
+const DEPTH_RANGE_MM = [500, 4000]; // the Kinect model's range: readings outside it are 0
+const MIN_DEPTH_READINGS = 0.2; // of the pixels: the Kinect sees the floor at least
+
 const REQUIRED = {
   "/tf": {
     schemaName: "foxglove.FrameTransforms",
@@ -38,6 +45,16 @@ const REQUIRED = {
     schemaName: "porthos.JointState",
     properties: ["timestamp", "name", "position", "velocity", "effort", "target"],
     check: checkJointStateMessage,
+  },
+  "/kinect/rgb": {
+    schemaName: "foxglove.RawImage",
+    properties: IMAGE_PROPERTIES,
+    check: (msg, headerNs, where) => checkImage(msg, headerNs, where, "rgb8", 3),
+  },
+  "/kinect/depth": {
+    schemaName: "foxglove.RawImage",
+    properties: IMAGE_PROPERTIES,
+    check: (msg, headerNs, where) => checkImage(msg, headerNs, where, "16UC1", 2),
   },
 };
 const TOPICS = Object.keys(REQUIRED);
@@ -165,6 +182,37 @@ function checkJointStateMessage(msg, _headerNs, where) {
     a.forEach((v, i) => {
       if (!isNumber(v)) fail(`${where}.${k}[${i}] (${msg.name[i]}): expected a finite number, got ${show(v)}`);
     });
+  }
+  return stamp;
+}
+
+// A foxglove.RawImage of the Kinect: size, encoding, step, the base64 data's length, and pixels
+// that are an image (depth: enough readings in the Kinect's range; colour: not one flat value).
+function checkImage(msg, headerNs, where, encoding, bytesPerPixel) {
+  if (!isObject(msg)) fail(`${where}: expected an object, got ${show(msg)}`);
+  const stamp = stampNs(msg.timestamp, `${where}.timestamp`);
+  if (stamp > headerNs + STAMP_TOLERANCE_NS || headerNs > stamp + STAMP_TOLERANCE_NS) {
+    fail(`${where}: payload stamp ${stamp} ns differs from the header's ${headerNs} ns`);
+  }
+  if (msg.frame_id !== "kinect_optical") fail(`${where}.frame_id: ${show(msg.frame_id)}, expected "kinect_optical"`);
+  if (msg.width !== KINECT_SIZE[0] || msg.height !== KINECT_SIZE[1]) {
+    fail(`${where}: ${msg.width} x ${msg.height} px, expected ${KINECT_SIZE.join(" x ")}`);
+  }
+  if (msg.encoding !== encoding) fail(`${where}.encoding: ${show(msg.encoding)}, expected "${encoding}"`);
+  if (msg.step !== msg.width * bytesPerPixel) fail(`${where}.step: ${msg.step}, expected ${msg.width * bytesPerPixel}`);
+  if (typeof msg.data !== "string") fail(`${where}.data: expected a base64 string`);
+  const bytes = Buffer.from(msg.data, "base64");
+  if (bytes.length !== msg.height * msg.step) fail(`${where}.data: ${bytes.length} bytes, expected ${msg.height * msg.step}`);
+  if (encoding === "16UC1") {
+    let readings = 0;
+    for (let k = 0; k < bytes.length; k += 2) {
+      const mm = bytes.readUInt16LE(k);
+      if (mm !== 0 && (mm < DEPTH_RANGE_MM[0] || mm > DEPTH_RANGE_MM[1])) fail(`${where}: a depth of ${mm} mm`);
+      if (mm !== 0) readings++;
+    }
+    if (readings < MIN_DEPTH_READINGS * msg.width * msg.height) fail(`${where}: only ${readings} depth readings`);
+  } else if (bytes.every((b) => b === bytes[0])) {
+    fail(`${where}: every byte of the colour image is ${bytes[0]}`);
   }
   return stamp;
 }

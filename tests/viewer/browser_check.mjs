@@ -1,5 +1,6 @@
 // Opens the live page in headless chromium and uses it as a person would: the state updates,
-// the "plan" button starts a plan job that the page shows succeeded, "execute" runs it to
+// the 3-D view (three.js on WebGL, fed by the Foxglove channels) draws the robot and keeps
+// drawing, the "plan" button starts a plan job that the page shows succeeded, "execute" runs it to
 // success, and a screenshot is saved.
 //   node browser_check.mjs <http-base-url> <screenshot.png>
 import { chromium } from "playwright-core";
@@ -33,6 +34,14 @@ try {
   const t0 = await simTime();
   await page.waitForTimeout(500);
   if (!((await simTime()) > t0)) fail("the state does not update");
+
+  // The 3-D view: the robot's and the scene's entities from /scene, and frames being drawn.
+  const dataset = (key) => page.evaluate((k) => Number(document.body.dataset[k] ?? "NaN"), key);
+  await page.waitForFunction(() => Number(document.body.dataset.scene3dEntities) >= 5, null, { timeout: 15000 })
+    .catch(async () => fail(`the 3-D view got no scene (status: ${await page.textContent("#view3d-status")})`));
+  const frames = await dataset("frames3d");
+  await page.waitForTimeout(500);
+  if (!((await dataset("frames3d")) > frames)) fail("the 3-D view does not redraw");
 
   await page.click("#plan");
   const planRow = page.locator('#jobs div[data-status="succeeded"]', { hasText: "plan arm" }).first();
