@@ -51,15 +51,24 @@ def stream_client(port, seconds, counts, index, stop):
     ws.close()
 
 
-def foxglove_client(port, stop):
+def foxglove_client(port, stop, images):
+    """Subscribes to every channel (the Kinect images at their default 5 Hz included) and
+    appends the rate of /kinect/depth frames it got to `images`."""
     ws = websocket.create_connection(f"ws://127.0.0.1:{port}/v1/foxglove",
                                      subprotocols=["foxglove.websocket.v1"], timeout=10)
     ws.recv()
     channels = json.loads(ws.recv())["channels"]
     ws.send(json.dumps({"op": "subscribe", "subscriptions": [
         {"id": k, "channelId": c["id"]} for k, c in enumerate(channels)]}))
+    depth = next(k for k, c in enumerate(channels) if c["topic"] == "/kinect/depth")
+    frames, first, last = 0, None, None
     while not stop.is_set():
-        ws.recv()
+        frame = ws.recv()
+        if isinstance(frame, bytes) and frame[0] == 1 and int.from_bytes(frame[1:5], "little") == depth:
+            frames += 1
+            last = time.monotonic()
+            first = first or last
+    images.append((frames - 1) / (last - first) if frames > 1 else 0.0)
     ws.close()
 
 
@@ -71,7 +80,8 @@ def run_clients(binary, clients, seconds, foxglove):
         stop = threading.Event()
         threads = [threading.Thread(target=stream_client, args=(port, seconds, counts, k, stop))
                    for k in range(clients)]
-        threads += [threading.Thread(target=foxglove_client, args=(port, stop))
+        images = []
+        threads += [threading.Thread(target=foxglove_client, args=(port, stop, images))
                     for _ in range(clients if foxglove else 0)]
         for t in threads:
             t.start()
@@ -86,7 +96,8 @@ def run_clients(binary, clients, seconds, foxglove):
         return {"clients": clients, "foxglove_clients": clients if foxglove else 0,
                 "state_rate_hz_min": round(min(counts), 1),
                 "state_rate_hz_mean": round(sum(counts) / clients, 1),
-                "rtf_min": round(min(rtf[1:]), 3), "rtf_mean": round(sum(rtf[1:]) / len(rtf[1:]), 3)}
+                "rtf_min": round(min(rtf[1:]), 3), "rtf_mean": round(sum(rtf[1:]) / len(rtf[1:]), 3),
+                "kinect_depth_hz_per_foxglove_client": [round(r, 1) for r in images]}
     finally:
         process.terminate()
         process.wait(timeout=15)

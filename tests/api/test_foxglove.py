@@ -104,3 +104,52 @@ def test_the_scene_draws_the_latest_plans_path(server, client):
     start = client.state()["end_effector"]["pose"]["position"]
     assert abs(points[0]["x"] - start[0]) < 0.05 and abs(points[0]["z"] - start[2]) < 0.05
     assert abs(points[-1]["x"] - points[0]["x"]) + abs(points[-1]["y"] - points[0]["y"]) > 0.05
+
+
+@pytest.mark.parametrize("rate", ["0", "31", "-1"])
+def test_an_image_rate_outside_0_to_30_hz_is_refused(server, rate):
+    with pytest.raises(websocket.WebSocketBadStatusException) as refused:
+        websocket.create_connection(
+            f"ws://127.0.0.1:{server.port}/v1/foxglove?image_rate={rate}",
+            subprotocols=["foxglove.websocket.v1"], timeout=10 * SLOWDOWN).close()
+    assert refused.value.status_code == 422
+
+
+def test_kinect_images_come_at_the_image_rate_and_stop_when_unsubscribed(server):
+    ws = websocket.create_connection(f"ws://127.0.0.1:{server.port}/v1/foxglove?image_rate=10",
+                                     subprotocols=["foxglove.websocket.v1"], timeout=10 * SLOWDOWN)
+    try:
+        json.loads(ws.recv())  # serverInfo
+        channels = {c["topic"]: c for c in json.loads(ws.recv())["channels"]}
+        calibration = channels["/kinect/calibration"]
+        assert calibration["schemaName"] == "foxglove.CameraCalibration"
+        ws.send(json.dumps({"op": "subscribe",
+                            "subscriptions": [{"id": 3, "channelId": calibration["id"]}]}))
+        stamps = []
+        while len(stamps) < 6:
+            frame = ws.recv()
+            if isinstance(frame, str) or frame[0] != 1:
+                continue
+            assert int.from_bytes(frame[1:5], "little") == 3
+            stamps.append(int.from_bytes(frame[5:13], "little") / 1e9)
+            message = json.loads(frame[13:])
+        assert message["frame_id"] == "kinect_optical"
+        assert (message["width"], message["height"]) == (640, 480)
+        fx, cx, fy, cy = message["K"][0], message["K"][2], message["K"][4], message["K"][5]
+        assert fx == pytest.approx(fy) and fx > 400 and (cx, cy) == (pytest.approx(319.5, abs=0.6),
+                                                                     pytest.approx(239.5, abs=0.6))
+        gaps = [b - a for a, b in zip(stamps, stamps[1:])]
+        assert all(0.05 <= g <= 0.3 for g in gaps), gaps  # ~0.1 s of simulated time apart
+        ws.send(json.dumps({"op": "unsubscribe", "subscriptionIds": [3]}))
+        ws.settimeout(1.0)
+        late = []
+        try:
+            while True:
+                frame = ws.recv()
+                if not isinstance(frame, str) and frame[0] == 1:
+                    late.append(frame)
+        except websocket.WebSocketTimeoutException:
+            pass
+        assert len(late) <= 1  # one frame may have been rendering as the unsubscribe arrived
+    finally:
+        ws.close()
