@@ -1,5 +1,5 @@
 """The live page in a real browser: Debian's chromium, headless, driven by playwright-core
-(tests/viewer/browser_check.mjs): the state updates, a plan and an execution started from the
+(tests/viewer/browser_check.mjs): the state updates, the 3-D view draws the robot, a plan and an execution started from the
 buttons reach succeeded, and a screenshot is kept as a test artefact (build/artifacts/)."""
 
 import subprocess
