@@ -771,8 +771,11 @@ paths:
         `x`, `y` beyond ±1000 m too. `timeout` is at most 300 s (422).
 
         A job's `request` echoes the request, or is `{"omitted": true, "bytes": N}` when it was
-        over 64 KiB.
+        over 64 KiB. `?fields=-result.trajectory` leaves the dense trajectory out of the answer
+        (see `GET /v1/jobs/{id}`).
       operationId: postPlan
+      parameters:
+        - $ref: '#/components/parameters/JobFields'
       requestBody:
         required: true
         content:
@@ -841,12 +844,15 @@ paths:
       tags: [planning]
       summary: One job, with its request and result.
       operationId: getJob
+      parameters:
+        - $ref: '#/components/parameters/JobFields'
       responses:
         '200':
           description: The job.
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Job'}
+        '400': {$ref: '#/components/responses/BadRequest'}
         '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
     delete:
@@ -1267,6 +1273,19 @@ components:
     RetryAfter:
       description: Seconds to wait before trying again.
       schema: {type: integer, minimum: 0}
+
+  parameters:
+    JobFields:
+      name: fields
+      in: query
+      description: >
+        Cut the job down: comma-separated dotted paths to keep (`result.path_length,progress`), or,
+        with a leading `-`, to leave out (`-result.trajectory,-request`: a plan without its dense
+        trajectory). `id`, `kind`, `group`, `status` and `created_at` always come. A path that is
+        not a job field at the top is 400 unknown_field; nested paths a job does not have are
+        skipped.
+      schema: {type: string}
+      example: '-result.trajectory,-request'
 
   responses:
     BadRequest:
@@ -2408,7 +2427,7 @@ components:
     Job:
       type: object
       additionalProperties: false
-      required: [id, kind, group, status, created_at, request]
+      required: [id, kind, group, status, created_at]
       properties:
         id: {type: string}
         kind: {type: string, enum: [plan, execute, task]}
@@ -2432,7 +2451,8 @@ components:
         request:
           type: object
           description: >
-            The request that created the job, or `{"omitted": true, "bytes": N}` when it was over
+            The request that created the job (unless left out with `?fields=`), or
+            `{"omitted": true, "bytes": N}` when it was over
             64 KiB.
           properties:
             omitted: {type: boolean, enum: [true]}

@@ -132,12 +132,19 @@ void ArmExecution::follow(control::ArmController& arm, const mjData& data,
   }
 }
 
+double ArmExecution::error_to_goal(const std::vector<double>& now) const {
+  double error = 0.0;
+  for (std::size_t k = 0; k < joints_.size(); ++k) {
+    error = std::max(error, std::abs(now[k] - trajectory_.positions.back()[k]));
+  }
+  return error;
+}
+
 void ArmExecution::settle(const mjData& data, const model::RobotLayout& layout, double t) {
   const auto now = actual(data, layout);
-  goal_error_ = 0.0;
+  goal_error_ = error_to_goal(now);
   double speed = 0.0;
   for (std::size_t k = 0; k < joints_.size(); ++k) {
-    goal_error_ = std::max(goal_error_, std::abs(now[k] - trajectory_.positions.back()[k]));
     speed = std::max(speed, std::abs(data.qvel[layout.joints()[joints_[k]].dof_adr]));
   }
   if (steps_ % kTraceEvery == 0 && listener_) {
@@ -196,6 +203,7 @@ bool ArmExecution::update(const mjModel& model, control::ArmController& arm, con
     case Phase::stopping: {
       bool stopped = true;
       for (std::size_t k = 0; k < joints_.size(); ++k) stopped = stopped && arm.at_goal(joints_[k]);
+      goal_error_ = error_to_goal(actual(data, layout));  // where it stopped, short of the goal
       if (stopped) finish(ExecutionStatus::canceled, "canceled");
       break;
     }

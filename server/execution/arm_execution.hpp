@@ -82,6 +82,8 @@ class ArmExecution {
   double braking_time(const model::RobotLayout& layout, double t);
   void follow(control::ArmController& arm, const mjData& data, const model::RobotLayout& layout,
               double t);
+  // rad: the largest joint distance from `now` to the trajectory's last point.
+  double error_to_goal(const std::vector<double>& now) const;
   void settle(const mjData& data, const model::RobotLayout& layout, double t);
   std::vector<double> actual(const mjData& data, const model::RobotLayout& layout) const;
   void finish(ExecutionStatus status, const std::string& error);

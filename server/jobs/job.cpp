@@ -1,5 +1,7 @@
 #include "jobs/job.hpp"
 
+#include <type_traits>
+
 namespace porthos::jobs {
 
 std::string_view to_string(JobKind kind) {
@@ -84,6 +86,16 @@ void Job::finish(JobState state, const std::string& error, JobResult result) {
     state_ = state;
     error_ = error;
     if (!std::holds_alternative<std::monostate>(result)) result_ = std::move(result);
+    if (state == JobState::succeeded) {
+      // Done is all of it, whatever the last report before the end said.
+      std::visit(
+          [](auto& progress) {
+            if constexpr (!std::is_same_v<std::decay_t<decltype(progress)>, std::monostate>) {
+              progress.fraction = 1.0;
+            }
+          },
+          progress_);
+    }
     ended_ = Clock::now();
     if (!started_) started_ = ended_;
     callbacks.swap(on_finished_);

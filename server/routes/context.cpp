@@ -6,20 +6,22 @@
 
 namespace porthos::routes {
 
-motion::MotionService::Accepted respond_job(http::Responder respond, bool wait) {
-  return [respond = std::move(respond), wait](Result<jobs::JobPtr> accepted) {
+motion::MotionService::Accepted respond_job(http::Responder respond, bool wait,
+                                            FieldSelection fields) {
+  return [respond = std::move(respond), wait,
+          fields = std::move(fields)](Result<jobs::JobPtr> accepted) {
     if (!accepted.ok()) {
       respond(http::Response::error(accepted.error()));
       return;
     }
     const auto& job = accepted.value();
     if (wait) {
-      job->on_finished([respond](const jobs::Job& done) {
-        respond(http::Response::json(job_json(done.view())));
+      job->on_finished([respond, fields](const jobs::Job& done) {
+        respond(http::Response::json(select_fields(job_json(done.view()), fields)));
       });
       return;
     }
-    auto response = http::Response::json(job_json(job->view()), 202);
+    auto response = http::Response::json(select_fields(job_json(job->view()), fields), 202);
     response.headers.emplace_back("Location", "/v1/jobs/" + job->id());
     respond(std::move(response));
   };

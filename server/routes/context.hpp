@@ -15,6 +15,7 @@
 #include "perception/octomap_service.hpp"
 #include "porthos/api/json_input.hpp"
 #include "render/render_service.hpp"
+#include "routes/job_views.hpp"
 #include "routes/live_hub.hpp"
 #include "sim/sim_loop.hpp"
 #include "tasks/task_runner.hpp"
@@ -60,9 +61,10 @@ http::Handler with_context(Context& context, Fn fn) {
   };
 }
 
-// Answers a job that was accepted (202 with the job, or the finished job when `wait`), or the
-// error that refused it.
-motion::MotionService::Accepted respond_job(http::Responder respond, bool wait);
+// Answers a job that was accepted (202 with the job, or the finished job when `wait`), cut down to
+// `fields`, or the error that refused it.
+motion::MotionService::Accepted respond_job(http::Responder respond, bool wait,
+                                            FieldSelection fields = {});
 
 // The job `id`, or Error unknown_job.
 jobs::JobPtr find_job(const Context& context, const std::string& id);

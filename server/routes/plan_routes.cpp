@@ -1,6 +1,7 @@
 #include <boost/asio/post.hpp>
 
 #include "porthos/api/planning_requests.hpp"
+#include "porthos/api/query_input.hpp"
 #include "porthos/planning/ik.hpp"
 #include "porthos/planning/planners.hpp"
 #include "routes/arm_requests.hpp"
@@ -37,6 +38,9 @@ void refuse_fields_of_other_groups(const api::Json& body, MotionGroup group) {
 }
 
 void post_plan(Context& context, const Request& request, const Responder& respond) {
+  api::QueryReader query(request.query);
+  const auto fields = parse_fields(query.string("fields").value_or(""));
+  query.finish();
   const auto body = json_body(request);
   const auto spec = api::parse_plan(body);
   refuse_fields_of_other_groups(body, spec.group);
@@ -57,13 +61,13 @@ void post_plan(Context& context, const Request& request, const Responder& respon
       }
       auto plan_request = arm_plan_request(spec, *scene);
       context.motion.plan_arm(std::move(scene), std::move(plan_request), body,
-                              respond_job(respond, spec.wait));
+                              respond_job(respond, spec.wait, fields));
       return;
     }
     case MotionGroup::base: {
       auto plan_request = base_plan_request(spec, body, context.sim.scene()->robot.drive_limits());
       context.motion.plan_base(std::move(scene), std::move(plan_request), body,
-                               respond_job(respond, spec.wait));
+                               respond_job(respond, spec.wait, fields));
       return;
     }
     case MotionGroup::whole_body:
@@ -187,10 +191,15 @@ void post_collision_check(Context& context, const Request& request, const Respon
 void add_plan_routes(http::Router& router, Context& context) {
   router.add(Method::post, "/v1/plan", with_context(context, post_plan));
   router.add(Method::get, "/v1/jobs", with_context(context, get_jobs));
-  router.add(
-      Method::get, "/v1/jobs/{id}", [&context](const Request& request, const Responder& respond) {
-        respond(Response::json(job_json(find_job(context, request.params.at("id"))->view())));
-      });
+  router.add(Method::get, "/v1/jobs/{id}",
+             [&context](const Request& request, const Responder& respond) {
+               api::QueryReader query(request.query);
+               const auto fields = query.string("fields");
+               query.finish();
+               const auto selection = parse_fields(fields.value_or(""));
+               const auto job = job_json(find_job(context, request.params.at("id"))->view());
+               respond(Response::json(select_fields(job, selection)));
+             });
   router.add(Method::del, "/v1/jobs/{id}", with_context(context, cancel_job));
   router.add(Method::get, "/v1/planners", [](const Request&, const Responder& respond) {
     respond(Response::json({{"arm", planning::geometric_planner_names()},

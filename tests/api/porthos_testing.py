@@ -41,10 +41,21 @@ def with_nullable_as_null_type(schema):
     return schema
 
 
+def without_required(schema):
+    """The schema with every `required` list dropped: what an answer cut down with ?fields=
+    (a job's chosen fields) is checked against: each field it has must still match."""
+    if isinstance(schema, dict):
+        return {key: without_required(value) for key, value in schema.items() if key != "required"}
+    if isinstance(schema, list):
+        return [without_required(item) for item in schema]
+    return schema
+
+
 class Spec:
     def __init__(self, path=SPEC_PATH):
         self.document = with_nullable_as_null_type(yaml.safe_load(path.read_text()))
         self.resolver = jsonschema.RefResolver.from_schema(self.document)
+        self.partial_resolver = jsonschema.RefResolver.from_schema(without_required(self.document))
         self.templates = []
         for template in self.document["paths"]:
             pattern = "^" + re.sub(r"\{[^/]+\}", "[^/]+", template) + "$"
@@ -59,8 +70,9 @@ class Spec:
     def schema(self, name):
         return {"$ref": f"#/components/schemas/{name}"}
 
-    def validate(self, instance, schema):
-        jsonschema.Draft4Validator(schema, resolver=self.resolver).validate(instance)
+    def validate(self, instance, schema, partial=False):
+        resolver = self.partial_resolver if partial else self.resolver
+        jsonschema.Draft4Validator(schema, resolver=resolver).validate(instance)
 
     def check_request(self, method, path, body):
         """Raises AssertionError when an accepted JSON request body is not what the spec
@@ -78,8 +90,9 @@ class Spec:
             raise AssertionError(f"{method} {template}: the request body does not match the "
                                  f"spec: {error.message}") from error
 
-    def check_response(self, method, path, status, content_type, body):
-        """Raises AssertionError when the response is not what the spec documents."""
+    def check_response(self, method, path, status, content_type, body, partial=False):
+        """Raises AssertionError when the response is not what the spec documents (`partial`:
+        an answer cut down with ?fields=, whose fields must match but need not all be there)."""
         template, operation = self.operation(method, path)
         if status >= 400:
             # Every error, documented route or not, has the error shape.
@@ -102,7 +115,10 @@ class Spec:
         media = next((m for m in content if content_type.startswith(m)), None)
         assert media is not None, f"{method} {template}: {content_type} is not documented ({list(content)})"
         if media == "application/json":
-            self.validate(json.loads(body), content[media]["schema"])
+            schema = content[media]["schema"]
+            if partial:
+                schema = self.partial_resolver.resolve(schema["$ref"])[1] if "$ref" in schema else schema
+            self.validate(json.loads(body), schema, partial)
 
 
 class Response:
@@ -167,8 +183,9 @@ class Client:
             # A body the server accepted must be one the spec describes.
             self.spec.check_request(method, path.split("?")[0], body)
         if check:
-            self.spec.check_response(method, path.split("?")[0], response.status,
-                                     response.content_type, payload)
+            target, _, query = path.partition("?")
+            self.spec.check_response(method, target, response.status, response.content_type,
+                                     payload, partial="fields=" in query)
         return response
 
     def get(self, path, **kw):

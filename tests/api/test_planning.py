@@ -203,6 +203,42 @@ def test_asynchronous_plan_job_and_listing(table):
     assert table.get(f"/v1/jobs/{job['id']}").json()["status"] == "succeeded"
 
 
+def test_a_finished_execution_reports_all_of_its_progress(table):
+    plan = table.post("/v1/plan", {"goal": {"joints": {"wrist_roll": 0.4}}, "wait": True,
+                                   "collision": {"sources": "octomap"}}).json()
+    assert plan.get("status") == "succeeded", plan
+    done = table.post("/v1/execute", {"plan": plan["id"], "wait": True}).json()
+    assert done["status"] == "succeeded", done
+    assert done["progress"]["fraction"] == 1.0
+
+
+def test_fields_leave_the_dense_trajectory_out_of_a_plan(table):
+    full = table.post("/v1/plan", {"goal": {"joints": {"wrist_roll": -0.4}}, "wait": True,
+                                   "collision": {"sources": "octomap"}})
+    plan = full.json()
+    assert plan.get("status") == "succeeded", plan
+    lean = table.post("/v1/plan?fields=-result.trajectory,-request",
+                      {"goal": {"joints": {"wrist_roll": 0.4}}, "wait": True,
+                       "collision": {"sources": "octomap"}})
+    assert lean.status == 200
+    lean_plan = lean.json()
+    assert "trajectory" not in lean_plan["result"] and "request" not in lean_plan
+    assert lean_plan["result"]["path"] and lean_plan["status"] == "succeeded"
+    assert len(lean.body) < len(full.body) / 3
+    picked = table.get(f"/v1/jobs/{plan['id']}?fields=result.path_length,progress").json()
+    assert set(picked) == {"id", "kind", "group", "status", "created_at", "result"}
+    assert picked["result"] == {"path_length": plan["result"]["path_length"]}
+    unknown = table.get(f"/v1/jobs/{plan['id']}?fields=trajectory")
+    assert unknown.status == 400 and unknown.json()["error"]["code"] == "unknown_field"
+    assert "result" in unknown.json()["error"]["message"]  # it lists the fields there are
+    empty = table.get(f"/v1/jobs/{plan['id']}?fields=-")
+    assert empty.status == 400
+    before = len(table.get("/v1/jobs").json()["jobs"])
+    refused = table.post("/v1/plan?fields=nope", {"goal": {"joints": {"wrist_roll": 0.1}}})
+    assert refused.status == 400 and refused.json()["error"]["code"] == "unknown_field"
+    assert len(table.get("/v1/jobs").json()["jobs"]) == before  # refused before any job
+
+
 def test_cancel_an_execution_brakes_to_a_stop(table):
     current = table.state()["joints"]["wrist_roll"]["position"]
     target = -1.2 if current > 0 else 1.2
@@ -229,6 +265,8 @@ def test_cancel_an_execution_brakes_to_a_stop(table):
     assert abs(joint["velocity"]) < 0.05
     assert min(current, target) < joint["position"] < max(current, target)
     assert abs(joint["position"] - target) > 0.1  # it stopped short of the goal
+    # The outcome says how far short: its goal error is where the arm stopped.
+    assert job["result"]["goal_error"] == pytest.approx(abs(joint["position"] - target), abs=0.01)
 
 
 BAD_PLANS = [
