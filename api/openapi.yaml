@@ -511,7 +511,10 @@ paths:
         quantisation) unless `realism=false`. The free `overview` camera orbits `lookat`
         (default: near the robot) at `distance`, `azimuth` and `elevation` (degrees).
         Headers: `X-Sim-Time`, `X-Sim-Step` (the state rendered), `X-Render-Ms`, and for depth
-        `X-Depth-Units: mm`.
+        `X-Depth-Units: mm`. For people, `colormap=gray` or `colormap=turbo` gives the depth as
+        an 8-bit RGB PNG instead, near dark (gray) or blue (turbo) to far white or red over the
+        Kinect's range (the camera's clip range with `realism=false`), no reading black; header
+        `X-Depth-Range: near,far` (m).
       operationId: getRender
       parameters:
         - {name: camera, in: query, schema: {type: string, default: kinect}, description: 'kinect, overview or a model camera'}
@@ -523,6 +526,7 @@ paths:
         - {name: azimuth, in: query, schema: {type: number, default: 135}}
         - {name: elevation, in: query, schema: {type: number, default: -25}}
         - {name: realism, in: query, schema: {type: boolean}, description: Kinect depth model on or off}
+        - {name: colormap, in: query, schema: {type: string, enum: [gray, turbo]}, description: 'kind=depth: an 8-bit RGB preview'}
       responses:
         '200':
           description: The image.

@@ -41,7 +41,8 @@ porthos_layer(render
           render/renderer.cpp
   DEPENDS porthos_sim PkgConfig::OSMESA)
 porthos_layer(perception
-  SOURCES perception/octomap_integrator.cpp perception/octomap_service.cpp perception/png.cpp
+  SOURCES perception/depth_colormap.cpp perception/octomap_integrator.cpp
+          perception/octomap_service.cpp perception/png.cpp
           perception/point_cloud.cpp perception/self_filter.cpp
   DEPENDS porthos_render PNG::PNG octomap octomath)
 porthos_layer(world

@@ -135,21 +135,13 @@ function drawJoints() {
   });
 }
 
-// The depth PNG is 16-bit millimetres; the browser keeps the high byte (4 m -> 15), so it is
-// stretched to the 8-bit range here for display.
+// The server's grey preview of the Kinect depth (near dark, 4 m white, no reading black).
 async function refreshDepth() {
   try {
-    const response = await fetch("/v1/render?camera=kinect&kind=depth&width=320&height=240", { headers });
+    const response = await fetch("/v1/render?camera=kinect&kind=depth&colormap=gray&width=320&height=240", { headers });
     if (response.ok) {
       const image = await createImageBitmap(await response.blob());
-      const g = $("depth").getContext("2d");
-      g.drawImage(image, 0, 0, 320, 240);
-      const pixels = g.getImageData(0, 0, 320, 240);
-      for (let k = 0; k < pixels.data.length; k += 4) {
-        const v = Math.min(255, pixels.data[k] * 17);
-        pixels.data[k] = pixels.data[k + 1] = pixels.data[k + 2] = v;
-      }
-      g.putImageData(pixels, 0, 0);
+      $("depth").getContext("2d").drawImage(image, 0, 0, 320, 240);
     }
   } finally {
     setTimeout(refreshDepth, 1000);

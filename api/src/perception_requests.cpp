@@ -42,9 +42,18 @@ RenderQuery parse_render_query(const std::map<std::string, std::string>& query) 
   q.azimuth = in.number("azimuth");
   q.elevation = in.number("elevation");
   q.realism = in.boolean("realism");
+  q.colormap = in.string("colormap").value_or("");
   in.finish();
   if (q.kind != "rgb" && q.kind != "depth") {
     throw Error(ErrorCode::invalid_value, "kind must be 'rgb' or 'depth', got '" + q.kind + "'");
+  }
+  if (!q.colormap.empty() && q.colormap != "gray" && q.colormap != "turbo") {
+    throw Error(ErrorCode::invalid_value,
+                "colormap must be 'gray' or 'turbo' (leave it out for 16-bit millimetres), got '" +
+                    q.colormap + "'");
+  }
+  if (!q.colormap.empty() && q.kind != "depth") {
+    throw Error(ErrorCode::invalid_value, "colormap applies to kind=depth only");
   }
   if (q.distance) require_positive(*q.distance, "distance");
   return q;

@@ -1,5 +1,6 @@
 #include <string>
 
+#include "perception/depth_colormap.hpp"
 #include "perception/png.hpp"
 #include "perception/point_cloud.hpp"
 #include "porthos/api/perception_requests.hpp"
@@ -84,10 +85,22 @@ void get_render(Context& context, const Request& request, const Responder& respo
   const std::uint64_t index = kinect.enabled && depth ? context.kinect.next_frame() : 0;
   submit(
       context,
-      [state, job, kinect, index, respond](render::Renderer& renderer) {
+      [state, job, kinect, index, colormap = query.colormap, respond](render::Renderer& renderer) {
         auto frame = renderer.render(*state, job);
         Response response;
-        if (job.depth) {
+        if (job.depth && !colormap.empty()) {
+          kinect.apply(frame.depth, index);
+          const auto map = colormap == "turbo" ? perception::DepthColormap::turbo
+                                               : perception::DepthColormap::gray;
+          const double near = kinect.enabled ? kinect.min_range : 0.0;
+          const double far = kinect.enabled ? kinect.max_range : frame.far;
+          response = Response::bytes(
+              perception::encode_png_rgb8(perception::colorize_depth(frame.depth, map, near, far),
+                                          frame.width, frame.height),
+              "image/png");
+          response.headers.emplace_back("X-Depth-Range",
+                                        std::to_string(near) + "," + std::to_string(far));
+        } else if (job.depth) {
           kinect.apply(frame.depth, index);
           response = Response::bytes(
               perception::encode_png_gray16(perception::depth_to_millimetres(frame.depth),

@@ -55,6 +55,25 @@ def test_depth_png_is_millimetres_and_matches_geometry(table):
     assert np.abs(patch - expected[:, None]).max() < 0.01
 
 
+def test_depth_previews_map_the_kinect_range_to_colours(table):
+    query = "/v1/render?kind=depth&width=160&height=120"
+    metric = read_png(table.get(query + "&realism=false").body) / 1000.0
+    gray = table.get(query + "&realism=false&colormap=gray")
+    assert gray.status == 200
+    low, high = (float(v) for v in gray.headers["x-depth-range"].split(","))
+    image = read_png(gray.body)
+    assert image.shape == (120, 160, 3) and image.dtype == np.uint8
+    assert (image[..., 0] == image[..., 1]).all() and (image[..., 1] == image[..., 2]).all()
+    expected = np.clip((metric - low) / (high - low), 0, 1) * 255
+    assert np.abs(image[..., 0] - expected).max() <= 1.5  # grey level = depth, near dark
+    turbo = read_png(table.get(query + "&colormap=turbo").body)
+    real = read_png(table.get(query).body)  # the Kinect's blanks are black in the preview
+    assert (turbo[real == 0] == 0).all() and (turbo.sum(axis=2)[real > 0] > 0).all()
+    near, far = np.unravel_index(np.argmin(np.where(real > 0, real, 1 << 16)), real.shape), \
+        np.unravel_index(np.argmax(real), real.shape)
+    assert turbo[near][2] > turbo[near][0] and turbo[far][0] > turbo[far][2]  # blue near, red far
+
+
 def test_kinect_realism_blanks_out_of_range_and_adds_noise(table):
     raw = read_png(table.get("/v1/render?kind=depth&width=160&height=120&realism=false").body)
     real = read_png(table.get("/v1/render?kind=depth&width=160&height=120").body)
@@ -234,6 +253,8 @@ BAD = [
     ("/v1/render?distance=-1&camera=overview", 422, "out_of_range"),
     ("/v1/render?zoom=2", 400, "unknown_parameter"),
     ("/v1/render?realism=maybe", 400, "invalid_type"),
+    ("/v1/render?kind=depth&colormap=jet", 422, "invalid_value"),
+    ("/v1/render?kind=rgb&colormap=gray", 422, "invalid_value"),
     ("/v1/pointcloud?stride=0", 422, "out_of_range"),
     ("/v1/pointcloud?frame=map", 422, "invalid_value"),
     ("/v1/pointcloud?camera=overview", 422, "unknown_camera"),

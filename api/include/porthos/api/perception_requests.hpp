@@ -24,6 +24,7 @@ struct RenderQuery {
   std::optional<double> azimuth;
   std::optional<double> elevation;
   std::optional<bool> realism;  // Kinect depth model; default from /v1/kinect/config
+  std::string colormap;         // depth for people: "" (16-bit mm), gray | turbo (8-bit RGB)
 };
 RenderQuery parse_render_query(const std::map<std::string, std::string>& query);
 
