@@ -35,13 +35,18 @@ curl -sS -X POST "$BASE/v1/base/velocity" --json '{"v": 9, "omega": 0}' -w ' -> 
 c "$BASE/v1/render?camera=kinect&kind=depth&width=320&height=240" -o /dev/null
 c "$BASE/v1/pointcloud?frame=world&stride=4" -o /dev/null
 c "$BASE/v1/octomap/stats"
+c "$BASE/v1/octomap?format=bt" -o /dev/null   # octovis reads it
 
 # Plan the arm to joint targets, waiting for the result, then execute the plan.
 job=$(c -X POST "$BASE/v1/plan" --json '{"goal": {"joints": {"elbow_pitch": 0.6, "wrist_pitch": 0.3}},
                                      "planner": "RRTConnect", "seed": 1, "wait": true}')
 id=$(printf '%s' "$job" | grep -o '"id":"job-[0-9]*"' | head -1 | cut -d'"' -f4)
-c -X POST "$BASE/v1/execute" --json "{\"plan\": \"$id\", \"wait\": true}" -o /dev/null
+run=$(c -X POST "$BASE/v1/execute" --json "{\"plan\": \"$id\", \"wait\": true}")
 c "$BASE/v1/jobs/$id" -o /dev/null
+# Every job (oldest first), and the execution's desired and actual joint positions (a page of 5).
+c "$BASE/v1/jobs" -o /dev/null
+run_id=$(printf '%s' "$run" | grep -o '"id":"job-[0-9]*"' | head -1 | cut -d'"' -f4)
+c "$BASE/v1/jobs/$run_id/trace?limit=5" -o /dev/null
 # A gripper pose goal (base frame, quaternion x y z w), solved by IK first.
 c -X POST "$BASE/v1/ik" --json '{"pose": {"position": [0.45406, 0.18, 0.4447], "orientation": [-0.5, -0.5, 0.5, -0.5]}}'
 c -X POST "$BASE/v1/collision/check" --json '{"joints": {"elbow_pitch": 1.0}}'
