@@ -10,6 +10,16 @@ info:
     - SI units: m, rad, s, kg, N, N*m. Angles in radians; quaternions are [x, y, z, w].
     - Simulated time (`sim_time`) is the simulation's own clock; durations in commands are in
       simulated seconds.
+    - Frames: `world` is fixed (z up, the floor at z = 0; the README's scene table says where
+      the robot starts in each scene); `base` is base_link, the robot's base body, which moves
+      with it (x forward, z up, origin on the floor between the axles). Every
+      pose in an answer says its frame. Defaults when a request gives none: arm pose goals,
+      path constraints and Cartesian waypoints are in `base` (Cartesian also takes `tool`);
+      scene objects, pick grasps, place positions and everything in GET /v1/state and
+      GET /v1/scene are in `world` (the state gives the end-effector and the gripper's tcp in
+      `base` too, as `pose_base`). The grasp frame is the gripper's tcp (site gripper_tcp,
+      between the finger pads, 6.7 cm ahead of link7: GET /v1/robot `gripper.tcp`); pose goals
+      place link7. Box `size` values are full extents (edge lengths), not MuJoCo's half-sizes.
     - Every error is `{"error": {"code": "...", "message": "..."}}` with the HTTP status:
       400 malformed JSON, wrong types, NaN/infinite numbers, unknown fields; 404 unknown route or
       resource; 405 method not allowed on a known route; 409 conflict with the current state;
@@ -1646,9 +1656,21 @@ components:
         gripper:
           type: object
           additionalProperties: false
-          required: [max_opening]
+          required: [max_opening, tcp]
           properties:
             max_opening: {type: number}
+            tcp:
+              type: object
+              additionalProperties: false
+              description: >-
+                The grasp frame (tool centre point between the pads): a site fixed on `link`,
+                at `position` (m) and `orientation` (x y z w) in that link's frame.
+              required: [site, link, position, orientation]
+              properties:
+                site: {type: string}
+                link: {type: string}
+                position: {$ref: '#/components/schemas/Vector3'}
+                orientation: {$ref: '#/components/schemas/Quaternion'}
         base:
           type: object
           additionalProperties: false
@@ -1687,11 +1709,20 @@ components:
         target: {type: number, description: hold goal}
         reference: {type: number, description: setpoint tracked this step}
 
+    BasePose:
+      type: object
+      additionalProperties: false
+      description: A pose in the base frame (base_link, which moves with the robot).
+      required: [frame, position, orientation]
+      properties:
+        frame: {type: string, enum: [base]}
+        position: {$ref: '#/components/schemas/Vector3'}
+        orientation: {$ref: '#/components/schemas/Quaternion'}
     State:
       type: object
       additionalProperties: false
       required: [sim_time, step, real_time_factor, rtf, paused, base, joints, gripper,
-                 end_effector, control, instability_resets]
+                 end_effector, contacts, control, instability_resets]
       properties:
         sim_time: {type: number}
         step: {type: integer, minimum: 0}
@@ -1749,11 +1780,16 @@ components:
             tcp:
               type: object
               additionalProperties: false
-              description: the tool centre point between the finger pads (site gripper_tcp)
-              required: [frame, position]
+              description: >-
+                The tool centre point between the finger pads (site gripper_tcp, the grasp
+                frame: 6.7 cm ahead of link7, axes as link7's; GET /v1/robot gives the offset),
+                in the world, and in the base frame as `pose_base`.
+              required: [frame, position, orientation, pose_base]
               properties:
                 frame: {type: string, enum: [world]}
                 position: {$ref: '#/components/schemas/Vector3'}
+                orientation: {$ref: '#/components/schemas/Quaternion'}
+                pose_base: {$ref: '#/components/schemas/BasePose'}
             target_opening: {type: number, description: m}
             force: {type: number, description: grip force per finger of the last command (N)}
             closing: {type: boolean, description: the last command closes the gripper}
@@ -1774,7 +1810,10 @@ components:
         end_effector:
           type: object
           additionalProperties: false
-          required: [link, pose]
+          description: >-
+            link7's pose in the world (`pose`) and in the base frame (`pose_base`: base_link, the
+            frame plan goals use by default). Grasps place the gripper's tcp, not link7.
+          required: [link, pose, pose_base]
           properties:
             link: {type: string}
             pose:
@@ -1785,6 +1824,21 @@ components:
                 frame: {type: string, enum: [world]}
                 position: {$ref: '#/components/schemas/Vector3'}
                 orientation: {$ref: '#/components/schemas/Quaternion'}
+            pose_base: {$ref: '#/components/schemas/BasePose'}
+        contacts:
+          type: array
+          description: >-
+            The robot touching the world, strongest first (at most 16 pairs): e.g. the base
+            pushing against a table. Wheels on the floor and the finger pads (see
+            `gripper.fingers`) with what they hold are left out.
+          items:
+            type: object
+            additionalProperties: false
+            required: [link, with, force]
+            properties:
+              link: {type: string, description: the robot's body}
+              with: {type: string, description: 'the body touched, or the world geom (floor, wall)'}
+              force: {type: number, minimum: 0, description: 'normal force, N, summed over the pair'}
         control: {$ref: '#/components/schemas/ControlConfig'}
         instability_resets:
           type: integer
@@ -2605,7 +2659,7 @@ components:
       required: [type]
       properties:
         type: {type: string, enum: [box, cylinder, sphere]}
-        size: {$ref: '#/components/schemas/Vector3'}
+        size: {$ref: '#/components/schemas/Vector3', description: 'box: full extents x, y, z (m), not half-sizes'}
         radius: {type: number}
         length: {type: number}
         pose:
@@ -2652,7 +2706,7 @@ components:
       required: [type, position, orientation]
       properties:
         type: {type: string, enum: [box, cylinder, capsule, sphere, plane]}
-        size: {$ref: '#/components/schemas/Vector3'}
+        size: {$ref: '#/components/schemas/Vector3', description: 'box: full extents x, y, z (m), not half-sizes'}
         radius: {type: number}
         length: {type: number}
         position: {$ref: '#/components/schemas/Vector3'}

@@ -34,7 +34,8 @@ porthos_layer(execution
   SOURCES execution/arm_execution.cpp execution/base_execution.cpp execution/contacts.cpp
   DEPENDS porthos_control)
 porthos_layer(sim
-  SOURCES sim/command_checks.cpp sim/divergence_guard.cpp sim/sim_loop.cpp sim/simulation.cpp
+  SOURCES sim/command_checks.cpp sim/divergence_guard.cpp sim/robot_contacts.cpp sim/sim_loop.cpp
+          sim/simulation.cpp
   DEPENDS porthos_execution Threads::Threads)
 porthos_layer(render
   SOURCES render/kinect_model.cpp render/osmesa_context.cpp render/render_service.cpp

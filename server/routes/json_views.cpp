@@ -58,6 +58,34 @@ planning::Isometry isometry(const std::array<double, 3>& p, const std::array<dou
   return t;
 }
 
+// A world pose (orientation x y z w) as {"frame": "world", ...} and in base_link's frame (the
+// frame of plan goals with "frame": "base"), from the snapshot's base pose.
+std::pair<json, json> world_and_base_pose(const sim::StateSnapshot& s,
+                                          const std::array<double, 3>& position,
+                                          const std::array<double, 4>& xyzw) {
+  json world = {{"frame", "world"}, {"position", position}, {"orientation", xyzw}};
+  const std::size_t adr = s.scene->robot.base_qpos_adr();
+  if (s.qpos.size() < adr + 7) return {world, nullptr};
+  const planning::Isometry base =
+      isometry({s.qpos[adr], s.qpos[adr + 1], s.qpos[adr + 2]},
+               {s.qpos[adr + 3], s.qpos[adr + 4], s.qpos[adr + 5], s.qpos[adr + 6]});
+  const planning::Isometry in_base =
+      base.inverse() * isometry(position, {xyzw[3], xyzw[0], xyzw[1], xyzw[2]});
+  json local = isometry_json(in_base);
+  Eigen::Quaterniond q(in_base.linear());
+  if (q.w() < 0) q.coeffs() = -q.coeffs();  // the w >= 0 half, as the world pose
+  local["orientation"] = {q.x(), q.y(), q.z(), q.w()};
+  local["frame"] = "base";
+  return {world, local};
+}
+
+json contacts_json(const std::vector<sim::RobotContact>& contacts) {
+  json out = json::array();
+  for (const auto& c : contacts)
+    out.push_back({{"link", c.link}, {"with", c.with}, {"force", c.force}});
+  return out;
+}
+
 }  // namespace
 
 json control_json(const sim::StateSnapshot& s) {
@@ -88,6 +116,22 @@ json world_json(const world::WorldDescription& world) {
   return {{"scene", world.scene}, {"objects", objects}, {"attached", held}};
 }
 
+namespace {
+
+json end_effector_json(const sim::StateSnapshot& s) {
+  auto [world, base] = world_and_base_pose(s, s.end_effector_position, s.end_effector_orientation);
+  return {{"link", "link7"}, {"pose", world}, {"pose_base", base}};
+}
+
+// The tool centre point between the finger pads (site gripper_tcp): what grasps put on the object.
+json tcp_json(const sim::StateSnapshot& s) {
+  auto [world, base] = world_and_base_pose(s, s.tcp_position, s.tcp_orientation);
+  world["pose_base"] = base;
+  return world;
+}
+
+}  // namespace
+
 json state_json(const sim::StateSnapshot& s, const model::Scene& scene) {
   json joints = json::object();
   const auto& layout = scene.robot.joints();
@@ -116,7 +160,7 @@ json state_json(const sim::StateSnapshot& s, const model::Scene& scene) {
   json gripper = {{"opening", s.gripper_opening},
                   {"target_opening", target_opening},
                   {"force", s.grip_force},
-                  {"tcp", {{"frame", "world"}, {"position", s.tcp_position}}},
+                  {"tcp", tcp_json(s)},
                   {"closing", s.gripper_closing},
                   {"grasped", s.grasped},
                   {"holding", s.holding.empty() ? json(nullptr) : json(s.holding)}};
@@ -143,16 +187,26 @@ json state_json(const sim::StateSnapshot& s, const model::Scene& scene) {
         {"slip_factor", {{"v", s.slip_factor_v}, {"omega", s.slip_factor_omega}}}}},
       {"joints", joints},
       {"gripper", std::move(gripper)},
-      {"end_effector",
-       {{"link", "link7"},
-        {"pose",
-         {{"frame", "world"},
-          {"position", s.end_effector_position},
-          {"orientation", s.end_effector_orientation}}}}},
+      {"end_effector", end_effector_json(s)},
+      {"contacts", contacts_json(s.contacts)},
       {"control", control_json(s)},
       {"instability_resets", s.instability_resets},
   };
 }
+
+namespace {
+
+// Where the tool centre point (the grasp frame) sits on its link: the point between the pads.
+json tcp_frame_json(const mjModel& m, const model::RobotLayout& robot) {
+  const int site = robot.tcp_site();
+  const mjtNum* q = m.site_quat + 4 * site;
+  return {{"site", mj_id2name(&m, mjOBJ_SITE, site)},
+          {"link", mj_id2name(&m, mjOBJ_BODY, m.site_bodyid[site])},
+          {"position", {m.site_pos[3 * site], m.site_pos[3 * site + 1], m.site_pos[3 * site + 2]}},
+          {"orientation", {q[1], q[2], q[3], q[0]}}};
+}
+
+}  // namespace
 
 json robot_json(const model::Scene& scene) {
   const mjModel& m = *scene.model;
@@ -206,7 +260,8 @@ json robot_json(const model::Scene& scene) {
       {"cameras", cameras},
       {"keyframes", keyframes},
       {"end_effector", "link7"},
-      {"gripper", {{"max_opening", robot.max_gripper_opening()}}},
+      {"gripper",
+       {{"max_opening", robot.max_gripper_opening()}, {"tcp", tcp_frame_json(m, robot)}}},
       {"base",
        {{"wheel_radius", drive.wheel_radius},
         {"wheel_separation", drive.wheel_separation},

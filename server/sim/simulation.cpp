@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "porthos/common/error.hpp"
+#include "sim/robot_contacts.hpp"
 
 namespace porthos::sim {
 
@@ -281,6 +282,10 @@ void Simulation::fill_gripper(const mjModel& model, const mjData& data,
   }
   const int tcp = scene_->robot.tcp_site();
   for (int k = 0; k < 3; ++k) snapshot.tcp_position[k] = data.site_xpos[3 * tcp + k];
+  mjtNum q[4];  // w x y z
+  mju_mat2Quat(q, data.site_xmat + 9 * tcp);
+  const double sign = q[0] < 0.0 ? -1.0 : 1.0;
+  snapshot.tcp_orientation = {sign * q[1], sign * q[2], sign * q[3], sign * q[0]};
   snapshot.grip_force = grip_.force();
   snapshot.gripper_closing = grip_.closing();
   const int grasped = grip_.grasped_body(model);
@@ -327,6 +332,7 @@ void Simulation::fill_snapshot(StateSnapshot& snapshot) {
   snapshot.end_effector_orientation = {sign * q[1], sign * q[2], sign * q[3], sign * q[0]};
   snapshot.gripper_opening = gripper_opening(data, robot);
   fill_gripper(model, data, snapshot);
+  snapshot.contacts = robot_contacts(model, data, robot, snapshot.held_body);
 
   snapshot.arm_mode = arm_.mode();
   snapshot.odometry_heading = odometry_.heading_source();

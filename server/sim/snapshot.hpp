@@ -32,6 +32,13 @@ struct BodyPose {
   std::array<double, 4> quaternion{1, 0, 0, 0};
 };
 
+// A robot body touching something outside the robot (sim/robot_contacts.hpp).
+struct RobotContact {
+  std::string link;    // the robot's body
+  std::string with;    // the body touched, or the world geom (floor, wall)
+  double force = 0.0;  // N, normal, summed over the pair's contact points
+};
+
 struct StateSnapshot {
   model::ScenePtr scene;  // the model this state belongs to
   std::uint64_t step = 0;
@@ -60,11 +67,13 @@ struct StateSnapshot {
   };
   std::array<Finger, 2> fingers;
   std::array<double, 3> tcp_position{};  // the tool centre point between the pads (world)
-  double grip_force = 3.0;               // N per finger, of the last command
-  bool gripper_closing = false;          // the last command closes
-  bool grasped = false;                  // both fingers press the same object
-  int held_body = -1;                    // the object grasped (body id), -1: none
+  std::array<double, 4> tcp_orientation{0, 0, 0, 1};  // x y z w, world (link7's axes)
+  double grip_force = 3.0;                            // N per finger, of the last command
+  bool gripper_closing = false;                       // the last command closes
+  bool grasped = false;                               // both fingers press the same object
+  int held_body = -1;                                 // the object grasped (body id), -1: none
   std::string holding;  // the object held: grasped, or attached to a link; empty: none
+  std::vector<RobotContact> contacts;  // the robot against the world, strongest first
 
   ArmMode arm_mode = ArmMode::feedforward;
   HeadingSource odometry_heading = HeadingSource::gyro;
