@@ -1499,6 +1499,7 @@ components:
                 - not_removable
                 - plan_failed
                 - start_in_collision
+                - start_within_padding
                 - start_out_of_bounds
                 - start_out_of_limits
                 - start_violates_constraint
@@ -2322,6 +2323,23 @@ components:
               velocities:
                 type: array
                 items: {type: number}
+    StateClearance:
+      type: object
+      additionalProperties: false
+      description: >-
+        A failed plan's start or (first) goal state: its unpadded distance to what the plan was
+        checked against (m; null with nothing to collide with) and the closest pair (robot link,
+        obstacle). A start or goal that keeps little more than the padding is the usual reason
+        a planner finds no path.
+      required: [distance, closest]
+      properties:
+        distance: {type: number, nullable: true}
+        closest:
+          type: array
+          nullable: true
+          items: {type: string}
+          minItems: 2
+          maxItems: 2
     ArmPlanResult:
       type: object
       additionalProperties: false
@@ -2356,6 +2374,8 @@ components:
             m: the smallest distance from the robot and what it holds to the objects and the
             OctoMap, sampled at 12 points along the path (absent with nothing to collide with).
         max_orientation_deviation: {type: number, description: "rad, with a path constraint"}
+        start_clearance: {$ref: '#/components/schemas/StateClearance'}
+        goal_clearance: {$ref: '#/components/schemas/StateClearance'}
         cartesian:
           type: object
           additionalProperties: false
@@ -2659,7 +2679,7 @@ components:
       required: [type]
       properties:
         type: {type: string, enum: [box, cylinder, sphere]}
-        size: {$ref: '#/components/schemas/Vector3', description: 'box: full extents x, y, z (m), not half-sizes'}
+        size: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: 'box: full extents x, y, z (m), not half-sizes'}
         radius: {type: number}
         length: {type: number}
         pose:
@@ -2706,7 +2726,7 @@ components:
       required: [type, position, orientation]
       properties:
         type: {type: string, enum: [box, cylinder, capsule, sphere, plane]}
-        size: {$ref: '#/components/schemas/Vector3', description: 'box: full extents x, y, z (m), not half-sizes'}
+        size: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: 'box: full extents x, y, z (m), not half-sizes'}
         radius: {type: number}
         length: {type: number}
         position: {$ref: '#/components/schemas/Vector3'}

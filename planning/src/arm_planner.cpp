@@ -2,6 +2,7 @@
 
 #include "arm_problem.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -28,11 +29,16 @@ namespace og = ompl::geometric;
 
 namespace detail {
 
+// The first four distinct pairs in contact.
 std::string describe(const std::vector<Contact>& contacts) {
-  std::ostringstream out;
-  for (std::size_t i = 0; i < contacts.size() && i < 4; ++i) {
-    out << (i ? ", " : "") << contacts[i].first << " / " << contacts[i].second;
+  std::vector<std::string> pairs;
+  for (const auto& c : contacts) {
+    const std::string pair = c.first + " / " + c.second;
+    if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
+    if (pairs.size() == 4) break;
   }
+  std::ostringstream out;
+  for (std::size_t i = 0; i < pairs.size(); ++i) out << (i ? ", " : "") << pairs[i];
   return out.str();
 }
 
@@ -140,6 +146,44 @@ bool within_constraint(const PlanningScene& scene, const JointVector& q,
                    *constraint);
 }
 
+// The unpadded distance from q to what the plan is checked against, and the closest pair: what
+// a refused start or a failed plan reports.
+Clearance bare_clearance(const ArmPlanProblem& problem, const JointVector& q) {
+  auto options = collision_options(problem.request, problem.variables);
+  options.padding = 0.0;
+  CollisionChecker checker(problem.scene, options);
+  return checker.world_clearance(q);
+}
+
+std::string clearance_text(const Clearance& c) {
+  std::ostringstream out;
+  out.precision(3);
+  if (!std::isfinite(c.distance)) return "nothing to collide with";
+  out << c.distance * 1000.0 << " mm";
+  if (!c.first.empty()) out << " (" << c.first << " / " << c.second << ")";
+  return out.str();
+}
+
+// A start that collides only with the padding: planning could not leave it, so it is refused at
+// once with what to change.
+[[noreturn]] void refuse_start_in_padding(const ArmPlanProblem& problem, CollisionChecker& checker,
+                                          const JointVector& start) {
+  auto options = collision_options(problem.request, problem.variables);
+  options.padding = 0.0;
+  CollisionChecker bare(problem.scene, options);
+  if (!bare.valid(start)) {
+    throw PlanRequestError(ErrorCode::start_in_collision,
+                           "the start state is in collision: " + describe(checker.contacts(start)));
+  }
+  const double padding = problem.request.collision.padding;
+  std::ostringstream why;
+  why << "the start state is within the collision padding (" << padding * 1000.0 << " mm) of "
+      << describe(checker.contacts(start)) << ", though not in collision: its clearance is "
+      << clearance_text(bare.world_clearance(start))
+      << "; move the arm clear first, or plan with a smaller \"collision\": {\"padding\": ...}";
+  throw PlanRequestError(ErrorCode::start_within_padding, why.str());
+}
+
 // The current state, nudged into the limits when it sits just past one; collision-free and
 // within the path constraint.
 JointVector prepare_start(const ArmPlanProblem& problem, CollisionChecker& checker) {
@@ -159,10 +203,7 @@ JointVector prepare_start(const ArmPlanProblem& problem, CollisionChecker& check
   }
   const auto* line = std::get_if<CartesianGoal>(&problem.request.goal);
   const bool checked = line == nullptr || line->avoid_collisions;  // a line may start in contact
-  if (checked && !checker.valid(start)) {
-    throw PlanRequestError(ErrorCode::start_in_collision,
-                           "the start state is in collision: " + describe(checker.contacts(start)));
-  }
+  if (checked && !checker.valid(start)) refuse_start_in_padding(problem, checker, start);
   if (!within_constraint(scene, start, problem.request.path_constraint)) {
     throw PlanRequestError(ErrorCode::start_violates_constraint,
                            "the start state's gripper orientation is outside the path constraint");
@@ -418,6 +459,16 @@ void set_up(og::SimpleSetup& setup, const ArmSpace& space, const ArmPlanProblem&
       make_geometric_planner(problem.request.planner, space.si, problem.request.params));
 }
 
+// A failed plan says how much room its start and goal had: a start or goal that keeps little
+// more than the padding is the usual reason a planner finds no way out.
+void explain_failure(const ArmPlanProblem& problem, ArmPlanResult& result) {
+  result.start_clearance = bare_clearance(problem, problem.start);
+  if (!problem.goals.empty())
+    result.goal_clearance = bare_clearance(problem, problem.goals.front());
+  result.error += "; start clearance " + clearance_text(*result.start_clearance);
+  if (result.goal_clearance) result.error += ", goal " + clearance_text(*result.goal_clearance);
+}
+
 std::string failure_reason(ob::PlannerStatus status, bool cancelled) {
   if (cancelled) return "canceled";
   if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
@@ -607,6 +658,7 @@ ArmPlanResult solve_once(const ArmPlanProblemPtr& problem, double refinement, do
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     result.validity_checks = checkers.checks();
     result.error = failure_reason(status, cancelled && cancelled());
+    if (!(cancelled && cancelled())) explain_failure(*problem, result);
     return result;
   }
   finish_path(result, setup.getSolutionPath(), space, *problem, goals, resolution, exact);

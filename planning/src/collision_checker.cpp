@@ -394,6 +394,16 @@ Clearance CollisionChecker::clearance(const JointVector& q) {
       best = {result.min_distance, s.parts[i].label, s.parts[j].label};
     }
   });
+  const Clearance world = world_clearance(q);
+  if (world.distance < best.distance) best = world;
+  if (!valid(q)) best.distance = std::min(best.distance, 0.0);
+  return best;
+}
+
+Clearance CollisionChecker::world_clearance(const JointVector& q) {
+  auto& s = *impl_;
+  s.pose(q, true);
+  Clearance best{std::numeric_limits<double>::infinity(), "", ""};
   if (s.has_world || s.octree_entry) {
     for (auto& part : s.parts) {
       if (!part.moving) continue;
@@ -409,7 +419,6 @@ Clearance CollisionChecker::clearance(const JointVector& q) {
       }
     }
   }
-  if (!valid(q)) best.distance = std::min(best.distance, 0.0);
   return best;
 }
 

@@ -186,6 +186,13 @@ json arm_plan_json(const planning::ArmPlanResult& r) {
     out["max_orientation_deviation"] = r.max_orientation_deviation;
   }
   if (std::isfinite(r.min_clearance)) out["min_clearance"] = r.min_clearance;
+  for (const auto& [key, clearance] : {std::pair{"start_clearance", &r.start_clearance},
+                                       std::pair{"goal_clearance", &r.goal_clearance}}) {
+    if (!*clearance) continue;
+    const auto& c = **clearance;
+    out[key] = {{"distance", std::isfinite(c.distance) ? json(c.distance) : json(nullptr)},
+                {"closest", c.first.empty() ? json(nullptr) : json::array({c.first, c.second})}};
+  }
   if (r.planner == "cartesian") {
     out["cartesian"] = {{"fraction", r.fraction}, {"max_line_deviation", r.max_line_deviation}};
     if (r.success && !r.error.empty()) out["cartesian"]["stopped"] = r.error;

@@ -339,7 +339,12 @@ def test_objects_inside_the_robot_are_refused_and_padding_makes_a_start_collide(
         response = table.post("/v1/plan", {"goal": {"joints": {"wrist_roll": 0.1}},
                                            "collision": {"sources": "objects", "padding": 0.1}})
         assert response.status == 422
-        assert response.json()["error"]["code"] == "start_in_collision"
+        # 5-9 cm away: inside the 10 cm padding, not touching. Said at once, with what to change.
+        error = response.json()["error"]
+        assert error["code"] == "start_within_padding", error
+        assert "intruder" in error["message"] and "padding" in error["message"]
+        clearance_mm = float(re.search(r"clearance is ([0-9.]+) mm", error["message"]).group(1))
+        assert 0 < clearance_mm < 100
     finally:
         assert table.delete("/v1/scene/objects/intruder").status == 200
 
@@ -354,6 +359,11 @@ def test_a_plan_that_cannot_be_found_in_time_fails_and_cannot_be_executed(table)
     assert job["status"] == "failed", job
     assert "timeout" in job["error"]
     assert job["result"]["valid"] is False and job["result"]["path"] == []
+    # It says how much room its ends had (here plenty: the planner was only slow).
+    for end in ("start_clearance", "goal_clearance"):
+        clearance = job["result"][end]
+        assert clearance["distance"] > 0.01 and len(clearance["closest"]) == 2, job["result"]
+    assert "start clearance" in job["error"] and "goal" in job["error"]
     before = jobs_and_joints(table)
     response = table.post("/v1/execute", {"plan": job["id"]})
     assert response.status == 422 and response.json()["error"]["code"] == "plan_failed"

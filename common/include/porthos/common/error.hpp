@@ -93,6 +93,7 @@ enum class ErrorKind {
   X(not_removable, unprocessable)              \
   X(plan_failed, unprocessable)                \
   X(start_in_collision, unprocessable)         \
+  X(start_within_padding, unprocessable)       \
   X(start_out_of_bounds, unprocessable)        \
   X(start_out_of_limits, unprocessable)        \
   X(start_violates_constraint, unprocessable)  \

@@ -109,6 +109,9 @@ struct ArmPlanResult {
   // sampled points; infinite with nothing to collide with.
   double min_clearance = 0.0;
   double max_orientation_deviation = 0.0;  // rad, when path constrained
+  // A failed plan: the start's and the (first) goal's unpadded clearance and closest pair.
+  std::optional<Clearance> start_clearance;
+  std::optional<Clearance> goal_clearance;
   // Cartesian paths: the share of the path's steps achieved (turning steps count too), and the
   // end effector's largest distance from the straight lines at the timed samples (m).
   double fraction = 1.0;

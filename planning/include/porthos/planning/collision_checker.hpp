@@ -56,6 +56,9 @@ class CollisionChecker {
   std::vector<Contact> contacts(const JointVector& q, int max_contacts = 16);
   // The smallest distance between a checked robot part and anything it is checked against.
   Clearance clearance(const JointVector& q);
+  // The same to the world only (objects, OctoMap), without the robot's own pairs; infinite when
+  // there is nothing. Not clamped at 0 by a collision.
+  Clearance world_clearance(const JointVector& q);
   // Pairs of the robot's links (of those self-collision checks) closer than twice the padding in
   // q (their padded shapes overlap); only the pairs of links `wanted` accepts, when given.
   std::vector<std::pair<int, int>> self_near(
