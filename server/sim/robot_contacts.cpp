@@ -44,6 +44,7 @@ std::vector<RobotContact> robot_contacts(const mjModel& model, const mjData& dat
     forces[{name_of(model, body, mine), name_of(model, touched, other)}] += std::abs(force[0]);
   }
   std::vector<RobotContact> out;
+  out.reserve(forces.size());
   for (const auto& [pair, force] : forces) out.push_back({pair.first, pair.second, force});
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.force > b.force; });
   if (out.size() > max_pairs) out.resize(max_pairs);
