@@ -31,7 +31,8 @@ namespace {
 
 class Connection {
  public:
-  explicit Connection(unsigned short port) : socket_(io_) {
+  explicit Connection(unsigned short port)
+      : host_("127.0.0.1:" + std::to_string(port)), socket_(io_) {
     tcp::resolver resolver(io_);
     asio::connect(socket_, resolver.resolve("127.0.0.1", std::to_string(port)));
     socket_.set_option(tcp::no_delay(true));
@@ -39,7 +40,7 @@ class Connection {
 
   std::string get(const std::string& path) {
     http::request<http::empty_body> request(http::verb::get, path, 11);
-    request.set(http::field::host, "127.0.0.1");
+    request.set(http::field::host, host_);  // the server checks it (DNS rebinding)
     http::write(socket_, request);
     http::response<http::string_body> response;
     http::read(socket_, buffer_, response);
@@ -49,6 +50,7 @@ class Connection {
   }
 
  private:
+  std::string host_;
   asio::io_context io_;
   tcp::socket socket_;
   beast::flat_buffer buffer_;

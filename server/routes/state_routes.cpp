@@ -1,6 +1,7 @@
 #include "porthos/api/requests.hpp"
 #include "routes/json_views.hpp"
 #include "routes/routes.hpp"
+#include "routes/state_document_cache.hpp"
 #include "sim/command_checks.hpp"
 
 namespace porthos::routes {
@@ -11,9 +12,9 @@ using http::Responder;
 using http::Response;
 
 void add_state_routes(http::Router& router, Context& context) {
-  router.add(Method::get, "/v1/state", [&context](const Request&, const Responder& respond) {
-    const auto snapshot = context.sim.latest();
-    respond(Response::json(state_json(*snapshot, *snapshot->scene)));
+  auto cache = std::make_shared<StateDocumentCache>();
+  router.add(Method::get, "/v1/state", [&context, cache](const Request&, const Responder& respond) {
+    respond(Response::bytes(*cache->document(context.sim.latest()), "application/json"));
   });
 
   router.add(Method::get, "/v1/control", [&context](const Request&, const Responder& respond) {
