@@ -2,6 +2,7 @@
 add_library(porthos_api
   src/base_requests.cpp
   src/error.cpp
+  src/job_fields.cpp
   src/json_input.cpp
   src/perception_requests.cpp
   src/planning_requests.cpp

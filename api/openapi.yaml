@@ -522,9 +522,9 @@ paths:
         (default: near the robot) at `distance`, `azimuth` and `elevation` (degrees).
         Headers: `X-Sim-Time`, `X-Sim-Step` (the state rendered), `X-Render-Ms`, and for depth
         `X-Depth-Units: mm`. For people, `colormap=gray` or `colormap=turbo` gives the depth as
-        an 8-bit RGB PNG instead, near dark (gray) or blue (turbo) to far white or red over the
-        Kinect's range (the camera's clip range with `realism=false`), no reading black; header
-        `X-Depth-Range: near,far` (m).
+        an 8-bit RGB PNG instead, near dark grey (gray) or blue (turbo) to far white or red over
+        the Kinect's range (0.5-4 m) for the `kinect` camera, or the image's nearest to farthest
+        reading for other cameras; no reading black; header `X-Depth-Range: near,far` (m).
       operationId: getRender
       parameters:
         - {name: camera, in: query, schema: {type: string, default: kinect}, description: 'kinect, overview or a model camera'}
@@ -2327,9 +2327,9 @@ components:
       type: object
       additionalProperties: false
       description: >-
-        A failed plan's start or (first) goal state: its unpadded distance to what the plan was
-        checked against (m; null with nothing to collide with) and the closest pair (robot link,
-        obstacle). A start or goal that keeps little more than the padding is the usual reason
+        A plan the planner could not solve (no path within the timeout): its start's or (first)
+        goal's unpadded distance to the world it was checked against (m; null with nothing to
+        collide with) and the closest pair (robot link, obstacle). A start or goal that keeps little more than the padding is the usual reason
         a planner finds no path.
       required: [distance, closest]
       properties:
@@ -2505,7 +2505,7 @@ components:
     Job:
       type: object
       additionalProperties: false
-      required: [id, kind, group, status, created_at]
+      required: [id, kind, group, status, created_at, request]
       properties:
         id: {type: string}
         kind: {type: string, enum: [plan, execute, task]}

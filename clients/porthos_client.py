@@ -1425,8 +1425,13 @@ def main(argv=None):
             report(args, error.job, f"error: {error.message} (not canceled)")
             return EXIT_TIMEOUT
         report(args, error.document(), f"error: {error}")
-        return {RefusedError: EXIT_REFUSED, ServerError: EXIT_SERVER_ERROR}.get(
-            type(error), EXIT_UNREACHABLE)
+        if isinstance(error, JobFailedError):
+            return EXIT_JOB_FAILED
+        if isinstance(error, RefusedError):
+            return EXIT_REFUSED
+        if isinstance(error, ServerError):
+            return EXIT_SERVER_ERROR
+        return EXIT_UNREACHABLE
     except Interrupted as interrupted:
         return cancel_interrupted(client, args, interrupted.job_id)
     except KeyboardInterrupt:

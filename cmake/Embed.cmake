@@ -1,8 +1,12 @@
 # porthos_embed(<target> <file> <symbol>): compiles <file>'s bytes into <target> as
 # `extern const std::string_view <symbol>;` (namespace porthos::embedded), NUL-terminated past
 # its end. The assembler includes the bytes (.incbin), so a large file (three.js, 2 MB) costs
-# nothing to compile; the object is rebuilt whenever the file changes.
+# nothing to compile; the object is rebuilt whenever the file changes (OBJECT_DEPENDS: a compiler
+# cache such as ccache cannot see .incbin inputs, so do not put one in front of these objects).
 function(porthos_embed target file symbol)
+  if(file MATCHES "[\"\\]")
+    message(FATAL_ERROR "porthos_embed: the path ${file} has a quote or a backslash (.incbin)")
+  endif()
   set(out "${CMAKE_CURRENT_BINARY_DIR}/embedded_${symbol}.cpp")
   set(label "porthos_embedded_${symbol}")
   file(CONFIGURE OUTPUT "${out}" @ONLY CONTENT [=[

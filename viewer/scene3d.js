@@ -11,7 +11,7 @@ const canvas = document.getElementById("view3d");
 const status = document.getElementById("view3d-status");
 
 const transforms = new Map();  // child frame -> {parent, position: Vector3, rotation: Quaternion}
-const entities = new Map();    // entity id -> {frame, locked, group}
+const entities = new Map();    // entity id -> {topic, frame, group}
 let frames = 0;
 
 function webglRenderer() {
@@ -119,10 +119,13 @@ function dispose(group) {
   scene.remove(group);
 }
 
-function onSceneUpdate(message) {
-  for (const d of message.deletions ?? []) {
-    const old = entities.get(d.id);
-    if (old) { dispose(old.group); entities.delete(d.id); }
+// Each /scene message is the whole scene (and each /octomap message the whole map): an entity it
+// no longer has (an object removed, a scene reset) is dropped.
+function onSceneUpdate(topic, message) {
+  const present = new Set(message.entities.map((e) => e.id));
+  for (const d of message.deletions ?? []) present.delete(d.id);
+  for (const [id, old] of entities) {
+    if (old.topic === topic && !present.has(id)) { dispose(old.group); entities.delete(id); }
   }
   for (const entity of message.entities) {
     const old = entities.get(entity.id);
@@ -130,7 +133,7 @@ function onSceneUpdate(message) {
     const group = entityGroup(entity);
     group.matrixAutoUpdate = false;
     scene.add(group);
-    entities.set(entity.id, { frame: entity.frame_id, locked: entity.frame_locked, group });
+    entities.set(entity.id, { topic, frame: entity.frame_id, group });
   }
   document.body.dataset.scene3dEntities = entities.size;  // for tests
 }
@@ -138,13 +141,15 @@ function onSceneUpdate(message) {
 function draw() {
   requestAnimationFrame(draw);
   if (!renderer) return;
+  let visible = 0;
   for (const { frame, group } of entities.values()) {
     const m = worldMatrix(frame);
     group.visible = m !== null;
-    if (m) group.matrix.copy(m);
+    if (m) { group.matrix.copy(m); visible++; }
   }
   renderer.render(scene, camera);
   document.body.dataset.frames3d = ++frames;  // for tests
+  document.body.dataset.scene3dVisible = visible;  // placed by /tf
 }
 
 function connect() {
@@ -164,7 +169,7 @@ function connect() {
         if (!TOPICS.includes(channel.topic)) continue;
         const id = subscriptions.length + 1;
         subscriptions.push({ id, channelId: channel.id });
-        handlers.set(id, channel.topic === "/tf" ? onTf : onSceneUpdate);
+        handlers.set(id, channel.topic === "/tf" ? onTf : (m) => onSceneUpdate(channel.topic, m));
       }
       ws.send(JSON.stringify({ op: "subscribe", subscriptions }));
       status.textContent = "";

@@ -20,7 +20,7 @@ import pathlib
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
-from porthos_client import Porthos, PorthosError  # noqa: E402
+from porthos_client import Porthos, PorthosError, UnreachableError  # noqa: E402
 
 GOAL = (1.8, 0.55, math.pi / 2)  # the thesis's goal, behind the cylinder
 
@@ -62,6 +62,9 @@ def main(argv=None):
         job = client.execute(plan=plan["id"], controller=args.controller, wait=True)
         done = job.get("result") or {}
         trace = client.full_trace(job["id"])
+    except UnreachableError as error:
+        print(f"server unreachable: {error}", file=sys.stderr)
+        return 4
     except PorthosError as error:
         print(f"refused: {error}", file=sys.stderr)
         return 2

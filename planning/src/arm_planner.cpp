@@ -178,7 +178,8 @@ std::string clearance_text(const Clearance& c) {
   const double padding = problem.request.collision.padding;
   std::ostringstream why;
   why << "the start state is within the collision padding (" << padding * 1000.0 << " mm) of "
-      << describe(checker.contacts(start)) << ", though not in collision: its clearance is "
+      << describe(checker.contacts(start))
+      << ", though not in collision: its clearance to the world is "
       << clearance_text(bare.world_clearance(start))
       << "; move the arm clear first, or plan with a smaller \"collision\": {\"padding\": ...}";
   throw PlanRequestError(ErrorCode::start_within_padding, why.str());

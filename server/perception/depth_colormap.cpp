@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace porthos::perception {
 
 namespace {
+
+constexpr double kGrayNear = 0.125;  // the nearest reading's grey: 32 of 255
 
 std::uint8_t byte(double unit) {
   return static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(unit, 0.0, 1.0)));
@@ -34,11 +37,25 @@ std::vector<std::uint8_t> colorize_depth(const std::vector<float>& depth, DepthC
   for (std::size_t k = 0; k < depth.size(); ++k) {
     if (!(depth[k] > 0.0f)) continue;  // no reading: black
     const double x = std::clamp((depth[k] - near) / span, 0.0, 1.0);
-    const auto colour =
-        colormap == DepthColormap::turbo ? turbo(x) : std::array{byte(x), byte(x), byte(x)};
+    const double grey = kGrayNear + (1.0 - kGrayNear) * x;
+    const auto colour = colormap == DepthColormap::turbo
+                            ? turbo(x)
+                            : std::array{byte(grey), byte(grey), byte(grey)};
     std::copy(colour.begin(), colour.end(), rgb.begin() + static_cast<std::ptrdiff_t>(3 * k));
   }
   return rgb;
+}
+
+std::pair<double, double> depth_span(const std::vector<float>& depth) {
+  double low = std::numeric_limits<double>::infinity();
+  double high = 0.0;
+  for (const float d : depth) {
+    if (!(d > 0.0f)) continue;
+    low = std::min<double>(low, d);
+    high = std::max<double>(high, d);
+  }
+  if (high <= 0.0) return {0.0, 1.0};
+  return {low, std::max(high, low + 1e-3)};
 }
 
 }  // namespace porthos::perception

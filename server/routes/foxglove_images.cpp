@@ -84,7 +84,10 @@ std::string depth_image_json(const render::Frame& frame) {
 }
 
 std::string camera_calibration_json(const render::Frame& frame) {
-  const auto& k = frame.intrinsics;
+  // ROS/OpenCV put pixel centres at integers; the renderer's intrinsics put them at +0.5.
+  auto k = frame.intrinsics;
+  k.cx -= 0.5;
+  k.cy -= 0.5;
   return json({{"timestamp", stamp(frame.sim_time)},
                {"frame_id", kOpticalFrame},
                {"width", frame.width},

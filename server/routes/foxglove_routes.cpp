@@ -13,6 +13,7 @@
 #include <chrono>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 #include "perception/kinect_settings.hpp"
@@ -94,6 +95,16 @@ struct KinectMessages {
   std::string rgb, depth, calibration;
 };
 
+// One Kinect frame to render for a client: what to render and which messages to make of it.
+struct ImageJob {
+  sim::SnapshotPtr snapshot;
+  render::RenderRequest request;
+  bool depth = false;        // /kinect/depth subscribed (the Kinect model applied)
+  bool calibration = false;  // /kinect/calibration subscribed
+  render::KinectModel kinect;
+  std::uint64_t index = 0;  // the Kinect model's noise frame
+};
+
 // Where a client's Kinect images come from: the render thread and the Kinect model's settings.
 struct ImageSource {
   render::RenderService& render;
@@ -140,44 +151,14 @@ class FoxgloveClient : public LiveSubscriber, public std::enable_shared_from_thi
   }
 
   void tick(LiveFrame& frame, double now) override {
-    std::lock_guard lock(mutex_);
-    const auto& snapshot = frame.snapshot();
-    const bool fresh_step = snapshot.step != last_step_;
-    const bool fast_due = fresh_step && now >= next_fast_;
-    if (fast_due) {
-      const double period = 1.0 / rate_;
-      next_fast_ = std::max(next_fast_ + period, now - period);
-      last_step_ = snapshot.step;
+    std::optional<ImageJob> images;
+    {
+      std::lock_guard lock(mutex_);
+      send_due(frame, now);
+      images = due_images(frame, now);
     }
-    const bool scene_due = now >= next_scene_;
-    if (scene_due) next_scene_ = now + kScenePeriod;
-    const bool octomap_due = now >= next_octomap_;
-    const std::uint64_t t = frame.timestamp_ns();
-    bool sent = false;
-    for (const auto& [id, channel] : subscriptions_) {
-      const std::string* payload = nullptr;
-      if (channel == kTfChannel && fast_due) payload = &frame.transforms();
-      if (channel == kJointStatesChannel && fast_due) payload = &frame.joint_states();
-      if (channel == kSceneChannel && scene_due) payload = &frame.scene();
-      if (channel == kOctomapChannel && octomap_due) {
-        const auto map = frame.octomap_version();
-        if (map != octomap_version_) {
-          octomap_version_ = map;
-          next_octomap_ = now + kOctomapPeriod;
-          payload = &frame.octomap();
-        }
-      }
-      if (payload == nullptr) continue;
-      connection_->send(message_data(id, t, *payload), true, static_cast<int>(id));
-      sent = true;
-    }
-    if (sent) connection_->send(time_message(t), true, kTimeSlot);
-    if (images_wanted() && !image_in_flight_ && now >= next_image_) {
-      const double period = 1.0 / images_.rate;
-      // On schedule, or (first frame, a slow render) a new schedule from now.
-      next_image_ = next_image_ + period < now ? now + period : next_image_ + period;
-      request_images(frame.snapshot_ptr());
-    }
+    // Outside the lock: a stopping render service calls the failure callback at once.
+    if (images) submit_images(std::move(*images));
   }
 
   void job_event(const JobEvent& event) override {
@@ -218,6 +199,62 @@ class FoxgloveClient : public LiveSubscriber, public std::enable_shared_from_thi
                               .count());
   }
 
+  // The due messages of the state-type channels (mutex_ held).
+  void send_due(LiveFrame& frame, double now) {
+    const auto& snapshot = frame.snapshot();
+    const bool fresh_step = snapshot.step != last_step_;
+    const bool fast_due = fresh_step && now >= next_fast_;
+    if (fast_due) {
+      const double period = 1.0 / rate_;
+      next_fast_ = std::max(next_fast_ + period, now - period);
+      last_step_ = snapshot.step;
+    }
+    const bool scene_due = now >= next_scene_;
+    if (scene_due) next_scene_ = now + kScenePeriod;
+    const bool octomap_due = now >= next_octomap_;
+    const std::uint64_t t = frame.timestamp_ns();
+    bool sent = false;
+    for (const auto& [id, channel] : subscriptions_) {
+      const std::string* payload = nullptr;
+      if (channel == kTfChannel && fast_due) payload = &frame.transforms();
+      if (channel == kJointStatesChannel && fast_due) payload = &frame.joint_states();
+      if (channel == kSceneChannel && scene_due) payload = &frame.scene();
+      if (channel == kOctomapChannel && octomap_due) {
+        const auto map = frame.octomap_version();
+        if (map != octomap_version_) {
+          octomap_version_ = map;
+          next_octomap_ = now + kOctomapPeriod;
+          payload = &frame.octomap();
+        }
+      }
+      if (payload == nullptr) continue;
+      connection_->send(message_data(id, t, *payload), true, static_cast<int>(id));
+      sent = true;
+    }
+    if (sent) connection_->send(time_message(t), true, kTimeSlot);
+  }
+
+  // The Kinect frame to render now, if one is due (mutex_ held; marks it in flight).
+  std::optional<ImageJob> due_images(const LiveFrame& frame, double now) {
+    if (!images_wanted() || image_in_flight_ || now < next_image_) return std::nullopt;
+    const double period = 1.0 / images_.rate;
+    // On schedule, or (first frame, a slow render) a new schedule from now.
+    next_image_ = next_image_ + period < now ? now + period : next_image_ + period;
+    const int camera = frame.snapshot().scene->robot.kinect_camera();
+    if (camera < 0) return std::nullopt;
+    ImageJob job;
+    job.snapshot = frame.snapshot_ptr();
+    job.request.view.camera_id = camera;
+    job.request.rgb = subscribed(kKinectRgbChannel);
+    job.depth = subscribed(kKinectDepthChannel);
+    job.request.depth = job.depth || !job.request.rgb;  // calibration alone renders something
+    job.calibration = subscribed(kKinectCalibrationChannel);
+    job.kinect = images_.kinect.get();
+    job.index = job.kinect.enabled && job.depth ? images_.kinect.next_frame() : 0;
+    image_in_flight_ = true;
+    return job;
+  }
+
   bool subscribed(int channel) const {
     for (const auto& [id, c] : subscriptions_) {
       if (c == channel) return true;
@@ -230,38 +267,33 @@ class FoxgloveClient : public LiveSubscriber, public std::enable_shared_from_thi
            subscribed(kKinectCalibrationChannel);
   }
 
-  // Queues one Kinect frame of `snapshot` for the subscribed image channels (mutex_ held).
-  void request_images(const sim::SnapshotPtr& snapshot) {
-    const int camera = snapshot->scene->robot.kinect_camera();
-    if (camera < 0) return;
-    render::RenderRequest request;
-    request.view.camera_id = camera;
-    request.rgb = subscribed(kKinectRgbChannel);
-    request.depth = subscribed(kKinectDepthChannel) || !request.rgb;  // calibration alone
-    const bool calibration = subscribed(kKinectCalibrationChannel);
-    const auto kinect = images_.kinect.get();
-    const std::uint64_t index = kinect.enabled ? images_.kinect.next_frame() : 0;
+  void submit_images(ImageJob job) {
     std::weak_ptr<FoxgloveClient> self = weak_from_this();
-    image_in_flight_ = images_.render.submit(
-        [self, snapshot, request, kinect, index, calibration](render::Renderer& renderer) {
-          auto frame = renderer.render(*snapshot, request);
+    const bool queued = images_.render.submit(
+        [self, job](render::Renderer& renderer) {
+          auto frame = renderer.render(*job.snapshot, job.request);
           KinectMessages messages;
           messages.timestamp = static_cast<std::uint64_t>(std::llround(frame.sim_time * 1e9));
-          if (request.rgb) messages.rgb = rgb_image_json(frame);
-          if (request.depth && kinect.enabled) kinect.apply(frame.depth, index);
-          if (request.depth) messages.depth = depth_image_json(frame);
-          if (calibration) messages.calibration = camera_calibration_json(frame);
+          if (job.request.rgb) messages.rgb = rgb_image_json(frame);
+          if (job.depth && job.kinect.enabled) job.kinect.apply(frame.depth, job.index);
+          if (job.depth) messages.depth = depth_image_json(frame);
+          if (job.calibration) messages.calibration = camera_calibration_json(frame);
           if (auto client = self.lock()) client->deliver(messages);
         },
         [self](const std::string& error) {
           if (auto client = self.lock()) client->image_failed(error);
         });
+    if (!queued) {
+      std::lock_guard lock(mutex_);
+      image_in_flight_ = false;
+    }
   }
 
   // On the render thread: the frame's messages to whoever still subscribes to them.
   void deliver(const KinectMessages& messages) {
     std::lock_guard lock(mutex_);
     image_in_flight_ = false;
+    bool sent = false;
     for (const auto& [id, channel] : subscriptions_) {
       const std::string* payload = nullptr;
       if (channel == kKinectRgbChannel) payload = &messages.rgb;
@@ -269,7 +301,9 @@ class FoxgloveClient : public LiveSubscriber, public std::enable_shared_from_thi
       if (channel == kKinectCalibrationChannel) payload = &messages.calibration;
       if (payload == nullptr || payload->empty()) continue;
       connection_->send(message_data(id, messages.timestamp, *payload), true, static_cast<int>(id));
+      sent = true;
     }
+    if (sent) connection_->send(time_message(messages.timestamp), true, kTimeSlot);
   }
 
   void image_failed(const std::string& error) {

@@ -1,12 +1,6 @@
 #include "routes/job_views.hpp"
 
-#include <algorithm>
-#include <array>
 #include <cmath>
-#include <sstream>
-#include <string_view>
-
-#include "porthos/common/error.hpp"
 
 #include "routes/json_views.hpp"
 
@@ -238,92 +232,6 @@ json base_plan_json(const planning::BasePlanResult& r) {
             {"y_low", r.bounds.y_low},
             {"y_high", r.bounds.y_high}}},
           {"trajectory", {{"duration", t.duration()}, {"points", points}}}};
-}
-
-namespace {
-
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::string part;
-  std::istringstream in(text);
-  while (std::getline(in, part, separator)) {
-    if (!part.empty()) parts.push_back(part);
-  }
-  return parts;
-}
-
-// The Job schema's top-level fields; the first five always come.
-constexpr std::array<std::string_view, 11> kJobFields = {
-    "id",          "kind",  "group",    "status",  "created_at", "started_at",
-    "finished_at", "error", "progress", "request", "result"};
-constexpr std::size_t kAlwaysSent = 5;
-
-void check_job_field(const std::string& name) {
-  if (std::find(kJobFields.begin(), kJobFields.end(), name) != kJobFields.end()) return;
-  std::string message = "a job has no field '" + name + "' (fields: ";
-  for (const auto field : kJobFields) message += std::string(field) + " ";
-  message.back() = ')';
-  throw Error(ErrorCode::unknown_field, message);
-}
-
-// Copies `path` of `from` into `to`, when `from` has it (a finished plan has a result, a queued
-// one does not).
-void keep_path(const json& from, const std::vector<std::string>& path, json& to) {
-  const json* source = &from;
-  json* target = &to;
-  for (std::size_t k = 0; k < path.size(); ++k) {
-    if (!source->is_object() || !source->contains(path[k])) return;
-    source = &(*source)[path[k]];
-    if (k + 1 == path.size()) {
-      (*target)[path[k]] = *source;
-    } else {
-      if (!target->contains(path[k]) || !(*target)[path[k]].is_object()) {
-        (*target)[path[k]] = json::object();
-      }
-      target = &(*target)[path[k]];
-    }
-  }
-}
-
-void drop_path(json& doc, const std::vector<std::string>& path) {
-  json* at = &doc;
-  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    if (!at->is_object() || !at->contains(path[k])) return;
-    at = &(*at)[path[k]];
-  }
-  if (at->is_object()) at->erase(path.back());
-}
-
-}  // namespace
-
-FieldSelection parse_fields(const std::string& fields) {
-  FieldSelection selection;
-  for (const auto& field : split(fields, ',')) {
-    const bool leave_out = field.front() == '-';
-    auto path = split(leave_out ? field.substr(1) : field, '.');
-    if (path.empty())
-      throw Error(ErrorCode::bad_request, "an empty field in fields='" + fields + "'");
-    check_job_field(path.front());
-    (leave_out ? selection.drop : selection.keep).push_back(std::move(path));
-  }
-  return selection;
-}
-
-json select_fields(const json& job, const FieldSelection& selection) {
-  json out = job;
-  if (!selection.keep.empty()) {
-    out = json::object();
-    for (std::size_t k = 0; k < kAlwaysSent; ++k) keep_path(job, {std::string(kJobFields[k])}, out);
-    for (const auto& path : selection.keep) keep_path(job, path, out);
-  }
-  for (const auto& path : selection.drop) {
-    if (path.size() == 1 && std::find(kJobFields.begin(), kJobFields.begin() + kAlwaysSent,
-                                      path.front()) != kJobFields.begin() + kAlwaysSent) {
-      continue;  // always sent
-    }
-    drop_path(out, path);
-  }
-  return out;
 }
 
 }  // namespace porthos::routes

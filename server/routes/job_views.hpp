@@ -8,20 +8,17 @@
 #include <nlohmann/json.hpp>
 
 #include "jobs/job.hpp"
+#include "porthos/api/job_fields.hpp"
 
 namespace porthos::routes {
+
+using api::FieldSelection;
+using api::parse_fields;
+using api::select_fields;
 
 nlohmann::json job_json(const jobs::JobView& job);
 // The job without its request and result (GET /v1/jobs).
 nlohmann::json job_summary_json(const jobs::JobView& job);
-// ?fields=... on job answers: comma-separated dotted paths to keep ("result.path_length"), or,
-// with a leading '-', to leave out ("-result.trajectory,-request"). id, kind, group, status and
-// created_at always come. Parsed (and refused with 400: empty, or not a job field) before any work.
-struct FieldSelection {
-  std::vector<std::vector<std::string>> keep, drop;
-};
-FieldSelection parse_fields(const std::string& fields);
-nlohmann::json select_fields(const nlohmann::json& job, const FieldSelection& selection);
 // Samples [offset, offset + limit) of a trace, with the total count.
 nlohmann::json trace_json(const std::string& id, const jobs::Trace& trace, std::size_t offset,
                           std::size_t limit);

@@ -39,7 +39,8 @@ void refuse_fields_of_other_groups(const api::Json& body, MotionGroup group) {
 
 void post_plan(Context& context, const Request& request, const Responder& respond) {
   api::QueryReader query(request.query);
-  const auto fields = parse_fields(query.string("fields").value_or(""));
+  const auto asked = query.string("fields");
+  const auto fields = asked ? parse_fields(*asked) : FieldSelection{};
   query.finish();
   const auto body = json_body(request);
   const auto spec = api::parse_plan(body);
@@ -196,7 +197,7 @@ void add_plan_routes(http::Router& router, Context& context) {
                api::QueryReader query(request.query);
                const auto fields = query.string("fields");
                query.finish();
-               const auto selection = parse_fields(fields.value_or(""));
+               const auto selection = fields ? parse_fields(*fields) : FieldSelection{};
                const auto job = job_json(find_job(context, request.params.at("id"))->view());
                respond(Response::json(select_fields(job, selection)));
              });

@@ -80,20 +80,22 @@ void get_render(Context& context, const Request& request, const Responder& respo
     job.view.elevation = query.elevation.value_or(job.view.elevation);
   }
   auto kinect = context.kinect.get();
-  kinect.enabled = job.view.camera_id == state->scene->robot.kinect_camera() &&
-                   query.realism.value_or(kinect.enabled);
+  const bool kinect_view = job.view.camera_id == state->scene->robot.kinect_camera();
+  kinect.enabled = kinect_view && query.realism.value_or(kinect.enabled);
   const std::uint64_t index = kinect.enabled && depth ? context.kinect.next_frame() : 0;
   submit(
       context,
-      [state, job, kinect, index, colormap = query.colormap, respond](render::Renderer& renderer) {
+      [state, job, kinect, index, colormap = query.colormap, kinect_view,
+       respond](render::Renderer& renderer) {
         auto frame = renderer.render(*state, job);
         Response response;
         if (job.depth && !colormap.empty()) {
           kinect.apply(frame.depth, index);
           const auto map = colormap == "turbo" ? perception::DepthColormap::turbo
                                                : perception::DepthColormap::gray;
-          const double near = kinect.enabled ? kinect.min_range : 0.0;
-          const double far = kinect.enabled ? kinect.max_range : frame.far;
+          // The Kinect's range for the Kinect (realism on or off), else what the image shows.
+          const auto [near, far] = kinect_view ? std::pair{kinect.min_range, kinect.max_range}
+                                               : perception::depth_span(frame.depth);
           response = Response::bytes(
               perception::encode_png_rgb8(perception::colorize_depth(frame.depth, map, near, far),
                                           frame.width, frame.height),

@@ -22,11 +22,13 @@ namespace routes {
 
 namespace {
 
-http::Handler serve(std::string_view body, std::string_view content_type) {
-  return [body, type = std::string(content_type)](const http::Request&,
-                                                  const http::Responder& respond) {
+// `cache`: the Cache-Control value (the page revalidates; three.js changes only with a new build).
+http::Handler serve(std::string_view body, std::string_view content_type,
+                    std::string cache = "no-cache") {
+  return [body, type = std::string(content_type), cache](const http::Request&,
+                                                         const http::Responder& respond) {
     auto response = http::Response::bytes(std::string(body), type);
-    response.headers.emplace_back("Cache-Control", "no-cache");
+    response.headers.emplace_back("Cache-Control", cache);
     respond(std::move(response));
   };
 }
@@ -46,7 +48,11 @@ void add_viewer_routes(http::Router& router, Context&) {
       {"/vendor/OrbitControls.js", embedded::orbit_controls_js},
   };
   for (const auto& [path, body] : scripts) {
-    router.add(http::Method::get, path, serve(body, "text/javascript; charset=utf-8"), options);
+    const bool vendor = std::string_view(path).starts_with("/vendor/");
+    router.add(http::Method::get, path,
+               serve(body, "text/javascript; charset=utf-8",
+                     vendor ? "public, max-age=86400" : "no-cache"),
+               options);
   }
 }
 

@@ -212,7 +212,7 @@ class TaskRun {
     // less, down to 2 mm, rather than refuse.
     for (const double padding : {0.005, 0.002}) {
       if (stage.kind != Stage::Kind::move || request.collision.padding <= padding) break;
-      if (planned.ok() || planned.error().code() != ErrorCode::start_in_collision) break;
+      if (planned.ok() || planned.error().code() != ErrorCode::start_within_padding) break;
       request.collision.padding = padding;
       done.figures["padding"] = padding;
       planned = plan(request, echo);

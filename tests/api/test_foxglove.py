@@ -136,8 +136,9 @@ def test_kinect_images_come_at_the_image_rate_and_stop_when_unsubscribed(server)
         assert message["frame_id"] == "kinect_optical"
         assert (message["width"], message["height"]) == (640, 480)
         fx, cx, fy, cy = message["K"][0], message["K"][2], message["K"][4], message["K"][5]
-        assert fx == pytest.approx(fy) and fx > 400 and (cx, cy) == (pytest.approx(319.5, abs=0.6),
-                                                                     pytest.approx(239.5, abs=0.6))
+        # Pixel centres at integers (ROS, OpenCV, Foxglove): the optical axis at 319.5, 239.5.
+        assert fx == pytest.approx(fy) and fx > 400
+        assert (cx, cy) == (pytest.approx(319.5, abs=1e-9), pytest.approx(239.5, abs=1e-9))
         gaps = [b - a for a, b in zip(stamps, stamps[1:])]
         assert all(0.05 <= g <= 0.3 for g in gaps), gaps  # ~0.1 s of simulated time apart
         ws.send(json.dumps({"op": "unsubscribe", "subscriptionIds": [3]}))

@@ -64,8 +64,10 @@ def test_depth_previews_map_the_kinect_range_to_colours(table):
     image = read_png(gray.body)
     assert image.shape == (120, 160, 3) and image.dtype == np.uint8
     assert (image[..., 0] == image[..., 1]).all() and (image[..., 1] == image[..., 2]).all()
-    expected = np.clip((metric - low) / (high - low), 0, 1) * 255
-    assert np.abs(image[..., 0] - expected).max() <= 1.5  # grey level = depth, near dark
+    assert (low, high) == (0.5, 4.0)  # the Kinect's range, with its model off too
+    expected = (0.125 + 0.875 * np.clip((metric - low) / (high - low), 0, 1)) * 255
+    assert np.abs(image[..., 0] - expected).max() <= 1.5  # grey level = depth, near dark grey
+    assert image.min() >= 31  # every pixel has a reading: none is black
     turbo = read_png(table.get(query + "&colormap=turbo").body)
     real = read_png(table.get(query).body)  # the Kinect's blanks are black in the preview
     assert (turbo[real == 0] == 0).all() and (turbo.sum(axis=2)[real > 0] > 0).all()

@@ -231,8 +231,9 @@ def test_fields_leave_the_dense_trajectory_out_of_a_plan(table):
     unknown = table.get(f"/v1/jobs/{plan['id']}?fields=trajectory")
     assert unknown.status == 400 and unknown.json()["error"]["code"] == "unknown_field"
     assert "result" in unknown.json()["error"]["message"]  # it lists the fields there are
-    empty = table.get(f"/v1/jobs/{plan['id']}?fields=-")
-    assert empty.status == 400
+    for empty in ("-", "", ",", "result..path", "id,"):
+        refused_empty = table.get(f"/v1/jobs/{plan['id']}?fields={empty}")
+        assert refused_empty.status == 400, (empty, refused_empty.body)
     before = len(table.get("/v1/jobs").json()["jobs"])
     refused = table.post("/v1/plan?fields=nope", {"goal": {"joints": {"wrist_roll": 0.1}}})
     assert refused.status == 400 and refused.json()["error"]["code"] == "unknown_field"
@@ -343,7 +344,7 @@ def test_objects_inside_the_robot_are_refused_and_padding_makes_a_start_collide(
         error = response.json()["error"]
         assert error["code"] == "start_within_padding", error
         assert "intruder" in error["message"] and "padding" in error["message"]
-        clearance_mm = float(re.search(r"clearance is ([0-9.]+) mm", error["message"]).group(1))
+        clearance_mm = float(re.search(r"clearance to the world is ([0-9.]+) mm", error["message"]).group(1))
         assert 0 < clearance_mm < 100
     finally:
         assert table.delete("/v1/scene/objects/intruder").status == 200

@@ -35,10 +35,13 @@ try {
   await page.waitForTimeout(500);
   if (!((await simTime()) > t0)) fail("the state does not update");
 
-  // The 3-D view: the robot's and the scene's entities from /scene, and frames being drawn.
+  // The 3-D view: the robot's and the scene's entities from /scene, placed by /tf, and frames
+  // being drawn that are not a blank canvas.
   const dataset = (key) => page.evaluate((k) => Number(document.body.dataset[k] ?? "NaN"), key);
-  await page.waitForFunction(() => Number(document.body.dataset.scene3dEntities) >= 5, null, { timeout: 15000 })
-    .catch(async () => fail(`the 3-D view got no scene (status: ${await page.textContent("#view3d-status")})`));
+  await page.waitForFunction(() => Number(document.body.dataset.scene3dVisible) >= 5, null, { timeout: 15000 })
+    .catch(async () => fail(`the 3-D view shows no placed scene (status: ${await page.textContent("#view3d-status")})`));
+  const shot = await page.locator("#view3d").screenshot();
+  if (shot.length < 20000) fail(`the 3-D view looks blank (${shot.length} bytes of PNG)`);
   const frames = await dataset("frames3d");
   await page.waitForTimeout(500);
   if (!((await dataset("frames3d")) > frames)) fail("the 3-D view does not redraw");
