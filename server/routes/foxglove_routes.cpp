@@ -158,7 +158,7 @@ class FoxgloveClient : public LiveSubscriber, public std::enable_shared_from_thi
       images = due_images(frame, now);
     }
     // Outside the lock: a stopping render service calls the failure callback at once.
-    if (images) submit_images(std::move(*images));
+    if (images) submit_images(*images);
   }
 
   void job_event(const JobEvent& event) override {
@@ -267,7 +267,7 @@ class FoxgloveClient : public LiveSubscriber, public std::enable_shared_from_thi
            subscribed(kKinectCalibrationChannel);
   }
 
-  void submit_images(ImageJob job) {
+  void submit_images(const ImageJob& job) {
     std::weak_ptr<FoxgloveClient> self = weak_from_this();
     const bool queued = images_.render.submit(
         [self, job](render::Renderer& renderer) {

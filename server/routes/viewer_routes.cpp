@@ -24,9 +24,9 @@ namespace {
 
 // `cache`: the Cache-Control value (the page revalidates; three.js changes only with a new build).
 http::Handler serve(std::string_view body, std::string_view content_type,
-                    std::string cache = "no-cache") {
-  return [body, type = std::string(content_type), cache](const http::Request&,
-                                                         const http::Responder& respond) {
+                    std::string_view cache = "no-cache") {
+  return [body, type = std::string(content_type), cache = std::string(cache)](
+             const http::Request&, const http::Responder& respond) {
     auto response = http::Response::bytes(std::string(body), type);
     response.headers.emplace_back("Cache-Control", cache);
     respond(std::move(response));
