@@ -148,10 +148,14 @@ bool within_constraint(const PlanningScene& scene, const JointVector& q,
 
 // The unpadded distance from q to what the plan is checked against, and the closest pair: what
 // a refused start or a failed plan reports.
-Clearance bare_clearance(const ArmPlanProblem& problem, const JointVector& q) {
+CollisionOptions unpadded_options(const ArmPlanProblem& problem) {
   auto options = collision_options(problem.request, problem.variables);
   options.padding = 0.0;
-  CollisionChecker checker(problem.scene, options);
+  return options;
+}
+
+Clearance bare_clearance(const ArmPlanProblem& problem, const JointVector& q) {
+  CollisionChecker checker(problem.scene, unpadded_options(problem));
   return checker.world_clearance(q);
 }
 
@@ -168,9 +172,7 @@ std::string clearance_text(const Clearance& c) {
 // once with what to change.
 [[noreturn]] void refuse_start_in_padding(const ArmPlanProblem& problem, CollisionChecker& checker,
                                           const JointVector& start) {
-  auto options = collision_options(problem.request, problem.variables);
-  options.padding = 0.0;
-  CollisionChecker bare(problem.scene, options);
+  CollisionChecker bare(problem.scene, unpadded_options(problem));
   if (!bare.valid(start)) {
     throw PlanRequestError(ErrorCode::start_in_collision,
                            "the start state is in collision: " + describe(checker.contacts(start)));

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "perception/png.hpp"
+#include "routes/foxglove_messages.hpp"
 
 namespace porthos::routes {
 
@@ -16,16 +17,11 @@ namespace {
 
 constexpr const char* kOpticalFrame = "kinect_optical";
 
-json stamp(double seconds) {
-  const auto ns = std::llround(std::max(seconds, 0.0) * 1e9);
-  return {{"sec", ns / 1000000000}, {"nsec", ns % 1000000000}};
-}
-
 std::string raw_image(const render::Frame& frame, const char* encoding, int bytes_per_pixel,
                       const void* data) {
   const std::size_t size = static_cast<std::size_t>(frame.width) * frame.height * bytes_per_pixel;
   // The base64 text is spliced in rather than put in a json value: dump() would scan it again.
-  json header = {{"timestamp", stamp(frame.sim_time)},
+  json header = {{"timestamp", foxglove_time(frame.sim_time)},
                  {"frame_id", kOpticalFrame},
                  {"width", frame.width},
                  {"height", frame.height},
@@ -40,11 +36,12 @@ std::string raw_image(const render::Frame& frame, const char* encoding, int byte
 
 json number_schema() { return {{"type", "number"}}; }
 
-json time_schema() {
-  return {{"type", "object"},
-          {"properties",
-           {{"sec", {{"type", "integer"}, {"minimum", 0}}},
-            {"nsec", {{"type", "integer"}, {"minimum", 0}, {"maximum", 999999999}}}}}};
+// What every image message of the Kinect starts with.
+json image_header_schema() {
+  return {{"timestamp", foxglove_time_schema()},
+          {"frame_id", {{"type", "string"}}},
+          {"width", {{"type", "integer"}}},
+          {"height", {{"type", "integer"}}}};
 }
 
 json numbers_schema(int count) {
@@ -88,7 +85,7 @@ std::string camera_calibration_json(const render::Frame& frame) {
   auto k = frame.intrinsics;
   k.cx -= 0.5;
   k.cy -= 0.5;
-  return json({{"timestamp", stamp(frame.sim_time)},
+  return json({{"timestamp", foxglove_time(frame.sim_time)},
                {"frame_id", kOpticalFrame},
                {"width", frame.width},
                {"height", frame.height},
@@ -101,31 +98,21 @@ std::string camera_calibration_json(const render::Frame& frame) {
 }
 
 std::string raw_image_schema() {
-  return json({{"type", "object"},
-               {"properties",
-                {{"timestamp", time_schema()},
-                 {"frame_id", {{"type", "string"}}},
-                 {"width", {{"type", "integer"}}},
-                 {"height", {{"type", "integer"}}},
-                 {"encoding", {{"type", "string"}}},
-                 {"step", {{"type", "integer"}}},
-                 {"data", {{"type", "string"}, {"contentEncoding", "base64"}}}}}})
-      .dump();
+  json properties = image_header_schema();
+  properties["encoding"] = {{"type", "string"}};
+  properties["step"] = {{"type", "integer"}};
+  properties["data"] = {{"type", "string"}, {"contentEncoding", "base64"}};
+  return json({{"type", "object"}, {"properties", properties}}).dump();
 }
 
 std::string camera_calibration_schema() {
-  return json({{"type", "object"},
-               {"properties",
-                {{"timestamp", time_schema()},
-                 {"frame_id", {{"type", "string"}}},
-                 {"width", {{"type", "integer"}}},
-                 {"height", {{"type", "integer"}}},
-                 {"distortion_model", {{"type", "string"}}},
-                 {"D", {{"type", "array"}, {"items", number_schema()}}},
-                 {"K", numbers_schema(9)},
-                 {"R", numbers_schema(9)},
-                 {"P", numbers_schema(12)}}}})
-      .dump();
+  json properties = image_header_schema();
+  properties["distortion_model"] = {{"type", "string"}};
+  properties["D"] = {{"type", "array"}, {"items", number_schema()}};
+  properties["K"] = numbers_schema(9);
+  properties["R"] = numbers_schema(9);
+  properties["P"] = numbers_schema(12);
+  return json({{"type", "object"}, {"properties", properties}}).dump();
 }
 
 }  // namespace porthos::routes

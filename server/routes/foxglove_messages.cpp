@@ -10,14 +10,21 @@ namespace porthos::routes {
 
 using nlohmann::json;
 
-namespace {
-
 // Rounded to the nanosecond once, as the Message Data header is (2 ms steps summed land just
 // under whole seconds: rounding the fraction alone would lose the carry).
-json stamp(double seconds) {
+json foxglove_time(double seconds) {
   const auto ns = std::llround(std::max(seconds, 0.0) * 1e9);
   return {{"sec", ns / 1000000000}, {"nsec", ns % 1000000000}};
 }
+
+json foxglove_time_schema() {
+  return {{"type", "object"},
+          {"properties",
+           {{"sec", {{"type", "integer"}, {"minimum", 0}}},
+            {"nsec", {{"type", "integer"}, {"minimum", 0}, {"maximum", 999999999}}}}}};
+}
+
+namespace {
 
 std::string dump(const json& value) {
   return value.dump(-1, ' ', false, json::error_handler_t::replace);
@@ -34,7 +41,7 @@ json quat(const mjtNum* q) { return {{"x", q[1]}, {"y", q[2]}, {"z", q[3]}, {"w"
 
 json transform(double t, const std::string& parent, const std::string& child, const mjtNum* pos,
                const mjtNum* q) {
-  return {{"timestamp", stamp(t)},
+  return {{"timestamp", foxglove_time(t)},
           {"parent_frame_id", parent},
           {"child_frame_id", child},
           {"translation", vec3(pos)},
@@ -131,12 +138,9 @@ void add_geom(const mjModel& model, int g, json& entity) {
 }
 
 json empty_entity(double t, const std::string& frame, const std::string& id) {
-  json entity = {{"timestamp", stamp(t)},
-                 {"frame_id", frame},
-                 {"id", id},
-                 {"lifetime", {{"sec", 0}, {"nsec", 0}}},
-                 {"frame_locked", true},
-                 {"metadata", json::array()}};
+  json entity = {
+      {"timestamp", foxglove_time(t)},         {"frame_id", frame},    {"id", id},
+      {"lifetime", {{"sec", 0}, {"nsec", 0}}}, {"frame_locked", true}, {"metadata", json::array()}};
   for (const char* list :
        {"arrows", "cubes", "spheres", "cylinders", "lines", "triangles", "texts", "models"}) {
     entity[list] = json::array();
@@ -144,9 +148,6 @@ json empty_entity(double t, const std::string& frame, const std::string& id) {
   return entity;
 }
 
-constexpr const char* kTimeSchema =
-    R"({"type":"object","properties":{"sec":{"type":"integer","minimum":0},)"
-    R"("nsec":{"type":"integer","minimum":0,"maximum":999999999}}})";
 constexpr const char* kVector3Schema =
     R"({"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},)"
     R"("z":{"type":"number"}}})";
@@ -162,7 +163,7 @@ json parsed(const char* text) { return json::parse(text); }
 json frame_transform_schema() {
   return {{"type", "object"},
           {"properties",
-           {{"timestamp", parsed(kTimeSchema)},
+           {{"timestamp", foxglove_time_schema()},
             {"parent_frame_id", {{"type", "string"}}},
             {"child_frame_id", {{"type", "string"}}},
             {"translation", parsed(kVector3Schema)},
@@ -188,10 +189,10 @@ json primitive_schema(bool cylinder) {
 json scene_update_schema() {
   json entity = {{"type", "object"},
                  {"properties",
-                  {{"timestamp", parsed(kTimeSchema)},
+                  {{"timestamp", foxglove_time_schema()},
                    {"frame_id", {{"type", "string"}}},
                    {"id", {{"type", "string"}}},
-                   {"lifetime", parsed(kTimeSchema)},
+                   {"lifetime", foxglove_time_schema()},
                    {"frame_locked", {{"type", "boolean"}}},
                    {"metadata", {{"type", "array"}}},
                    {"arrows", {{"type", "array"}}},
@@ -204,7 +205,7 @@ json scene_update_schema() {
                    {"models", {{"type", "array"}}}}}};
   json deletion = {{"type", "object"},
                    {"properties",
-                    {{"timestamp", parsed(kTimeSchema)},
+                    {{"timestamp", foxglove_time_schema()},
                      {"type", {{"type", "integer"}}},
                      {"id", {{"type", "string"}}}}}};
   return {{"type", "object"},
@@ -217,7 +218,7 @@ json joint_state_schema() {
   const json numbers = {{"type", "array"}, {"items", {{"type", "number"}}}};
   return {{"type", "object"},
           {"properties",
-           {{"timestamp", parsed(kTimeSchema)},
+           {{"timestamp", foxglove_time_schema()},
             {"name", {{"type", "array"}, {"items", {{"type", "string"}}}}},
             {"position", numbers},
             {"velocity", numbers},
@@ -228,7 +229,7 @@ json joint_state_schema() {
 json job_event_schema() {
   return {{"type", "object"},
           {"properties",
-           {{"timestamp", parsed(kTimeSchema)},
+           {{"timestamp", foxglove_time_schema()},
             {"event", {{"type", "string"}}},
             {"job", {{"type", "object"}, {"description", "the job, as GET /v1/jobs lists it"}}}}}};
 }
@@ -280,7 +281,7 @@ std::string transforms_json(const sim::StateSnapshot& snapshot, const mjModel& m
 }
 
 std::string joint_states_json(const sim::StateSnapshot& snapshot) {
-  json out = {{"timestamp", stamp(snapshot.sim_time)}};
+  json out = {{"timestamp", foxglove_time(snapshot.sim_time)}};
   json names = json::array(), position = json::array(), velocity = json::array(),
        effort = json::array(), target = json::array();
   const auto& joints = snapshot.scene->robot.joints();

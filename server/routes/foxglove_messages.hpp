@@ -12,10 +12,15 @@
 
 #include <mujoco/mujoco.h>
 #include <octomap/OcTree.h>
+#include <nlohmann/json.hpp>
 
 #include "sim/snapshot.hpp"
 
 namespace porthos::routes {
+
+// A time as Foxglove's {"sec", "nsec"} (simulated seconds), and its JSON Schema.
+nlohmann::json foxglove_time(double seconds);
+nlohmann::json foxglove_time_schema();
 
 struct FoxgloveChannel {
   int id = 0;
