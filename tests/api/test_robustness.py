@@ -255,8 +255,10 @@ def test_a_waiting_plan_cancelled_while_queued_gets_its_answer(binary, spec):
 
     thread = threading.Thread(target=wait_for_queued)
     thread.start()
+    # The waiting plan's job, not the slow one (which may itself still be queued for a moment).
     queued = wait_until(lambda: [j for j in blocker.get("/v1/jobs").json()["jobs"]
-                                 if j["status"] == "queued"], timeout=10)
+                                 if j["status"] == "queued" and j["id"] != slow.json()["id"]],
+                        timeout=10)
     assert queued
     assert blocker.delete(f"/v1/jobs/{queued[0]['id']}").status == 202
     thread.join(timeout=20)
