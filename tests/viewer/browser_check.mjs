@@ -31,9 +31,15 @@ try {
   const simTime = () => page.evaluate(() => Number(document.body.dataset.simTime ?? "NaN"));
   await page.waitForFunction(() => Number(document.body.dataset.simTime) > 0, null, { timeout: 10000 })
     .catch(() => fail("no state arrived"));
-  const t0 = await simTime();
-  await page.waitForTimeout(500);
-  if (!((await simTime()) > t0)) fail("the state does not update");
+  // The state keeps coming: a later sim time arrives within a few seconds (not a fixed 500 ms:
+  // in headless chromium on 2 cores, software WebGL compiling the 3-D view's shaders holds the
+  // page's one thread for a moment, and the messages queue behind it).
+  const advances = async (what) => {
+    const t0 = await simTime();
+    await page.waitForFunction((t) => Number(document.body.dataset.simTime) > t, t0, { timeout: 8000 })
+      .catch(() => fail(`the state does not update ${what}`));
+  };
+  await advances("after the first message");
 
   // The 3-D view: the robot's and the scene's entities from /scene, placed by /tf, and frames
   // being drawn that are not a blank canvas.
@@ -43,8 +49,10 @@ try {
   const shot = await page.locator("#view3d").screenshot();
   if (shot.length < 20000) fail(`the 3-D view looks blank (${shot.length} bytes of PNG)`);
   const frames = await dataset("frames3d");
-  await page.waitForTimeout(500);
+  await page.waitForFunction((n) => Number(document.body.dataset.frames3d) > n, frames, { timeout: 8000 })
+    .catch(() => {});
   if (!((await dataset("frames3d")) > frames)) fail("the 3-D view does not redraw");
+  await advances("while the 3-D view draws");
 
   await page.click("#plan");
   const planRow = page.locator('#jobs div[data-status="succeeded"]', { hasText: "plan arm" }).first();
