@@ -22,8 +22,13 @@ add_library(porthos_planning
   src/shape_distance.cpp
   src/swept_path.cpp
   src/trajectory.cpp
+  src/turn_drive_turn.cpp
   src/urdf.cpp
-  src/voxel_grid.cpp)
+  src/voxel_grid.cpp
+  src/whole_body_planner.cpp
+  src/whole_body_solve.cpp
+  src/whole_body_space.cpp
+  src/whole_body_timing.cpp)
 target_include_directories(porthos_planning PUBLIC include)
 target_link_libraries(porthos_planning PUBLIC porthos_common Eigen3::Eigen mujoco::mujoco fcl octomap octomath
                       porthos_ompl urdfdom::urdfdom_model)

@@ -17,6 +17,7 @@ add_executable(porthos_unit_tests
   unit/test_router.cpp
   unit/test_sim_loop.cpp
   unit/test_tasks.cpp
+  unit/test_whole_body.cpp
   unit/test_world.cpp)
 target_compile_definitions(porthos_unit_tests PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}"
                            PORTHOS_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")

@@ -94,16 +94,21 @@ struct BaseCollisionChecker::Impl {
   std::size_t checks = 0;
   std::optional<Bounds2D> extent;
 
-  Impl(PlanningScenePtr s, BaseCollisionOptions o) : scene(std::move(s)), options(o) {
+  Impl(PlanningScenePtr s, BaseCollisionOptions o) : scene(std::move(s)), options(std::move(o)) {
     root_height = scene->base_pose.translation().z();
     const auto& robot = *scene->robot;
     const auto links = forward_kinematics(robot, scene->current);
+    const auto left_out = options.without_variables.empty()
+                              ? std::vector<bool>(robot.links().size(), false)
+                              : robot.links_moved_by(options.without_variables);
     for (std::size_t l = 0; l < robot.links().size(); ++l) {
+      if (left_out[l]) continue;
       for (const auto& shape : robot.links()[l].shapes) {
         add_part(links[l] * shape.origin, make_geometry(shape, options.padding));
       }
     }
     for (const auto& held : scene->attached) {
+      if (left_out[held.link]) continue;
       for (const auto& shape : held.shapes) {
         add_part(links[held.link] * held.link_to_object * shape.origin, make_geometry(shape, 0.0));
       }
@@ -235,7 +240,7 @@ struct BaseCollisionChecker::Impl {
 };
 
 BaseCollisionChecker::BaseCollisionChecker(PlanningScenePtr scene, BaseCollisionOptions options)
-    : impl_(std::make_unique<Impl>(std::move(scene), options)) {}
+    : impl_(std::make_unique<Impl>(std::move(scene), std::move(options))) {}
 BaseCollisionChecker::~BaseCollisionChecker() = default;
 
 bool BaseCollisionChecker::valid(const Pose2D& pose) { return impl_->valid(pose); }

@@ -119,6 +119,7 @@ struct CollisionChecker::Impl {
   std::vector<int> part_group;  // a robot part's link, or links + attached index
   std::vector<fcl::AABBd> group_boxes;
   std::vector<Isometry> link_poses;  // world; only the moving links change per query
+  Isometry base_pose;                // the root link in the world
   std::vector<bool> link_moving;
   std::vector<WorldEntry> world;  // known objects
   fcl::DynamicAABBTreeCollisionManagerd manager;
@@ -128,7 +129,8 @@ struct CollisionChecker::Impl {
   bool has_world = false;
   std::size_t checks = 0;
 
-  Impl(PlanningScenePtr s, CollisionOptions o) : scene(std::move(s)), options(std::move(o)) {
+  Impl(PlanningScenePtr s, CollisionOptions o)
+      : scene(std::move(s)), options(std::move(o)), base_pose(scene->base_pose) {
     const auto& robot = *scene->robot;
     const auto moved = options.moving_variables.empty()
                            ? std::vector<bool>(robot.links().size(), true)
@@ -273,7 +275,7 @@ struct CollisionChecker::Impl {
     for (std::size_t l = 0; l < links.size(); ++l) {
       if (moving_only && !link_moving[l]) continue;
       const auto& link = links[l];
-      const Isometry parent = link.parent >= 0 ? link_poses[link.parent] : scene->base_pose;
+      const Isometry parent = link.parent >= 0 ? link_poses[link.parent] : base_pose;
       link_poses[l] = parent * link.origin;
       if (link.variable >= 0)
         link_poses[l] = link_poses[l] * joint_transform(link, q[link.variable]);
@@ -312,6 +314,11 @@ CollisionChecker::CollisionChecker(PlanningScenePtr scene, CollisionOptions opti
     : impl_(std::make_unique<Impl>(std::move(scene), std::move(options))) {}
 
 CollisionChecker::~CollisionChecker() = default;
+
+void CollisionChecker::set_base_pose(const Isometry& base) {
+  impl_->base_pose = base;
+  impl_->pose(impl_->scene->current, /*moving_only=*/false);  // the links that never move, too
+}
 
 const PlanningScene& CollisionChecker::scene() const { return *impl_->scene; }
 std::size_t CollisionChecker::checks() const { return impl_->checks; }

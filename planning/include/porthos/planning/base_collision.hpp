@@ -28,6 +28,9 @@ struct BaseCollisionOptions {
   bool octomap = false;
   double padding = 0.02;          // m around the robot's shapes
   double floor_clearance = 0.05;  // m: OctoMap voxels lower than this are floor
+  // Links moved by these variables (and what they hold) are left out: whole-body planning checks
+  // the arm, which moves, with its own CollisionChecker.
+  std::vector<int> without_variables;
 };
 
 // Where the robot stands at its current pose (x, y, yaw of the root link in the world).

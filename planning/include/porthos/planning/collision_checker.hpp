@@ -64,6 +64,10 @@ class CollisionChecker {
   std::vector<std::pair<int, int>> self_near(
       const JointVector& q, const std::function<bool(int link_a, int link_b)>& wanted = {});
 
+  // Moves the robot's root to `base` (world) for the queries that follow: the scene's base pose
+  // until then. Whole-body planning moves the base with every state.
+  void set_base_pose(const Isometry& base);
+
   const PlanningScene& scene() const;
   std::size_t checks() const;  // number of valid() calls so far
 

@@ -1,0 +1,191 @@
+// Solving a prepared whole-body problem: the goal chosen (for a pose goal the arm cannot reach
+// from where the base stands, by base placement), OMPL plans in WholeBodySpace, the path is
+// simplified, checked every kWholeBodyCheckStep of travel, and timed.
+
+#include <chrono>
+
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include "porthos/planning/base_placement.hpp"
+#include "porthos/planning/ik.hpp"
+#include "porthos/planning/ompl_support.hpp"
+#include "whole_body_problem.hpp"
+
+namespace porthos::planning {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Every motion of the path checked every kWholeBodyCheckStep of any point's travel.
+bool clear_path(const WholeBodyPlanProblem& problem, WholeBodyChecker& checker,
+                const std::vector<WholeBodyConfiguration>& path) {
+  const TravelBound arm(*problem.scene->robot, problem.arm, problem.scene->attached);
+  if (!checker.valid(path.front())) return false;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const int steps = check_steps(problem, arm, path[k - 1], path[k], kWholeBodyCheckStep);
+    for (int s = 1; s <= steps; ++s) {
+      const double t = static_cast<double>(s) / steps;
+      if (!checker.valid(between(path[k - 1], path[k], t, problem.request.turn_weight))) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// A pose goal the arm cannot reach from where the base stands: the nearest base placement from
+// which it can (IK over the arm at each candidate), or nullopt.
+std::optional<WholeBodyConfiguration> place_for_goal(const WholeBodyPlanProblem& problem) {
+  const auto& goal = std::get<WholeBodyPoseGoal>(problem.request.goal);
+  std::optional<WholeBodyConfiguration> found;
+  WholeBodyChecker checker(problem, checked_padding(problem.request.collision.padding),
+                           checked_padding(problem.request.base_padding));
+  const auto works = [&](const PlanningScenePtr& moved) {
+    const Pose2D base = base_pose_2d(*moved);
+    IkRequest ik;
+    ik.target = root_at(*problem.scene, base).inverse() * goal.target;
+    ik.position_tolerance = goal.position_tolerance;
+    ik.orientation_tolerance = goal.orientation_tolerance;
+    ik.orientation = goal.orientation;
+    ik.max_attempts = 40;
+    ik.seed = problem.request.seed.value_or(1);
+    std::vector<double> arm;
+    ik.accept = [&](const JointVector& q) {
+      arm.clear();
+      for (int v : problem.arm) arm.push_back(q[v]);
+      return checker.valid({base, arm});
+    };
+    const auto result = solve_ik(*moved->robot, problem.arm, problem.scene->current, ik);
+    if (result.solutions.empty()) return false;
+    found = WholeBodyConfiguration{base, {}};
+    for (int v : problem.arm) found->arm.push_back(result.solutions.front()[v]);
+    return true;
+  };
+  BasePlacementOptions options;
+  options.stop_error = 0.0;  // the whole-body executor tracks the base as it drives
+  if (!place_base(problem.scene, goal.target.translation().head<2>(), works, options)) {
+    return std::nullopt;
+  }
+  return found;
+}
+
+std::vector<WholeBodyConfiguration> simplified(og::PathGeometric path,
+                                               const ob::SpaceInformationPtr& si, double timeout) {
+  og::PathSimplifier simplifier(si);
+  simplifier.simplify(path, ob::timedPlannerTerminationCondition(timeout));
+  std::vector<WholeBodyConfiguration> out;
+  const std::size_t arm = si->getStateDimension() - 3;
+  for (const auto* state : path.getStates())
+    out.push_back(WholeBodySpace::configuration(state, arm));
+  return out;
+}
+
+std::vector<WholeBodyConfiguration> as_configurations(og::PathGeometric& path, std::size_t arm) {
+  std::vector<WholeBodyConfiguration> out;
+  for (const auto* state : path.getStates())
+    out.push_back(WholeBodySpace::configuration(state, arm));
+  return out;
+}
+
+// OMPL's run: the path found, or the reason none was.
+std::optional<og::PathGeometric> run_planner(const WholeBodyPlanProblem& problem,
+                                             const ob::SpaceInformationPtr& si, double timeout,
+                                             const std::function<bool()>& cancelled,
+                                             WholeBodyPlanResult& result) {
+  og::SimpleSetup setup(si);
+  ob::ScopedState<> start(si->getStateSpace());
+  WholeBodySpace::set(start.get(), problem.start);
+  ob::ScopedState<> goal(si->getStateSpace());
+  WholeBodySpace::set(goal.get(), result.goal);
+  setup.setStartAndGoalStates(start, goal);
+  setup.setPlanner(make_geometric_planner(problem.request.planner, si, problem.request.params));
+  const auto stop = ob::plannerOrTerminationCondition(
+      ob::timedPlannerTerminationCondition(timeout),
+      ob::PlannerTerminationCondition([&] { return cancelled && cancelled(); }));
+  const auto status = setup.solve(stop);
+  result.planning_time = setup.getLastPlanComputationTime();
+  if (status == ob::PlannerStatus::EXACT_SOLUTION) return setup.getSolutionPath();
+  result.error = cancelled && cancelled() ? "canceled"
+                 : status == ob::PlannerStatus::APPROXIMATE_SOLUTION
+                     ? "no path found within the timeout (only an approximate solution)"
+                     : "no path found within the timeout";
+  return std::nullopt;
+}
+
+}  // namespace
+
+WholeBodyPlanResult solve_whole_body_plan(const WholeBodyPlanProblemPtr& problem_in,
+                                          const std::function<bool()>& cancelled) {
+  const auto started = Clock::now();
+  auto problem = std::make_shared<WholeBodyPlanProblem>(*problem_in);
+  WholeBodyPlanResult result;
+  result.planner = problem->request.planner;
+  result.start = problem->start;
+  result.arm_variables = problem->arm;
+  for (int v : problem->arm)
+    result.arm_joint_names.push_back(problem->scene->robot->variables()[v].name);
+  OmplRun run(problem->request.seed, cancelled);
+  if (!run.acquired()) {
+    result.error = "canceled";
+    return result;
+  }
+  if (!problem->goal_known) {
+    const auto placed = place_for_goal(*problem);
+    if (!placed) {
+      result.error = "the pose is out of reach from every base pose tried around it";
+      return result;
+    }
+    problem->goal = *placed;
+  }
+  result.goal = problem->goal;
+  auto space = std::make_shared<WholeBodySpace>(*problem);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  auto checker = std::make_shared<WholeBodyChecker>(
+      *problem, checked_padding(problem->request.collision.padding),
+      checked_padding(problem->request.base_padding));
+  si->setStateValidityChecker([si, checker](const ob::State* state) {
+    return si->satisfiesBounds(state) &&
+           checker->valid(WholeBodySpace::configuration(state, si->getStateDimension() - 3));
+  });
+  si->setStateValidityCheckingResolution(0.002);
+  si->setup();
+  const double remaining = std::max(0.01, problem->request.timeout - seconds_since(started));
+  auto found = run_planner(*problem, si, remaining, cancelled, result);
+  if (!found) {
+    result.validity_checks = checker->checks();
+    return result;
+  }
+  const auto simplify_start = Clock::now();
+  result.path = simplified(*found, si, 1.0);
+  result.simplify_time = seconds_since(simplify_start);
+  result.valid = clear_path(*problem, *checker, result.path);
+  if (!result.valid) {
+    result.path = as_configurations(*found, problem->arm.size());
+    result.valid = clear_path(*problem, *checker, result.path);
+  }
+  result.validity_checks = checker->checks();
+  if (!result.valid) {
+    result.error = "the path comes closer than the padding between the planner's checks";
+    return result;
+  }
+  time_whole_body_path(*problem, result);
+  result.success = true;
+  return result;
+}
+
+WholeBodyPlanResult plan_whole_body(const PlanningScenePtr& scene,
+                                    const WholeBodyPlanRequest& request,
+                                    const std::function<bool()>& cancelled) {
+  return solve_whole_body_plan(prepare_whole_body_plan(scene, request), cancelled);
+}
+
+}  // namespace porthos::planning
