@@ -777,7 +777,7 @@ paths:
         `failed` with an `error`; the job id is always returned). 429 `queue_full` when the
         planning queue is full or more than 64 requests are waiting for validation.
 
-        `group` is `arm` (default), `base` or `whole_body` (not plannable yet: 422 unknown_group).
+        `group` is `arm` (default), `base` or `whole_body` (base and arm together).
         `base` is read only for group base, and `path_constraint`, `velocity_scale`,
         `acceleration_scale` and `simplify_timeout` only for group arm: given for the other
         group they are refused with 422 wrong_group. Angles are in radians: `goal.pose2d.theta`
@@ -2121,11 +2121,11 @@ components:
           type: string
           enum: [arm, base, whole_body]
           default: arm
-          description: whole_body is refused for now (422 unknown_group)
+          description: 'whole_body: base and arm together (SE(2) x R^7); its goal is pose2d with joints (a configuration; joints not given stay) or a gripper pose (IK at the base, else base placement); executed by POST /v1/execute as one job'
         goal:
           type: object
           additionalProperties: false
-          description: Exactly one of joints, pose (arm) or pose2d (base).
+          description: Exactly one of joints, pose (arm) or pose2d (base); whole_body takes pose2d with joints, or pose.
           properties:
             joints:
               type: object
@@ -2218,7 +2218,7 @@ components:
                  goal_yaw_error, bounds, trajectory]
       properties:
         planner: {type: string}
-        mode: {type: string, enum: [control, dubins, reeds_shepp]}
+        mode: {type: string, enum: [control, dubins, reeds_shepp, turn_drive_turn], description: 'turn_drive_turn: the base part of a whole_body plan'}
         planning_time: {type: number, description: s}
         simplify_time: {type: number, description: s (geometric modes)}
         states_sampled: {type: integer, description: valid states in the planner's tree or graph (the thesis's metric)}
@@ -2543,6 +2543,64 @@ components:
             - {$ref: '#/components/schemas/BasePlanFailure'}
             - {$ref: '#/components/schemas/BaseExecutionResult'}
             - {$ref: '#/components/schemas/TaskResult'}
+            - {$ref: '#/components/schemas/WholeBodyPlanResult'}
+            - {$ref: '#/components/schemas/WholeBodyPlanFailure'}
+            - {$ref: '#/components/schemas/WholeBodyExecutionResult'}
+    WholeBodyConfiguration:
+      type: object
+      additionalProperties: false
+      required: [pose2d, joints]
+      properties:
+        pose2d: {$ref: '#/components/schemas/Pose2D'}
+        joints:
+          type: object
+          description: the arm's joints, rad
+          additionalProperties: {type: number}
+    WholeBodyPlanResult:
+      type: object
+      additionalProperties: false
+      description: >
+        A whole_body plan: base and arm planned together in SE(2) x R^7. The base steers by
+        turning in place, driving straight (forwards or backwards) and turning in place, which
+        the skid-steer base follows exactly; the arm moves along. `trajectory` (the arm) and
+        `base.trajectory` share one clock and one set of sample times.
+      required: [planner, planning_time, simplify_time, validity_checks, goal, path, base_travel,
+                 base_turn, arm_path_length, ee_path_length, valid, duration, trajectory, base]
+      properties:
+        planner: {type: string}
+        planning_time: {type: number, description: s}
+        simplify_time: {type: number, description: s}
+        validity_checks: {type: integer}
+        goal: {$ref: '#/components/schemas/WholeBodyConfiguration'}
+        path:
+          type: array
+          description: the waypoints
+          items: {$ref: '#/components/schemas/WholeBodyConfiguration'}
+        base_travel: {type: number, description: m driven}
+        base_turn: {type: number, description: rad turned}
+        arm_path_length: {type: number, description: rad in joint space}
+        ee_path_length: {type: number, description: m travelled by the gripper in the world}
+        valid: {type: boolean, description: 'checked every 4 mm of any point''s travel, with the paddings'}
+        duration: {type: number, description: s}
+        trajectory: {$ref: '#/components/schemas/TrajectoryPoints'}
+        base: {$ref: '#/components/schemas/BasePlanResult'}
+    WholeBodyPlanFailure:
+      type: object
+      additionalProperties: false
+      required: [planner, planning_time, validity_checks]
+      properties:
+        planner: {type: string}
+        planning_time: {type: number}
+        validity_checks: {type: integer}
+    WholeBodyExecutionResult:
+      type: object
+      additionalProperties: false
+      description: the arm's and the base's halves of a whole_body execution, started in the same step
+      required: [arm, base]
+      properties:
+        arm: {$ref: '#/components/schemas/ArmExecutionResult'}
+        base: {$ref: '#/components/schemas/BaseExecutionResult'}
+        error: {type: string}
     Trace:
       type: object
       additionalProperties: false

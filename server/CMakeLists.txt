@@ -55,6 +55,7 @@ porthos_layer(jobs
   DEPENDS porthos_execution nlohmann_json::nlohmann_json)
 porthos_layer(motion
   SOURCES motion/base_defaults.cpp motion/base_path_monitor.cpp motion/motion_service.cpp
+          motion/whole_body_listener.cpp
   DEPENDS porthos_jobs porthos_world porthos_perception Boost::headers)
 porthos_layer(tasks
   SOURCES tasks/task_run.cpp tasks/task_runner.cpp tasks/task_stages.cpp
@@ -70,7 +71,7 @@ porthos_layer(routes
           routes/render_routes.cpp routes/scene_routes.cpp routes/sim_routes.cpp
           routes/state_document_cache.cpp routes/state_routes.cpp routes/stream_routes.cpp routes/foxglove_routes.cpp
           routes/foxglove_messages.cpp routes/foxglove_images.cpp routes/live_hub.cpp routes/viewer_routes.cpp
-          routes/task_routes.cpp
+          routes/task_routes.cpp routes/whole_body_requests.cpp
   DEPENDS porthos_http porthos_motion porthos_tasks)
 target_compile_definitions(porthos_routes PUBLIC PORTHOS_VERSION="${PROJECT_VERSION}")
 porthos_embed(porthos_routes ${PROJECT_SOURCE_DIR}/viewer/index.html viewer_index_html)

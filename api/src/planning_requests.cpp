@@ -144,9 +144,13 @@ PlanRequest parse_plan(const Json& body) {
     }
     goal.finish();
     const int goals = r.joints.has_value() + r.pose.has_value() + r.pose2d.has_value();
-    if (goals != 1) {
+    // A whole-body configuration: the base's pose2d with the arm's joints.
+    const bool configuration =
+        r.group == MotionGroup::whole_body && r.pose2d && r.joints && !r.pose;
+    if (goals != 1 && !configuration) {
       throw Error(ErrorCode::invalid_request,
-                  "goal needs exactly one of 'joints', 'pose' (arm) or 'pose2d' (base)");
+                  "goal needs exactly one of 'joints', 'pose' (arm) or 'pose2d' (base; whole_body "
+                  "takes 'pose2d' with 'joints', or 'pose')");
     }
   }
   r.planner = in.optional_string("planner").value_or("");

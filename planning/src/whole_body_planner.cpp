@@ -14,6 +14,7 @@ namespace {
 
 std::vector<double> arm_values(const JointVector& q, const std::vector<int>& arm) {
   std::vector<double> out;
+  out.reserve(arm.size());
   for (int v : arm) out.push_back(q[v]);
   return out;
 }

@@ -13,10 +13,11 @@ constexpr int kTraceEvery = 10;  // steps: 50 Hz at dt = 2 ms
 }
 
 ArmExecution::ArmExecution(planning::Trajectory trajectory, std::vector<std::size_t> joints,
-                           std::shared_ptr<ArmExecutionListener> listener)
+                           std::shared_ptr<ArmExecutionListener> listener, double settle_timeout)
     : trajectory_(std::move(trajectory)),
       joints_(std::move(joints)),
-      listener_(std::move(listener)) {}
+      listener_(std::move(listener)),
+      settle_timeout_(settle_timeout) {}
 
 void ArmExecution::finish(ExecutionStatus status, const std::string& error) {
   phase_ = Phase::done;
@@ -160,10 +161,10 @@ void ArmExecution::settle(const mjData& data, const model::RobotLayout& layout, 
     return;
   }
   settled_since_ = -1.0;
-  if (t - settle_start_ > kSettleTimeout) {
+  if (t - settle_start_ > settle_timeout_) {
     std::ostringstream why;
     why << "the arm did not settle within " << kSettleTolerance << " rad of the goal in "
-        << kSettleTimeout << " s (error " << goal_error_ << " rad, moving at " << speed
+        << settle_timeout_ << " s (error " << goal_error_ << " rad, moving at " << speed
         << " rad/s)";
     finish(ExecutionStatus::failed, why.str());
   }

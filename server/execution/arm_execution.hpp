@@ -56,8 +56,11 @@ class ArmExecution {
   static constexpr double kSettleTimeout = 2.0;     // s
 
   // `joints`: RobotLayout joint indices, one per trajectory column.
+  // `settle_timeout`: how long after the trajectory's end the arm may take to settle (longer
+  // for a whole-body motion, where the base's final correction still sways the arm).
   ArmExecution(planning::Trajectory trajectory, std::vector<std::size_t> joints,
-               std::shared_ptr<ArmExecutionListener> listener);
+               std::shared_ptr<ArmExecutionListener> listener,
+               double settle_timeout = kSettleTimeout);
 
   ExecutionId id() const { return id_; }
 
@@ -96,10 +99,11 @@ class ArmExecution {
   bool cancel_requested_ = false;
   double start_time_ = -1.0;
   double settle_start_ = 0.0;
-  double brake_start_ = 0.0;     // s, sim time since start when braking began
-  double brake_from_ = 0.0;      // s, the trajectory time it began at
-  double brake_time_ = 0.0;      // s to a stop
-  double settled_since_ = -1.0;  // s, since when the arm has been settled
+  double brake_start_ = 0.0;                // s, sim time since start when braking began
+  double brake_from_ = 0.0;                 // s, the trajectory time it began at
+  double brake_time_ = 0.0;                 // s to a stop
+  double settled_since_ = -1.0;             // s, since when the arm has been settled
+  double settle_timeout_ = kSettleTimeout;  // s
   bool goal_reached_ = false;
   double max_error_ = 0.0;
   double sum_squared_error_ = 0.0;

@@ -23,6 +23,7 @@
 #include "porthos/common/names.hpp"
 #include "porthos/planning/arm_planner.hpp"
 #include "porthos/planning/base_planner.hpp"
+#include "porthos/planning/whole_body_planner.hpp"
 
 namespace porthos::jobs {
 
@@ -61,10 +62,20 @@ struct TaskReport {
 
 using JobProgress =
     std::variant<std::monostate, execution::ArmProgress, execution::BaseProgress, TaskProgress>;
+// A whole-body execution: its arm and base halves, started in the same simulation step; the
+// status is the first failure or cancel of either, else succeeded.
+struct WholeBodyExecutionOutcome {
+  execution::ExecutionStatus status = execution::ExecutionStatus::succeeded;
+  std::string error;
+  execution::ArmExecutionOutcome arm;
+  execution::BaseExecutionOutcome base;
+};
+
 using JobResult =
     std::variant<std::monostate, std::shared_ptr<const planning::ArmPlanResult>,
                  std::shared_ptr<const planning::BasePlanResult>, execution::ArmExecutionOutcome,
-                 execution::BaseExecutionOutcome, std::shared_ptr<const TaskReport>>;
+                 execution::BaseExecutionOutcome, std::shared_ptr<const TaskReport>,
+                 std::shared_ptr<const planning::WholeBodyPlanResult>, WholeBodyExecutionOutcome>;
 
 // Desired and actual positions over an execution (thesis figures 4.1-4.8): joint positions for
 // the arm, (x, y, theta) for the base.

@@ -7,8 +7,10 @@
 #include <boost/asio/post.hpp>
 
 #include "execution/arm_execution.hpp"
+#include "motion/base_defaults.hpp"
 #include "motion/base_path_monitor.hpp"
 #include "motion/job_listener.hpp"
+#include "motion/whole_body_listener.hpp"
 #include "porthos/planning/swept_path.hpp"
 #include "sim/command_checks.hpp"
 #include "world/planning_scene_builder.hpp"
@@ -22,6 +24,10 @@ constexpr double kExecutionCheckSpacing = 0.004;
 
 // Beyond its own timeout a planner gets this long before the watchdog gives up on it.
 constexpr std::chrono::milliseconds kWatchdogSlack{15000};
+
+// s the arm of a whole-body motion may take to settle after its trajectory: the base's final
+// correction onto its goal (a turn, a short drive, a turn) sways it meanwhile.
+constexpr double kWholeBodySettleTimeout = 15.0;
 
 std::chrono::milliseconds seconds(double s) {
   return std::chrono::milliseconds(static_cast<std::int64_t>(s * 1000.0));
@@ -118,6 +124,22 @@ void check_plan_still_clear(const planning::PlanningScenePtr& scene,
   }
 }
 
+// Error start_mismatch when the base is not where a plan starts.
+void check_base_start(const sim::StateSnapshot& state, const planning::Pose2D& start) {
+  const double offset = std::hypot(state.base_pose.x - start.x, state.base_pose.y - start.y);
+  if (offset > MotionService::kBaseStartTolerance) {
+    throw Error(ErrorCode::start_mismatch, "the base is " + format(offset) +
+                                               " m away from the plan's start; plan again "
+                                               "from here");
+  }
+  const double turn = std::abs(std::remainder(state.base_pose.theta - start.theta, 2 * M_PI));
+  if (turn > MotionService::kBaseStartHeadingTolerance) {
+    throw Error(ErrorCode::start_mismatch, "the base heads " + format(turn) +
+                                               " rad away from the plan's start heading; "
+                                               "plan again from here");
+  }
+}
+
 }  // namespace
 
 MotionService::MotionService(sim::SimLoop& sim, perception::OctomapService& octomap,
@@ -203,6 +225,25 @@ void MotionService::plan_base(planning::PlanningScenePtr scene, planning::BasePl
       [accepted](const Error& error) { accepted(error); });
 }
 
+void MotionService::plan_whole_body(planning::PlanningScenePtr scene,
+                                    planning::WholeBodyPlanRequest request, nlohmann::json echo,
+                                    const Accepted& accepted) {
+  post_checked(
+      [this, scene = std::move(scene), request = std::move(request), echo = std::move(echo),
+       accepted] {
+        const auto problem = planning::prepare_whole_body_plan(scene, request);
+        // Planning, then up to a second of simplification.
+        const auto budget = kWatchdogSlack + seconds(request.timeout + 1.0);
+        const auto work = [problem](jobs::Job& job) {
+          finish_plan_job(job, std::make_shared<const planning::WholeBodyPlanResult>(
+                                   planning::solve_whole_body_plan(
+                                       problem, [&job] { return job.cancel_requested(); })));
+        };
+        accepted(jobs_.submit(jobs::JobKind::plan, MotionGroup::whole_body, echo, work, budget));
+      },
+      [accepted](const Error& error) { accepted(error); });
+}
+
 void MotionService::execute_arm(ArmExecutionRequest request, nlohmann::json echo,
                                 const Accepted& accepted) {
   const auto state = sim_.latest();
@@ -272,20 +313,10 @@ void MotionService::start_base_monitor(const jobs::JobPtr& job, const BaseExecut
 
 void MotionService::execute_base(const BaseExecutionRequest& request, nlohmann::json echo,
                                  const Accepted& accepted) {
-  const auto state = sim_.latest();
-  const auto& start = request.plan->path.front();
-  const double offset = std::hypot(state->base_pose.x - start.x, state->base_pose.y - start.y);
-  if (offset > kBaseStartTolerance) {
-    accepted(Error(ErrorCode::start_mismatch, "the base is " + format(offset) +
-                                                  " m away from the plan's start; plan again "
-                                                  "from here"));
-    return;
-  }
-  const double turn = std::abs(std::remainder(state->base_pose.theta - start.theta, 2 * M_PI));
-  if (turn > kBaseStartHeadingTolerance) {
-    accepted(Error(ErrorCode::start_mismatch, "the base heads " + format(turn) +
-                                                  " rad away from the plan's start heading; "
-                                                  "plan again from here"));
+  try {
+    check_base_start(*sim_.latest(), request.plan->path.front());
+  } catch (const Error& error) {
+    accepted(error);
     return;
   }
   auto job = jobs_.add(jobs::JobKind::execute, MotionGroup::base, std::move(echo));
@@ -310,6 +341,54 @@ void MotionService::execute_base(const BaseExecutionRequest& request, nlohmann::
           sim_.tell([id](sim::Simulation& simulation) { simulation.cancel_base_execution(id); });
         });
         if (request.monitor) start_base_monitor(job, request, id, path_index);
+        accepted(job);
+      });
+}
+
+void MotionService::execute_whole_body(
+    const std::shared_ptr<const planning::WholeBodyPlanResult>& plan,
+    const model::DriveLimits& limits, nlohmann::json echo, const Accepted& accepted) {
+  const auto state = sim_.latest();
+  ArmExecutionRequest arm{plan->arm_trajectory, plan->arm_joint_names, nullptr};
+  std::vector<std::size_t> joints;
+  try {
+    joints = check_arm_trajectory(state->scene->robot, arm);
+    check_arm_start(*state, joints, arm.trajectory);
+    check_base_start(*state, plan->base->path.front());
+  } catch (const Error& error) {
+    accepted(error);
+    return;
+  }
+  auto job = jobs_.add(jobs::JobKind::execute, MotionGroup::whole_body, std::move(echo));
+  job->set_trace_columns(arm.joint_names);
+  // Filled before the halves can report: a failing half stops the other.
+  auto ids = std::make_shared<std::pair<execution::ExecutionId, execution::ExecutionId>>();
+  const auto stop_both = [this, ids] {
+    sim_.tell([ids](sim::Simulation& simulation) {
+      simulation.cancel_arm_execution(ids->first);
+      simulation.cancel_base_execution(ids->second);
+    });
+  };
+  auto listener = std::make_shared<WholeBodyListener>(job, stop_both);
+  auto halves = std::make_shared<std::pair<std::unique_ptr<execution::ArmExecution>,
+                                           std::unique_ptr<execution::BaseExecution>>>(
+      std::make_unique<execution::ArmExecution>(std::move(arm.trajectory), std::move(joints),
+                                                listener->arm(), kWholeBodySettleTimeout),
+      std::make_unique<execution::BaseExecution>(
+          plan->base, default_base_execution(plan->base, limits).settings, listener->base()));
+  *ids = {halves->first->id(), halves->second->id()};
+  sim_.call(
+      [halves](sim::Simulation& simulation) {
+        simulation.start_whole_body_execution(std::move(halves->first), std::move(halves->second));
+        return Done{};
+      },
+      [this, job, stop_both, accepted](const Result<Done>& started) {
+        if (!started.ok()) {
+          jobs_.discard(job->id());
+          accepted(started.error());
+          return;
+        }
+        job->set_on_cancel(stop_both);
         accepted(job);
       });
 }

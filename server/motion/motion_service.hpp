@@ -54,6 +54,8 @@ class MotionService {
                 nlohmann::json echo, const Accepted& accepted);
   void plan_base(planning::PlanningScenePtr scene, planning::BasePlanRequest request,
                  nlohmann::json echo, const Accepted& accepted);
+  void plan_whole_body(planning::PlanningScenePtr scene, planning::WholeBodyPlanRequest request,
+                       nlohmann::json echo, const Accepted& accepted);
 
   // Starts an execution in the simulation thread. Refused with Error start_mismatch when the
   // robot is not where the motion starts (position, and the base's heading), plan_stale when a
@@ -62,6 +64,12 @@ class MotionService {
   void execute_arm(ArmExecutionRequest request, nlohmann::json echo, const Accepted& accepted);
   void execute_base(const BaseExecutionRequest& request, nlohmann::json echo,
                     const Accepted& accepted);
+  // Both halves of a whole-body plan in one job, started in the same simulation step (the checks
+  // of execute_arm's start and execute_base's; no path monitor: the base's part is checked with
+  // the arm moving along, which the base monitor cannot re-check).
+  void execute_whole_body(const std::shared_ptr<const planning::WholeBodyPlanResult>& plan,
+                          const model::DriveLimits& limits, nlohmann::json echo,
+                          const Accepted& accepted);
 
   // Runs `work` on the validation pool, at most kMaxPendingValidations waiting (Error queue_full
   // at once beyond); an Error (or any exception, as internal) `work` throws goes to `failed`.

@@ -70,8 +70,9 @@ void check_group(const api::ExecuteRequest& spec, MotionGroup plan_group, const 
                                             std::string(to_string(*spec.group)) + " plan");
   }
   if (plan_group != MotionGroup::base && spec.controller) {
-    throw Error(ErrorCode::wrong_group,
-                "'controller' applies to base plans; plan " + id + " is an arm plan");
+    throw Error(ErrorCode::wrong_group, "'controller' applies to base plans; plan " + id +
+                                            " is a " + std::string(to_string(plan_group)) +
+                                            " plan");
   }
 }
 
@@ -85,6 +86,12 @@ void execute_plan(Context& context, const api::Json& body, const api::ExecuteReq
     context.motion.execute_base(
         base_execution_request(spec, base, context.sim.scene()->robot.drive_limits()), body,
         respond_job(respond, spec.wait));
+    return;
+  }
+  if (plan->group() == MotionGroup::whole_body) {
+    context.motion.execute_whole_body(
+        std::get<std::shared_ptr<const planning::WholeBodyPlanResult>>(result),
+        context.sim.scene()->robot.drive_limits(), body, respond_job(respond, spec.wait));
     return;
   }
   const auto& arm = std::get<std::shared_ptr<const planning::ArmPlanResult>>(result);

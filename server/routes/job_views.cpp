@@ -69,6 +69,18 @@ json failed_base_plan_json(const planning::BasePlanResult& r) {
           {"states_sampled", r.states_sampled}};
 }
 
+json whole_body_execution_json(const jobs::WholeBodyExecutionOutcome& o) {
+  json out = {{"arm", arm_execution_json(o.arm)}, {"base", base_execution_json(o.base)}};
+  if (!o.error.empty()) out["error"] = o.error;
+  return out;
+}
+
+json failed_whole_body_plan_json(const planning::WholeBodyPlanResult& r) {
+  return {{"planner", r.planner},
+          {"planning_time", r.planning_time},
+          {"validity_checks", r.validity_checks}};
+}
+
 json result_json(const jobs::JobResult& result) {
   return std::visit(
       Overloaded{
@@ -85,6 +97,11 @@ json result_json(const jobs::JobResult& result) {
           [](const std::shared_ptr<const jobs::TaskReport>& r) {
             return r ? task_json(*r) : json(nullptr);
           },
+          [](const std::shared_ptr<const planning::WholeBodyPlanResult>& r) {
+            if (!r) return json(nullptr);
+            return r->success ? whole_body_plan_json(*r) : failed_whole_body_plan_json(*r);
+          },
+          [](const jobs::WholeBodyExecutionOutcome& o) { return whole_body_execution_json(o); },
       },
       result);
 }
@@ -232,6 +249,30 @@ json base_plan_json(const planning::BasePlanResult& r) {
             {"y_low", r.bounds.y_low},
             {"y_high", r.bounds.y_high}}},
           {"trajectory", {{"duration", t.duration()}, {"points", points}}}};
+}
+
+json whole_body_plan_json(const planning::WholeBodyPlanResult& r) {
+  const auto configuration = [&r](const planning::WholeBodyConfiguration& c) {
+    json joints = json::object();
+    for (std::size_t k = 0; k < c.arm.size(); ++k) joints[r.arm_joint_names[k]] = c.arm[k];
+    return json{{"pose2d", pose2d_json(c.base)}, {"joints", joints}};
+  };
+  json path = json::array();
+  for (const auto& c : r.path) path.push_back(configuration(c));
+  return {{"planner", r.planner},
+          {"planning_time", r.planning_time},
+          {"simplify_time", r.simplify_time},
+          {"validity_checks", r.validity_checks},
+          {"goal", configuration(r.goal)},
+          {"path", path},
+          {"base_travel", r.base_travel},
+          {"base_turn", r.base_turn},
+          {"arm_path_length", r.arm_path_length},
+          {"ee_path_length", r.ee_path_length},
+          {"valid", r.valid},
+          {"duration", r.arm_trajectory.duration()},
+          {"trajectory", trajectory_json(r.arm_trajectory, r.arm_joint_names)},
+          {"base", base_plan_json(*r.base)}};
 }
 
 }  // namespace porthos::routes

@@ -25,6 +25,9 @@ nlohmann::json trace_json(const std::string& id, const jobs::Trace& trace, std::
 
 nlohmann::json arm_plan_json(const planning::ArmPlanResult& result);
 nlohmann::json base_plan_json(const planning::BasePlanResult& result);
+// A whole-body plan: the goal IK chose, the waypoints, the arm's timed trajectory and the base's
+// part as a base plan (its path the turn and drive pieces), on the same clock.
+nlohmann::json whole_body_plan_json(const planning::WholeBodyPlanResult& result);
 // A trajectory with joint names, as POST /v1/execute accepts it.
 nlohmann::json trajectory_json(const planning::Trajectory& trajectory,
                                const std::vector<std::string>& joint_names);

@@ -8,6 +8,7 @@
 #include "routes/base_requests.hpp"
 #include "routes/job_views.hpp"
 #include "routes/routes.hpp"
+#include "routes/whole_body_requests.hpp"
 
 namespace porthos::routes {
 
@@ -71,8 +72,12 @@ void post_plan(Context& context, const Request& request, const Responder& respon
                                respond_job(respond, spec.wait, fields));
       return;
     }
-    case MotionGroup::whole_body:
-      throw Error(ErrorCode::unknown_group, "group 'whole_body' cannot be planned yet");
+    case MotionGroup::whole_body: {
+      auto plan_request = whole_body_plan_request(spec, *scene);
+      context.motion.plan_whole_body(std::move(scene), std::move(plan_request), body,
+                                     respond_job(respond, spec.wait, fields));
+      return;
+    }
   }
 }
 

@@ -222,6 +222,18 @@ void Simulation::start_base_execution(std::unique_ptr<execution::BaseExecution> 
   base_execution_ = std::move(execution);
 }
 
+void Simulation::start_whole_body_execution(std::unique_ptr<execution::ArmExecution> arm,
+                                            std::unique_ptr<execution::BaseExecution> base) {
+  if (arm_execution_) {
+    throw Error(ErrorCode::arm_busy, "the arm is already executing a trajectory; cancel it first");
+  }
+  if (base_execution_) {
+    throw Error(ErrorCode::base_busy, "the base is already executing a plan; cancel it first");
+  }
+  arm_execution_ = std::move(arm);
+  base_execution_ = std::move(base);
+}
+
 bool Simulation::cancel_base_execution(std::optional<execution::ExecutionId> which) {
   if (!base_execution_ || (which && base_execution_->id() != *which)) return false;
   base_execution_->cancel();

@@ -76,6 +76,10 @@ class Simulation {
   bool abort_base_execution(const std::string& reason,
                             std::optional<execution::ExecutionId> which = std::nullopt);
   bool base_executing() const { return base_execution_ != nullptr; }
+  // A whole-body plan's two halves, started in this step together (Error arm_busy or base_busy
+  // when either execution runs): they follow one timed trajectory on the same clock.
+  void start_whole_body_execution(std::unique_ptr<execution::ArmExecution> arm,
+                                  std::unique_ptr<execution::BaseExecution> base);
   std::unique_ptr<execution::BaseExecution> release_base_execution() {
     return std::move(base_execution_);
   }
