@@ -29,11 +29,16 @@ void check_request(const WholeBodyPlanRequest& request) {
   require(request.velocity_scale > 0.0 && request.velocity_scale <= 1.0 &&
               request.acceleration_scale > 0.0 && request.acceleration_scale <= 1.0,
           "velocity and acceleration scales must be in (0, 1]");
+  require(request.turn_weight > 0.0 && request.arm_weight > 0.0 && request.margin >= 0.0,
+          "turn_weight and arm_weight must be > 0, margin >= 0");
+  require(request.base_limits.max_v > 0.0 && request.base_limits.max_omega > 0.0 &&
+              request.base_limits.max_accel > 0.0 && request.base_limits.max_alpha > 0.0,
+          "the base's limits must be > 0");
   check_geometric_planner(request.planner, request.params);
 }
 
 // Where the root may stand: the walls around start and goal, else both with the margin.
-Bounds2D plane_bounds(const WholeBodyPlanProblem& problem, const BaseCollisionChecker& checker) {
+Bounds2D bounds_around(const WholeBodyPlanProblem& problem, const BaseCollisionChecker& checker) {
   const auto inside = [](const Bounds2D& b, const Pose2D& p) {
     return p.x >= b.x_low && p.x <= b.x_high && p.y >= b.y_low && p.y <= b.y_high;
   };
@@ -131,8 +136,14 @@ WholeBodyPlanProblemPtr prepare_whole_body_plan(const PlanningScenePtr& scene,
     problem->goal = *here;  // reachable without driving
     problem->goal_known = true;
   }
-  problem->bounds = plane_bounds(*problem, checker);
+  problem->bounds = bounds_around(*problem, checker);
   return problem;
+}
+
+Bounds2D plane_bounds(const WholeBodyPlanProblem& problem) {
+  BaseCollisionOptions base_only;
+  base_only.without_variables = problem.arm;
+  return bounds_around(problem, BaseCollisionChecker(problem.scene, base_only));
 }
 
 }  // namespace porthos::planning

@@ -28,6 +28,9 @@ struct WholeBodyPlanProblem {
 // final check (every kWholeBodyCheckStep of travel, with the same padding) keeps the padding.
 inline double checked_padding(double padding) { return padding + kWholeBodyCheckStep / 2.0; }
 
+// Where the root may stand: the walls around start and goal, else both with the request's margin.
+Bounds2D plane_bounds(const WholeBodyPlanProblem& problem);
+
 // The root link standing at `pose` (the scene's root height kept, upright).
 Isometry root_at(const PlanningScene& scene, const Pose2D& pose);
 
@@ -53,7 +56,7 @@ class WholeBodySpace : public ompl::base::RealVectorStateSpace {
 
 // Validity of whole-body configurations: the base's shapes (without the arm) against the world
 // with the OctoMap projected to the floor, and the arm (and what it holds) where the base puts
-// it, in 3-D, against the world and the robot. One per thread.
+// it, in 3-D, against the world and the robot. Not thread-safe: one per thread, or behind a lock.
 class WholeBodyChecker {
  public:
   WholeBodyChecker(const WholeBodyPlanProblem& problem, double arm_padding, double base_padding);
@@ -75,6 +78,11 @@ int check_steps(const WholeBodyPlanProblem& problem, const TravelBound& arm,
 // The configuration a fraction t of the way from a to b along the steering.
 WholeBodyConfiguration between(const WholeBodyConfiguration& a, const WholeBodyConfiguration& b,
                                double t, double turn_weight);
+
+// True when every motion of the path keeps the checker's padding, checked every
+// kWholeBodyCheckStep of any point's travel.
+bool clear_whole_body_path(const WholeBodyPlanProblem& problem, WholeBodyChecker& checker,
+                           const std::vector<WholeBodyConfiguration>& path);
 
 // Times the path (within the arm's joint limits and the drive's) and fills the result's arm
 // trajectory, base plan, lengths and end effector path.

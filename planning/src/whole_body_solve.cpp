@@ -3,6 +3,7 @@
 // simplified, checked every kWholeBodyCheckStep of travel, and timed.
 
 #include <chrono>
+#include <mutex>
 
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -23,23 +24,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-// Every motion of the path checked every kWholeBodyCheckStep of any point's travel.
-bool clear_path(const WholeBodyPlanProblem& problem, WholeBodyChecker& checker,
-                const std::vector<WholeBodyConfiguration>& path) {
-  const TravelBound arm(*problem.scene->robot, problem.arm, problem.scene->attached);
-  if (!checker.valid(path.front())) return false;
-  for (std::size_t k = 1; k < path.size(); ++k) {
-    const int steps = check_steps(problem, arm, path[k - 1], path[k], kWholeBodyCheckStep);
-    for (int s = 1; s <= steps; ++s) {
-      const double t = static_cast<double>(s) / steps;
-      if (!checker.valid(between(path[k - 1], path[k], t, problem.request.turn_weight))) {
-        return false;
-      }
-    }
-  }
-  return true;
 }
 
 // A pose goal the arm cannot reach from where the base stands: the nearest base placement from
@@ -123,6 +107,34 @@ std::optional<og::PathGeometric> run_planner(const WholeBodyPlanProblem& problem
 
 }  // namespace
 
+bool clear_whole_body_path(const WholeBodyPlanProblem& problem, WholeBodyChecker& checker,
+                           const std::vector<WholeBodyConfiguration>& path) {
+  const TravelBound arm(*problem.scene->robot, problem.arm, problem.scene->attached);
+  if (!checker.valid(path.front())) return false;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const int steps = check_steps(problem, arm, path[k - 1], path[k], kWholeBodyCheckStep);
+    for (int s = 1; s <= steps; ++s) {
+      const double t = static_cast<double>(s) / steps;
+      if (!checker.valid(between(path[k - 1], path[k], t, problem.request.turn_weight))) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool whole_body_path_clear(const PlanningScenePtr& scene, const WholeBodyPlanResult& plan) {
+  if (plan.path.empty()) return false;
+  WholeBodyPlanProblem problem;
+  problem.scene = scene;
+  problem.request.collision = plan.collision;
+  problem.request.turn_weight = plan.turn_weight;
+  problem.arm = plan.arm_variables;
+  problem.base_reach = plan.base_reach;
+  WholeBodyChecker checker(problem, checked_padding(0.0), checked_padding(0.0));
+  return clear_whole_body_path(problem, checker, plan.path);
+}
+
 WholeBodyPlanResult solve_whole_body_plan(const WholeBodyPlanProblemPtr& problem_in,
                                           const std::function<bool()>& cancelled) {
   const auto started = Clock::now();
@@ -131,6 +143,9 @@ WholeBodyPlanResult solve_whole_body_plan(const WholeBodyPlanProblemPtr& problem
   result.planner = problem->request.planner;
   result.start = problem->start;
   result.arm_variables = problem->arm;
+  result.collision = problem->request.collision;
+  result.turn_weight = problem->request.turn_weight;
+  result.base_reach = problem->base_reach;
   for (int v : problem->arm)
     result.arm_joint_names.push_back(problem->scene->robot->variables()[v].name);
   OmplRun run(problem->request.seed, cancelled);
@@ -145,6 +160,7 @@ WholeBodyPlanResult solve_whole_body_plan(const WholeBodyPlanProblemPtr& problem
       return result;
     }
     problem->goal = *placed;
+    problem->bounds = plane_bounds(*problem);  // around the goal chosen, not the start alone
   }
   result.goal = problem->goal;
   auto space = std::make_shared<WholeBodySpace>(*problem);
@@ -152,9 +168,14 @@ WholeBodyPlanResult solve_whole_body_plan(const WholeBodyPlanProblemPtr& problem
   auto checker = std::make_shared<WholeBodyChecker>(
       *problem, checked_padding(problem->request.collision.padding),
       checked_padding(problem->request.base_padding));
-  si->setStateValidityChecker([si, checker](const ob::State* state) {
-    return si->satisfiesBounds(state) &&
-           checker->valid(WholeBodySpace::configuration(state, si->getStateDimension() - 3));
+  // The space, not the SpaceInformation that keeps this function (a cycle never freed); one
+  // checker behind a lock, as PRM's goal thread checks alongside its roadmap's.
+  const std::size_t arm = problem->arm.size();
+  auto lock = std::make_shared<std::mutex>();
+  si->setStateValidityChecker([space, checker, lock, arm](const ob::State* state) {
+    if (!space->satisfiesBounds(state)) return false;
+    std::lock_guard guard(*lock);
+    return checker->valid(WholeBodySpace::configuration(state, arm));
   });
   si->setStateValidityCheckingResolution(0.002);
   si->setup();
@@ -167,10 +188,10 @@ WholeBodyPlanResult solve_whole_body_plan(const WholeBodyPlanProblemPtr& problem
   const auto simplify_start = Clock::now();
   result.path = simplified(*found, si, 1.0);
   result.simplify_time = seconds_since(simplify_start);
-  result.valid = clear_path(*problem, *checker, result.path);
+  result.valid = clear_whole_body_path(*problem, *checker, result.path);
   if (!result.valid) {
     result.path = as_configurations(*found, problem->arm.size());
-    result.valid = clear_path(*problem, *checker, result.path);
+    result.valid = clear_whole_body_path(*problem, *checker, result.path);
   }
   result.validity_checks = checker->checks();
   if (!result.valid) {

@@ -346,8 +346,8 @@ void MotionService::execute_base(const BaseExecutionRequest& request, nlohmann::
 }
 
 void MotionService::execute_whole_body(
-    const std::shared_ptr<const planning::WholeBodyPlanResult>& plan,
-    const model::DriveLimits& limits, nlohmann::json echo, const Accepted& accepted) {
+    const std::shared_ptr<const planning::WholeBodyPlanResult>& plan, nlohmann::json echo,
+    const Accepted& accepted) {
   const auto state = sim_.latest();
   ArmExecutionRequest arm{plan->arm_trajectory, plan->arm_joint_names, nullptr};
   std::vector<std::size_t> joints;
@@ -359,6 +359,23 @@ void MotionService::execute_whole_body(
     accepted(error);
     return;
   }
+  post_checked(
+      [this, plan, joints = std::move(joints), echo = std::move(echo), accepted] {
+        if (!planning::whole_body_path_clear(planning_scene(), *plan)) {
+          throw Error(ErrorCode::plan_stale,
+                      "the world changed since planning (objects, the base or the OctoMap) and "
+                      "the path now collides; plan again");
+        }
+        start_whole_body(plan, joints, echo, accepted);
+      },
+      [accepted](const Error& error) { accepted(error); });
+}
+
+void MotionService::start_whole_body(
+    const std::shared_ptr<const planning::WholeBodyPlanResult>& plan,
+    std::vector<std::size_t> joints, nlohmann::json echo, const Accepted& accepted) {
+  const model::DriveLimits limits = sim_.scene()->robot.drive_limits();
+  ArmExecutionRequest arm{plan->arm_trajectory, plan->arm_joint_names, nullptr};
   auto job = jobs_.add(jobs::JobKind::execute, MotionGroup::whole_body, std::move(echo));
   job->set_trace_columns(arm.joint_names);
   // Filled before the halves can report: a failing half stops the other.

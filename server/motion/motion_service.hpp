@@ -64,12 +64,11 @@ class MotionService {
   void execute_arm(ArmExecutionRequest request, nlohmann::json echo, const Accepted& accepted);
   void execute_base(const BaseExecutionRequest& request, nlohmann::json echo,
                     const Accepted& accepted);
-  // Both halves of a whole-body plan in one job, started in the same simulation step (the checks
-  // of execute_arm's start and execute_base's; no path monitor: the base's part is checked with
-  // the arm moving along, which the base monitor cannot re-check).
+  // Both halves of a whole-body plan in one job, started in the same simulation step: the checks
+  // of execute_arm's start and execute_base's, and plan_stale when its path now collides (checked
+  // unpadded); no path monitor while it runs (the base's monitor checks one arm posture).
   void execute_whole_body(const std::shared_ptr<const planning::WholeBodyPlanResult>& plan,
-                          const model::DriveLimits& limits, nlohmann::json echo,
-                          const Accepted& accepted);
+                          nlohmann::json echo, const Accepted& accepted);
 
   // Runs `work` on the validation pool, at most kMaxPendingValidations waiting (Error queue_full
   // at once beyond); an Error (or any exception, as internal) `work` throws goes to `failed`.
@@ -89,6 +88,9 @@ class MotionService {
  private:
   void start_arm(ArmExecutionRequest request, std::vector<std::size_t> joints, nlohmann::json echo,
                  const Accepted& accepted);
+  void start_whole_body(const std::shared_ptr<const planning::WholeBodyPlanResult>& plan,
+                        std::vector<std::size_t> joints, nlohmann::json echo,
+                        const Accepted& accepted);
   void start_base_monitor(const jobs::JobPtr& job, const BaseExecutionRequest& request,
                           execution::ExecutionId id,
                           std::shared_ptr<std::atomic<std::size_t>> path_index);

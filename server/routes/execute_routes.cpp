@@ -90,8 +90,8 @@ void execute_plan(Context& context, const api::Json& body, const api::ExecuteReq
   }
   if (plan->group() == MotionGroup::whole_body) {
     context.motion.execute_whole_body(
-        std::get<std::shared_ptr<const planning::WholeBodyPlanResult>>(result),
-        context.sim.scene()->robot.drive_limits(), body, respond_job(respond, spec.wait));
+        std::get<std::shared_ptr<const planning::WholeBodyPlanResult>>(result), body,
+        respond_job(respond, spec.wait));
     return;
   }
   const auto& arm = std::get<std::shared_ptr<const planning::ArmPlanResult>>(result);

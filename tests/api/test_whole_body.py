@@ -85,3 +85,20 @@ def test_whole_body_refusals_come_before_anything_moves(two_tables):
     assert response.status == 422 and response.json()["error"]["code"] == "wrong_group"
     after = two_tables.state()["base"]["pose"]
     assert math.hypot(after["x"] - before["x"], after["y"] - before["y"]) < 1e-4
+
+
+def test_an_object_put_in_the_path_after_planning_makes_the_plan_stale(two_tables):
+    """Execution re-checks the whole path against the world as it is then."""
+    job = plan(two_tables, {"pose2d": {"x": 0.8, "y": -0.6, "theta": -1.0},
+                            "joints": {"shoulder_pitch": 0.3}})
+    box = {"name": "late_box", "shape": {"type": "box", "size": [0.2, 0.2, 0.4]},
+           "pose": {"position": [0.4, -0.3, 0.2]}}
+    assert two_tables.post("/v1/scene/objects", box).status == 201
+    before = two_tables.state()["base"]["pose"]
+    refused = two_tables.post("/v1/execute", {"plan": job["id"], "wait": True})
+    assert refused.status == 409, refused.body
+    assert refused.json()["error"]["code"] == "plan_stale"
+    after = two_tables.state()["base"]["pose"]
+    assert math.hypot(after["x"] - before["x"], after["y"] - before["y"]) < 1e-4
+    assert two_tables.delete("/v1/scene/objects/late_box").status in (200, 204)
+    execute(two_tables, job["id"])

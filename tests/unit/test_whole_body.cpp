@@ -100,6 +100,24 @@ TEST(WholeBodyPlanning, AGripperPoseOutOfReachDrivesTheBaseThere) {
   EXPECT_LT(max_sideways_speed(result.base->trajectory), 1e-6);
 }
 
+// With nothing around, the plane the base may use is the start and goal with a margin: for a
+// pose goal, the goal the base placement chose, not the start alone.
+TEST(WholeBodyPlanning, AGripperPoseFarOnAnOpenFloorIsReached) {
+  const auto scene = planning_scene("empty");
+  planning::WholeBodyPoseGoal goal;
+  goal.target = planning::Isometry::Identity();
+  goal.target.translation() = Eigen::Vector3d(2.5, 1.0, 0.5);
+  goal.orientation = false;
+  goal.position_tolerance = 0.005;
+  planning::WholeBodyPlanRequest request;
+  request.goal = goal;
+  request.seed = 1;
+  const auto result = planning::plan_whole_body(scene, request);
+  ASSERT_TRUE(result.success) << result.error;
+  EXPECT_GT(result.base_travel, 1.5);
+  EXPECT_TRUE(planning::whole_body_path_clear(scene, result));
+}
+
 TEST(WholeBodyPlanning, AGoalInCollisionIsRefusedBeforePlanning) {
   const auto scene = planning_scene("two_tables");
   const auto* can = scene->find_object("can");

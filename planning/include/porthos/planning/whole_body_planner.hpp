@@ -88,6 +88,10 @@ struct WholeBodyPlanResult {
   // The final path was checked every kWholeBodyCheckStep of travel of any point of the robot,
   // with its paddings: it keeps at least the padding minus half that step everywhere.
   bool valid = false;
+  // What the path was checked with (execution re-checks it against the world as it is then).
+  CollisionOptions collision;
+  double turn_weight = 0.25;
+  double base_reach = 1.0;  // m: how far any point of the robot can be from the root's axis
 };
 constexpr double kWholeBodyCheckStep = 0.004;  // m
 
@@ -98,6 +102,10 @@ WholeBodyPlanProblemPtr prepare_whole_body_plan(const PlanningScenePtr& scene,
                                                 const WholeBodyPlanRequest& request);
 WholeBodyPlanResult solve_whole_body_plan(const WholeBodyPlanProblemPtr& problem,
                                           const std::function<bool()>& cancelled = {});
+// True when the plan's path is still clear in `scene` (the world now): checked as the final path
+// was, every kWholeBodyCheckStep of travel, with half a step of padding (none beyond it).
+bool whole_body_path_clear(const PlanningScenePtr& scene, const WholeBodyPlanResult& plan);
+
 WholeBodyPlanResult plan_whole_body(const PlanningScenePtr& scene,
                                     const WholeBodyPlanRequest& request,
                                     const std::function<bool()>& cancelled = {});
