@@ -19,6 +19,25 @@ std::vector<double> arm_values(const JointVector& q, const std::vector<int>& arm
   return out;
 }
 
+// Measured joints may sit a little past a limit (a servo holding against gravity): such a start
+// is moved onto the limit; further out, it is refused.
+constexpr double kLimitSlack = 0.02;  // rad
+
+void nudge_into_limits(const RobotModel& robot, const std::vector<int>& arm,
+                       std::vector<double>& values) {
+  for (std::size_t k = 0; k < arm.size(); ++k) {
+    const auto& variable = robot.variables()[arm[k]];
+    const auto& limits = variable.limits;
+    if (values[k] < limits.lower - kLimitSlack || values[k] > limits.upper + kLimitSlack) {
+      throw PlanRequestError(ErrorCode::start_out_of_limits,
+                             "the start: " + variable.name + " = " + std::to_string(values[k]) +
+                                 " rad is outside [" + std::to_string(limits.lower) + ", " +
+                                 std::to_string(limits.upper) + "] rad");
+    }
+    values[k] = std::clamp(values[k], limits.lower, limits.upper);
+  }
+}
+
 void check_request(const WholeBodyPlanRequest& request) {
   const auto require = [](bool ok, const std::string& what) {
     if (!ok) throw PlanRequestError(ErrorCode::out_of_range, what);
@@ -106,6 +125,7 @@ WholeBodyPlanProblemPtr prepare_whole_body_plan(const PlanningScenePtr& scene,
   problem->request.planner = canonical_planner_name(request.planner, geometric_planner_names());
   problem->arm = scene->robot->group("arm");
   problem->start = {base_pose_2d(*scene), arm_values(scene->current, problem->arm)};
+  nudge_into_limits(*scene->robot, problem->arm, problem->start.arm);
   if (const auto* c = std::get_if<WholeBodyConfiguration>(&request.goal)) {
     if (c->arm.size() != problem->arm.size()) {
       throw PlanRequestError(ErrorCode::invalid_goal, "the goal needs every arm joint");

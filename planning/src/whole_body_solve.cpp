@@ -28,12 +28,14 @@ double seconds_since(Clock::time_point start) {
 
 // A pose goal the arm cannot reach from where the base stands: the nearest base placement from
 // which it can (IK over the arm at each candidate), or nullopt.
-std::optional<WholeBodyConfiguration> place_for_goal(const WholeBodyPlanProblem& problem) {
+std::optional<WholeBodyConfiguration> place_for_goal(const WholeBodyPlanProblem& problem,
+                                                     const std::function<bool()>& stop) {
   const auto& goal = std::get<WholeBodyPoseGoal>(problem.request.goal);
   std::optional<WholeBodyConfiguration> found;
   WholeBodyChecker checker(problem, checked_padding(problem.request.collision.padding),
                            checked_padding(problem.request.base_padding));
   const auto works = [&](const PlanningScenePtr& moved) {
+    if (stop()) return false;  // the rest of the candidates go by at once
     const Pose2D base = base_pose_2d(*moved);
     IkRequest ik;
     ik.target = root_at(*problem.scene, base).inverse() * goal.target;
@@ -154,9 +156,15 @@ WholeBodyPlanResult solve_whole_body_plan(const WholeBodyPlanProblemPtr& problem
     return result;
   }
   if (!problem->goal_known) {
-    const auto placed = place_for_goal(*problem);
+    const auto stop = [&] {
+      return (cancelled && cancelled()) || seconds_since(started) > problem->request.timeout;
+    };
+    const auto placed = place_for_goal(*problem, stop);
     if (!placed) {
-      result.error = "the pose is out of reach from every base pose tried around it";
+      result.error =
+          cancelled && cancelled() ? "canceled"
+          : stop() ? "no base pose found within the timeout from which the arm reaches the pose"
+                   : "the pose is out of reach from every base pose tried around it";
       return result;
     }
     problem->goal = *placed;
