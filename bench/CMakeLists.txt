@@ -22,3 +22,7 @@ target_link_libraries(porthos-bench-base-planning PRIVATE porthos_server)
 add_executable(porthos-bench-plan-quality bench_plan_quality.cpp)
 target_compile_definitions(porthos-bench-plan-quality PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
 target_link_libraries(porthos-bench-plan-quality PRIVATE porthos_server)
+
+add_executable(porthos-bench-whole-body bench_whole_body.cpp)
+target_compile_definitions(porthos-bench-whole-body PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
+target_link_libraries(porthos-bench-whole-body PRIVATE porthos_server)

@@ -66,3 +66,6 @@ stop_server
 
 echo "== base planning, thesis table 4.1 in narrow_passage (issue 5)"
 build/bin/porthos-bench-base-planning 20 build/base_benchmark
+
+echo "== whole-body plans against drive-then-reach, two_tables (issue 14)"
+build/bin/porthos-bench-whole-body 20

@@ -64,22 +64,22 @@ std::optional<WholeBodyConfiguration> place_for_goal(const WholeBodyPlanProblem&
   return found;
 }
 
-std::vector<WholeBodyConfiguration> simplified(og::PathGeometric path,
-                                               const ob::SpaceInformationPtr& si, double timeout) {
-  og::PathSimplifier simplifier(si);
-  simplifier.simplify(path, ob::timedPlannerTerminationCondition(timeout));
-  std::vector<WholeBodyConfiguration> out;
-  const std::size_t arm = si->getStateDimension() - 3;
-  for (const auto* state : path.getStates())
-    out.push_back(WholeBodySpace::configuration(state, arm));
-  return out;
-}
-
 std::vector<WholeBodyConfiguration> as_configurations(og::PathGeometric& path, std::size_t arm) {
   std::vector<WholeBodyConfiguration> out;
   for (const auto* state : path.getStates())
     out.push_back(WholeBodySpace::configuration(state, arm));
   return out;
+}
+
+// Vertex reduction and shortcuts only: OMPL's B-spline smoothing would add many short segments,
+// and the base stops between the turn and the drive of each.
+std::vector<WholeBodyConfiguration> simplified(og::PathGeometric path,
+                                               const ob::SpaceInformationPtr& si) {
+  og::PathSimplifier simplifier(si);
+  simplifier.reduceVertices(path);
+  simplifier.shortcutPath(path);
+  simplifier.reduceVertices(path);
+  return as_configurations(path, si->getStateDimension() - 3);
 }
 
 // OMPL's run: the path found, or the reason none was.
@@ -194,7 +194,7 @@ WholeBodyPlanResult solve_whole_body_plan(const WholeBodyPlanProblemPtr& problem
     return result;
   }
   const auto simplify_start = Clock::now();
-  result.path = simplified(*found, si, 1.0);
+  result.path = simplified(*found, si);
   result.simplify_time = seconds_since(simplify_start);
   result.valid = clear_whole_body_path(*problem, *checker, result.path);
   if (!result.valid) {

@@ -73,7 +73,8 @@ void post_plan(Context& context, const Request& request, const Responder& respon
       return;
     }
     case MotionGroup::whole_body: {
-      auto plan_request = whole_body_plan_request(spec, *scene);
+      auto plan_request =
+          whole_body_plan_request(spec, *scene, context.sim.scene()->robot.drive_limits());
       context.motion.plan_whole_body(std::move(scene), std::move(plan_request), body,
                                      respond_job(respond, spec.wait, fields));
       return;

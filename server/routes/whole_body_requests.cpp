@@ -1,11 +1,13 @@
 #include "routes/whole_body_requests.hpp"
 
+#include "motion/base_defaults.hpp"
 #include "routes/arm_requests.hpp"
 
 namespace porthos::routes {
 
 planning::WholeBodyPlanRequest whole_body_plan_request(const api::PlanRequest& request,
-                                                       const planning::PlanningScene& scene) {
+                                                       const planning::PlanningScene& scene,
+                                                       const model::DriveLimits& drive) {
   planning::WholeBodyPlanRequest out;
   const auto& arm = scene.robot->group("arm");
   if (request.pose) {
@@ -34,6 +36,7 @@ planning::WholeBodyPlanRequest whole_body_plan_request(const api::PlanRequest& r
   out.collision = collision_options(request.collision);
   out.velocity_scale = request.velocity_scale;
   out.acceleration_scale = request.acceleration_scale;
+  out.base_limits = motion::default_base_plan({}, drive).limits;
   return out;
 }
 
