@@ -108,11 +108,15 @@ void LiveHub::start() {
 
 namespace {
 
-// The path a succeeded plan's result draws: the gripper's (arm) or the base's, world frame.
+// The path a succeeded plan's result draws: the gripper's (arm, whole body: the base's motion
+// included) or the base's, world frame.
 std::shared_ptr<const LiveFrame::Path> plan_path(const jobs::JobResult& result) {
   auto path = std::make_shared<LiveFrame::Path>();
   if (const auto* arm = std::get_if<std::shared_ptr<const planning::ArmPlanResult>>(&result)) {
     for (const auto& p : (*arm)->ee_path) path->push_back({p.x(), p.y(), p.z()});
+  } else if (const auto* whole =
+                 std::get_if<std::shared_ptr<const planning::WholeBodyPlanResult>>(&result)) {
+    for (const auto& p : (*whole)->ee_path) path->push_back({p.x(), p.y(), p.z()});
   } else if (const auto* base =
                  std::get_if<std::shared_ptr<const planning::BasePlanResult>>(&result)) {
     for (const auto& p : (*base)->dense) path->push_back({p.x, p.y, 0.02});

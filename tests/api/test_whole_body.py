@@ -2,21 +2,27 @@
 from one timed trajectory, checked from the simulated state: the base ends where the plan says
 and the gripper where the goal asked, both halves started in the same step."""
 
+import json
 import math
 
 import numpy as np
 import pytest
+import websocket
 
-from porthos_testing import scene_object, wait_job
+from porthos_testing import SLOWDOWN, scene_object
 
 ARM = ["shoulder_base", "shoulder_pitch", "shoulder_yaw", "elbow_pitch", "wrist_roll", "wrist_yaw",
        "wrist_pitch"]
 
 
 @pytest.fixture
-def two_tables(start_server):
-    _, client = start_server(scene="two_tables", rtf="max", extra=("--no-octomap",))
-    return client
+def two_tables_server(start_server):
+    return start_server(scene="two_tables", rtf="max", extra=("--no-octomap",))
+
+
+@pytest.fixture
+def two_tables(two_tables_server):
+    return two_tables_server[1]
 
 
 def plan(client, goal, **extra):
@@ -102,3 +108,29 @@ def test_an_object_put_in_the_path_after_planning_makes_the_plan_stale(two_table
     assert math.hypot(after["x"] - before["x"], after["y"] - before["y"]) < 1e-4
     assert two_tables.delete("/v1/scene/objects/late_box").status in (200, 204)
     execute(two_tables, job["id"])
+
+
+def test_the_live_scene_draws_the_whole_body_plans_gripper_path(two_tables_server):
+    """/scene's plan line is the gripper's path in the world, the base's motion included."""
+    server, client = two_tables_server
+    plan(client, {"pose2d": {"x": 0.8, "y": -0.6, "theta": -1.0}, "joints": {"elbow_pitch": 0.8}})
+    ws = websocket.create_connection(f"ws://127.0.0.1:{server.port}/v1/foxglove",
+                                     subprotocols=["foxglove.websocket.v1"], timeout=10 * SLOWDOWN)
+    try:
+        ws.recv()
+        channels = json.loads(ws.recv())["channels"]
+        scene = next(c["id"] for c in channels if c["topic"] == "/scene")
+        ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": 3, "channelId": scene}]}))
+        frame = ws.recv()
+        while isinstance(frame, str):
+            frame = ws.recv()
+        update = json.loads(frame[13:])
+    finally:
+        ws.close()
+    drawn = [e for e in update["entities"] if e["id"] == "plan"]
+    assert len(drawn) == 1 and drawn[0]["frame_id"] == "world"
+    points = drawn[0]["lines"][0]["points"]
+    start = client.state()["end_effector"]["pose"]["position"]
+    assert abs(points[0]["x"] - start[0]) < 0.02 and abs(points[0]["y"] - start[1]) < 0.02
+    # The base drives 1 m: the gripper's path goes with it.
+    assert math.hypot(points[-1]["x"] - points[0]["x"], points[-1]["y"] - points[0]["y"]) > 0.7
