@@ -251,3 +251,37 @@ def test_a_task_past_its_timeout_fails_saying_so(pick_world):
     assert job["result"]["holding"] is None
     assert wait_until(lambda: all(abs(j["velocity"]) < 0.01
                                   for j in pick_world.state()["joints"].values()), timeout=10)
+
+
+def test_a_start_inside_the_padding_is_planned_with_less_padding(pick_world):
+    """A lid put above the gripper, 5-10 mm from it: the pre-grasp plan from there is refused
+    with the task's 1 cm padding (start_within_padding), so the task plans it with 5 mm, says so
+    in the stage's figures, and the pick goes on."""
+    client = pick_world
+
+    def refused(padding):
+        response = client.post("/v1/plan", {"goal": {"joints": {"shoulder_base": 0.3}},
+                                            "collision": {"padding": padding, "sources": "objects"},
+                                            "wait": True})
+        return response.status == 422 and response.json()["error"]["code"] == "start_within_padding"
+
+    def put_lid(height):
+        client.delete("/v1/scene/objects/lid")  # 404 the first time
+        lid = {"name": "lid", "shape": {"type": "box", "size": [0.1, 0.1, 0.02]},
+               "pose": {"position": [0.18, 0.0, height]}}
+        assert client.post("/v1/scene/objects", lid).status == 201
+
+    low, high = 0.86, 1.0  # the lid's centre: touching the gripper .. far above it
+    for _ in range(10):  # bisection to a clearance of about 7.5 mm
+        put_lid((low + high) / 2)
+        if refused(0.0075):
+            low = (low + high) / 2
+        else:
+            high = (low + high) / 2
+    put_lid(high)
+    assert refused(0.01) and not refused(0.005)
+    picked = run_task(client, "/v1/tasks/pick", {"object": "can"})
+    assert picked["status"] == "succeeded", picked
+    pre_grasp = next(s for s in picked["result"]["stages"] if s["name"] == "pre-grasp")
+    assert pre_grasp["figures"]["padding"] == 0.005
+    assert picked["result"]["holding"] == "can"
