@@ -146,6 +146,19 @@ class TaskRun {
     return future.get();
   }
 
+  // Submits a plan or an execution and waits for its job to end: its final view, or nullopt
+  // with `error` set when MotionService refused it.
+  template <class Submit>
+  std::optional<jobs::JobView> submit_and_wait(const Stage& stage, const Submit& submit,
+                                               std::string& error) const {
+    auto job = accepted(submit);
+    if (!job.ok()) {
+      error = stage.name + ": " + job.error().what();
+      return std::nullopt;
+    }
+    return wait_for(job.value());
+  }
+
   Result<jobs::JobPtr> plan(const planning::ArmPlanRequest& request,
                             const nlohmann::json& echo) const {
     return accepted([&](const motion::MotionService::Accepted& reply) {
@@ -240,19 +253,19 @@ class TaskRun {
     if (result == nullptr || !*result) return no_plan(stage, error);
     done.figures["path_length"] = (*result)->ee_path_length;
     if ((*result)->planner == "cartesian") done.figures["fraction"] = (*result)->fraction;
-    auto executed = accepted([&](const motion::MotionService::Accepted& reply) {
-      motion_.execute_arm({(*result)->trajectory, (*result)->joint_names, *result}, echo, reply);
-    });
-    if (!executed.ok()) {
-      error = stage.name + ": " + executed.error().what();
-      return jobs::JobState::failed;
-    }
-    const auto run_view = wait_for(executed.value());
-    if (const auto* outcome = std::get_if<execution::ArmExecutionOutcome>(&run_view.result)) {
+    const auto run_view = submit_and_wait(
+        stage,
+        [&](const motion::MotionService::Accepted& reply) {
+          motion_.execute_arm({(*result)->trajectory, (*result)->joint_names, *result}, echo,
+                              reply);
+        },
+        error);
+    if (!run_view) return jobs::JobState::failed;
+    if (const auto* outcome = std::get_if<execution::ArmExecutionOutcome>(&run_view->result)) {
       done.execution_time = outcome->duration;
       done.figures["max_tracking_error"] = outcome->max_tracking_error;
     }
-    return ended(run_view, stage, error);
+    return ended(*run_view, stage, error);
   }
 
   static jobs::JobState no_plan(const Stage& stage, std::string& error) {
@@ -277,17 +290,16 @@ class TaskRun {
     // snapshot holding the scene is gone at the end of this line
     const auto request = task_drive_request(stage.drive_to, limits);
     const nlohmann::json echo = {{"task", job_->id()}, {"stage", stage.name}};
-    auto planned = accepted([&](const motion::MotionService::Accepted& reply) {
-      motion_.plan_base(motion_.planning_scene(), request, echo, reply);
-    });
-    if (!planned.ok()) {
-      error = stage.name + ": " + planned.error().what();
-      return jobs::JobState::failed;
-    }
-    const auto plan_view = wait_for(planned.value());
+    const auto plan_view = submit_and_wait(
+        stage,
+        [&](const motion::MotionService::Accepted& reply) {
+          motion_.plan_base(motion_.planning_scene(), request, echo, reply);
+        },
+        error);
+    if (!plan_view) return jobs::JobState::failed;
     const auto* result =
-        std::get_if<std::shared_ptr<const planning::BasePlanResult>>(&plan_view.result);
-    if (plan_view.state != jobs::JobState::succeeded) return ended(plan_view, stage, error);
+        std::get_if<std::shared_ptr<const planning::BasePlanResult>>(&plan_view->result);
+    if (plan_view->state != jobs::JobState::succeeded) return ended(*plan_view, stage, error);
     if (result == nullptr || !*result) return no_plan(stage, error);
     done.planning_time = (*result)->planning_time + (*result)->simplify_time;
     done.figures["path_length"] = (*result)->path_length;
@@ -297,21 +309,20 @@ class TaskRun {
     // to the side, and turning in place beside a table may hit it.
     execution.settings.position_tolerance = kTaskDrivePositionTolerance;
     execution.settings.yaw_tolerance = kTaskDriveYawTolerance;
-    auto executed = accepted([&](const motion::MotionService::Accepted& reply) {
-      motion_.execute_base(execution, echo, reply);
-    });
-    if (!executed.ok()) {
-      error = stage.name + ": " + executed.error().what();
-      return jobs::JobState::failed;
-    }
-    const auto run_view = wait_for(executed.value());
-    if (const auto* outcome = std::get_if<execution::BaseExecutionOutcome>(&run_view.result)) {
+    const auto run_view = submit_and_wait(
+        stage,
+        [&](const motion::MotionService::Accepted& reply) {
+          motion_.execute_base(execution, echo, reply);
+        },
+        error);
+    if (!run_view) return jobs::JobState::failed;
+    if (const auto* outcome = std::get_if<execution::BaseExecutionOutcome>(&run_view->result)) {
       done.execution_time = outcome->duration;
       done.figures["position_error"] = outcome->position_error;
       done.figures["yaw_error"] = outcome->yaw_error;
       done.figures["max_cross_track_error"] = outcome->max_cross_track_error;
     }
-    return ended(run_view, stage, error);
+    return ended(*run_view, stage, error);
   }
 
   void finish(jobs::JobState state, const std::string& error) {

@@ -217,6 +217,8 @@ jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
                 "'" + request.object + "' is fixed in the scene; only free objects can be picked");
   }
   const auto gripper = gripper_geometry(*state->scene);
+  // Only whether the shape has any grasp the jaw fits (a 422 before any search): pick_stages
+  // generates and ranks them again for each base pose it tries, from that pose's shoulder.
   const auto grasps = planning::primitive_grasps(*object, gripper, scene->base_pose.translation());
   if (grasps.grasps.empty()) throw Error(ErrorCode::not_graspable, grasps.why_none);
   std::optional<planning::Grasp> given;
