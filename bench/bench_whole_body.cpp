@@ -1,6 +1,6 @@
 // Whole-body plans (base and arm together) against the strongest sequential baseline, in
-// two_tables: the gripper 15 cm above the can on the far table, out of the arm's reach from the
-// start, with seeds 1..N.
+// two_tables: the gripper 15 cm above the can on table_a (1.3 m ahead), out of the arm's reach from
+// the start, with seeds 1..N.
 //   whole body: one plan in SE(2) x R^7 (group whole_body), base and arm moving at once;
 //   baseline:   drive, then reach, as a pick does it: a Reeds-Shepp base plan at the drive's
 //               full speed to the base pose the whole-body plan chose, then an arm plan to the

@@ -232,7 +232,8 @@ void MotionService::plan_whole_body(planning::PlanningScenePtr scene,
       [this, scene = std::move(scene), request = std::move(request), echo = std::move(echo),
        accepted] {
         const auto problem = planning::prepare_whole_body_plan(scene, request);
-        // Planning, then up to a second of simplification.
+        // Base placement and planning within the timeout, then the shortcuts (not timed: the
+        // watchdog's slack covers them).
         const auto budget = kWatchdogSlack + seconds(request.timeout + 1.0);
         const auto work = [problem](jobs::Job& job) {
           finish_plan_job(job, std::make_shared<const planning::WholeBodyPlanResult>(

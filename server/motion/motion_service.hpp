@@ -66,7 +66,8 @@ class MotionService {
                     const Accepted& accepted);
   // Both halves of a whole-body plan in one job, started in the same simulation step: the checks
   // of execute_arm's start and execute_base's, and plan_stale when its path now collides (checked
-  // unpadded); no path monitor while it runs (the base's monitor checks one arm posture).
+  // with 2 mm of padding); no path monitor while it runs (the base's monitor checks one arm
+  // posture).
   void execute_whole_body(const std::shared_ptr<const planning::WholeBodyPlanResult>& plan,
                           nlohmann::json echo, const Accepted& accepted);
 
