@@ -118,6 +118,41 @@ TEST(WholeBodyPlanning, AGripperPoseFarOnAnOpenFloorIsReached) {
   EXPECT_TRUE(planning::whole_body_path_clear(scene, result));
 }
 
+// PRM grows its roadmap while a second thread tries to connect the goal: both check states.
+TEST(WholeBodyPlanning, AMultiThreadedPlannerChecksStatesSafely) {
+  const auto scene = planning_scene("empty");
+  planning::WholeBodyPlanRequest request;
+  request.goal = planning::WholeBodyConfiguration{{1.0, -0.5, -0.8}, std::vector<double>(7, 0.0)};
+  request.planner = "PRM";
+  request.timeout = 5.0;
+  request.seed = 2;
+  const auto result = planning::plan_whole_body(scene, request);
+  ASSERT_TRUE(result.success) << result.error;
+  EXPECT_TRUE(result.valid);
+  EXPECT_TRUE(planning::whole_body_path_clear(scene, result));
+}
+
+// The re-check an execution makes: a box put across the base's way after planning.
+TEST(WholeBodyPlanning, APathIsNoLongerClearWithABoxAcrossIt) {
+  const auto scene = planning_scene("empty");
+  planning::WholeBodyPlanRequest request;
+  request.goal = planning::WholeBodyConfiguration{{1.5, 0.0, 0.0}, std::vector<double>(7, 0.0)};
+  request.seed = 1;
+  const auto result = planning::plan_whole_body(scene, request);
+  ASSERT_TRUE(result.success) << result.error;
+  ASSERT_TRUE(planning::whole_body_path_clear(scene, result));
+  auto blocked = std::make_shared<planning::PlanningScene>(*scene);
+  const auto& middle = result.base->trajectory.poses[result.base->trajectory.poses.size() / 2];
+  planning::WorldObject box{"box", planning::Isometry::Identity(), {}};
+  box.pose.translation() = Eigen::Vector3d(middle.x, middle.y, 0.2);
+  planning::Shape shape;
+  shape.type = planning::Shape::Type::box;
+  shape.size = {0.1, 0.1, 0.4};
+  box.shapes.push_back(shape);
+  blocked->objects.push_back(box);
+  EXPECT_FALSE(planning::whole_body_path_clear(blocked, result));
+}
+
 TEST(WholeBodyPlanning, AGoalInCollisionIsRefusedBeforePlanning) {
   const auto scene = planning_scene("two_tables");
   const auto* can = scene->find_object("can");
