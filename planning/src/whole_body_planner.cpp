@@ -82,8 +82,7 @@ double base_reach(const WholeBodyPlanProblem& problem, const BaseCollisionChecke
 
 void refuse_if_invalid(const WholeBodyPlanProblem& problem, const WholeBodyConfiguration& c,
                        ErrorCode code, const std::string& what) {
-  WholeBodyChecker padded(problem, checked_padding(problem.request.collision.padding),
-                          checked_padding(problem.request.base_padding));
+  WholeBodyChecker padded(problem);
   if (padded.valid(c)) return;
   WholeBodyChecker bare(problem, 0.0, 0.0);
   const bool in_padding = bare.valid(c);
@@ -92,9 +91,11 @@ void refuse_if_invalid(const WholeBodyPlanProblem& problem, const WholeBodyConfi
       what + (in_padding ? " is within the collision padding of the world" : " is in collision"));
 }
 
-// IK of the pose goal with the base where it stands: the goal configuration, or nullopt.
-std::optional<WholeBodyConfiguration> solve_goal_at(const WholeBodyPlanProblem& problem,
-                                                    const Pose2D& base, int attempts) {
+}  // namespace
+
+std::optional<WholeBodyConfiguration> pose_goal_at(const WholeBodyPlanProblem& problem,
+                                                   WholeBodyChecker& checker, const Pose2D& base,
+                                                   int attempts) {
   const auto& goal = std::get<WholeBodyPoseGoal>(problem.request.goal);
   IkRequest ik;
   ik.target = root_at(*problem.scene, base).inverse() * goal.target;
@@ -103,18 +104,13 @@ std::optional<WholeBodyConfiguration> solve_goal_at(const WholeBodyPlanProblem& 
   ik.orientation = goal.orientation;
   ik.max_attempts = attempts;
   ik.seed = problem.request.seed.value_or(1);
-  auto checker = std::make_shared<WholeBodyChecker>(
-      problem, checked_padding(problem.request.collision.padding),
-      checked_padding(problem.request.base_padding));
   ik.accept = [&](const JointVector& q) {
-    return checker->valid({base, arm_values(q, problem.arm)});
+    return checker.valid({base, arm_values(q, problem.arm)});
   };
   const auto result = solve_ik(*problem.scene->robot, problem.arm, problem.scene->current, ik);
   if (result.solutions.empty()) return std::nullopt;
   return WholeBodyConfiguration{base, arm_values(result.solutions.front(), problem.arm)};
 }
-
-}  // namespace
 
 WholeBodyPlanProblemPtr prepare_whole_body_plan(const PlanningScenePtr& scene,
                                                 const WholeBodyPlanRequest& request) {
@@ -152,7 +148,8 @@ WholeBodyPlanProblemPtr prepare_whole_body_plan(const PlanningScenePtr& scene,
   refuse_if_invalid(*problem, problem->start, ErrorCode::start_in_collision, "the start");
   if (std::holds_alternative<WholeBodyConfiguration>(request.goal)) {
     refuse_if_invalid(*problem, problem->goal, ErrorCode::goal_in_collision, "the goal");
-  } else if (auto here = solve_goal_at(*problem, problem->start.base, 200)) {
+  } else if (WholeBodyChecker padded(*problem);
+             auto here = pose_goal_at(*problem, padded, problem->start.base, 200)) {
     problem->goal = *here;  // reachable without driving
     problem->goal_known = true;
   }

@@ -2,6 +2,7 @@
 // The validated whole-body problem and the pieces the planner is made of (internal to planning/).
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -60,6 +61,8 @@ class WholeBodySpace : public ompl::base::RealVectorStateSpace {
 class WholeBodyChecker {
  public:
   WholeBodyChecker(const WholeBodyPlanProblem& problem, double arm_padding, double base_padding);
+  // With the planner's paddings: the request's, plus half the final check's step.
+  explicit WholeBodyChecker(const WholeBodyPlanProblem& problem);
   bool valid(const WholeBodyConfiguration& c);
   std::size_t checks() const { return arm_.checks(); }
 
@@ -69,6 +72,12 @@ class WholeBodyChecker {
   CollisionChecker arm_;
   JointVector scratch_;
 };
+
+// IK of the pose goal with the root standing at `base`, solutions checked by `checker`: the goal
+// configuration, or nullopt.
+std::optional<WholeBodyConfiguration> pose_goal_at(const WholeBodyPlanProblem& problem,
+                                                   WholeBodyChecker& checker, const Pose2D& base,
+                                                   int attempts);
 
 // The number of equal steps (by the steering's fraction) that keep every point of the robot
 // within `step` m of travel between checks.

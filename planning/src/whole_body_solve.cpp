@@ -9,7 +9,6 @@
 #include <ompl/geometric/SimpleSetup.h>
 
 #include "porthos/planning/base_placement.hpp"
-#include "porthos/planning/ik.hpp"
 #include "porthos/planning/ompl_support.hpp"
 #include "whole_body_problem.hpp"
 
@@ -32,29 +31,11 @@ std::optional<WholeBodyConfiguration> place_for_goal(const WholeBodyPlanProblem&
                                                      const std::function<bool()>& stop) {
   const auto& goal = std::get<WholeBodyPoseGoal>(problem.request.goal);
   std::optional<WholeBodyConfiguration> found;
-  WholeBodyChecker checker(problem, checked_padding(problem.request.collision.padding),
-                           checked_padding(problem.request.base_padding));
+  WholeBodyChecker checker(problem);
   const auto works = [&](const PlanningScenePtr& moved) {
     if (stop()) return false;  // the rest of the candidates go by at once
-    const Pose2D base = base_pose_2d(*moved);
-    IkRequest ik;
-    ik.target = root_at(*problem.scene, base).inverse() * goal.target;
-    ik.position_tolerance = goal.position_tolerance;
-    ik.orientation_tolerance = goal.orientation_tolerance;
-    ik.orientation = goal.orientation;
-    ik.max_attempts = 40;
-    ik.seed = problem.request.seed.value_or(1);
-    std::vector<double> arm;
-    ik.accept = [&](const JointVector& q) {
-      arm.clear();
-      for (int v : problem.arm) arm.push_back(q[v]);
-      return checker.valid({base, arm});
-    };
-    const auto result = solve_ik(*moved->robot, problem.arm, problem.scene->current, ik);
-    if (result.solutions.empty()) return false;
-    found = WholeBodyConfiguration{base, {}};
-    for (int v : problem.arm) found->arm.push_back(result.solutions.front()[v]);
-    return true;
+    found = pose_goal_at(problem, checker, base_pose_2d(*moved), 40);
+    return found.has_value();
   };
   BasePlacementOptions options;
   options.stop_error = 0.0;  // the whole-body executor tracks the base as it drives
@@ -173,9 +154,7 @@ WholeBodyPlanResult solve_whole_body_plan(const WholeBodyPlanProblemPtr& problem
   result.goal = problem->goal;
   auto space = std::make_shared<WholeBodySpace>(*problem);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  auto checker = std::make_shared<WholeBodyChecker>(
-      *problem, checked_padding(problem->request.collision.padding),
-      checked_padding(problem->request.base_padding));
+  auto checker = std::make_shared<WholeBodyChecker>(*problem);
   // The space, not the SpaceInformation that keeps this function (a cycle never freed); one
   // checker behind a lock, as PRM's goal thread checks alongside its roadmap's.
   const std::size_t arm = problem->arm.size();

@@ -131,6 +131,10 @@ WholeBodyChecker::WholeBodyChecker(const WholeBodyPlanProblem& problem, double a
            }()),
       scratch_(problem.scene->current) {}
 
+WholeBodyChecker::WholeBodyChecker(const WholeBodyPlanProblem& problem)
+    : WholeBodyChecker(problem, checked_padding(problem.request.collision.padding),
+                       checked_padding(problem.request.base_padding)) {}
+
 bool WholeBodyChecker::valid(const WholeBodyConfiguration& c) {
   if (!base_.valid(c.base)) return false;
   arm_.set_base_pose(root_at(*problem_.scene, c.base));

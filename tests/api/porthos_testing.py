@@ -14,6 +14,7 @@ import time
 from pathlib import Path
 
 import jsonschema
+import websocket
 import yaml
 
 REPO = Path(__file__).resolve().parents[2]
@@ -297,6 +298,24 @@ def wait_job(client, job_id, timeout=60):
     job = wait_until(done, timeout=timeout, interval=0.05)
     assert job, f"job {job_id} did not finish"
     return job
+
+
+def foxglove_first_message(port, topic):
+    """Connects to GET /v1/foxglove, subscribes to `topic` and returns its first message's JSON
+    payload (a Message Data frame: opcode, subscription id, time, then the payload)."""
+    ws = websocket.create_connection(f"ws://127.0.0.1:{port}/v1/foxglove",
+                                     subprotocols=["foxglove.websocket.v1"], timeout=10 * SLOWDOWN)
+    try:
+        ws.recv()  # serverInfo
+        channels = json.loads(ws.recv())["channels"]
+        channel = next(c["id"] for c in channels if c["topic"] == topic)
+        ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": 3, "channelId": channel}]}))
+        frame = ws.recv()
+        while isinstance(frame, str):
+            frame = ws.recv()
+        return json.loads(frame[13:])
+    finally:
+        ws.close()
 
 
 def server_binary(config):

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 import websocket
 
-from porthos_testing import SLOWDOWN, Server
+from porthos_testing import SLOWDOWN, Server, foxglove_first_message
 
 FOXGLOVE = Path(__file__).resolve().parents[1] / "foxglove"
 TOKEN = "foxglove-secret"
@@ -83,19 +83,7 @@ def test_the_scene_draws_the_latest_plans_path(server, client):
     plan = client.post("/v1/plan", {"goal": {"joints": {"shoulder_base": 0.4, "elbow_pitch": 0.5}},
                                     "seed": 3, "wait": True}).json()
     assert plan["status"] == "succeeded", plan
-    ws = websocket.create_connection(f"ws://127.0.0.1:{server.port}/v1/foxglove",
-                                     subprotocols=["foxglove.websocket.v1"], timeout=10 * SLOWDOWN)
-    try:
-        ws.recv()
-        channels = json.loads(ws.recv())["channels"]
-        scene = next(c["id"] for c in channels if c["topic"] == "/scene")
-        ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": 3, "channelId": scene}]}))
-        frame = ws.recv()
-        while isinstance(frame, str):
-            frame = ws.recv()
-        update = json.loads(frame[13:])
-    finally:
-        ws.close()
+    update = foxglove_first_message(server.port, "/scene")
     drawn = [e for e in update["entities"] if e["id"] == "plan"]
     assert len(drawn) == 1 and drawn[0]["frame_id"] == "world"
     points = drawn[0]["lines"][0]["points"]

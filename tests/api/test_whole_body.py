@@ -2,14 +2,12 @@
 from one timed trajectory, checked from the simulated state: the base ends where the plan says
 and the gripper where the goal asked, both halves started in the same step."""
 
-import json
 import math
 
 import numpy as np
 import pytest
-import websocket
 
-from porthos_testing import SLOWDOWN, scene_object
+from porthos_testing import foxglove_first_message, scene_object
 
 ARM = ["shoulder_base", "shoulder_pitch", "shoulder_yaw", "elbow_pitch", "wrist_roll", "wrist_yaw",
        "wrist_pitch"]
@@ -114,19 +112,7 @@ def test_the_live_scene_draws_the_whole_body_plans_gripper_path(two_tables_serve
     """/scene's plan line is the gripper's path in the world, the base's motion included."""
     server, client = two_tables_server
     plan(client, {"pose2d": {"x": 0.8, "y": -0.6, "theta": -1.0}, "joints": {"elbow_pitch": 0.8}})
-    ws = websocket.create_connection(f"ws://127.0.0.1:{server.port}/v1/foxglove",
-                                     subprotocols=["foxglove.websocket.v1"], timeout=10 * SLOWDOWN)
-    try:
-        ws.recv()
-        channels = json.loads(ws.recv())["channels"]
-        scene = next(c["id"] for c in channels if c["topic"] == "/scene")
-        ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": 3, "channelId": scene}]}))
-        frame = ws.recv()
-        while isinstance(frame, str):
-            frame = ws.recv()
-        update = json.loads(frame[13:])
-    finally:
-        ws.close()
+    update = foxglove_first_message(server.port, "/scene")
     drawn = [e for e in update["entities"] if e["id"] == "plan"]
     assert len(drawn) == 1 and drawn[0]["frame_id"] == "world"
     points = drawn[0]["lines"][0]["points"]
