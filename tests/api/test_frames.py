@@ -64,8 +64,10 @@ def test_the_state_says_when_the_base_pushes_into_the_table(table):
     assert table.post("/v1/sim/reset").status == 200
     assert table.state()["contacts"] == []  # wheels on the floor do not count
     assert table.post("/v1/base/velocity", {"v": 0.3, "omega": 0.0, "duration": 2.0}).status == 200
-    assert wait_until(lambda: any(c["with"] == "table" for c in table.state()["contacts"]),
-                      timeout=30)
-    contact = next(c for c in table.state()["contacts"] if c["with"] == "table")
+    # The contact as the state that first reported it says it (a later state may have the base
+    # bounced off the table for a moment).
+    contact = wait_until(lambda: next((c for c in table.state()["contacts"] if c["with"] == "table"),
+                                      None), timeout=30)
+    assert contact, "the base never touched the table"
     assert contact["link"] == "base_link" and contact["force"] > 1.0
     assert table.state()["base"]["pose"]["x"] < 0.1  # the table stopped it
