@@ -42,7 +42,8 @@ porthos_layer(render
           render/renderer.cpp
   DEPENDS porthos_sim PkgConfig::OSMESA)
 porthos_layer(perception
-  SOURCES perception/depth_colormap.cpp perception/octomap_integrator.cpp
+  SOURCES perception/depth_colormap.cpp perception/octomap_integrator.cpp perception/octree_update.cpp
+          perception/voxel_box.cpp
           perception/octomap_service.cpp perception/png.cpp
           perception/point_cloud.cpp perception/self_filter.cpp
   DEPENDS porthos_render PNG::PNG octomap octomath)

@@ -11,6 +11,7 @@ add_executable(porthos_unit_tests
   unit/test_jobs.cpp
   unit/test_joint_setpoint.cpp
   unit/test_model.cpp
+  unit/test_octomap_fast.cpp
   unit/test_perception.cpp
   unit/test_planning.cpp
   unit/test_pid.cpp

@@ -146,7 +146,7 @@ std::optional<std::string> OctomapService::integrate_once() {
            " MiB: reset it or choose a coarser resolution";
   }
   const auto mask = self_mask(sensor.frame, sensor.robot, config.self_filter_padding);
-  last_ = integrate_frame(*tree_, sensor.frame, mask, {config.max_range});
+  last_ = integrator_.integrate(*tree_, sensor.frame, mask, {config.max_range});
   ++frames_;
   ++version_;
   total_ms_ += last_.milliseconds;

@@ -101,6 +101,7 @@ class OctomapService {
 
   // Service thread only.
   std::unique_ptr<octomap::OcTree> tree_;
+  FrameIntegrator integrator_;
   std::uint64_t version_ = 0;
   std::uint64_t frames_ = 0;
   double total_ms_ = 0.0;

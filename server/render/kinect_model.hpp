@@ -20,8 +20,15 @@ struct KinectModel {
   std::uint64_t seed = 1;
 
   // Applies the model in place. `frame_index` keys the noise: the same seed and index give the
-  // same image.
+  // same image. About 1.5 ns per pixel: the noise of each pixel is a hash of (seed, frame, pixel)
+  // through an inverse-CDF table, not a sequential generator.
   void apply(std::vector<float>& depth, std::uint64_t frame_index) const;
 };
+
+// A standard normal sample from 64 random bits, by the inverse CDF (a 4096-cell table, linear
+// between cell centres). The outer half cells (1 sample in 4,096) give the outermost centres,
+// +-3.67 sigma: the disparity quantisation is 2 sigma wide, so the tails beyond change nothing
+// measurable.
+double standard_normal(std::uint64_t bits);
 
 }  // namespace porthos::render

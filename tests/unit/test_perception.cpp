@@ -158,6 +158,29 @@ TEST(KinectModel, RangeLimitsQuantisationAndNoiseGrowingWithDistance) {
   EXPECT_NEAR(s3 / s1, 9.0, 1.5);
 }
 
+TEST(KinectModel, NoiseIsStandardNormal) {
+  std::uint64_t state = 12345;
+  double sum = 0.0, squares = 0.0, fourth = 0.0;
+  int within_one = 0, beyond_two = 0;
+  constexpr int kSamples = 400000;
+  for (int i = 0; i < kSamples; ++i) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;  // any bits will do
+    const double x = render::standard_normal(state ^ (state >> 29));
+    sum += x;
+    squares += x * x;
+    fourth += x * x * x * x;
+    within_one += std::abs(x) < 1.0;
+    beyond_two += std::abs(x) > 2.0;
+  }
+  EXPECT_NEAR(sum / kSamples, 0.0, 0.01);
+  EXPECT_NEAR(squares / kSamples, 1.0, 0.01);
+  EXPECT_NEAR(fourth / kSamples, 3.0, 0.1);  // a normal's kurtosis; a uniform's is 1.8
+  EXPECT_NEAR(within_one / double(kSamples), 0.6827, 0.005);
+  EXPECT_NEAR(beyond_two / double(kSamples), 0.0455, 0.003);
+  EXPECT_NEAR(render::standard_normal(0), -3.67, 0.01);
+  EXPECT_NEAR(render::standard_normal(~0ULL), 3.67, 0.01);
+}
+
 TEST(KinectModel, SeededNoiseIsReproducible) {
   render::KinectModel model;
   std::vector<float> a(1000, 2.0f), b(1000, 2.0f), c(1000, 2.0f);
@@ -265,6 +288,47 @@ TEST(Octomap, TableTopAndCanAreOccupiedAtTheRightCells) {
   EXPECT_TRUE(known_free(tree, 0.6, 0.2, 0.50));
   // Nothing where there is nothing: above the can.
   EXPECT_FALSE(occupied(tree, 0.48, 0.0, 0.56));
+}
+
+// The map is OctoMap's own (insertPointCloud, discretised, lazy) of the same cloud, node for
+// node: the dense key sets, inline ray walk and shared-path node updates change the speed only.
+TEST(Octomap, IntegrationMakesTheMapOctomapMakes) {
+  TableCan world;
+  world.move_arm({{"shoulder_base", -1.2}, {"shoulder_pitch", 0.9}, {"elbow_pitch", 0.9}}, 2.0);
+  octomap::OcTree ours(0.03);
+  octomap::OcTree theirs(0.03);
+  perception::FrameIntegrator integrator;
+  for (std::uint64_t i = 0; i < 4; ++i) {
+    if (i == 2) world.move_arm({{"shoulder_base", 0.3}, {"shoulder_pitch", 0.6}}, 0.5);
+    const auto [frame, robot] = world.sense(i);
+    const auto mask = perception::self_mask(frame, robot, 0.03);
+    const double max_range = i == 3 ? 1.2 : 4.0;  // 1.2 m: most rays end beyond range
+    const auto result = integrator.integrate(ours, frame, mask, {max_range});
+    const auto cloud = perception::depth_to_cloud(frame, perception::CloudFrame::world, 1, false);
+    octomap::Pointcloud kept;
+    for (std::size_t p = 0, j = 0; p < frame.depth.size(); ++p) {
+      if (!(frame.depth[p] > 0.0f)) continue;
+      if (!mask[p]) kept.push_back(cloud.points[j][0], cloud.points[j][1], cloud.points[j][2]);
+      ++j;
+    }
+    EXPECT_EQ(result.points, kept.size());
+    const octomap::point3d origin(frame.camera.position[0], frame.camera.position[1],
+                                  frame.camera.position[2]);
+    theirs.insertPointCloud(kept, origin, max_range, true, true);
+    theirs.updateInnerOccupancy();
+    if (i == 1) {  // pruned blocks: updates must expand them as updateNode does
+      ours.prune();
+      theirs.prune();
+    }
+    ASSERT_EQ(ours.size(), theirs.size()) << "frame " << i;
+    auto a = ours.begin_tree();
+    auto b = theirs.begin_tree();
+    for (; a != ours.end_tree() && b != theirs.end_tree(); ++a, ++b) {
+      ASSERT_EQ(a.getKey(), b.getKey());
+      ASSERT_EQ(a.getDepth(), b.getDepth());
+      ASSERT_EQ(a->getLogOdds(), b->getLogOdds());
+    }
+  }
 }
 
 TEST(Octomap, SelfFilterKeepsTheMovingArmOutOfTheMap) {
