@@ -46,6 +46,25 @@ build/bin/porthos-bench-http "$port" 4 10 "/v1/render?kind=depth&width=320&heigh
 build/bin/porthos-bench-http "$port" 4 10 "/v1/render?kind=rgb&width=640&height=480"
 stop_server
 
+echo "== the live OctoMap at Kinect rate: table_can, --octomap-rate 30 (issue 18)"
+# Frames integrated per second of wall time and their mean integration time, idle and under the
+# 16-client /v1/state load, with the real-time factor of each run.
+octomap_window() {  # prints frames/s and mean ms over the bench-http run given as arguments
+  before=$(curl -s "localhost:$port/v1/octomap/stats")
+  t0=$(date +%s.%N)
+  build/bin/porthos-bench-http "$@"
+  t1=$(date +%s.%N)
+  after=$(curl -s "localhost:$port/v1/octomap/stats")
+  /usr/bin/python3 -c 'import json,sys; a=json.loads(sys.argv[1]); b=json.loads(sys.argv[2]); t=float(sys.argv[4])-float(sys.argv[3]); n=b["frames_integrated"]-a["frames_integrated"]; m=(b["mean_integration_ms"]*b["frames_integrated"]-a["mean_integration_ms"]*a["frames_integrated"])/n; print(f"octomap: {n} frames in {t:.1f} s = {n/t:.1f} frames/s, integration mean {m:.2f} ms")' "$before" "$after" "$t0" "$t1"
+}
+start_server --scene table_can --octomap-rate 30
+curl -s -X POST "localhost:$port/v1/arm/joints" \
+  --json '{"positions":{"shoulder_base":-1.2,"shoulder_pitch":0.9,"elbow_pitch":0.9}}' >/dev/null
+sleep 2
+octomap_window "$port" 0 10
+octomap_window "$port" 16 10 /v1/state
+stop_server
+
 echo "== arm planning, thesis table 4.2 (issue 4)"
 build/bin/porthos-bench-arm-planning 20 build/arm_benchmark
 
