@@ -33,12 +33,12 @@ __attribute__((target_clones("sse4.1", "default"))) KeyBounds end_points(
   keys.clear();
   std::array<int, 3> low{origin_key[0], origin_key[1], origin_key[2]};
   std::array<int, 3> high = low;
-  // back_project's per-pixel divisions, once per column and row (the same doubles).
-  // Locals, so the compiler need not reload them after each push_back.
+  // back_project's per-pixel divisions, once per column and row (the same doubles). Locals
+  // (the camera copied) so that the compiler need not reload them after each push_back.
   const auto& k = frame.intrinsics;
   const int width = frame.width;
-  const render::CameraPose camera = frame.camera;  // NOLINT(performance-unnecessary-copy-initialization):
-                                                   // a local the loop need not reload
+  // NOLINTNEXTLINE(performance-unnecessary-copy-initialization): the copy is the point
+  const render::CameraPose camera = frame.camera;
   const float* depth = frame.depth.data();
   const std::uint8_t* mask = self_mask.empty() ? nullptr : self_mask.data();
   std::size_t filtered = 0;
