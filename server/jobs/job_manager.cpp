@@ -34,6 +34,7 @@ void JobManager::watchdog() {
   while (!stopping_) {
     watchdog_cv_.wait_for(lock, std::chrono::milliseconds(100));
     const auto now = std::chrono::steady_clock::now();
+    std::erase_if(abandoned_workers_, [](const auto& w) { return w->exited; });
     std::vector<JobPtr> overdue;
     for (std::size_t i = 0; i < workers_.size(); ++i) {
       const auto worker = workers_[i];
@@ -41,6 +42,7 @@ void JobManager::watchdog() {
       worker->abandoned = true;
       worker->thread.detach();  // it exits by itself once its planner returns
       overdue.push_back(worker->job);
+      abandoned_workers_.push_back(worker);
       workers_.erase(workers_.begin() + static_cast<std::ptrdiff_t>(i--));
       ++abandoned_;
     }
@@ -73,9 +75,11 @@ void JobManager::stop() {
   watchdog_cv_.notify_all();
   if (watchdog_.joinable()) watchdog_.join();
   std::vector<std::shared_ptr<Worker>> workers;
+  std::vector<std::shared_ptr<Worker>> abandoned;
   {
     std::lock_guard lock(mutex_);
     workers = workers_;
+    abandoned = abandoned_workers_;
   }
   // Bounded: a planner that ignores its termination condition must not hang the shutdown. A
   // worker still running after the grace period is left to the process's exit.
@@ -85,23 +89,8 @@ void JobManager::stop() {
       return std::all_of(workers.begin(), workers.end(), [](const auto& w) { return w->exited; });
     });
   }
-  for (auto& worker : workers) {
-    bool exited = false;
-    JobPtr job;
-    {
-      std::lock_guard lock(mutex_);
-      exited = worker->exited;
-      job = worker->job;
-    }
-    if (!worker->thread.joinable()) continue;
-    if (exited) {
-      worker->thread.join();
-      continue;
-    }
-    spdlog::error("a planning worker did not stop within {} s; left running", kStopGrace.count());
-    worker->thread.detach();
-    if (job) job->fail("the server stopped while its planner ran past its budget");
-  }
+  for (auto& worker : workers) let_go_or_join(*worker);
+  for (auto& worker : abandoned) let_go_or_join(*worker);
   std::deque<Task> left;
   {
     std::lock_guard lock(mutex_);
@@ -208,8 +197,31 @@ void JobManager::prune() {
   }
 }
 
+void JobManager::let_go_or_join(Worker& worker) {
+  JobPtr running;
+  {
+    std::lock_guard gate(worker.gate);
+    std::lock_guard lock(mutex_);
+    // Still in its job (idle threads only need mutex_ to see stopping_ and leave).
+    if (!worker.exited && (worker.job || worker.abandoned)) {
+      worker.detached = true;
+      running = worker.job;
+    }
+  }
+  if (!worker.detached) {
+    if (worker.thread.joinable()) worker.thread.join();
+    return;
+  }
+  if (!worker.thread.joinable()) return;  // abandoned: detached already, its job failed
+  spdlog::error("a planning worker did not stop within {} s; left running", kStopGrace.count());
+  worker.thread.detach();
+  if (running) running->fail("the server stopped while its planner ran past its budget");
+}
+
 void JobManager::worker(const std::shared_ptr<Worker>& self) {
   run_tasks(self);
+  std::lock_guard gate(self->gate);
+  if (self->detached) return;  // the manager may be gone
   std::lock_guard lock(mutex_);
   self->exited = true;
   exited_cv_.notify_all();
@@ -239,6 +251,8 @@ void JobManager::run_tasks(const std::shared_ptr<Worker>& self) {
       }
       if (!finished(task.job->state())) task.job->fail("the job ended without a result");
     }
+    std::lock_guard gate(self->gate);
+    if (self->detached) return;  // stop() let this thread run on: the manager may be gone
     std::lock_guard lock(mutex_);
     if (self->abandoned) return;  // replaced while it ran: leave the pool
     self->job = nullptr;

@@ -65,17 +65,25 @@ class JobManager {
     std::function<void(Job&)> work;
     std::chrono::milliseconds budget;
   };
-  // A planning thread and what it runs now (all under mutex_ but the thread object).
+  // A planning thread and what it runs now (all under mutex_ but the thread object, `gate` and
+  // `detached`). The thread holds the Worker (a shared_ptr), so the Worker outlives the manager.
   struct Worker {
     std::thread thread;
     JobPtr job;
     std::chrono::steady_clock::time_point deadline;
     bool abandoned = false;
     bool exited = false;  // its loop has returned (mutex_)
+    // Taken before mutex_ by the thread whenever its job returns, and by stop() when it lets a
+    // thread run on: once `detached` is set the manager may be destroyed, so the thread must
+    // not touch it again.
+    std::mutex gate;
+    bool detached = false;  // gate
   };
   JobPtr register_job(JobKind kind, MotionGroup group, nlohmann::json request);  // mutex_ held
   void start_worker();                                                           // mutex_ held
   void worker(const std::shared_ptr<Worker>& self);
+  // stop(): joins a worker that has left its job, lets one still in it run on (detached).
+  void let_go_or_join(Worker& worker);
   void run_tasks(const std::shared_ptr<Worker>& self);  // the worker's loop
   void watchdog();
   void prune();
@@ -93,6 +101,7 @@ class JobManager {
   bool stopping_ = false;
   std::vector<std::function<void(const JobPtr&)>> on_new_job_;
   std::vector<std::shared_ptr<Worker>> workers_;
+  std::vector<std::shared_ptr<Worker>> abandoned_workers_;  // replaced, perhaps still running
   std::size_t abandoned_ = 0;
   std::thread watchdog_;
 };

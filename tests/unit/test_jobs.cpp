@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <future>
+#include <memory>
 
 #include "jobs/job_manager.hpp"
 
@@ -170,11 +171,11 @@ TEST(JobManager, APlannerPastItsBudgetIsAbandonedAndItsWorkerReplaced) {
 TEST(JobManager, StopIsBoundedByAPlannerThatNeverStops) {
   // A planner that ignores its termination condition (once: a Dubins curve bug) must not hang
   // the server's shutdown: stop() gives up on it after the grace period and fails its job.
-  JobManager manager(1, 4);
+  auto manager = std::make_unique<JobManager>(1, 4);
   std::promise<void> entered;
   std::promise<void> release;
   auto released = release.get_future().share();
-  const auto stuck = manager.submit(
+  const auto stuck = manager->submit(
       JobKind::plan, MotionGroup::arm, {},
       [&entered, released](jobs::Job&) {
         entered.set_value();
@@ -184,11 +185,15 @@ TEST(JobManager, StopIsBoundedByAPlannerThatNeverStops) {
   ASSERT_TRUE(stuck.ok());
   entered.get_future().wait();
   const auto started = std::chrono::steady_clock::now();
-  manager.stop();
+  manager->stop();
   const auto took = std::chrono::steady_clock::now() - started;
   EXPECT_GE(took, JobManager::kStopGrace - std::chrono::milliseconds(100));
   EXPECT_LT(took, JobManager::kStopGrace + std::chrono::seconds(2));
   EXPECT_EQ(stuck.value()->state(), JobState::failed);
-  release.set_value();  // the detached worker ends while the manager still exists
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // The manager goes first, then the planner returns: the thread left running must not touch
+  // the manager (it once locked its destroyed mutex). Under ASan any such touch is reported; the
+  // sleep only gives the thread its chance to make one.
+  manager.reset();
+  release.set_value();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
 }
