@@ -3,13 +3,19 @@
 // over the run (from sim_time, and the server's own measurement sampled during the run).
 // With 0 clients it only watches the real-time factor.
 //
-//   porthos-bench-http PORT [clients=16] [seconds=10] [path=/v1/state]
+//   porthos-bench-http PORT [clients=16] [seconds=10] [path=/v1/state] [threads|events]
+//
+// threads (the default): a blocking client thread per connection. events: one thread drives every
+// connection, each with one request in flight (as `wrk -t1 -cN` does), so the load generator does
+// not put N more runnable threads on the machine's cores; the latency is then more nearly the
+// server's.
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -56,6 +62,73 @@ class Connection {
   beast::flat_buffer buffer_;
 };
 
+// One keep-alive connection of the event-driven load: send, read the response, record, repeat.
+class EventClient {
+ public:
+  EventClient(asio::io_context& io, unsigned short port, const std::string& path,
+              const std::atomic<bool>& stop, std::vector<double>& latencies,
+              std::atomic<long>& failures)
+      : socket_(io), stop_(stop), latencies_(latencies), failures_(failures) {
+    tcp::resolver resolver(io);
+    asio::connect(socket_, resolver.resolve("127.0.0.1", std::to_string(port)));
+    socket_.set_option(tcp::no_delay(true));
+    request_ = http::request<http::empty_body>(http::verb::get, path, 11);
+    request_.set(http::field::host, "127.0.0.1:" + std::to_string(port));
+  }
+
+  void send() {
+    if (stop_.load(std::memory_order_relaxed)) return;
+    started_ = Clock::now();
+    http::async_write(socket_, request_, [this](beast::error_code error, std::size_t) {
+      if (error) return ++failures_, void();
+      receive();
+    });
+  }
+
+ private:
+  void receive() {
+    response_ = {};
+    http::async_read(socket_, buffer_, response_, [this](beast::error_code error, std::size_t) {
+      if (error || response_.result_int() != 200) return ++failures_, void();
+      latencies_.push_back(
+          std::chrono::duration<double, std::milli>(Clock::now() - started_).count());
+      send();
+    });
+  }
+
+  tcp::socket socket_;
+  const std::atomic<bool>& stop_;
+  std::vector<double>& latencies_;  // the driving thread's only
+  std::atomic<long>& failures_;
+  http::request<http::empty_body> request_;
+  http::response<http::string_body> response_;
+  beast::flat_buffer buffer_;
+  Clock::time_point started_;
+};
+
+// The event-driven load on one thread until `stop`.
+std::thread start_event_clients(unsigned short port, int clients, const std::string& path,
+                                const std::atomic<bool>& stop, std::mutex& mutex,
+                                std::vector<double>& latencies, std::atomic<long>& failures) {
+  return std::thread([=, &stop, &mutex, &latencies, &failures] {
+    asio::io_context io;
+    std::vector<double> local;
+    local.reserve(500000);
+    std::vector<std::unique_ptr<EventClient>> connections;
+    try {
+      for (int c = 0; c < clients; ++c) {
+        connections.push_back(std::make_unique<EventClient>(io, port, path, stop, local, failures));
+      }
+      for (auto& connection : connections) connection->send();
+      io.run();
+    } catch (const std::exception&) {
+      ++failures;
+    }
+    std::lock_guard lock(mutex);
+    latencies.insert(latencies.end(), local.begin(), local.end());
+  });
+}
+
 double percentile(std::vector<double>& sorted, double p) {
   if (sorted.empty()) return 0.0;
   const auto index = static_cast<std::size_t>(p * (sorted.size() - 1));
@@ -73,6 +146,7 @@ int main(int argc, char** argv) {
   const int clients = argc > 2 ? std::atoi(argv[2]) : 16;
   const double seconds = argc > 3 ? std::atof(argv[3]) : 10.0;
   const std::string path = argc > 4 ? argv[4] : "/v1/state";
+  const bool events = argc > 5 && std::string(argv[5]) == "events";
 
   Connection probe(port);
   const auto sim_time = [&] {
@@ -85,7 +159,10 @@ int main(int argc, char** argv) {
   std::atomic<long> failures{0};
 
   std::vector<std::thread> threads;
-  for (int c = 0; c < clients; ++c) {
+  if (events && clients > 0) {
+    threads.push_back(start_event_clients(port, clients, path, stop, mutex, latencies, failures));
+  }
+  for (int c = 0; c < (events ? 0 : clients); ++c) {
     threads.emplace_back([&] {
       std::vector<double> local;
       local.reserve(200000);
@@ -119,7 +196,8 @@ int main(int argc, char** argv) {
 
   std::sort(latencies.begin(), latencies.end());
   std::sort(reported.begin(), reported.end());
-  std::printf("%d clients, %.1f s, GET %s\n", clients, wall, path.c_str());
+  std::printf("%d clients (%s), %.1f s, GET %s\n", clients,
+              events ? "one event-driven thread" : "a thread each", wall, path.c_str());
   std::printf("requests %zu (%ld failed clients), throughput %.0f req/s\n", latencies.size(),
               failures.load(), latencies.size() / wall);
   std::printf("latency ms: p50 %.3f  p90 %.3f  p99 %.3f  max %.3f\n", percentile(latencies, 0.50),

@@ -15,6 +15,18 @@ namespace {
 
 constexpr int kMaxGeoms = 4000;
 
+// Anything drawn with alpha below 1: geoms, sites, materials, tendons, skins.
+bool has_translucent(const mjModel& m) {
+  const auto any = [](const float* rgba, int n) {
+    for (int i = 0; i < n; ++i) {
+      if (rgba[4 * i + 3] < 1.0f) return true;
+    }
+    return false;
+  };
+  return any(m.geom_rgba, m.ngeom) || any(m.site_rgba, m.nsite) || any(m.mat_rgba, m.nmat) ||
+         any(m.tendon_rgba, m.ntendon) || any(m.skin_rgba, m.nskin);
+}
+
 }  // namespace
 
 Renderer::Renderer(model::ScenePtr scene) { build(std::move(scene)); }
@@ -24,6 +36,7 @@ Renderer::~Renderer() { release(); }
 void Renderer::build(model::ScenePtr scene) {
   scene_ = std::move(scene);
   const mjModel* model = scene_->model.get();
+  flat_depth_ = !has_translucent(*model);
   if (!gl_) gl_ = std::make_unique<OsMesaContext>();
   gl_->make_current();
   data_ = model::make_data(*model);
@@ -166,7 +179,11 @@ Frame Renderer::render(const sim::StateSnapshot& state, const RenderRequest& req
                   &vscene_);
   const mjrRect viewport{0, 0, request.width, request.height};
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  // Depth alone: segmentation mode draws flat colours, without lighting or textures, which on
+  // llvmpipe are most of a frame's time. The depth buffer is the same (flat_depth_).
+  vscene_.flags[mjRND_SEGMENT] = !request.rgb && flat_depth_ ? 1 : 0;
   mjr_render(viewport, &vscene_, &context_);
+  vscene_.flags[mjRND_SEGMENT] = 0;
   const std::size_t pixels = static_cast<std::size_t>(request.width) * request.height;
   std::vector<std::uint8_t> rgb(request.rgb ? pixels * 3 : 0);
   std::vector<float> depth(request.depth ? pixels : 0);

@@ -48,6 +48,9 @@ class Renderer {
   mjrContext context_{};
   mjvOption option_{};
   bool ready_ = false;
+  // Depth-only renders draw in segmentation mode (no lighting or textures), unless the model
+  // has something translucent: segmentation draws it opaque, which changes the depth.
+  bool flat_depth_ = false;
   int rebuilds_ = 0;
   int max_width_ = 0;
   int max_height_ = 0;

@@ -137,6 +137,35 @@ TEST_F(RendererTest, RejectsSizesBeyondTheOffscreenBuffer) {
   EXPECT_THROW(renderer_->render(state, camera(*scene_, "kinect", 0, 10)), std::invalid_argument);
 }
 
+// A depth-only render draws in segmentation mode (no lighting or textures: ~1.6x faster on
+// llvmpipe); its depth must be the full render's, pixel for pixel. In cylinder a translucent goal
+// marker is in view: segmentation would draw it opaque (405 pixels differed), so there the
+// renderer keeps the full mode.
+TEST(Renderer, DepthAloneIsTheDepthOfAFullRender) {
+  for (const char* name : {"table_can", "cylinder"}) {
+    const auto scene = test::scene(name);
+    sim::Simulation simulation(scene);
+    render::Renderer renderer(scene);
+    const auto state = test::snapshot(simulation);
+    render::RenderRequest request;
+    request.view.camera_id = scene->robot.kinect_camera();
+    request.rgb = true;
+    request.depth = true;
+    const auto full = renderer.render(state, request);
+    request.rgb = false;
+    const auto depth_only = renderer.render(state, request);
+    EXPECT_TRUE(depth_only.rgb.empty());
+    ASSERT_EQ(full.depth.size(), depth_only.depth.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < full.depth.size(); ++i)
+      differing += full.depth[i] != depth_only.depth[i];
+    EXPECT_EQ(differing, 0u) << name;
+    // And the full render after a depth-only one is lit again (not flat segment colours).
+    request.rgb = true;
+    EXPECT_EQ(renderer.render(state, request).rgb, full.rgb) << name;
+  }
+}
+
 TEST(KinectModel, RangeLimitsQuantisationAndNoiseGrowingWithDistance) {
   render::KinectModel model;
   std::vector<float> near(20000, 0.3f), far(20000, 4.5f), one(20000, 1.0f), three(20000, 3.0f);
