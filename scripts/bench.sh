@@ -26,6 +26,7 @@ echo "== /v1/state under load, server at rtf 1, default configuration (OctoMap o
 start_server
 build/bin/porthos-bench-http "$port" 16 10 /v1/state
 build/bin/porthos-bench-http "$port" 1 5 /v1/state
+build/bin/porthos-bench-http "$port" 16 10 /v1/state events
 stop_server
 echo "== /v1/state under load with --no-octomap (for comparison)"
 start_server --no-octomap
