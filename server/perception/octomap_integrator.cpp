@@ -81,12 +81,24 @@ __attribute__((target_clones("sse4.1", "default"))) KeyBounds end_points(
   return bounds;
 }
 
-// Two voxels of margin: a ray may step one voxel past its end before it stops.
-KeyBounds with_margin(KeyBounds bounds) {
+// The VoxelBox's bounds: the end points' with two voxels of margin (a ray may step one voxel
+// past its end before it stops), but no further from the sensor than max_range (rays stop
+// there: far end points, e.g. the floor's horizon with the Kinect model off, would otherwise
+// size the box in gigabytes), and at most kMaxHalfWidth voxels each way. Keys outside the box
+// still count, in VoxelBox's hash-set fallback.
+KeyBounds box_bounds(KeyBounds bounds, const octomap::OcTreeKey& origin, const KeyGrid& grid,
+                     double max_range) {
   constexpr int kMargin = 2;
+  constexpr int kMaxHalfWidth = 200;  // 401^3 bytes = 64 MB at most
+  int reach = kMaxHalfWidth;
+  if (max_range >= 0.0) {
+    reach = std::min(reach, static_cast<int>(std::ceil(max_range / grid.resolution)) + kMargin);
+  }
   for (int i = 0; i < 3; ++i) {
-    bounds.low[i] = static_cast<octomap::key_type>(std::max(0, bounds.low[i] - kMargin));
-    bounds.high[i] = static_cast<octomap::key_type>(std::min(0xFFFF, bounds.high[i] + kMargin));
+    const int low = std::max({0, bounds.low[i] - kMargin, origin[i] - reach});
+    const int high = std::min({0xFFFF, bounds.high[i] + kMargin, origin[i] + reach});
+    bounds.low[i] = static_cast<octomap::key_type>(low);
+    bounds.high[i] = static_cast<octomap::key_type>(high);
   }
   return bounds;
 }
@@ -104,8 +116,8 @@ IntegrationResult FrameIntegrator::integrate(octomap::OcTree& tree, const render
                                 static_cast<float>(frame.camera.position[2]));
   octomap::OcTreeKey origin_key;
   if (!grid.key(origin, origin_key)) return result;
-  const auto bounds =
-      with_margin(end_points(grid, frame, self_mask, origin_key, end_keys_, result));
+  const auto bounds = box_bounds(end_points(grid, frame, self_mask, origin_key, end_keys_, result),
+                                 origin_key, grid, options.max_range);
   box_.reset(bounds.low, bounds.high);
   free_.clear();
   occupied_.clear();

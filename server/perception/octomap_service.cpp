@@ -146,7 +146,11 @@ std::optional<std::string> OctomapService::integrate_once() {
            " MiB: reset it or choose a coarser resolution";
   }
   const auto mask = self_mask(sensor.frame, sensor.robot, config.self_filter_padding);
-  last_ = integrator_.integrate(*tree_, sensor.frame, mask, {config.max_range});
+  try {
+    last_ = integrator_.integrate(*tree_, sensor.frame, mask, {config.max_range});
+  } catch (const std::exception& error) {  // e.g. bad_alloc: report it, keep the service
+    return std::string("integration failed: ") + error.what();
+  }
   ++frames_;
   ++version_;
   total_ms_ += last_.milliseconds;

@@ -5,7 +5,9 @@
 
 #include <random>
 
+#include "perception/octomap_integrator.hpp"
 #include "perception/octree_update.hpp"
+#include "perception/point_cloud.hpp"
 #include "perception/voxel_ray.hpp"
 #include "test_support.hpp"
 
@@ -120,5 +122,37 @@ TEST(OctomapFast, UpdateNodesMakesUpdateNodesTree) {
   }
   ours.updateInnerOccupancy();
   theirs.updateInnerOccupancy();
+  expect_same_tree(ours, theirs);
+}
+
+// End points far beyond max_range (the floor's horizon with the Kinect model off) clear only up to
+// max_range and must not size the integrator's voxel box by their own span: the map is still
+// OctoMap's, and the frame takes no more than ordinary memory.
+TEST(OctomapFast, FarEndPointsOnlyClearUpToMaxRange) {
+  render::Frame frame;
+  frame.width = 160;
+  frame.height = 120;
+  frame.intrinsics = {140.0, 140.0, 80.0, 60.0};
+  frame.camera.position = {0.1, 0.0, 1.0};
+  frame.camera.rotation = {0, 0, 1, -1, 0, 0, 0, -1, 0};  // looking along +x
+  frame.depth.resize(static_cast<std::size_t>(frame.width) * frame.height);
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {  // a near wall on the left, 40-400 m on the right
+      frame.depth[static_cast<std::size_t>(v) * frame.width + u] =
+          u < 60 ? 2.0f + 0.01f * v : 40.0f * static_cast<float>(1 + (u * 7 + v * 3) % 10);
+    }
+  }
+  octomap::OcTree ours(0.05);
+  octomap::OcTree theirs(0.05);
+  perception::FrameIntegrator integrator;
+  const auto result = integrator.integrate(ours, frame, {}, {3.0});
+  const auto cloud = perception::depth_to_cloud(frame, perception::CloudFrame::world, 1, false);
+  octomap::Pointcloud points;
+  for (const auto& p : cloud.points) points.push_back(p[0], p[1], p[2]);
+  theirs.insertPointCloud(points, octomap::point3d(0.1f, 0.0f, 1.0f), 3.0, true, true);
+  theirs.updateInnerOccupancy();
+  EXPECT_EQ(result.points, points.size());
+  EXPECT_GT(result.occupied_cells, 100u);  // the near wall
+  EXPECT_GT(result.free_cells, 1000u);
   expect_same_tree(ours, theirs);
 }
