@@ -55,27 +55,38 @@ inline double sample(const std::array<double, kTableSize>& table, std::uint64_t 
 
 double standard_normal(std::uint64_t bits) { return sample(quantile_table(), bits); }
 
-// Cloned for SSE4.1, where std::floor is one instruction instead of a libm call (~3x faster).
-__attribute__((target_clones("sse4.1", "default"))) void KinectModel::apply(
-    std::vector<float>& depth, std::uint64_t frame_index) const {
-  if (!enabled) return;
-  // Noise keyed by (seed, frame, pixel): the same image for the same key, in any pixel order.
-  const std::uint64_t key = mix(seed * 0x9E3779B97F4A7C15ULL + frame_index);
-  const double sigma_disparity = noise_coefficient * focal_baseline;  // px
+namespace {
+
+// The per-pixel loop, cloned for SSE4.1, where std::floor is one instruction instead of a libm
+// call (~3x faster). A free function of this file: clang 14 does not emit a member function's
+// clones for callers in other files.
+__attribute__((target_clones("sse4.1", "default"))) void apply_model(const KinectModel& model,
+                                                                     std::vector<float>& depth,
+                                                                     std::uint64_t key) {
+  const double sigma_disparity = model.noise_coefficient * model.focal_baseline;  // px
   const auto& table = quantile_table();
   for (std::size_t index = 0; index < depth.size(); ++index) {
     float& z = depth[index];
-    if (!(z >= min_range && z <= max_range)) {
+    if (!(z >= model.min_range && z <= model.max_range)) {
       z = 0.0f;
       continue;
     }
-    double disparity = focal_baseline / z;
-    if (noise) disparity += sigma_disparity * sample(table, mix(key ^ index));
+    double disparity = model.focal_baseline / z;
+    if (model.noise) disparity += sigma_disparity * sample(table, mix(key ^ index));
     // Disparities are positive: floor(x + 0.5) rounds to the nearest step.
-    disparity = std::floor(disparity / disparity_step + 0.5) * disparity_step;
-    const double measured = focal_baseline / disparity;
-    z = (measured >= min_range && measured <= max_range) ? static_cast<float>(measured) : 0.0f;
+    disparity = std::floor(disparity / model.disparity_step + 0.5) * model.disparity_step;
+    const double measured = model.focal_baseline / disparity;
+    z = (measured >= model.min_range && measured <= model.max_range) ? static_cast<float>(measured)
+                                                                     : 0.0f;
   }
+}
+
+}  // namespace
+
+void KinectModel::apply(std::vector<float>& depth, std::uint64_t frame_index) const {
+  if (!enabled) return;
+  // Noise keyed by (seed, frame, pixel): the same image for the same key, in any pixel order.
+  apply_model(*this, depth, mix(seed * 0x9E3779B97F4A7C15ULL + frame_index));
 }
 
 }  // namespace porthos::render
