@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "octree_compare.hpp"
 #include "perception/octomap_integrator.hpp"
 #include "perception/octree_update.hpp"
 #include "perception/point_cloud.hpp"
@@ -12,23 +13,6 @@
 #include "test_support.hpp"
 
 using namespace porthos;
-
-namespace {
-
-// Every node of both trees, in iteration order: same key, depth and log-odds.
-void expect_same_tree(const octomap::OcTree& a, const octomap::OcTree& b) {
-  ASSERT_EQ(a.size(), b.size());
-  auto it = a.begin_tree();
-  auto other = b.begin_tree();
-  for (; it != a.end_tree() && other != b.end_tree(); ++it, ++other) {
-    ASSERT_EQ(it.getKey(), other.getKey());
-    ASSERT_EQ(it.getDepth(), other.getDepth());
-    ASSERT_EQ(it->getLogOdds(), other->getLogOdds());
-  }
-  EXPECT_TRUE(it == a.end_tree() && other == b.end_tree());
-}
-
-}  // namespace
 
 TEST(OctomapFast, WalkRayVisitsComputeRayKeysVoxels) {
   octomap::OcTree tree(0.03);
@@ -91,7 +75,7 @@ TEST(OctomapFast, UpdateNodesMakesUpdateNodesTree) {
       ours.prune();
       theirs.prune();
     }
-    ASSERT_NO_FATAL_FAILURE(expect_same_tree(ours, theirs)) << "block round " << round;
+    ASSERT_NO_FATAL_FAILURE(test::expect_same_tree(ours, theirs)) << "block round " << round;
   }
   std::mt19937 rng(3);
   // A small region, so keys repeat across rounds: nodes saturate, and pruning then leaves whole
@@ -118,11 +102,11 @@ TEST(OctomapFast, UpdateNodesMakesUpdateNodesTree) {
       ours.prune();
       theirs.prune();
     }
-    ASSERT_NO_FATAL_FAILURE(expect_same_tree(ours, theirs)) << "round " << round;
+    ASSERT_NO_FATAL_FAILURE(test::expect_same_tree(ours, theirs)) << "round " << round;
   }
   ours.updateInnerOccupancy();
   theirs.updateInnerOccupancy();
-  expect_same_tree(ours, theirs);
+  test::expect_same_tree(ours, theirs);
 }
 
 // End points far beyond max_range (the floor's horizon with the Kinect model off) clear only up to
@@ -154,5 +138,5 @@ TEST(OctomapFast, FarEndPointsOnlyClearUpToMaxRange) {
   EXPECT_EQ(result.points, points.size());
   EXPECT_GT(result.occupied_cells, 100u);  // the near wall
   EXPECT_GT(result.free_cells, 1000u);
-  expect_same_tree(ours, theirs);
+  test::expect_same_tree(ours, theirs);
 }

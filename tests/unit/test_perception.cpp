@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "octree_compare.hpp"
 #include "perception/octomap_integrator.hpp"
 #include "perception/point_cloud.hpp"
 #include "perception/self_filter.hpp"
@@ -349,14 +350,7 @@ TEST(Octomap, IntegrationMakesTheMapOctomapMakes) {
       ours.prune();
       theirs.prune();
     }
-    ASSERT_EQ(ours.size(), theirs.size()) << "frame " << i;
-    auto a = ours.begin_tree();
-    auto b = theirs.begin_tree();
-    for (; a != ours.end_tree() && b != theirs.end_tree(); ++a, ++b) {
-      ASSERT_EQ(a.getKey(), b.getKey());
-      ASSERT_EQ(a.getDepth(), b.getDepth());
-      ASSERT_EQ(a->getLogOdds(), b->getLogOdds());
-    }
+    ASSERT_NO_FATAL_FAILURE(test::expect_same_tree(ours, theirs)) << "frame " << i;
   }
 }
 
