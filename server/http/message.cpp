@@ -50,6 +50,10 @@ Response Response::error(const Error& error) {
   Response response;
   response.status = static_cast<unsigned>(api::http_status(error));
   response.body = api::error_body(error);
+  // Full queues and an overloaded server: the client may retry, and is told when (RFC 9110 10.2.3).
+  if (response.status == 429 || error.code() == ErrorCode::overloaded) {
+    response.headers.emplace_back("Retry-After", "1");
+  }
   if (error.code() == ErrorCode::upgrade_required) {  // RFC 9110 15.5.22
     response.headers.emplace_back("Upgrade", "websocket");
     response.headers.emplace_back("Connection", "Upgrade");

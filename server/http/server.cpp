@@ -106,37 +106,42 @@ struct ConnectionSlot {
 };
 
 class Session : public std::enable_shared_from_this<Session> {
+  using Clock = std::chrono::steady_clock;
+
  public:
   Session(tcp::socket socket, std::shared_ptr<Shared> shared, std::string remote)
-      : stream_(std::move(socket)),
+      : socket_(std::move(socket)),
+        timer_(socket_.get_executor()),
         shared_(std::move(shared)),
         remote_(std::move(remote)),
         slot_(std::make_shared<ConnectionSlot>(shared_, remote_)) {}
 
   void start() {
-    asio::dispatch(stream_.get_executor(), [self = shared_from_this()] { self->read_request(); });
+    asio::dispatch(socket_.get_executor(), [self = shared_from_this()] { self->read_request(); });
   }
 
   // Closes the connection if it waits for a request (server shutdown).
   void close_if_idle() {
-    asio::post(stream_.get_executor(), [self = shared_from_this()] {
+    asio::post(socket_.get_executor(), [self = shared_from_this()] {
       if (self->idle_) self->close();
     });
   }
 
-  // The answer to the current request; from any thread.
+  // The answer to the current request; from any thread. Inline when called on the session's
+  // strand (a route that answers at once): a post would queue it and, on two I/O threads, often
+  // wake the other thread for it.
   void answer(Response response) {
-    asio::post(stream_.get_executor(),
-               [self = shared_from_this(), response = std::move(response)]() mutable {
-                 self->send(std::move(response));
-               });
+    asio::dispatch(socket_.get_executor(),
+                   [self = shared_from_this(), response = std::move(response)]() mutable {
+                     self->send(std::move(response));
+                   });
   }
 
  private:
   // Waits for a whole header block in the buffer, then checks it before Beast parses it.
   void read_request() {
     idle_ = true;
-    stream_.expires_after(shared_->options.idle_timeout);
+    expires_after(shared_->options.idle_timeout);
     scan_header();
   }
 
@@ -149,13 +154,13 @@ class Session : public std::enable_shared_from_this<Session> {
     if (buffer_.size() > kHeaderLimit) {
       return refuse(Error(ErrorCode::headers_too_large, "request headers exceed 16 KiB"));
     }
-    stream_.async_read_some(
+    socket_.async_read_some(
         buffer_.prepare(4096), [self = shared_from_this()](beast::error_code ec, std::size_t n) {
           if (ec) return self->close();
           self->buffer_.commit(n);
           if (self->idle_) {  // the first bytes of a request: from now on it must arrive in time
             self->idle_ = false;
-            self->stream_.expires_after(self->shared_->options.request_timeout);
+            self->expires_after(self->shared_->options.request_timeout);
           }
           self->scan_header();
         });
@@ -224,7 +229,7 @@ class Session : public std::enable_shared_from_this<Session> {
       auto continue_response =
           std::make_shared<bhttp::response<bhttp::empty_body>>(bhttp::status::continue_, 11);
       bhttp::async_write(
-          stream_, *continue_response,
+          socket_, *continue_response,
           [self = shared_from_this(), continue_response](beast::error_code ec, std::size_t) {
             if (ec) return self->close();
             self->read_body();
@@ -245,9 +250,9 @@ class Session : public std::enable_shared_from_this<Session> {
       spdlog::error("WebSocket {} refused: {}", request_.path, error.what());
       return refuse(Error(ErrorCode::internal, error.what()));
     }
-    auto connection =
-        start_websocket(stream_.release_socket(), parser_->release(), std::move(slot_), remote_,
-                        shared_->options.websocket, std::move(accept));
+    stop_timer();  // the WebSocket session keeps its own time
+    auto connection = start_websocket(std::move(socket_), parser_->release(), std::move(slot_),
+                                      remote_, shared_->options.websocket, std::move(accept));
     parser_.reset();
     std::lock_guard lock(shared_->websockets_mutex);
     std::erase_if(shared_->websockets, [](const auto& weak) { return weak.expired(); });
@@ -255,8 +260,10 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void read_body() {
+    if (parser_->is_done())
+      return on_body({});  // no body (a GET): no read, and no queued completion
     bhttp::async_read(
-        stream_, buffer_, *parser_,
+        socket_, buffer_, *parser_,
         [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_body(ec); });
   }
 
@@ -284,6 +291,7 @@ class Session : public std::enable_shared_from_this<Session> {
         }
       }
     };
+    expires_at(Clock::time_point::max());  // a route takes as long as it takes (a plan's wait)
     auto answer = std::make_shared<Answer>();
     answer->session = shared_from_this();
     const Responder respond = [answer](Response response) {
@@ -300,7 +308,6 @@ class Session : public std::enable_shared_from_this<Session> {
       ++shared_->overloaded;
       response = Response::error(
           Error(ErrorCode::overloaded, "the server is sending too much to slow clients; retry"));
-      response.headers.emplace_back("Retry-After", "1");
     }
     auto message = std::make_shared<bhttp::response<bhttp::string_body>>(
         static_cast<bhttp::status>(response.status), version_);
@@ -315,9 +322,9 @@ class Session : public std::enable_shared_from_this<Session> {
     message->prepare_payload();
     const std::size_t counted = message->body().size();
     shared_->in_flight += counted;
-    stream_.expires_after(shared_->options.request_timeout);
+    expires_after(shared_->options.request_timeout);
     bhttp::async_write(
-        stream_, *message,
+        socket_, *message,
         [self = shared_from_this(), message, counted](beast::error_code ec, std::size_t) {
           self->shared_->in_flight -= counted;
           if (ec || !message->keep_alive()) return self->close();
@@ -338,32 +345,71 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void close() {
     beast::error_code ignored;
-    stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+    socket_.shutdown(tcp::socket::shutdown_send, ignored);
     if (lingering_) {
       lingering_ = false;
-      drain_deadline_ = std::chrono::steady_clock::now() + kDrainTime;
+      drain_deadline_ = Clock::now() + kDrainTime;
       return drain();
     }
-    stream_.close();
+    finish();
+  }
+
+  void finish() {
+    beast::error_code ignored;
+    socket_.close(ignored);
+    stop_timer();
   }
 
   // After refusing a request, read and discard what the client still sends, for a bounded time
   // and number of bytes, so closing does not reset the connection before it has read the error.
   void drain() {
-    if (drained_ > kDrainBytes || std::chrono::steady_clock::now() >= drain_deadline_) {
-      stream_.close();
-      return;
-    }
-    stream_.expires_at(drain_deadline_);
-    stream_.async_read_some(asio::buffer(drain_buffer_),
+    if (drained_ > kDrainBytes || Clock::now() >= drain_deadline_) return finish();
+    expires_at(drain_deadline_);
+    socket_.async_read_some(asio::buffer(drain_buffer_),
                             [self = shared_from_this()](beast::error_code ec, std::size_t n) {
-                              if (ec) return self->stream_.close();
+                              if (ec) return self->finish();
                               self->drained_ += n;
                               self->drain();
                             });
   }
 
-  beast::tcp_stream stream_;
+  // The connection's one deadline (reading a request, writing an answer, draining), moved by each
+  // phase without a timer operation per socket operation (Beast's tcp_stream arms and cancels a
+  // timer around every read and write): the timer wakes at the deadline it was set to and, if
+  // the deadline has moved on since, waits again. None while a route works on the request.
+  void expires_after(Clock::duration timeout) { expires_at(Clock::now() + timeout); }
+
+  void expires_at(Clock::time_point deadline) {
+    deadline_ = deadline;
+    if (deadline == Clock::time_point::max()) return;     // a waiting timer will find none and stop
+    if (waiting_ && timer_.expiry() <= deadline) return;  // it wakes first, and waits again
+    timer_.expires_at(deadline);                          // cancels a wait that would wake too late
+    waiting_ = true;
+    timer_.async_wait([self = shared_from_this(), generation = ++generation_](
+                          beast::error_code ec) { self->on_deadline(ec, generation); });
+  }
+
+  void on_deadline(beast::error_code ec, unsigned generation) {
+    if (generation != generation_) return;  // a wait replaced by an earlier deadline
+    waiting_ = false;
+    if (ec || deadline_ == Clock::time_point::max()) return;
+    if (Clock::now() < deadline_) return expires_at(deadline_);
+    beast::error_code ignored;
+    socket_.close(ignored);  // the pending read or write ends with an error, and closes
+  }
+
+  void stop_timer() {
+    deadline_ = Clock::time_point::max();
+    ++generation_;
+    waiting_ = false;
+    timer_.cancel();
+  }
+
+  tcp::socket socket_;
+  asio::steady_timer timer_;
+  Clock::time_point deadline_ = Clock::time_point::max();
+  unsigned generation_ = 0;
+  bool waiting_ = false;
   beast::flat_buffer buffer_{kHeaderLimit + 4096 + (std::size_t{1} << 20)};
   std::optional<bhttp::request_parser<bhttp::string_body>> parser_;
   std::shared_ptr<Shared> shared_;
@@ -373,7 +419,7 @@ class Session : public std::enable_shared_from_this<Session> {
   bool idle_ = true;
   bool keep_alive_ = true;
   bool lingering_ = false;
-  std::chrono::steady_clock::time_point drain_deadline_;
+  Clock::time_point drain_deadline_;
   std::size_t drained_ = 0;
   std::array<char, 16384> drain_buffer_{};
   unsigned version_ = 11;
