@@ -1,5 +1,6 @@
 #include "jobs/job.hpp"
 
+#include <algorithm>
 #include <type_traits>
 
 namespace porthos::jobs {
@@ -175,7 +176,7 @@ void Job::set_trace_columns(std::vector<std::string> columns) {
 
 void Job::add_trace(double t, std::vector<double> desired, std::vector<double> actual) {
   std::lock_guard lock(mutex_);
-  if (trace_offered_++ % trace_stride_ != 0) return;
+  if (trace_dropped_ || trace_offered_++ % trace_stride_ != 0) return;
   trace_.time.push_back(t);
   trace_.desired.push_back(std::move(desired));
   trace_.actual.push_back(std::move(actual));
@@ -192,9 +193,32 @@ void Job::add_trace(double t, std::vector<double> desired, std::vector<double> a
   trace_stride_ *= 2;
 }
 
-Trace Job::trace() const {
+Trace Job::trace_page(std::size_t offset, std::size_t limit) const {
   std::lock_guard lock(mutex_);
-  return trace_;
+  Trace page;
+  page.columns = trace_.columns;
+  page.total = trace_.time.size();
+  page.offset = std::min(offset, page.total);
+  page.dropped = trace_dropped_;
+  const std::size_t end = page.offset + std::min(limit, page.total - page.offset);
+  page.time.assign(trace_.time.begin() + page.offset, trace_.time.begin() + end);
+  page.desired.assign(trace_.desired.begin() + page.offset, trace_.desired.begin() + end);
+  page.actual.assign(trace_.actual.begin() + page.offset, trace_.actual.begin() + end);
+  return page;
+}
+
+std::size_t Job::trace_bytes() const {
+  std::lock_guard lock(mutex_);
+  const std::size_t row = sizeof(std::vector<double>) + trace_.columns.size() * sizeof(double);
+  return trace_.time.size() * (sizeof(double) + 2 * row);
+}
+
+void Job::drop_trace() {
+  std::lock_guard lock(mutex_);
+  trace_dropped_ = true;
+  trace_.time = {};
+  trace_.desired = {};
+  trace_.actual = {};
 }
 
 }  // namespace porthos::jobs

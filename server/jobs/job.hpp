@@ -84,6 +84,10 @@ struct Trace {
   std::vector<double> time;  // s since the execution started
   std::vector<std::vector<double>> desired;
   std::vector<std::vector<double>> actual;
+  // A page of a trace holds the samples from `offset`, of `total` in the whole trace.
+  std::size_t offset = 0;
+  std::size_t total = 0;
+  bool dropped = false;  // the job's trace was let go to bound the server's memory
 };
 
 using Clock = std::chrono::system_clock;
@@ -139,7 +143,10 @@ class Job {
 
   void set_trace_columns(std::vector<std::string> columns);
   void add_trace(double t, std::vector<double> desired, std::vector<double> actual);
-  Trace trace() const;
+  // At most `limit` samples from `offset` (copying only those).
+  Trace trace_page(std::size_t offset, std::size_t limit) const;
+  std::size_t trace_bytes() const;  // about what the trace holds in memory
+  void drop_trace();
 
  private:
   void finish(JobState state, const std::string& error, JobResult result);
@@ -163,6 +170,7 @@ class Job {
   Trace trace_;
   std::size_t trace_stride_ = 1;  // keep one sample in this many
   std::size_t trace_offered_ = 0;
+  bool trace_dropped_ = false;
   std::atomic<bool> cancel_{false};
 };
 

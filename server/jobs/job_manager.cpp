@@ -182,7 +182,19 @@ std::size_t JobManager::queued() const {
   return queue_.size();
 }
 
+void JobManager::bound_traces() {
+  // The finished executions' traces, newest first, until the budget is spent; older ones go.
+  std::size_t kept = 0;
+  for (auto it = order_.rbegin(); it != order_.rend(); ++it) {
+    const auto& job = jobs_.at(*it);
+    if (!finished(job->state())) continue;
+    kept += job->trace_bytes();
+    if (kept > kTraceBudget) job->drop_trace();
+  }
+}
+
 void JobManager::prune() {
+  bound_traces();
   // Keep at most keep_ finished jobs; the oldest go first. Unfinished jobs always stay.
   std::size_t finished_count = 0;
   for (const auto& id : order_) finished_count += finished(jobs_.at(id)->state());

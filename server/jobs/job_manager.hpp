@@ -27,6 +27,9 @@ class JobManager {
   // workers: planning threads; queue: jobs waiting beyond those running; keep: finished jobs kept.
   // How long stop() waits for the workers before leaving a stuck one to the process exit.
   static constexpr std::chrono::seconds kStopGrace{2};
+  // Bytes the finished jobs' traces may hold in all (the newest kept first); checked whenever
+  // a job is registered.
+  static constexpr std::size_t kTraceBudget = std::size_t{64} << 20;
 
   JobManager(std::size_t workers, std::size_t queue, std::size_t keep = 256);
   ~JobManager();
@@ -87,6 +90,7 @@ class JobManager {
   void run_tasks(const std::shared_ptr<Worker>& self);  // the worker's loop
   void watchdog();
   void prune();
+  void bound_traces();  // mutex_ held
 
   const std::size_t queue_capacity_;
   const std::size_t keep_;

@@ -122,26 +122,26 @@ void add_execute_routes(http::Router& router, Context& context) {
                post_execute(context, request, respond);
              });
 
-  router.add(
-      Method::get, "/v1/jobs/{id}/trace",
-      [&context](const Request& request, const Responder& respond) {
-        const auto job = find_job(context, request.params.at("id"));
-        if (job->kind() != jobs::JobKind::execute) {
-          throw Error(ErrorCode::no_trace, "job " + job->id() + " is a " +
-                                               std::string(to_string(job->kind())) +
-                                               " job: only executions have traces");
-        }
-        api::QueryReader in(request.query);
-        const auto offset = in.integer("offset").value_or(0);
-        const auto limit = in.integer("limit").value_or(kMaxTracePage);
-        in.finish();
-        if (offset < 0 || limit < 1 || limit > kMaxTracePage) {
-          throw Error(ErrorCode::out_of_range, "offset must be >= 0 and limit in [1, " +
-                                                   std::to_string(kMaxTracePage) + "]");
-        }
-        respond(Response::json(trace_json(job->id(), job->trace(), static_cast<std::size_t>(offset),
-                                          static_cast<std::size_t>(limit))));
-      });
+  router.add(Method::get, "/v1/jobs/{id}/trace",
+             [&context](const Request& request, const Responder& respond) {
+               const auto job = find_job(context, request.params.at("id"));
+               if (job->kind() != jobs::JobKind::execute) {
+                 throw Error(ErrorCode::no_trace, "job " + job->id() + " is a " +
+                                                      std::string(to_string(job->kind())) +
+                                                      " job: only executions have traces");
+               }
+               api::QueryReader in(request.query);
+               const auto offset = in.integer("offset").value_or(0);
+               const auto limit = in.integer("limit").value_or(kMaxTracePage);
+               in.finish();
+               if (offset < 0 || limit < 1 || limit > kMaxTracePage) {
+                 throw Error(ErrorCode::out_of_range, "offset must be >= 0 and limit in [1, " +
+                                                          std::to_string(kMaxTracePage) + "]");
+               }
+               respond(Response::json(
+                   trace_json(job->id(), job->trace_page(static_cast<std::size_t>(offset),
+                                                         static_cast<std::size_t>(limit)))));
+             });
 }
 
 }  // namespace porthos::routes

@@ -150,22 +150,15 @@ json job_json(const jobs::JobView& job) {
   return out;
 }
 
-json trace_json(const std::string& id, const jobs::Trace& trace, std::size_t offset,
-                std::size_t limit) {
-  const std::size_t total = trace.time.size();
-  const std::size_t begin = std::min(offset, total);
-  const std::size_t end = std::min(total, begin + limit);
-  const auto slice = [&](const auto& v) {
-    using Item = typename std::decay_t<decltype(v)>::value_type;
-    return std::vector<Item>(v.begin() + begin, v.begin() + end);
-  };
+json trace_json(const std::string& id, const jobs::Trace& page) {
   return {{"id", id},
-          {"joints", trace.columns},
-          {"total", total},
-          {"offset", begin},
-          {"time", slice(trace.time)},
-          {"desired", slice(trace.desired)},
-          {"actual", slice(trace.actual)}};
+          {"joints", page.columns},
+          {"total", page.total},
+          {"offset", page.offset},
+          {"dropped", page.dropped},
+          {"time", page.time},
+          {"desired", page.desired},
+          {"actual", page.actual}};
 }
 
 json trajectory_json(const planning::Trajectory& trajectory,

@@ -19,9 +19,8 @@ using api::select_fields;
 nlohmann::json job_json(const jobs::JobView& job);
 // The job without its request and result (GET /v1/jobs).
 nlohmann::json job_summary_json(const jobs::JobView& job);
-// Samples [offset, offset + limit) of a trace, with the total count.
-nlohmann::json trace_json(const std::string& id, const jobs::Trace& trace, std::size_t offset,
-                          std::size_t limit);
+// A page of a trace (Job::trace_page), with the whole trace's sample count.
+nlohmann::json trace_json(const std::string& id, const jobs::Trace& page);
 
 nlohmann::json arm_plan_json(const planning::ArmPlanResult& result);
 nlohmann::json base_plan_json(const planning::BasePlanResult& result);

@@ -36,6 +36,37 @@ std::function<void(jobs::Job&)> succeed() {
 
 }  // namespace
 
+TEST(JobManager, FinishedTracesShareABudgetAndTheOldestGoFirst) {
+  JobManager manager(1, 2);
+  std::vector<jobs::JobPtr> executions;
+  for (int k = 0; k < 20; ++k) {  // 20 full arm traces of about 5 MB each: 100 MB
+    auto job = manager.add(JobKind::execute, MotionGroup::arm, {});
+    job->set_trace_columns(std::vector<std::string>(7, "joint"));
+    for (std::size_t i = 0; i < jobs::Job::kMaxTraceSamples - 1; ++i) {
+      job->add_trace(0.02 * static_cast<double>(i), std::vector<double>(7, 0.1),
+                     std::vector<double>(7, 0.2));
+    }
+    job->succeed({});
+    executions.push_back(job);
+  }
+  const auto running = manager.add(JobKind::execute, MotionGroup::arm, {});  // prunes
+  std::size_t kept = 0;
+  for (const auto& job : executions) kept += job->trace_bytes();
+  EXPECT_LE(kept, JobManager::kTraceBudget);
+  EXPECT_GT(kept, JobManager::kTraceBudget / 2);
+  EXPECT_TRUE(executions.front()->trace_page(0, 10).dropped);
+  EXPECT_EQ(executions.front()->trace_page(0, 10).total, 0u);
+  const auto newest = executions.back()->trace_page(100, 10);
+  EXPECT_FALSE(newest.dropped);
+  EXPECT_EQ(newest.total, jobs::Job::kMaxTraceSamples - 1);
+  EXPECT_EQ(newest.offset, 100u);
+  ASSERT_EQ(newest.time.size(), 10u);
+  EXPECT_DOUBLE_EQ(newest.time[0], 2.0);
+  EXPECT_EQ(manager.find(executions.front()->id()), executions.front());  // the job stays
+  EXPECT_TRUE(running->trace_page(0, 1).time.empty());
+  manager.stop();
+}
+
 TEST(JobManager, TheQueueIsBoundedAndARefusedJobIsNeverRegistered) {
   JobManager manager(1, 2);
   Gate gate;
