@@ -4,6 +4,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "porthos/common/thread_priority.hpp"
+
 #include "perception/self_filter.hpp"
 
 namespace porthos::perception {
@@ -161,6 +163,7 @@ std::optional<std::string> OctomapService::integrate_once() {
 }
 
 void OctomapService::run() {
+  prioritize_this_thread(ThreadRole::perception);
   using Clock = std::chrono::steady_clock;
   auto next = Clock::now();
   while (true) {

@@ -4,6 +4,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "porthos/common/thread_priority.hpp"
+
 namespace porthos::render {
 
 RenderService::RenderService(model::ScenePtr scene, std::size_t max_queue) : max_queue_(max_queue) {
@@ -48,6 +50,7 @@ bool RenderService::wait_ready() {
 }
 
 void RenderService::run(model::ScenePtr scene) {
+  prioritize_this_thread(ThreadRole::perception);  // the live OctoMap's frames are rendered here
   std::unique_ptr<Renderer> renderer;
   try {
     renderer = std::make_unique<Renderer>(std::move(scene));

@@ -5,6 +5,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "porthos/common/thread_priority.hpp"
 #include "sim/command_checks.hpp"
 
 namespace porthos::sim {
@@ -278,6 +279,9 @@ void SimLoop::wait_for_work(std::unique_lock<std::mutex>& lock) {
 }
 
 void SimLoop::run() {
+  if (!prioritize_this_thread(ThreadRole::simulation)) {
+    spdlog::debug("simulation thread at the default priority (a lower nice needs CAP_SYS_NICE)");
+  }
   std::deque<Command> batch;
   while (true) {
     {

@@ -1,0 +1,18 @@
+#pragma once
+// Threads that keep time (the simulation loop, the renderer and the live OctoMap) run before the
+// HTTP threads when the cores are contended, so polling clients cannot slow the simulation or
+// the map. Linux gives each thread its own nice value; lowering it needs CAP_SYS_NICE (root) or
+// an RLIMIT_NICE allowance (limits.conf). Without either, nothing changes.
+
+namespace porthos {
+
+enum class ThreadRole {
+  simulation,  // nice -10: the real-time loop, a small share of a core
+  perception,  // nice -5: rendering and OctoMap integration, bounded by their own rates
+};
+
+// Lowers the calling thread's nice value for `role`; false (and nothing changed) when the
+// process may not.
+bool prioritize_this_thread(ThreadRole role);
+
+}  // namespace porthos
