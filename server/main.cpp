@@ -233,7 +233,7 @@ class App {
     auto work = boost::asio::make_work_guard(io_);
     std::vector<std::thread> threads;
     threads.reserve(options_.http_threads);
-    for (int i = 0; i < options_.http_threads; ++i) threads.emplace_back([this] { io_.run(); });
+    for (int i = 0; i < options_.http_threads; ++i) threads.emplace_back([this] { serve(); });
     {
       std::unique_lock lock(stop_mutex_);
       stop_cv_.wait(lock, [this] { return stop_requested_; });
@@ -247,6 +247,21 @@ class App {
   }
 
  private:
+  // One I/O thread. Handlers catch what they expect; an exception that still escapes one costs
+  // that request, not the server: the thread logs it and serves on (Asio's run() may be resumed).
+  void serve() {
+    for (;;) {
+      try {
+        io_.run();
+        return;
+      } catch (const std::exception& error) {
+        spdlog::error("an I/O handler failed: {}; serving on", error.what());
+      } catch (...) {
+        spdlog::error("an I/O handler failed with a non-standard exception; serving on");
+      }
+    }
+  }
+
   static perception::OctomapConfig octomap_config(const Options& options) {
     perception::OctomapConfig config;
     config.enabled = !options.no_octomap;

@@ -130,8 +130,26 @@ constexpr std::size_t kMaxUrdfBytes = 4 << 20;
 constexpr int kMaxXmlDepth = 64;
 constexpr std::size_t kMaxLinks = 1000;
 
+// The '>' that ends the tag opened at `open`, skipping quoted attribute values (a quoted "/>" or
+// ">" ends nothing); npos when the tag never ends.
+std::size_t tag_end(const std::string& text, std::size_t open) {
+  char quote = 0;
+  for (std::size_t i = open + 1; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quote != 0) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '>') {
+      return i;
+    }
+  }
+  return std::string::npos;
+}
+
 // Refuses what would make the parsers recurse without bound (deeply nested elements, a chain of
-// thousands of links) before they see it.
+// thousands of links) before they see it. It may count more nesting than the XML parser sees
+// (a '<' in a comment), never less.
 void check_urdf_size(const std::string& text) {
   if (text.size() > kMaxUrdfBytes) throw std::runtime_error("the URDF is larger than 4 MiB");
   int depth = 0;
@@ -144,8 +162,8 @@ void check_urdf_size(const std::string& text) {
     } else if (next != '?' && next != '!') {
       ++depth;
       if (text.compare(i + 1, 5, "link ") == 0 || text.compare(i + 1, 5, "link>") == 0) ++links;
-      const auto close = text.find('>', i);
-      if (close != std::string::npos && close > 0 && text[close - 1] == '/') --depth;
+      const auto close = tag_end(text, i);
+      if (close != std::string::npos && text[close - 1] == '/') --depth;
     }
     if (depth > kMaxXmlDepth) throw std::runtime_error("the URDF nests elements too deeply");
     if (links > kMaxLinks) throw std::runtime_error("the URDF has more than 1000 links");

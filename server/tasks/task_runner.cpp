@@ -184,6 +184,8 @@ void TaskRunner::submit(std::function<jobs::JobPtr()> check_and_start, Done done
       done(error);
     } catch (const std::exception& error) {
       done(Error(ErrorCode::internal, error.what()));
+    } catch (...) {
+      done(Error(ErrorCode::internal, "the task check failed"));
     }
     pending_checks_.fetch_sub(1);
   });

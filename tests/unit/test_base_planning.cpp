@@ -11,6 +11,7 @@
 #include <random>
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
 
 #include "porthos/planning/base_planner.hpp"
 #include "porthos/planning/dubins_space.hpp"
@@ -353,6 +354,44 @@ TEST(SafeDubins, MatchesOmplWhereOmplWorksAndNeverAborts) {
     EXPECT_NEAR(mid->getX(), 20.3, 1e-5) << offset;
     EXPECT_NEAR(mid->getY(), 0.0, 1e-5) << offset;
   }
+}
+
+// The Reeds-Shepp plans use OMPL's space as it is: its words assert their own closed forms, which
+// hold to rounding for the inputs planning makes (finite, tens of turning radii). This probes
+// them where Dubins failed: headings a hair off the line between the states, states a hair
+// apart, headings at +-pi, and random pairs. An assertion would abort this test.
+TEST(ReedsShepp, OmplNeverAbortsOnPlanningInputs) {
+  auto space = std::make_shared<ompl::base::ReedsSheppStateSpace>(0.5);
+  ompl::base::ScopedState<ompl::base::SE2StateSpace> a(space), b(space), mid(space);
+  const auto probe = [&](double ax, double ay, double ayaw, double bx, double by, double byaw) {
+    a->setXY(ax, ay);
+    a->setYaw(ayaw);
+    b->setXY(bx, by);
+    b->setYaw(byaw);
+    const double d = space->distance(a.get(), b.get());
+    ASSERT_TRUE(std::isfinite(d));
+    ASSERT_GE(d + 1e-9, std::hypot(bx - ax, by - ay));  // never shorter than the straight line
+    space->interpolate(a.get(), b.get(), 0.5, mid.get());
+    ASSERT_TRUE(std::isfinite(mid->getX()) && std::isfinite(mid->getY()));
+  };
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> xy(-20.0, 20.0), yaw(-std::numbers::pi, std::numbers::pi);
+  for (int i = 0; i < 20000; ++i) {
+    ASSERT_NO_FATAL_FAILURE(probe(xy(rng), xy(rng), yaw(rng), xy(rng), xy(rng), yaw(rng)));
+  }
+  for (const double offset : {0.0, 1e-9, 1e-8, 1e-7, 3e-7, 5e-7, 1e-6, 1e-5}) {
+    for (const double heading : {0.0, 0.7853985, std::numbers::pi / 2, 3.0, std::numbers::pi}) {
+      const double c = std::cos(heading), s = std::sin(heading);
+      for (const double length : {1e-9, 1e-6, 0.01, 1.0, 3.0, 20.0}) {
+        const double bx = 0.3 + length * c, by = length * s;
+        ASSERT_NO_FATAL_FAILURE(probe(0.3, 0.0, heading + offset, bx, by, heading - offset));
+        ASSERT_NO_FATAL_FAILURE(probe(0.3, 0.0, heading + offset, bx, by, heading + offset));
+        ASSERT_NO_FATAL_FAILURE(probe(0.3, 0.0, heading, bx, by, -heading + offset));
+      }
+    }
+  }
+  ASSERT_NO_FATAL_FAILURE(probe(1, 1, 0.7853985, 4, 4, 0.7853985));  // Dubins's reproducer
+  ASSERT_NO_FATAL_FAILURE(probe(1, 1, 0.5, 1, 1, 0.5));              // no motion
 }
 
 TEST(SafeDubins, TheRestOfACurveIsTheCurveFromWhereItGotTo) {

@@ -683,6 +683,32 @@ TEST(Planning, BadRequestsFailBeforePlanning) {
   EXPECT_THROW(prepare_arm_plan(table_scene(into_table), ok), PlanRequestError);
 }
 
+// 100,000 nested elements overflow urdfdom's recursion: the size check refuses them first, also
+// when a quoted attribute value looks like the end of an empty element.
+TEST(Planning, DeeplyNestedUrdfIsRefusedBeforeParsing) {
+  for (const std::string element : {"<a>", "<a x=\"/>\">", "<a x='/>'>", "<a x=\"'\" y='/>'>"}) {
+    std::string urdf = "<robot name=\"r\">";
+    for (int i = 0; i < 100000; ++i) urdf += element;
+    try {
+      robot_model_from_urdf(urdf, {{"arm", {"j1"}}}, "l1");
+      ADD_FAILURE() << element << ": accepted";
+    } catch (const std::runtime_error& error) {
+      EXPECT_NE(std::string(error.what()).find("nests elements too deeply"), std::string::npos)
+          << element << ": " << error.what();
+    }
+  }
+  // Empty elements, quoted or not, do not nest.
+  std::string flat = "<robot name=\"r\">";
+  for (int i = 0; i < 1000; ++i) flat += "<a x=\">\"/>";
+  flat += "<link name=\"l1\"/></robot>";
+  try {
+    robot_model_from_urdf(flat, {}, "l1");
+  } catch (const std::runtime_error& error) {
+    EXPECT_EQ(std::string(error.what()).find("nests elements too deeply"), std::string::npos)
+        << error.what();
+  }
+}
+
 TEST(Planning, ExportedUrdfReloadsWithTheSameKinematics) {
   const auto& robot = *robot_model();
   const std::string urdf = to_urdf(robot);

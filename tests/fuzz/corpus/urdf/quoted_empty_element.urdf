@@ -1,0 +1,1 @@
+<robot name="r"><a x="/>"><a x="/>"><a x="/>"><link name="l1"/></a></a></a></robot>
