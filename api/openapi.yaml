@@ -893,7 +893,9 @@ paths:
         A trace keeps at most 30000 samples: a longer execution's trace is thinned (to half its
         rate each time it fills). `total` is the number of samples recorded; `time`, `desired` and
         `actual` hold the page of at most `limit` samples from `offset`. 404 no_trace for a plan
-        job; 422 out_of_range for an `offset` below 0 or a `limit` outside [1, 10000].
+        job; 422 out_of_range for an `offset` below 0 or a `limit` outside [1, 10000]. The traces
+        of finished executions share 64 MiB: past it the oldest are let go (`dropped`, the job
+        itself stays).
       operationId: getJobTrace
       parameters:
         - name: offset
@@ -1338,8 +1340,10 @@ components:
           schema: {$ref: '#/components/schemas/Error'}
     Busy:
       description: >
-        A bounded queue is full (`queue_full`, `render_busy`); retry later. (The HTTP layer's
-        429 `too_many_connections` may answer any route too.)
+        A bounded queue is full (`queue_full`, `render_busy`); retry later, after Retry-After
+        seconds. (The HTTP layer's 429 `too_many_connections` may answer any route too.)
+      headers:
+        Retry-After: {$ref: '#/components/headers/RetryAfter'}
       content:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
@@ -2604,13 +2608,18 @@ components:
     Trace:
       type: object
       additionalProperties: false
-      required: [id, joints, total, offset, time, desired, actual]
+      required: [id, joints, total, offset, dropped, time, desired, actual]
       properties:
         id: {type: string}
         joints:
           type: array
           items: {type: string}
         total: {type: integer, minimum: 0, description: samples recorded (at most 30000)}
+        dropped:
+          type: boolean
+          description: >
+            true when the trace was let go to bound the server's memory (the finished
+            executions' traces share 64 MiB; the oldest go first): total is then 0
         offset: {type: integer, minimum: 0, description: index of the page's first sample}
         time:
           type: array

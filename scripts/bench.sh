@@ -82,6 +82,8 @@ build/bin/porthos-bench-http "$port" 0 20
 wait $planning || true
 echo "planning times of the twelve plans (s; the worker was busy for their sum):"
 tr '\n' ' ' < build/planning_busy.log; echo
+# The claim is a worker busy for the whole 20 s window that began 1 s after the first plan.
+sed 's/.*://' build/planning_busy.log | /usr/bin/python3 -c 'import sys; t=[float(x) for x in sys.stdin if x.strip()]; s=sum(t); print(f"{len(t)} plans, busy {s:.1f} s of the 21 s from the first plan to the window end: " + ("covers the window" if len(t) == 12 and s >= 21 else "DOES NOT cover the window"))'
 stop_server
 
 echo "== base planning, thesis table 4.1 in narrow_passage (issue 5)"

@@ -23,7 +23,14 @@ add_executable(porthos_unit_tests
 target_compile_definitions(porthos_unit_tests PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}"
                            PORTHOS_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 target_link_libraries(porthos_unit_tests PRIVATE porthos_server GTest::gtest_main)
-gtest_discover_tests(porthos_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# Every test has a timeout, so a hang fails in minutes. The tests that measure wall-clock time
+# (the simulation loop's pacing, the job manager's watchdog) never run beside the API or sweep
+# suites, which load both cores.
+set(wall_clock_tests "SimLoop.*:JobManager.*")
+gtest_discover_tests(porthos_unit_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${wall_clock_tests}"
+                     PROPERTIES LABELS unit TIMEOUT 300)
+gtest_discover_tests(porthos_unit_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${wall_clock_tests}"
+                     PROPERTIES LABELS unit TIMEOUT 300 RESOURCE_LOCK porthos_servers)
 
 # API contract and end-to-end tests: pytest against the real server binary on a free port.
 add_test(NAME api_contract

@@ -4,9 +4,11 @@ from porthos_testing import Server, Spec, server_binary
 
 
 @pytest.fixture(autouse=True)
-def stop_leftover_servers():
+def stop_leftover_servers(request):
     """Servers a test started and did not stop (it failed first) are killed after it."""
     before = len(Server.all_started)
+    request.node.servers_at_start = [s for s in Server.all_started if s.alive()]
+    request.node.servers_before = before
     yield
     for server in Server.all_started[before:]:
         if server.alive():
@@ -16,11 +18,17 @@ def stop_leftover_servers():
 
 @pytest.hookimpl(hookwrapper=True)
 def pytest_runtest_makereport(item, call):
-    """A failed test shows the tail of the stderr of every server started so far."""
+    """A test that fails (or whose set-up fails) shows the stderr tail of every server it could
+    have used: those running when it began (the module's shared servers, even if one died
+    during it) and those started during it."""
     outcome = yield
     report = outcome.get_result()
-    if report.when == "call" and report.failed:
-        for server in Server.all_started[-3:]:
+    if report.when in ("setup", "call") and report.failed:
+        before = getattr(item, "servers_before", len(Server.all_started))
+        used = getattr(item, "servers_at_start", []) + Server.all_started[before:]
+        if not hasattr(item, "servers_before"):  # set-up failed before the fixture: the newest
+            used = Server.all_started[-3:]
+        for server in used:
             tail = "\n".join(server.stderr_text().splitlines()[-30:])
             report.sections.append((f"server {server.args[1:]} stderr (tail)", tail))
 

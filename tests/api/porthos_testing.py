@@ -10,6 +10,7 @@ import select
 import signal
 import subprocess
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -153,7 +154,6 @@ class Client:
         self.token = token
         self.connection = self._connect()
         self.last_used = time.monotonic()
-        self.sent_bodies = []  # (method, path, body) of every JSON request, for spec checks
 
     def _connect(self):
         return http.client.HTTPConnection("127.0.0.1", self.port, timeout=self.timeout)
@@ -180,9 +180,17 @@ class Client:
         if reply.getheader("connection", "").lower() == "close":
             self.connection.close()
             self.connection = self._connect()
-        if body is not None and check and response.status < 300:
-            # A body the server accepted must be one the spec describes.
-            self.spec.check_request(method, path.split("?")[0], body)
+        if check and response.status < 300:
+            # A body the server accepted must be one the spec describes (raw JSON bodies too).
+            sent = body
+            if sent is None and raw is not None and \
+                    all_headers.get("Content-Type", "").startswith("application/json"):
+                try:
+                    sent = json.loads(raw)
+                except ValueError:
+                    sent = None
+            if sent is not None:
+                self.spec.check_request(method, path.split("?")[0], sent)
         if check:
             target, _, query = path.partition("?")
             self.spec.check_response(method, target, response.status, response.content_type,
@@ -221,7 +229,8 @@ class Client:
 
 class Server:
     """A porthos-server process on a free port. Its stderr goes to a file (a pipe nobody reads
-    could block a chatty server); stderr_text() reads it at any time."""
+    could block a chatty server); stderr_text() reads it at any time. Its stdout's first line is
+    the ready line; a thread keeps reading the rest (stdout_lines) so it can never fill the pipe."""
 
     all_started = []
 
@@ -240,6 +249,12 @@ class Server:
             self.stop()
             raise RuntimeError(f"unexpected first line {self.first_line!r}: {self.stderr_text()}")
         self.port = int(match.group(1))
+        self.stdout_lines = []
+        threading.Thread(target=self._drain_stdout, daemon=True).start()
+
+    def _drain_stdout(self):
+        for line in self.process.stdout:
+            self.stdout_lines.append(line.rstrip("\n"))
 
     def _read_line(self, timeout):
         ready, _, _ = select.select([self.process.stdout], [], [], timeout)

@@ -19,11 +19,10 @@ class RawResponse:
         return self.json()["error"]["code"]
 
 
-def read_response(sock, timeout=10.0):
+def read_response(sock, timeout=10.0, data=b""):
     """Reads one response (Content-Length framed, as this server always sends); None when the
-    server closed the connection without answering."""
+    server closed the connection without answering. `data`: its first bytes, already read."""
     sock.settimeout(timeout)
-    data = b""
     while b"\r\n\r\n" not in data:
         chunk = sock.recv(65536)
         if not chunk:

@@ -97,7 +97,7 @@ def test_cancel_brakes_the_base_to_a_stop(cylinder):
         assert wait_until(lambda: cylinder.get(f"/v1/jobs/{run_id}").json().get("progress", {})
                           .get("fraction", 0) > 0.1, timeout=30)
         # One base execution at a time, and no manual driving meanwhile.
-        busy = cylinder.post("/v1/execute", {"plan": job["id"]}, check=False)
+        busy = cylinder.post("/v1/execute", {"plan": job["id"]})
         assert busy.status == 409
         assert busy.json()["error"]["code"] in ("base_busy", "start_mismatch")
         manual = cylinder.post("/v1/base/velocity", {"v": 0.1, "omega": 0})

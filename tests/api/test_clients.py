@@ -48,6 +48,23 @@ def url_of(server):
 
 
 @pytest.fixture(autouse=True)
+def library_requests_match_the_spec(monkeypatch, spec):
+    """Every JSON body the library sends (in this process) and the server accepts is one the
+    spec describes, as for the tests' own requests (porthos_testing.Client)."""
+    exchange = Porthos._exchange
+
+    def checked(self, method, path, data, headers):
+        response, payload = exchange(self, method, path, data, headers)
+        if data is not None and response.status < 300 and \
+                headers.get("Content-Type") == "application/json":
+            route = path.split("?")[0]
+            spec.check_request(method, route[route.index("/v1/"):], json.loads(data))
+        return response, payload
+
+    monkeypatch.setattr(Porthos, "_exchange", checked)
+
+
+@pytest.fixture(autouse=True)
 def at_home(client):
     """The module's server is shared: each test starts with the robot at home and no objects."""
     for obj in client.get("/v1/scene").json()["objects"]:

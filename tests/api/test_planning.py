@@ -136,7 +136,7 @@ def test_plan_around_the_can_with_the_octomap_only_and_execute(table):
     outcome = execution["result"]
     assert outcome["contacts"] == []  # the arm touched nothing (MuJoCo contacts)
     assert outcome["goal_error"] < 0.01
-    assert outcome["max_tracking_error"] < 0.05
+    assert outcome["max_tracking_error"] < 0.005  # feedforward: ~5 mrad at most (README)
     pose = table.state()["end_effector"]["pose"]
     assert math.dist(pose["position"], GOAL) < 0.005
     dot = abs(sum(a * b for a, b in zip(pose["orientation"], GRIPPER)))
@@ -383,7 +383,7 @@ TRAJECTORY_FAR = {"joint_names": ["shoulder_base"], "points": [{"t": 0, "positio
      "unknown_joint"),
     ({"trajectory": {"joint_names": ["wrist_roll"], "points": [{"t": 0, "positions": [0]},
                                                                {"t": 0, "positions": [0]}]}}, 422,
-     None),  # times must increase
+     "invalid_value"),  # times must increase
     ({}, 400, "invalid_request"),
 ])
 def test_bad_executions_are_refused_and_change_nothing(table, body, status, code):
@@ -601,6 +601,23 @@ def test_the_same_seed_gives_the_same_arm_path(beam_world):
     assert any(path != first["path"] for path in others)
 
 
+def test_the_same_seed_gives_the_same_pose_goal_plan(beam_world):
+    """A pose goal goes through IK first; IK is decided by an attempt budget drawn from the
+    plan's seed, not by wall time, so the goal configuration and the path repeat too."""
+    beam_world.pause()
+    goal = {"pose": {"position": START, "orientation": GRIPPER}}  # the thesis's start pose
+
+    def pose_plan(seed):
+        plan = beam_world.post("/v1/plan", {"goal": goal, "seed": seed, "wait": True,
+                                            "collision": {"sources": "objects"}}).json()
+        assert plan.get("status") == "succeeded", plan
+        return plan["result"]
+
+    first, second = pose_plan(11), pose_plan(11)
+    assert first["path"] == second["path"]
+    assert first["trajectory"] == second["trajectory"]
+
+
 # ---- the planners
 
 
@@ -639,4 +656,5 @@ def test_planning_queue_bounds(start_server):
         statuses.append(response.status)
         if response.status == 429:
             assert response.json()["error"]["code"] == "queue_full"
+            assert response.headers.get("retry-after") == "1"
     assert 429 in statuses and 202 in statuses

@@ -12,7 +12,8 @@ import time
 import pytest
 
 from porthos_testing import REPO, SLOWDOWN, Server, wait_job, wait_until
-from raw_http import exchange, request_bytes, send, valid_utf8_json, wait_alive
+from raw_http import (exchange, read_response, request_bytes, send, valid_utf8_json,
+                      wait_alive)
 
 
 @pytest.fixture(scope="module")
@@ -376,3 +377,47 @@ def test_shutdown_with_work_in_flight_answers_everyone(binary, spec):
     plan_job = answers["plan"].json()
     assert plan_job["status"] in ("canceled", "succeeded"), plan_job
     assert plan_job["result"]["planning_time"] < 5
+
+
+def test_slow_readers_are_bounded_by_the_response_budget(binary, spec):
+    """Clients that ask for large answers and never read them hold at most the response budget:
+    past it, large answers are refused with 503 `overloaded` and Retry-After, small ones still
+    go out, and once the slow clients go away large answers are served again."""
+    process = Server(binary, scene="table_can", rtf="max", extra=("--response-budget-mb", "32"))
+    client = process.client(spec)
+    # The issue's case: 14 MB clouds, far more than the kernel's socket buffers take in.
+    cloud = "/v1/pointcloud?stride=1&rgb=true&width=1280&height=960"
+    size = len(client.get(cloud).body)
+    assert 10 << 20 < size < 16 << 20, size  # two fit in the budget, a third does not
+    slow = []
+    try:
+        for _ in range(12):
+            s = socket.socket()
+            s.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)  # a small window, never read
+            s.settimeout(10)
+            s.connect(("127.0.0.1", process.port))
+            s.sendall(request_bytes("GET", cloud, port=process.port))
+            slow.append(s)
+        statuses, heads = [], []
+        for s in slow:  # only each answer's status line is read: the bodies stay in flight
+            head = b""
+            while b"\r\n" not in head:
+                chunk = s.recv(1)
+                assert chunk, "a slow client's connection was closed without an answer"
+                head += chunk
+            heads.append(head)
+            statuses.append(int(head.split()[1]))
+        assert statuses[0] == 200 and set(statuses) <= {200, 503}, statuses
+        assert 503 in statuses, statuses
+        refused = statuses.index(503)
+        answer = read_response(slow[refused], data=heads[refused])
+        assert answer.headers.get("retry-after") == "1"
+        assert answer.error_code() == "overloaded"
+        # Small answers are never held back.
+        assert client.get("/v1/health").status == 200
+    finally:
+        for s in slow:
+            s.close()
+    assert wait_until(lambda: client.get(cloud).status == 200, timeout=10)
+    client.close()
+    assert process.stop() == 0

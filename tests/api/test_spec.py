@@ -1,6 +1,7 @@
 """The contract itself: api/openapi.yaml lints clean, and its list of error codes is the server's.
 These tests need no server."""
 
+import os
 import re
 import shutil
 import subprocess
@@ -64,7 +65,10 @@ def test_no_mapping_key_without_a_value():
 
 def test_spec_lints_clean():
     if shutil.which("npm") is None or shutil.which("node") is None:
-        pytest.skip("npm and node are needed to install and run the linter (tools/package.json)")
+        reason = "npm and node are needed to install and run the linter (tools/package.json)"
+        if os.environ.get("CI"):  # CI's machines have them: a missing linter is a failure there
+            pytest.fail(reason)
+        pytest.skip(reason)
     result = subprocess.run(["bash", str(LINT_SCRIPT)], cwd=REPO, capture_output=True, text=True,
                             timeout=600)
     assert result.returncode == 0, result.stdout + result.stderr

@@ -160,17 +160,23 @@ TEST(Controllers, WithoutSlipCompensationSkidSteeringUnderturns) {
   EXPECT_LT(mean.omega, 0.8);  // the unicycle model alone overstates rotation
 }
 
+// The default watchdog_timeout is 0.5 s of simulated time. At 0.3 m/s with the 1 m/s^2 ramps the
+// base covers 0.045 m speeding up, 0.06 m cruising and 0.045 m braking: 0.15 m. A watchdog of
+// 0.4 s or 0.6 s would give 0.12 m or 0.18 m.
 TEST(Controllers, WatchdogStopsTheBaseWhenCommandsStop) {
   sim::Simulation simulation(test::scene());
-  simulation.apply(drive(0.5, 0.0, std::nullopt));
-  test::run(simulation, 0.4);
+  simulation.apply(drive(0.3, 0.0, std::nullopt));
+  test::run(simulation, 0.48);
   EXPECT_TRUE(test::snapshot(simulation).base_command.active);
-  test::run(simulation, 1.6);
-  const auto state = test::snapshot(simulation);
+  test::run(simulation, 0.04);
+  auto state = test::snapshot(simulation);
   EXPECT_FALSE(state.base_command.active);
   EXPECT_EQ(state.base_command.last_stop, "watchdog");
+  test::run(simulation, 1.0);
+  state = test::snapshot(simulation);
   EXPECT_LT(std::abs(state.base_twist.v), 1e-3);
-  EXPECT_LT(state.base_pose.x, 0.5 * 0.5 + 0.2);  // ran for about the watchdog timeout only
+  EXPECT_GT(state.base_pose.x, 0.135);
+  EXPECT_LT(state.base_pose.x, 0.175);
 }
 
 TEST(Controllers, ResetRestoresAFreshStateBitForBit) {

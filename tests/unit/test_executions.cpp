@@ -75,7 +75,7 @@ TEST(ArmExecution, FollowsTheTrajectoryToItsGoal) {
   const auto& o = *recorder->outcome;
   EXPECT_EQ(o.status, execution::ExecutionStatus::succeeded) << o.error;
   EXPECT_LE(o.goal_error, execution::ArmExecution::kSettleTolerance);
-  EXPECT_LT(o.max_tracking_error, 0.02);
+  EXPECT_LT(o.max_tracking_error, 0.005);  // feedforward: ~5 mrad at most (README)
   EXPECT_GT(o.duration, o.trajectory_duration);
   EXPECT_TRUE(o.contacts.empty());
   EXPECT_GT(recorder->samples, 10);
