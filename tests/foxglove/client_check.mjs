@@ -27,8 +27,13 @@ const POSITION_TOLERANCE_M = 0.02; // /tf world->base_link x,y vs state base.pos
 const JOINT_TOLERANCE_RAD = 0.02; // /joint_states position vs state joints[name].position
 const STAMP_TOLERANCE_NS = 1_000_000n; // /tf payload stamp vs binary header timestamp
 const QUATERNION_NORM_TOLERANCE = 1e-3;
-const UNSUBSCRIBE_GRACE_MS = 300; // messages already in flight when unsubscribing
-const UNSUBSCRIBE_QUIET_MS = 300; // then none may arrive for this long
+// Unsubscribing: the server handles a connection's messages in order and queues what it sends in
+// order (a subscription's latest value replaces only its own unsent message), so once the first
+// message of a subscription made after the unsubscribes has arrived, nothing of the old ones may
+// follow. Messages before it were in flight. No wall-clock grace: a loaded machine can delay
+// delivery, never reorder it.
+const MARKER_TIMEOUT_MS = 5000; // for the new subscription's first message
+const UNSUBSCRIBE_QUIET_MS = 300; // then none of the old ones may arrive for this long
 
 const IMAGE_PROPERTIES = ["timestamp", "frame_id", "width", "height", "encoding", "step", "data"];
 const KINECT_SIZE = [640, 480]; // px
@@ -331,7 +336,9 @@ async function main() {
   let opened = false;
   let isReady = false;
   let closing = false;
-  let unsubscribedAt;
+  let markerId; // the subscription made after the unsubscribes
+  let markerSeen = false;
+  let markerArrived;
 
   // What we are waiting for, for the timeout and close messages.
   let step = () => {
@@ -420,10 +427,16 @@ async function main() {
   const decoder = new TextDecoder("utf-8", { fatal: true });
   client.on("message", guard(({ subscriptionId, timestamp, data }) => {
     const now = performance.now();
+    if (markerId !== undefined && subscriptionId === markerId) {
+      markerSeen = true;
+      markerArrived();
+      return;
+    }
     const sub = subs.get(subscriptionId);
     if (!sub) fail(`message for unknown subscription id ${subscriptionId} (ours: ${[...subs.keys()].join(", ")})`);
-    if (unsubscribedAt !== undefined && now - unsubscribedAt > UNSUBSCRIBE_GRACE_MS) {
-      fail(`${sub.topic}: message ${Math.round(now - unsubscribedAt)} ms after unsubscribing`);
+    if (markerSeen) {
+      fail(`${sub.topic}: a message of subscription ${subscriptionId} after the first message of ` +
+           `subscription ${markerId}, made after unsubscribing it`);
     }
     const where = `${sub.topic} message #${sub.count + 1}`;
     if (typeof timestamp !== "bigint") fail(`${where}: header timestamp is not a bigint: ${timestamp}`);
@@ -480,10 +493,15 @@ async function main() {
       return `${s.topic} ${s.count} msgs ${hz.toFixed(1)} Hz`;
     });
 
-    step = () => "unsubscribing";
+    step = () => "unsubscribing: waiting for the first message of a new subscription";
     for (const id of subs.keys()) client.unsubscribe(id);
-    unsubscribedAt = performance.now();
-    await until(sleep(UNSUBSCRIBE_GRACE_MS + UNSUBSCRIBE_QUIET_MS)); // a late message fails
+    const marker = new Promise((resolve) => { markerArrived = resolve; });
+    markerId = client.subscribe(channels.get("/joint_states").id);
+    await until(Promise.race([marker, sleep(MARKER_TIMEOUT_MS).then(() => {
+      throw new CheckFailure(`no message of the new /joint_states subscription within ${MARKER_TIMEOUT_MS} ms`);
+    })]));
+    step = () => "unsubscribed: checking that the old subscriptions stay quiet";
+    await until(sleep(UNSUBSCRIBE_QUIET_MS)); // a late message fails
 
     step = () => "closing";
     closing = true;
