@@ -1,9 +1,11 @@
 #include "porthos/planning/urdf.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include <urdf_parser/urdf_parser.h>
 #include <Eigen/Eigenvalues>
@@ -130,43 +132,72 @@ constexpr std::size_t kMaxUrdfBytes = 4 << 20;
 constexpr int kMaxXmlDepth = 64;
 constexpr std::size_t kMaxLinks = 1000;
 
-// The '>' that ends the tag opened at `open`, skipping quoted attribute values (a quoted "/>" or
-// ">" ends nothing); npos when the tag never ends.
+// The '>' that ends the tag opened at `open`, as TinyXML reads it: a quote starts a value only
+// right after '=' (and white space), and a quoted "/>" or ">" ends nothing; npos when the tag
+// never ends.
 std::size_t tag_end(const std::string& text, std::size_t open) {
-  char quote = 0;
+  bool after_equals = false;
   for (std::size_t i = open + 1; i < text.size(); ++i) {
     const char c = text[i];
-    if (quote != 0) {
-      if (c == quote) quote = 0;
-    } else if (c == '"' || c == '\'') {
-      quote = c;
+    if (after_equals && (c == '"' || c == '\'')) {
+      i = text.find(c, i + 1);
+      if (i == std::string::npos) return i;
+      after_equals = false;
     } else if (c == '>') {
       return i;
+    } else if (c == '=') {
+      after_equals = true;
+    } else if (c != ' ' && c != '\t' && c != '\n' && c != '\r') {
+      after_equals = false;
     }
   }
   return std::string::npos;
 }
 
+// One past the end of the comment, CDATA section, declaration or processing instruction opened
+// at `open` (where TinyXML ends it, or earlier: the check may count more, never less); npos
+// when it never ends.
+std::size_t special_end(const std::string& text, std::size_t open) {
+  const auto past = [&](std::string_view closing) {
+    const auto at = text.find(closing, open);
+    return at == std::string::npos ? at : at + closing.size();
+  };
+  if (text.compare(open, 4, "<!--") == 0) return past("-->");
+  if (text.compare(open, 9, "<![CDATA[") == 0) return past("]]>");
+  return past(">");  // <!DOCTYPE ...>, <?xml ...?>: TinyXML reads them to a '>'
+}
+
 // Refuses what would make the parsers recurse without bound (deeply nested elements, a chain of
-// thousands of links) before they see it. It may count more nesting than the XML parser sees
-// (a '<' in a comment), never less.
+// thousands of links) before they see it. It may count more nesting than the XML parser sees,
+// never less: markup is skipped only where TinyXML skips it (quoted values, comments, CDATA).
 void check_urdf_size(const std::string& text) {
   if (text.size() > kMaxUrdfBytes) throw std::runtime_error("the URDF is larger than 4 MiB");
   int depth = 0;
   std::size_t links = 0;
-  for (std::size_t i = 0; i + 1 < text.size(); ++i) {
-    if (text[i] != '<') continue;
+  for (std::size_t i = text.find('<'); i != std::string::npos && i + 1 < text.size();
+       i = text.find('<', i)) {
     const char next = text[i + 1];
-    if (next == '/') {
-      --depth;
-    } else if (next != '?' && next != '!') {
-      ++depth;
-      if (text.compare(i + 1, 5, "link ") == 0 || text.compare(i + 1, 5, "link>") == 0) ++links;
+    std::size_t end = 0;
+    if (next == '?' || next == '!') {
+      end = special_end(text, i);
+    } else {
       const auto close = tag_end(text, i);
-      if (close != std::string::npos && text[close - 1] == '/') --depth;
+      if (close == std::string::npos) break;  // unterminated: the parser refuses it there
+      if (next == '/') {
+        depth = std::max(0, depth - 1);  // a stray end tag before the root hides nothing
+      } else if (text[close - 1] != '/') {
+        ++depth;
+      }
+      if (next != '/' && text.compare(i + 1, 4, "link") == 0 &&
+          std::string_view(" \t\r\n/>").find(text[i + 5]) != std::string_view::npos) {
+        ++links;  // (i + 5 <= close: in the text)
+      }
+      end = close + 1;
     }
     if (depth > kMaxXmlDepth) throw std::runtime_error("the URDF nests elements too deeply");
     if (links > kMaxLinks) throw std::runtime_error("the URDF has more than 1000 links");
+    if (end == std::string::npos) break;
+    i = end;
   }
 }
 

@@ -301,7 +301,18 @@ class Session : public std::enable_shared_from_this<Session> {
     shared_->router.dispatch(request_, respond);
   }
 
-  void send(Response response) {
+  // Never throws: it runs inline from handlers and from the Answer guard's destructor. An answer
+  // that cannot be written (Beast refuses it, memory) closes the connection instead.
+  void send(Response response) noexcept {
+    try {
+      write_answer(std::move(response));
+    } catch (const std::exception& error) {
+      spdlog::error("an answer could not be written: {}", error.what());
+      close();
+    }
+  }
+
+  void write_answer(Response response) {
     const std::size_t size = response.body.size();
     if (size > kLargeResponse &&
         shared_->in_flight.load() + size > shared_->options.response_budget) {

@@ -209,16 +209,20 @@ Trace Job::trace_page(std::size_t offset, std::size_t limit) const {
 
 std::size_t Job::trace_bytes() const {
   std::lock_guard lock(mutex_);
-  const std::size_t row = sizeof(std::vector<double>) + trace_.columns.size() * sizeof(double);
-  return trace_.time.size() * (sizeof(double) + 2 * row);
+  constexpr std::size_t kAllocationOverhead = 16;  // glibc malloc, per row
+  const std::size_t row = trace_.columns.size() * sizeof(double) + kAllocationOverhead;
+  return trace_.time.capacity() * sizeof(double) +
+         (trace_.desired.capacity() + trace_.actual.capacity()) * sizeof(std::vector<double>) +
+         (trace_.desired.size() + trace_.actual.size()) * row;
 }
 
 void Job::drop_trace() {
   std::lock_guard lock(mutex_);
   trace_dropped_ = true;
-  trace_.time = {};
-  trace_.desired = {};
-  trace_.actual = {};
+  // Swapped with empty vectors: assigning {} would keep the capacity (and the memory).
+  std::vector<double>().swap(trace_.time);
+  std::vector<std::vector<double>>().swap(trace_.desired);
+  std::vector<std::vector<double>>().swap(trace_.actual);
 }
 
 }  // namespace porthos::jobs

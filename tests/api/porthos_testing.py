@@ -187,7 +187,7 @@ class Client:
                     all_headers.get("Content-Type", "").startswith("application/json"):
                 try:
                     sent = json.loads(raw)
-                except ValueError:
+                except (ValueError, RecursionError):
                     sent = None
             if sent is not None:
                 self.spec.check_request(method, path.split("?")[0], sent)
@@ -241,7 +241,8 @@ class Server:
         self.stderr_file = tempfile.NamedTemporaryFile(prefix="porthos-server-", suffix=".log",
                                                        delete=False)
         self.process = subprocess.Popen(self.args, stdout=subprocess.PIPE, stderr=self.stderr_file,
-                                        text=True, env=env, preexec_fn=preexec_fn)
+                                        text=True, errors="replace", env=env,
+                                        preexec_fn=preexec_fn)
         Server.all_started.append(self)
         self.first_line = self._read_line(timeout=30 * SLOWDOWN)
         match = re.fullmatch(r"listening on http://127\.0\.0\.1:(\d+)", self.first_line)

@@ -58,6 +58,7 @@ def library_requests_match_the_spec(monkeypatch, spec):
         if data is not None and response.status < 300 and \
                 headers.get("Content-Type") == "application/json":
             route = path.split("?")[0]
+            assert "/v1/" in route, route
             spec.check_request(method, route[route.index("/v1/"):], json.loads(data))
         return response, payload
 

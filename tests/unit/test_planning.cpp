@@ -686,8 +686,10 @@ TEST(Planning, BadRequestsFailBeforePlanning) {
 // 100,000 nested elements overflow urdfdom's recursion: the size check refuses them first, also
 // when a quoted attribute value looks like the end of an empty element.
 TEST(Planning, DeeplyNestedUrdfIsRefusedBeforeParsing) {
-  for (const std::string element : {"<a>", "<a x=\"/>\">", "<a x='/>'>", "<a x=\"'\" y='/>'>"}) {
-    std::string urdf = "<robot name=\"r\">";
+  for (const std::string element :
+       {"<a>", "<a x=\"/>\">", "<a x='/>'>", "<a x=\"'\" y='/>'>", "<a x=\"</b>\">",
+        "<a x = \"</b>\">", "<!-- </a> --><a>", "<![CDATA[</a>]]><a>", "<a x=b\"c>"}) {
+    std::string urdf = "</x></x></x><robot name=\"r\">";  // stray end tags first: no credit
     for (int i = 0; i < 100000; ++i) urdf += element;
     try {
       robot_model_from_urdf(urdf, {{"arm", {"j1"}}}, "l1");

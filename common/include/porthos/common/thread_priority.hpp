@@ -11,8 +11,9 @@ enum class ThreadRole {
   perception,  // nice -5: rendering and OctoMap integration, bounded by their own rates
 };
 
-// Lowers the calling thread's nice value for `role`; false (and nothing changed) when the
-// process may not.
+// Lowers the calling thread's nice value for `role` (or as far as RLIMIT_NICE allows, so the
+// simulation is never below perception); false (and nothing changed) when the process may not
+// lower it at all. Threads the calling thread starts later inherit its value.
 bool prioritize_this_thread(ThreadRole role);
 
 }  // namespace porthos
