@@ -1,8 +1,9 @@
 #pragma once
-// Threads that keep time (the simulation loop, the renderer and the live OctoMap) run before the
-// HTTP threads when the cores are contended, so polling clients cannot slow the simulation or
-// the map. Linux gives each thread its own nice value; lowering it needs CAP_SYS_NICE (root) or
-// an RLIMIT_NICE allowance (limits.conf). Without either, nothing changes.
+// Threads that keep time (the simulation loop, the renderer and the live OctoMap) get a larger
+// share of contended cores than the HTTP threads (a lower nice is a larger scheduler weight),
+// so polling clients slow the simulation and the map less. Linux gives each thread its own nice
+// value; lowering it needs CAP_SYS_NICE (root) or an RLIMIT_NICE allowance (limits.conf).
+// Without either, nothing changes.
 
 namespace porthos {
 
