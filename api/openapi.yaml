@@ -38,7 +38,8 @@ info:
       `Location: /v1/jobs/<id>`.
     - POST /v1/plan, POST /v1/ik and the routes that change the scene (POST /v1/scene/objects,
       DELETE /v1/scene/objects/{name}, POST /v1/scene/attach, /detach and /import) are checked on
-      one validation thread: 429 `queue_full` when more than 64 requests are waiting for it.
+      one validation thread: 429 `queue_full` (with Retry-After) when 64 are pending already
+      (GET /v1/health's `validation_queue`).
 
     Errors of the HTTP layer, which any route may answer (components/responses has each; GET
     /v1/health lists them all):
@@ -1575,7 +1576,7 @@ components:
     Health:
       type: object
       additionalProperties: false
-      required: [status, version, scene, sim_time, uptime, events, instability_resets]
+      required: [status, version, scene, sim_time, uptime, events, instability_resets, validation_queue]
       properties:
         status: {type: string, enum: [ok]}
         version: {type: string}
@@ -1584,6 +1585,17 @@ components:
         uptime: {type: number, description: seconds since start (wall clock)}
         events: {type: integer, minimum: 0, description: events logged since start (GET /v1/events)}
         instability_resets: {type: integer, minimum: 0, description: numerical divergences survived}
+        validation_queue:
+          type: object
+          additionalProperties: false
+          required: [pending, capacity]
+          description: >-
+            Requests checked off the I/O threads, one at a time (world changes, IK): `pending`
+            counts those accepted and not finished, the one being checked among them. Past
+            `capacity`, such requests are refused at once with 429 `queue_full` and Retry-After.
+          properties:
+            pending: {type: integer, minimum: 0}
+            capacity: {type: integer, minimum: 1}
 
     Events:
       type: object

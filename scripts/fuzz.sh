@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 [ $# -gt 0 ] && shift
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(json_bodies targets_and_queries http scene_text urdf)
+[ ${#targets[@]} -eq 0 ] && targets=(json_bodies plan_requests routes targets_and_queries http scene_text urdf)
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 \
   -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DPORTHOS_SANITIZE="address,undefined" -DPORTHOS_FUZZ=ON >/dev/null

@@ -68,7 +68,7 @@ porthos_layer(http
 porthos_layer(routes
   SOURCES routes/arm_requests.cpp routes/base_requests.cpp routes/command_routes.cpp
           routes/context.cpp routes/execute_routes.cpp routes/job_views.cpp routes/json_views.cpp
-          routes/meta_routes.cpp routes/octomap_routes.cpp routes/plan_routes.cpp
+          routes/meta_routes.cpp routes/octomap_routes.cpp routes/plan_requests.cpp routes/plan_routes.cpp
           routes/render_routes.cpp routes/scene_routes.cpp routes/sim_routes.cpp
           routes/state_document_cache.cpp routes/state_routes.cpp routes/stream_routes.cpp routes/foxglove_routes.cpp
           routes/foxglove_messages.cpp routes/foxglove_images.cpp routes/live_hub.cpp routes/viewer_routes.cpp

@@ -75,6 +75,9 @@ class MotionService {
   // at once beyond); an Error (or any exception, as internal) `work` throws goes to `failed`.
   void post_checked(std::function<void()> work, std::function<void(const Error&)> failed);
 
+  // Requests accepted by post_checked and not finished yet (the one being checked among them).
+  int pending_validations() const { return pending_validations_->load(); }
+
   jobs::JobManager& jobs() { return jobs_; }
   sim::SimLoop& sim() { return sim_; }
 

@@ -31,7 +31,10 @@ void add_meta_routes(http::Router& router, Context& context) {
                                 {"sim_time", snapshot->sim_time},
                                 {"uptime", uptime},
                                 {"events", snapshot->event_count},
-                                {"instability_resets", snapshot->instability_resets}}));
+                                {"instability_resets", snapshot->instability_resets},
+                                {"validation_queue",
+                                 {{"pending", context.motion.pending_validations()},
+                                  {"capacity", motion::MotionService::kMaxPendingValidations}}}}));
       },
       http::RouteOptions{.public_route = true});
 

@@ -5,10 +5,9 @@
 #include "porthos/planning/ik.hpp"
 #include "porthos/planning/planners.hpp"
 #include "routes/arm_requests.hpp"
-#include "routes/base_requests.hpp"
 #include "routes/job_views.hpp"
+#include "routes/plan_requests.hpp"
 #include "routes/routes.hpp"
-#include "routes/whole_body_requests.hpp"
 
 namespace porthos::routes {
 
@@ -19,66 +18,33 @@ using http::Response;
 
 namespace {
 
-// Fields of POST /v1/plan that only one group reads: given for the other, they would be ignored
-// silently (and a job would keep them), so they are refused.
-void refuse_fields_of_other_groups(const api::Json& body, MotionGroup group) {
-  static const std::vector<std::pair<const char*, MotionGroup>> kOwnFields = {
-      {"base", MotionGroup::base},
-      {"cartesian", MotionGroup::arm},
-      {"path_constraint", MotionGroup::arm},
-      {"velocity_scale", MotionGroup::arm},
-      {"acceleration_scale", MotionGroup::arm},
-      {"simplify_timeout", MotionGroup::arm}};
-  for (const auto& [field, owner] : kOwnFields) {
-    if (body.contains(field) && owner != group) {
-      throw Error(ErrorCode::wrong_group, "'" + std::string(field) + "' applies to " +
-                                              std::string(to_string(owner)) + " plans, not " +
-                                              std::string(to_string(group)) + " plans");
-    }
-  }
-}
-
 void post_plan(Context& context, const Request& request, const Responder& respond) {
   api::QueryReader query(request.query);
   const auto asked = query.string("fields");
   const auto fields = asked ? parse_fields(*asked) : FieldSelection{};
   query.finish();
   const auto body = json_body(request);
-  const auto spec = api::parse_plan(body);
-  refuse_fields_of_other_groups(body, spec.group);
+  const auto spec = parse_plan_body(body);
   auto scene = context.motion.planning_scene();
+  auto plan_request =
+      planner_request(spec, body, *scene, context.sim.scene()->robot.drive_limits());
+  const auto accepted = respond_job(respond, spec.wait, fields);
   switch (spec.group) {
-    case MotionGroup::arm: {
-      if (spec.pose2d) {
-        throw Error(ErrorCode::invalid_goal, "'pose2d' goals are for the base (group 'base')");
-      }
-      if (spec.cartesian) {
-        for (const char* field : {"planner", "params", "path_constraint", "simplify_timeout"}) {
-          if (body.contains(field)) {
-            throw Error(ErrorCode::invalid_request,
-                        "'" + std::string(field) +
-                            "' does not apply to a Cartesian path (its waypoints fix it)");
-          }
-        }
-      }
-      auto plan_request = arm_plan_request(spec, *scene);
-      context.motion.plan_arm(std::move(scene), std::move(plan_request), body,
-                              respond_job(respond, spec.wait, fields));
+    case MotionGroup::arm:
+      context.motion.plan_arm(std::move(scene),
+                              std::get<planning::ArmPlanRequest>(std::move(plan_request)), body,
+                              accepted);
       return;
-    }
-    case MotionGroup::base: {
-      auto plan_request = base_plan_request(spec, body, context.sim.scene()->robot.drive_limits());
-      context.motion.plan_base(std::move(scene), std::move(plan_request), body,
-                               respond_job(respond, spec.wait, fields));
+    case MotionGroup::base:
+      context.motion.plan_base(std::move(scene),
+                               std::get<planning::BasePlanRequest>(std::move(plan_request)), body,
+                               accepted);
       return;
-    }
-    case MotionGroup::whole_body: {
-      auto plan_request =
-          whole_body_plan_request(spec, *scene, context.sim.scene()->robot.drive_limits());
-      context.motion.plan_whole_body(std::move(scene), std::move(plan_request), body,
-                                     respond_job(respond, spec.wait, fields));
+    case MotionGroup::whole_body:
+      context.motion.plan_whole_body(
+          std::move(scene), std::get<planning::WholeBodyPlanRequest>(std::move(plan_request)), body,
+          accepted);
       return;
-    }
   }
 }
 

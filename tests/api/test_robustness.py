@@ -421,3 +421,55 @@ def test_slow_readers_are_bounded_by_the_response_budget(binary, spec):
     assert wait_until(lambda: client.get(cloud).status == 200, timeout=10)
     client.close()
     assert process.stop() == 0
+
+
+def test_the_validation_queue_is_bounded(binary, spec):
+    """Requests checked on the validation thread (world changes, IK) are at most 64 pending: past
+    that they are refused at once with 429 `queue_full` and Retry-After, while the thread is still
+    busy, and every accepted one is still answered."""
+    process = Server(binary, rtf="max", extra=("--no-octomap", "--max-connections-per-client", "128"))
+    client = process.client(spec)
+    queue = client.get("/v1/health").json()["validation_queue"]
+    assert queue == {"pending": 0, "capacity": 64}
+    # A slow check: a scene of 256 objects of 32 shapes each (about a second to rebuild here).
+    shapes = lambda i: "".join(f"box\n0.05 0.05 0.05\n{i % 16 + 0.06 * (k % 8)} "
+                               f"{30 + i // 16 + 0.06 * (k // 8)} 0.05\n0 0 0 1\n1 1 1 1\n"
+                               for k in range(32))
+    scene = "big\n" + "".join(f"* box{i}\n32\n{shapes(i)}" for i in range(256)) + ".\n"
+    sockets = []
+    try:
+        slow = socket.create_connection(("127.0.0.1", process.port), timeout=120)
+        sockets.append(slow)
+        slow.sendall(request_bytes("POST", "/v1/scene/import", scene, port=process.port,
+                                   headers={"Content-Type": "text/plain"}))
+        assert wait_until(lambda: client.get("/v1/health").json()["validation_queue"]["pending"] == 1)
+        # 65 quick checks behind it: 63 fill the queue, the last 2 find it full.
+        quick = []
+        for i in range(65):
+            s = socket.create_connection(("127.0.0.1", process.port), timeout=120)
+            sockets.append(s)
+            s.sendall(request_bytes("DELETE", f"/v1/scene/objects/none{i}", port=process.port))
+            quick.append(s)
+        refused = []
+        for s in quick[-2:]:
+            answer = read_response(s, timeout=120)
+            assert answer is not None, "a refused request's connection was closed without an answer"
+            refused.append(answer)
+        for answer in refused:
+            assert answer.status == 429, answer.body
+            assert answer.error_code() == "queue_full"
+            assert answer.headers.get("retry-after") == "1"
+        # Refused while the import still held the thread and the 63 waited behind it.
+        assert client.get("/v1/health").json()["validation_queue"]["pending"] == 64
+        imported = read_response(slow, timeout=120)
+        assert imported is not None and imported.status == 200, imported and imported.body
+        for s in quick[:-2]:
+            answer = read_response(s, timeout=120)
+            assert answer is not None, "an accepted request's connection was closed without an answer"
+            assert answer.status == 404 and answer.error_code() == "unknown_object", answer.body
+    finally:
+        for s in sockets:
+            s.close()
+    assert wait_until(lambda: client.get("/v1/health").json()["validation_queue"]["pending"] == 0)
+    client.close()
+    assert process.stop() == 0
