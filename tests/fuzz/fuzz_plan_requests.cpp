@@ -19,7 +19,7 @@ struct World {
   planning::PlanningScenePtr planning;
 };
 
-const World& world() {
+const World& planning_world() {
   static const World w = [] {
     model::install_mujoco_handlers();
     World made;
@@ -46,7 +46,7 @@ void prepare(const planning::PlanningScenePtr& scene, const routes::PlannerReque
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const auto& w = world();
+  const auto& w = planning_world();
   fuzz::expect_only_errors([&] {
     const auto body = api::parse_object(fuzz::text(data, size));
     const auto spec = routes::parse_plan_body(body);
