@@ -45,6 +45,12 @@ void prepare(const planning::PlanningScenePtr& scene, const routes::PlannerReque
 
 }  // namespace
 
+// Loading the scene (its collision matrix) takes longer under ASan than a run may: done first.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  planning_world();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto& w = planning_world();
   fuzz::expect_only_errors([&] {

@@ -124,6 +124,12 @@ class Answer {
 
 }  // namespace
 
+// Loading the scene (its collision matrix) takes longer under ASan than a run may: done first.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  server();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   auto& s = server();
   if (size == 0) return 0;
