@@ -36,10 +36,11 @@ info:
       carries `Allow: <methods>, OPTIONS`. No CORS headers are ever sent.
     - A 202 that accepts a new job (POST /v1/plan, POST /v1/execute) carries
       `Location: /v1/jobs/<id>`.
-    - POST /v1/plan, POST /v1/ik and the routes that change the scene (POST /v1/scene/objects,
-      DELETE /v1/scene/objects/{name}, POST /v1/scene/attach, /detach and /import) are checked on
-      one validation thread: 429 `queue_full` (with Retry-After) when 64 are pending already
-      (GET /v1/health's `validation_queue`).
+    - POST /v1/plan, POST /v1/ik, POST /v1/execute of a plan (its path checked against the world
+      now) and the routes that change the scene (POST /v1/scene/objects, DELETE
+      /v1/scene/objects/{name}, POST /v1/scene/attach, /detach and /import) are checked on one
+      validation thread: 429 `queue_full` (with Retry-After) when 64 are pending already (GET
+      /v1/health's `validation_queue`).
 
     Errors of the HTTP layer, which any route may answer (components/responses has each; GET
     /v1/health lists them all):
@@ -776,7 +777,7 @@ paths:
         collisions) and refused at once with 422 and the reason. Otherwise a job is created:
         202 with the job, or, with `"wait": true`, 200 with the finished job (its `status` may be
         `failed` with an `error`; the job id is always returned). 429 `queue_full` when the
-        planning queue is full or more than 64 requests are waiting for validation.
+        planning queue is full or 64 requests are pending validation already.
 
         `group` is `arm` (default), `base` or `whole_body` (base and arm together).
         `base` is read only for group base, and `path_constraint`, `velocity_scale`,
@@ -969,6 +970,7 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '429': {$ref: '#/components/responses/Busy'}
         '503': {$ref: '#/components/responses/Unavailable'}
 
   /v1/tasks/pick:
@@ -1590,9 +1592,11 @@ components:
           additionalProperties: false
           required: [pending, capacity]
           description: >-
-            Requests checked off the I/O threads, one at a time (world changes, IK): `pending`
-            counts those accepted and not finished, the one being checked among them. Past
-            `capacity`, such requests are refused at once with 429 `queue_full` and Retry-After.
+            Requests checked off the I/O threads, one at a time (plans, IK, executions of plans,
+            world changes): `pending` counts those accepted and not finished, the one being
+            checked among them. At `capacity`, such requests are refused at once with 429
+            `queue_full` and Retry-After. (The base's path monitors run on the same thread and
+            are not counted.)
           properties:
             pending: {type: integer, minimum: 0}
             capacity: {type: integer, minimum: 1}

@@ -4,6 +4,7 @@ regression test), resources stay bounded, faults are survived."""
 import os
 import random
 import resource
+import selectors
 import signal
 import socket
 import threading
@@ -424,13 +425,13 @@ def test_slow_readers_are_bounded_by_the_response_budget(binary, spec):
 
 
 def test_the_validation_queue_is_bounded(binary, spec):
-    """Requests checked on the validation thread (world changes, IK) are at most 64 pending: past
-    that they are refused at once with 429 `queue_full` and Retry-After, while the thread is still
-    busy, and every accepted one is still answered."""
+    """Requests checked on the validation thread (world changes, IK, plans) are at most 64
+    pending: past that they are refused at once with 429 `queue_full` and Retry-After, while the
+    thread is still busy, and every accepted one is still answered."""
     process = Server(binary, rtf="max", extra=("--no-octomap", "--max-connections-per-client", "128"))
     client = process.client(spec)
-    queue = client.get("/v1/health").json()["validation_queue"]
-    assert queue == {"pending": 0, "capacity": 64}
+    pending = lambda: client.get("/v1/health").json()["validation_queue"]["pending"]
+    assert client.get("/v1/health").json()["validation_queue"] == {"pending": 0, "capacity": 64}
     # A slow check: a scene of 256 objects of 32 shapes each (about a second to rebuild here).
     shapes = lambda i: "".join(f"box\n0.05 0.05 0.05\n{i % 16 + 0.06 * (k % 8)} "
                                f"{30 + i // 16 + 0.06 * (k // 8)} 0.05\n0 0 0 1\n1 1 1 1\n"
@@ -442,34 +443,37 @@ def test_the_validation_queue_is_bounded(binary, spec):
         sockets.append(slow)
         slow.sendall(request_bytes("POST", "/v1/scene/import", scene, port=process.port,
                                    headers={"Content-Type": "text/plain"}))
-        assert wait_until(lambda: client.get("/v1/health").json()["validation_queue"]["pending"] == 1)
-        # 65 quick checks behind it: 63 fill the queue, the last 2 find it full.
-        quick = []
+        assert wait_until(lambda: pending() == 1)
+        # 65 quick checks behind it, in any order the I/O threads take them: 63 fill the
+        # queue, 2 find it full.
         for i in range(65):
             s = socket.create_connection(("127.0.0.1", process.port), timeout=120)
             sockets.append(s)
             s.sendall(request_bytes("DELETE", f"/v1/scene/objects/none{i}", port=process.port))
-            quick.append(s)
-        refused = []
-        for s in quick[-2:]:
-            answer = read_response(s, timeout=120)
-            assert answer is not None, "a refused request's connection was closed without an answer"
-            refused.append(answer)
-        for answer in refused:
-            assert answer.status == 429, answer.body
-            assert answer.error_code() == "queue_full"
-            assert answer.headers.get("retry-after") == "1"
-        # Refused while the import still held the thread and the 63 waited behind it.
-        assert client.get("/v1/health").json()["validation_queue"]["pending"] == 64
-        imported = read_response(slow, timeout=120)
-        assert imported is not None and imported.status == 200, imported and imported.body
-        for s in quick[:-2]:
-            answer = read_response(s, timeout=120)
-            assert answer is not None, "an accepted request's connection was closed without an answer"
-            assert answer.status == 404 and answer.error_code() == "unknown_object", answer.body
+        order = []  # the sockets in the order their answers arrive
+        with selectors.DefaultSelector() as waiting:
+            for s in sockets:
+                waiting.register(s, selectors.EVENT_READ)
+            deadline = time.monotonic() + 120 * SLOWDOWN
+            while len(order) < len(sockets):
+                assert time.monotonic() < deadline, f"{len(sockets) - len(order)} never answered"
+                for key, _ in waiting.select(timeout=1):
+                    waiting.unregister(key.fileobj)
+                    order.append(key.fileobj)
+        answers = {s: read_response(s, timeout=120) for s in sockets}
+        assert all(a is not None for a in answers.values()), "a connection closed unanswered"
+        assert answers[slow].status == 200, answers[slow].body
+        quick = [answers[s] for s in order if s is not slow]
+        statuses = [a.status for a in quick]
+        assert statuses.count(429) == 2 and statuses.count(404) == 63, statuses
+        # The refusals came at once, before the import (which the other 63 waited behind) was done.
+        assert order.index(slow) == 2 and statuses[:2] == [429, 429], (order.index(slow), statuses)
+        for a in quick[:2]:
+            assert a.error_code() == "queue_full" and a.headers.get("retry-after") == "1"
+        assert all(a.error_code() == "unknown_object" for a in quick[2:])
     finally:
         for s in sockets:
             s.close()
-    assert wait_until(lambda: client.get("/v1/health").json()["validation_queue"]["pending"] == 0)
+    assert wait_until(lambda: pending() == 0)
     client.close()
     assert process.stop() == 0
