@@ -19,6 +19,10 @@ using tcp = asio::ip::tcp;
 namespace {
 
 constexpr auto kIdleTimeout = std::chrono::seconds(30);  // pinged at half of it
+// A client that does not answer our close frame within this is dropped: the server's shutdown
+// waits for its connections only 2 s, and a connection ended by the I/O context's destruction
+// instead would keep its handlers, which hold it (a cycle that finish() is there to break).
+constexpr auto kCloseTimeout = std::chrono::seconds(1);
 
 class WebSocketSession : public WebSocketConnection,
                          public std::enable_shared_from_this<WebSocketSession> {
@@ -154,6 +158,11 @@ class WebSocketSession : public WebSocketConnection,
   }
 
   void close_now() {
+    write_timer_.expires_after(kCloseTimeout);
+    write_timer_.async_wait([weak = weak_from_this()](beast::error_code ec) {
+      if (ec) return;
+      if (auto self = weak.lock()) self->drop();
+    });
     ws_.async_close(websocket::close_reason(websocket::close_code::normal, close_reason_),
                     [self = shared_from_this()](beast::error_code) { self->drop(); });
   }
