@@ -285,21 +285,15 @@ def test_trace_is_paged(binary, spec):
     assert process.stop() == 0
 
 
-def _without_vptr_checks():
-    """The environment for a sanitized server that will run out of file descriptors: UBSan's
-    vptr check tests memory with a pipe, so with no descriptor left it reports every object it
-    checks as having an invalid vptr. (Nothing changes for a build without UBSan.)"""
-    env = dict(os.environ)
-    if "UBSAN_OPTIONS" in env:
-        env["UBSAN_OPTIONS"] += ":suppressions=" + str(REPO / "tests" / "sanitizers" / "ubsan_no_fds.supp")
-    return env
-
-
+@pytest.mark.skipif("UBSAN_OPTIONS" in os.environ,
+                    reason="UBSan's vptr check tests memory through a pipe: with no file "
+                           "descriptor left it reports valid objects as invalid (and no "
+                           "suppression applies, as it cannot read their type)")
 def test_the_server_backs_off_at_the_file_descriptor_limit(binary, spec):
     def low_limit():
         resource.setrlimit(resource.RLIMIT_NOFILE, (64, 64))
 
-    process = Server(binary, rtf="max", preexec_fn=low_limit, env=_without_vptr_checks())
+    process = Server(binary, rtf="max", preexec_fn=low_limit)
     sockets = []
     try:
         for _ in range(200):
