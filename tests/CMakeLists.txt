@@ -36,7 +36,14 @@ gtest_discover_tests(porthos_unit_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${wall
 add_test(NAME api_contract
   COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/api
           --server=$<TARGET_FILE:porthos-server> --junitxml=${CMAKE_BINARY_DIR}/api-tests.xml)
-set_tests_properties(api_contract PROPERTIES LABELS api TIMEOUT 1800 RESOURCE_LOCK porthos_servers)
+# Sanitized builds run the suite several times slower (29.6 min under ASan + UBSan here).
+if(PORTHOS_SANITIZE)
+  set(api_timeout 7200)
+else()
+  set(api_timeout 1800)
+endif()
+set_tests_properties(api_contract PROPERTIES LABELS api TIMEOUT ${api_timeout}
+                     RESOURCE_LOCK porthos_servers)
 
 # Sweeps (scripts/sweep, docs/SWEEPS.md): the example locally with two servers, and as a Slurm job
 # array on a one-node cluster the test brings up (skipped, with the reason, where slurmd cannot run).

@@ -1,6 +1,6 @@
 import pytest
 
-from porthos_testing import Server, Spec, server_binary
+from porthos_testing import SLOWDOWN, Server, Spec, server_binary
 
 
 @pytest.fixture(autouse=True)
@@ -75,3 +75,14 @@ def start_server(binary, spec):
     yield start
     for process in started:
         assert process.stop() == 0, process.stderr_text()
+
+
+def pytest_collection_modifyitems(config, items):
+    """A sanitized server runs several times slower (PORTHOS_TEST_SLOWDOWN): so may each test,
+    within pytest.ini's per-test timeout scaled alike."""
+    if SLOWDOWN <= 1:
+        return
+    timeout = float(config.getini("timeout")) * SLOWDOWN
+    for item in items:
+        if item.get_closest_marker("timeout") is None:
+            item.add_marker(pytest.mark.timeout(timeout))
