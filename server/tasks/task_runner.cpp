@@ -171,6 +171,10 @@ void TaskRunner::stop() {
   if (thread.joinable()) thread.join();
 }
 
+void TaskRunner::refuse_if_stopping() const {
+  if (stopping_) throw Error(ErrorCode::unavailable, "the server is stopping");
+}
+
 void TaskRunner::submit(std::function<jobs::JobPtr()> check_and_start, Done done) {
   if (stopping_) return done(Error(ErrorCode::unavailable, "the server is stopping"));
   if (pending_checks_.fetch_add(1) >= kMaxPendingChecks) {
@@ -251,9 +255,10 @@ jobs::JobPtr TaskRunner::pick(const PickRequest& request, nlohmann::json echo) {
     plan->stages = std::move(*stages);
     return start(plan, std::move(echo));
   }
-  const ArmStages arm = [name = request.object, gripper, given, settings = settings_](
+  const ArmStages arm = [this, name = request.object, gripper, given, settings = settings_](
                             const planning::PlanningScenePtr& there, const IkHint& hint,
                             IkHint& found) -> std::optional<std::vector<Stage>> {
+    refuse_if_stopping();
     const auto* object = there->find_object(name);
     if (object == nullptr) throw unknown_object(*there, name);
     StageSearch search;
@@ -306,9 +311,10 @@ jobs::JobPtr TaskRunner::place(const PlaceRequest& request, nlohmann::json echo)
     plan->stages = std::move(*stages);
     return start(plan, std::move(echo));
   }
-  const ArmStages arm = [name = request.object, target, settings = settings_](
+  const ArmStages arm = [this, name = request.object, target, settings = settings_](
                             const planning::PlanningScenePtr& there, const IkHint& hint,
                             IkHint& found) -> std::optional<std::vector<Stage>> {
+    refuse_if_stopping();
     const auto* held = attached(*there, name);
     if (held == nullptr) {
       throw Error(ErrorCode::not_attached, "the gripper lost '" + name + "' on the way");

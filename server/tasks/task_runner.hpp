@@ -78,6 +78,9 @@ class TaskRunner {
   // Error unavailable while stopping, conflict while a task runs; the second with mutex_ held.
   void check_idle();
   void refuse_unless_idle() const;
+  // Error unavailable once stop() began: the base placement search checks it before each pose
+  // it tries, so a stop waits for one pose's checks, not the whole search.
+  void refuse_if_stopping() const;
 
   sim::SimLoop& sim_;
   motion::MotionService& motion_;
