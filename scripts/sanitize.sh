@@ -19,6 +19,7 @@ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-
   -DPORTHOS_SANITIZE="$sanitize" -DPORTHOS_FUZZ="$fuzz" >/dev/null
 cmake --build "$dir" -j"${JOBS:-2}"
 supp="$PWD/tests/sanitizers"
+export PORTHOS_SANITIZE="$sanitize"  # the tests that cannot run under a sanitizer skip
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp"

@@ -257,6 +257,8 @@ class Session : public std::enable_shared_from_this<Session> {
     std::lock_guard lock(shared_->websockets_mutex);
     std::erase_if(shared_->websockets, [](const auto& weak) { return weak.expired(); });
     shared_->websockets.push_back(connection);
+    // Upgraded after stop() closed the others (its request was under way then): closed too.
+    if (shared_->stopping.load()) connection->close("the server is stopping");
   }
 
   void read_body() {

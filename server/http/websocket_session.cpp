@@ -19,9 +19,10 @@ using tcp = asio::ip::tcp;
 namespace {
 
 constexpr auto kIdleTimeout = std::chrono::seconds(30);  // pinged at half of it
-// A client that does not answer our close frame within this is dropped: the server's shutdown
-// waits for its connections only 2 s, and a connection ended by the I/O context's destruction
-// instead would keep its handlers, which hold it (a cycle that finish() is there to break).
+// A connection asked to close is dropped after this if it has not ended (a write under way to a
+// client that stopped reading, a close frame unanswered): the server's shutdown waits for its
+// connections only 2 s, and a connection ended by the I/O context's destruction instead would
+// keep its handlers, which hold it (a cycle that finish() is there to break).
 constexpr auto kCloseTimeout = std::chrono::seconds(1);
 
 class WebSocketSession : public WebSocketConnection,
@@ -32,6 +33,7 @@ class WebSocketSession : public WebSocketConnection,
                    const WebSocketLimits& limits, WebSocketAccept accept)
       : ws_(std::move(socket)),
         write_timer_(ws_.get_executor()),
+        close_timer_(ws_.get_executor()),
         request_(std::move(request)),
         keep_alive_(std::move(keep_alive)),
         remote_(std::move(remote)),
@@ -52,8 +54,16 @@ class WebSocketSession : public WebSocketConnection,
   void close(std::string reason) override {
     asio::post(ws_.get_executor(), [self = shared_from_this(), reason = std::move(reason)] {
       if (self->finished_ || self->close_requested_) return;
+      if (!self->open_) return self->drop();  // mid-handshake: nothing to close politely
       self->close_requested_ = true;
       self->close_reason_ = reason;
+      // Whether a write is still under way or the close frame goes unanswered, the connection
+      // ends within kCloseTimeout.
+      self->close_timer_.expires_after(kCloseTimeout);
+      self->close_timer_.async_wait([weak = self->weak_from_this()](beast::error_code ec) {
+        if (ec) return;
+        if (auto session = weak.lock()) session->drop();
+      });
       if (!self->writing_) self->close_now();
     });
   }
@@ -158,11 +168,6 @@ class WebSocketSession : public WebSocketConnection,
   }
 
   void close_now() {
-    write_timer_.expires_after(kCloseTimeout);
-    write_timer_.async_wait([weak = weak_from_this()](beast::error_code ec) {
-      if (ec) return;
-      if (auto self = weak.lock()) self->drop();
-    });
     ws_.async_close(websocket::close_reason(websocket::close_code::normal, close_reason_),
                     [self = shared_from_this()](beast::error_code) { self->drop(); });
   }
@@ -178,6 +183,7 @@ class WebSocketSession : public WebSocketConnection,
     if (finished_) return;
     finished_ = true;
     write_timer_.cancel();
+    close_timer_.cancel();
     queue_.clear();
     queued_bytes_ = 0;
     if (open_ && handlers_.on_close) {
@@ -192,6 +198,7 @@ class WebSocketSession : public WebSocketConnection,
 
   websocket::stream<beast::tcp_stream> ws_;
   asio::steady_timer write_timer_;
+  asio::steady_timer close_timer_;  // from close(): the connection ends by then
   bhttp::request<bhttp::string_body> request_;
   std::shared_ptr<void> keep_alive_;
   std::string remote_;

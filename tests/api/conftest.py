@@ -80,9 +80,10 @@ def start_server(binary, spec):
 def pytest_collection_modifyitems(config, items):
     """A sanitized server runs several times slower (PORTHOS_TEST_SLOWDOWN): so may each test,
     within pytest.ini's per-test timeout scaled alike."""
-    if SLOWDOWN <= 1:
-        return
-    timeout = float(config.getini("timeout")) * SLOWDOWN
+    ini = config.getini("timeout")
+    if SLOWDOWN <= 1 or not ini or config.getoption("timeout", None) is not None:
+        return  # no slowdown, no per-test timeout, or one given on the command line
+    timeout = float(ini) * SLOWDOWN
     for item in items:
         if item.get_closest_marker("timeout") is None:
             item.add_marker(pytest.mark.timeout(timeout))

@@ -285,7 +285,7 @@ def test_trace_is_paged(binary, spec):
     assert process.stop() == 0
 
 
-@pytest.mark.skipif("UBSAN_OPTIONS" in os.environ,
+@pytest.mark.skipif("undefined" in os.environ.get("PORTHOS_SANITIZE", ""),
                     reason="UBSan's vptr check tests memory through a pipe: with no file "
                            "descriptor left it reports valid objects as invalid (and no "
                            "suppression applies, as it cannot read their type)")
@@ -471,7 +471,9 @@ def test_the_validation_queue_is_bounded(binary, spec):
         statuses = [a.status for a in quick]
         assert statuses.count(429) == 2 and statuses.count(404) == 63, statuses
         # The refusals came at once, before the import (which the other 63 waited behind) was done.
-        assert order.index(slow) == 2 and statuses[:2] == [429, 429], (order.index(slow), statuses)
+        # (The import's answer and the first 404 are written by different I/O threads, so
+        # either may come first.)
+        assert order.index(slow) >= 2 and statuses[:2] == [429, 429], (order.index(slow), statuses)
         for a in quick[:2]:
             assert a.error_code() == "queue_full" and a.headers.get("retry-after") == "1"
         assert all(a.error_code() == "unknown_object" for a in quick[2:])
