@@ -256,11 +256,17 @@ void check_within_reach(const PoseGoal& pose) {
   throw PlanRequestError(ErrorCode::goal_unreachable, message.str());
 }
 
-// IK solutions of a pose goal that `checker` accepts, within the path constraint.
-std::vector<JointVector> pose_goals_with(const ArmPlanProblem& problem, const PoseGoal& pose,
-                                         CollisionChecker& checker) {
+// Collision-free IK solutions of a pose goal, within the path constraint. Solutions that keep
+// half a swept spacing beyond the padding come first (the final swept check can leave them in
+// any direction); only when there are none, those that keep just the padding (found in the same
+// solve: what the roomy check refused, checked again).
+std::vector<JointVector> pose_goals(const ArmPlanProblem& problem, const PoseGoal& pose,
+                                    CollisionChecker& checker) {
   const auto& scene = *problem.scene;
   const auto& request = problem.request;
+  CollisionOptions roomy = collision_options(request, problem.variables);
+  roomy.padding += request.swept_spacing / 2;
+  CollisionChecker roomy_checker(problem.scene, roomy);
   IkRequest ik;
   ik.target = pose.target;
   ik.position_tolerance = pose.position_tolerance;
@@ -269,9 +275,11 @@ std::vector<JointVector> pose_goals_with(const ArmPlanProblem& problem, const Po
   ik.max_solutions = std::max(1, request.goal_samples);
   ik.seed = request.seed.value_or(1);
   ik.hard_timeout = std::max(ik.hard_timeout, request.timeout);  // the plan's budget bounds it
-  ik.accept = [&](const JointVector& q) {
-    return within_constraint(scene, q, request.path_constraint) && checker.valid(q);
+  const auto within = [&](const JointVector& q) {
+    return within_constraint(scene, q, request.path_constraint);
   };
+  ik.accept = [&](const JointVector& q) { return within(q) && roomy_checker.valid(q); };
+  ik.accept_otherwise = [&](const JointVector& q) { return within(q) && checker.valid(q); };
   auto solved = solve_ik(*scene.robot, problem.variables, problem.start, ik);
   if (!solved.solutions.empty()) return std::move(solved.solutions);
   if (solved.rejected > 0) {
@@ -280,26 +288,8 @@ std::vector<JointVector> pose_goals_with(const ArmPlanProblem& problem, const Po
         "the goal pose is reachable only in collision" +
             std::string(request.path_constraint ? " or outside the path constraint" : ""));
   }
-  std::ostringstream message;
-  message << "the goal pose is unreachable (closest: " << solved.position_error * 1000 << " mm, "
-          << solved.orientation_error << " rad off after " << solved.attempts << " IK attempts)";
-  throw PlanRequestError(ErrorCode::goal_unreachable, message.str());
-}
-
-// Collision-free IK solutions of a pose goal, within the path constraint. Solutions that keep
-// half a swept spacing beyond the padding come first (the final swept check can leave them in
-// any direction); only when there are none, those that keep just the padding.
-std::vector<JointVector> pose_goals(const ArmPlanProblem& problem, const PoseGoal& pose,
-                                    CollisionChecker& checker) {
-  CollisionOptions roomy = collision_options(problem.request, problem.variables);
-  roomy.padding += problem.request.swept_spacing / 2;
-  CollisionChecker roomy_checker(problem.scene, roomy);
-  try {
-    return pose_goals_with(problem, pose, roomy_checker);
-  } catch (const PlanRequestError& error) {
-    if (error.code() != ErrorCode::goal_in_collision) throw;  // unreachable is unreachable
-    return pose_goals_with(problem, pose, checker);
-  }
+  throw PlanRequestError(ErrorCode::goal_unreachable,
+                         "the goal pose is unreachable (" + unreachable_reason(solved) + ")");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <sstream>
 
 #include <Eigen/Dense>
 
@@ -92,6 +93,45 @@ double distance(const JointVector& a, const JointVector& b, const std::vector<in
   return std::sqrt(sum);
 }
 
+// How far the target lies beyond the chain's reach: from the first joint of `group` on the chain to
+// `link`, no configuration puts `link` farther than the sum of the links' offsets (a revolute
+// joint turns about an axis through its own frame's origin, so each offset keeps its length; a
+// prismatic one adds its longest extension). 0 when within reach, or when a joint is unbounded.
+double beyond_reach(const RobotModel& model, const std::vector<int>& group, const JointVector& seed,
+                    int link, const Eigen::Vector3d& target) {
+  const auto& links = model.links();
+  const auto moved_by_group = [&](int l) {
+    const int v = links[l].variable;
+    return v >= 0 && std::find(group.begin(), group.end(), v) != group.end();
+  };
+  double reach = 0.0;
+  int first = -1;  // the topmost chain link moved by the group
+  for (int l = link; l >= 0; l = links[l].parent) {
+    if (moved_by_group(l)) first = l;
+  }
+  if (first < 0) return 0.0;  // the group does not move the link
+  for (int l = link; l != first; l = links[l].parent) {
+    reach += links[l].origin.translation().norm();
+    if (links[l].joint_type == JointType::prismatic) {
+      const auto& limits = model.variables()[links[l].variable].limits;
+      if (!limits.bounded) return 0.0;
+      reach += std::max(std::abs(limits.lower), std::abs(limits.upper)) * links[l].axis.norm();
+    }
+  }
+  if (links[first].joint_type == JointType::prismatic) return 0.0;  // it moves its own origin
+  const double distance = (target - link_pose(model, seed, first).translation()).norm();
+  return std::max(0.0, distance - reach);
+}
+
+// Keeps `q` unless a solution within 0.05 rad of it is kept already.
+void add_distinct(std::vector<JointVector>& solutions, JointVector q,
+                  const std::vector<int>& group) {
+  const bool distinct = std::none_of(solutions.begin(), solutions.end(), [&](const JointVector& s) {
+    return distance(s, q, group) < 0.05;
+  });
+  if (distinct) solutions.push_back(std::move(q));
+}
+
 }  // namespace
 
 IkResult solve_ik(const RobotModel& model, const std::vector<int>& group, const JointVector& seed,
@@ -104,7 +144,17 @@ IkResult solve_ik(const RobotModel& model, const std::vector<int>& group, const 
                             std::chrono::duration<double>(request.hard_timeout));
   std::mt19937_64 rng(request.seed);
   IkResult result;
+  result.beyond_reach = beyond_reach(model, group, seed, link, request.target.translation());
+  if (result.beyond_reach > request.position_tolerance) {
+    result.position_error = result.beyond_reach;  // no pose of the chain comes closer
+    return result;
+  }
+  result.beyond_reach = 0.0;
   double best = std::numeric_limits<double>::infinity();
+  const auto enough = [&](const std::vector<JointVector>& found) {
+    return static_cast<int>(found.size()) >= request.max_solutions;
+  };
+  std::vector<JointVector> otherwise;  // accept_otherwise's, in the order found
   for (int attempt = 0; attempt < request.max_attempts; ++attempt) {
     if (attempt > 0 && std::chrono::steady_clock::now() > deadline) break;
     ++result.attempts;
@@ -113,18 +163,22 @@ IkResult solve_ik(const RobotModel& model, const std::vector<int>& group, const 
     if (descend(model, group, q, link, request, last)) {
       if (request.accept && !request.accept(q)) {
         ++result.rejected;
+        if (request.accept_otherwise && !enough(otherwise) && request.accept_otherwise(q)) {
+          add_distinct(otherwise, std::move(q), group);
+        }
         continue;
       }
-      const bool distinct =
-          std::none_of(result.solutions.begin(), result.solutions.end(),
-                       [&](const JointVector& s) { return distance(s, q, group) < 0.05; });
-      if (distinct) result.solutions.push_back(q);
-      if (static_cast<int>(result.solutions.size()) >= request.max_solutions) break;
+      add_distinct(result.solutions, std::move(q), group);
+      if (enough(result.solutions)) break;
     } else if (last.position + 0.1 * last.orientation < best) {
       best = last.position + 0.1 * last.orientation;
       result.position_error = last.position;
       result.orientation_error = last.orientation;
     }
+  }
+  if (result.solutions.empty() && !otherwise.empty()) {
+    result.solutions = std::move(otherwise);
+    result.otherwise = true;
   }
   std::sort(result.solutions.begin(), result.solutions.end(),
             [&](const JointVector& a, const JointVector& b) {
@@ -137,6 +191,18 @@ IkResult solve_ik(const RobotModel& model, const std::vector<int>& group, const 
     result.orientation_error = e.orientation;
   }
   return result;
+}
+
+std::string unreachable_reason(const IkResult& result) {
+  std::ostringstream out;
+  out.precision(4);
+  if (result.beyond_reach > 0.0) {
+    out << result.beyond_reach << " m beyond the arm's reach";
+  } else {
+    out << "closest: " << result.position_error * 1000 << " mm, " << result.orientation_error
+        << " rad off after " << result.attempts << " IK attempts";
+  }
+  return out.str();
 }
 
 }  // namespace porthos::planning

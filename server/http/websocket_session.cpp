@@ -1,5 +1,6 @@
 #include "http/websocket_session.hpp"
 
+#include <cstdint>
 #include <deque>
 
 #include <spdlog/spdlog.h>
@@ -141,12 +142,14 @@ class WebSocketSession : public WebSocketConnection,
 
   void write_next() {
     writing_ = true;
+    const std::uint64_t write = ++writes_started_;
     const auto& message = queue_.front();
     ws_.binary(message.binary);
     write_timer_.expires_after(limits_.write_timeout);
-    write_timer_.async_wait([weak = weak_from_this()](beast::error_code ec) {
+    write_timer_.async_wait([weak = weak_from_this(), write](beast::error_code ec) {
       if (ec) return;
-      if (auto self = weak.lock()) {
+      // An expiry already queued when its write completed (cancel() cannot recall it) is stale.
+      if (auto self = weak.lock(); self && self->writing_ && self->writes_started_ == write) {
         spdlog::warn("WebSocket client {} stopped reading: dropped", self->remote_);
         self->drop();
       }
@@ -210,6 +213,7 @@ class WebSocketSession : public WebSocketConnection,
   std::size_t queued_bytes_ = 0;
   bool open_ = false;
   bool writing_ = false;
+  std::uint64_t writes_started_ = 0;  // numbers each write, so its timer knows if it is stale
   bool close_requested_ = false;
   bool finished_ = false;
   std::string close_reason_;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "porthos/common/overloaded.hpp"
 #include "routes/json_views.hpp"
 
 namespace porthos::routes {
@@ -13,13 +14,6 @@ namespace {
 double unix_seconds(jobs::Clock::time_point t) {
   return std::chrono::duration<double>(t.time_since_epoch()).count();
 }
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 json arm_execution_json(const execution::ArmExecutionOutcome& o) {
   return {{"duration", o.duration},

@@ -119,10 +119,9 @@ void post_ik(Context& context, const Request& request, const Responder& respond)
           respond(Response::error(
               collides
                   ? Error(ErrorCode::goal_in_collision, "the pose is reachable only in collision")
-                  : Error(ErrorCode::goal_unreachable,
-                          "the pose is unreachable (closest " +
-                              std::to_string(result.position_error * 1000.0) + " mm, " +
-                              std::to_string(result.orientation_error) + " rad off)")));
+                  : Error(
+                        ErrorCode::goal_unreachable,
+                        "the pose is unreachable (" + planning::unreachable_reason(result) + ")")));
           return;
         }
         respond(Response::json(ik_json(result, *scene, vars)));

@@ -5,6 +5,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "porthos/common/overloaded.hpp"
 #include "porthos/common/thread_priority.hpp"
 #include "sim/command_checks.hpp"
 
@@ -17,13 +18,6 @@ constexpr auto kRtfWindow = std::chrono::seconds(1);
 constexpr double kMaxCatchUp = 0.25;       // s of simulated time; beyond it the loop re-anchors
 constexpr std::int64_t kStepChunk = 2000;  // steps between two looks at the command queue
 constexpr auto kBurst = std::chrono::milliseconds(2);  // wall time per burst at rtf max
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 template <class T>
 void answer(const Reply<T>& reply, Result<T> result) {

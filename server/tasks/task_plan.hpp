@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,6 +57,11 @@ struct Stage {
   std::map<std::string, double> figures;  // note: its numbers
 };
 
+// Thrown out of a search the task's cancel (or the server's stop) interrupted.
+struct TaskCanceled : std::runtime_error {
+  TaskCanceled() : std::runtime_error("canceled") {}
+};
+
 struct TaskPlan {
   std::string kind;  // "pick", "place"
   std::string object;
@@ -63,8 +69,9 @@ struct TaskPlan {
   double timeout = 60.0;  // s of simulated time
   std::vector<Stage> stages;
   // After a drive: the arm's stages from where the base stopped (a centimetre or so from the
-  // goal), checked again there; throws Error when there are none.
-  std::function<std::vector<Stage>()> after_drive;
+  // goal), checked again there; throws Error when there are none, and TaskCanceled once
+  // `cancelled` says so (asked before each base pose it tries).
+  std::function<std::vector<Stage>(const std::function<bool()>& cancelled)> after_drive;
   std::size_t stage_count = 0;              // all stages, after_drive's included
   std::optional<Eigen::Vector3d> place_at;  // place: where the object's centre should end, world
 };

@@ -74,10 +74,15 @@ class TaskRun {
       return jobs::JobState::canceled;
     }
     try {
-      const auto more = plan_.after_drive();
+      const auto more = plan_.after_drive([this] { return cancelled(); });
       stages.insert(stages.end(), more.begin(), more.end());
       return jobs::JobState::succeeded;
     } catch (const std::exception& refused) {  // Error, or IK's and OMPL's own
+      // A cancel (or the server's stop, refused as unavailable) during the search is a cancel.
+      if (cancelled()) {
+        error = "canceled after driving, while checking the arm's stages";
+        return jobs::JobState::canceled;
+      }
       error = "after driving: " + std::string(refused.what());
       return jobs::JobState::failed;
     }

@@ -26,6 +26,8 @@ constexpr int kMaxReplacements = 1;
 // How far (m) a given grasp's tool centre point may be outside the object.
 constexpr double kGraspSlack = 0.005;
 
+Error server_stopping() { return Error(ErrorCode::unavailable, "the server is stopping"); }
+
 bool is_free_body(const mjModel& m, const std::string& name) {
   const int body = mj_name2id(&m, mjOBJ_BODY, name.c_str());
   return body > 0 && m.body_jntnum[body] > 0 && m.jnt_type[m.body_jntadr[body]] == mjJNT_FREE;
@@ -139,16 +141,24 @@ void drive_first(TaskPlan& plan, const planning::PlanningScenePtr& scene,
       drive_stages(task, scene, limits, attached(*scene, held), target, arm, *hint, why_not_here);
   plan.stage_count += plan.stages.size();
   auto again = std::make_shared<int>(kMaxReplacements);
-  plan.after_drive = [hint, again, task, kind = plan.kind, arm, scene_now, limits, held, target] {
+  plan.after_drive = [hint, again, task, kind = plan.kind, arm, scene_now, limits, held,
+                      target](const std::function<bool()>& cancelled) {
+    // The task's own cancel, not only the server's stop, ends the search between poses.
+    const ArmStages checked_arm = [&](const planning::PlanningScenePtr& there, const IkHint& hint,
+                                      IkHint& found) {
+      if (cancelled()) throw TaskCanceled();
+      return arm(there, hint, found);
+    };
     const auto there = scene_now();
     IkHint found;
-    if (auto stages = arm(there, *hint, found)) return std::move(*stages);
+    if (auto stages = checked_arm(there, *hint, found)) return std::move(*stages);
     const std::string why = "from where the base stopped (" +
                             pose_text(planning::base_pose_2d(*there)) + "), the " + kind +
                             " is out of the arm's reach";
     if ((*again)-- <= 0) throw Error(ErrorCode::goal_unreachable, why);
     spdlog::info("{}: {}; placing the base again", task, why);
-    return drive_stages(task, there, limits, attached(*there, held), target, arm, *hint, why);
+    return drive_stages(task, there, limits, attached(*there, held), target, checked_arm, *hint,
+                        why);
   };
 }
 
@@ -172,11 +182,11 @@ void TaskRunner::stop() {
 }
 
 void TaskRunner::refuse_if_stopping() const {
-  if (stopping_) throw Error(ErrorCode::unavailable, "the server is stopping");
+  if (stopping_) throw server_stopping();
 }
 
 void TaskRunner::submit(std::function<jobs::JobPtr()> check_and_start, Done done) {
-  if (stopping_) return done(Error(ErrorCode::unavailable, "the server is stopping"));
+  if (stopping_) return done(server_stopping());
   if (pending_checks_.fetch_add(1) >= kMaxPendingChecks) {
     pending_checks_.fetch_sub(1);
     return done(Error(ErrorCode::queue_full, "too many tasks are waiting to be checked"));
@@ -201,7 +211,7 @@ void TaskRunner::check_idle() {
 }
 
 void TaskRunner::refuse_unless_idle() const {
-  if (stopping_) throw Error(ErrorCode::unavailable, "the server is stopping");
+  if (stopping_) throw server_stopping();
   if (running_ && !jobs::finished(running_->state())) {
     throw Error(ErrorCode::conflict, "task '" + running_->id() + "' is running; cancel it first");
   }

@@ -313,6 +313,7 @@ TEST(Planning, IkSolvesRandomReachablePoses) {
     request.target = link_pose(robot, truth, robot.end_effector());
     request.seed = trial + 1;
     const auto result = solve_ik(robot, robot.group("arm"), robot.default_positions(), request);
+    EXPECT_EQ(result.beyond_reach, 0.0) << "trial " << trial;  // the bound never refuses a pose
     if (result.solutions.empty()) continue;
     ++solved;
     const Isometry reached = link_pose(robot, result.solutions.front(), robot.end_effector());
@@ -326,16 +327,75 @@ TEST(Planning, IkSolvesRandomReachablePoses) {
   EXPECT_GE(solved, 97);
 }
 
-TEST(Planning, IkReportsUnreachablePoses) {
+TEST(Planning, IkRefusesPosesBeyondTheArmsReachWithoutAnAttempt) {
   const auto& robot = *robot_model();
   IkRequest request;
   request.target = thesis_pose(1.5, 0.0, 0.5);  // 1.3 m from a 0.6 m arm
   request.max_attempts = 50;
+  const auto result = solve_ik(robot, robot.group("arm"), robot.default_positions(), request);
+  EXPECT_TRUE(result.solutions.empty());
+  EXPECT_EQ(result.attempts, 0);
+  EXPECT_GT(result.beyond_reach, 0.5);
+  EXPECT_EQ(result.position_error, result.beyond_reach);
+  EXPECT_NE(unreachable_reason(result).find("beyond the arm's reach"), std::string::npos);
+}
+
+TEST(Planning, TheReachBoundHoldsAtTheArmsFullStretch) {
+  // Straight up (every joint at 0) is the Cyton's longest stretch: the bound is at most that far
+  // from its shoulder, and a pose a centimetre farther out along the same line is refused.
+  const auto& robot = *robot_model();
+  const JointVector straight = robot.default_positions();
+  IkRequest request;
+  request.target = link_pose(robot, straight, robot.end_effector());
+  request.max_attempts = 1;
+  EXPECT_EQ(solve_ik(robot, robot.group("arm"), straight, request).beyond_reach, 0.0);
+  const int shoulder = robot.variables()[robot.group("arm").front()].link;
+  const Eigen::Vector3d origin = link_pose(robot, straight, shoulder).translation();
+  const Eigen::Vector3d out = request.target.translation() - origin;
+  request.target.translation() = origin + out * (1.0 + 0.15 / out.norm());
+  const auto beyond = solve_ik(robot, robot.group("arm"), straight, request);
+  EXPECT_GT(beyond.beyond_reach, 0.0);
+  EXPECT_LT(beyond.beyond_reach, 0.15);
+}
+
+TEST(Planning, IkReportsUnreachablePosesWithinReachAfterItsAttempts) {
+  const auto& robot = *robot_model();
+  IkRequest request;
+  // Within the reach bound, but at the first joint itself: the links cannot fold back onto it.
+  const int shoulder = robot.variables()[robot.group("arm").front()].link;
+  const Eigen::Vector3d origin =
+      link_pose(robot, robot.default_positions(), shoulder).translation();
+  request.target = thesis_pose(origin.x(), origin.y(), origin.z() + 0.01);
+  request.max_attempts = 50;
   request.hard_timeout = 60.0 * test::slowdown();  // the budget decides, not the guard
   const auto result = solve_ik(robot, robot.group("arm"), robot.default_positions(), request);
   EXPECT_TRUE(result.solutions.empty());
-  EXPECT_GT(result.position_error, 0.5);
+  EXPECT_EQ(result.beyond_reach, 0.0);
+  EXPECT_GT(result.position_error, 0.01);
   EXPECT_EQ(result.attempts, 50);
+}
+
+TEST(Planning, IkSecondChoiceGivesWhatASecondSolveWould) {
+  // accept_otherwise is asked only of what accept refused, and its solutions are exactly those a
+  // second solve with it as accept finds: a laxer check costs no second round of attempts.
+  const auto& robot = *robot_model();
+  IkRequest lax;
+  lax.target = thesis_pose(0.45406, 0.18, 0.4447);
+  lax.max_solutions = 3;
+  lax.seed = 5;
+  const auto elbow = robot.variable_index("elbow_pitch");
+  lax.accept = [&](const JointVector& q) { return q[elbow] > 0.0; };
+  const auto second = solve_ik(robot, robot.group("arm"), robot.default_positions(), lax);
+  ASSERT_FALSE(second.solutions.empty());
+
+  IkRequest strict = lax;
+  strict.accept = [](const JointVector&) { return false; };
+  strict.accept_otherwise = lax.accept;
+  const auto both = solve_ik(robot, robot.group("arm"), robot.default_positions(), strict);
+  EXPECT_TRUE(both.otherwise);
+  EXPECT_GT(both.rejected, 0);
+  EXPECT_EQ(both.solutions, second.solutions);
+  EXPECT_FALSE(second.otherwise);
 }
 
 TEST(Planning, IkAnswersDependOnTheSeedNotOnTheLoad) {

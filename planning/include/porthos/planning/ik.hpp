@@ -25,6 +25,9 @@ struct IkRequest {
   std::uint64_t seed = 1;
   // Accepts or rejects a full joint vector (e.g. collision-free); empty: accept all.
   std::function<bool(const JointVector&)> accept;
+  // Second choice, asked only of what `accept` refused (e.g. a laxer check): its solutions are
+  // returned when `accept` takes none, as a second solve with it as `accept` would return them.
+  std::function<bool(const JointVector&)> accept_otherwise;
 };
 
 struct IkResult {
@@ -33,11 +36,19 @@ struct IkResult {
   double position_error = 0.0;
   double orientation_error = 0.0;
   int attempts = 0;
-  int rejected = 0;  // converged but refused by `accept`
+  int rejected = 0;        // converged but refused by `accept`
+  bool otherwise = false;  // the solutions are `accept_otherwise`'s
+  // m by which the target lies beyond everything the group's chain can reach (its links' lengths
+  // summed from the first moving joint): no attempt is made then. 0 when within reach.
+  double beyond_reach = 0.0;
 };
 
 // `seed` is a full joint vector; only `group`'s variables change.
 IkResult solve_ik(const RobotModel& model, const std::vector<int>& group, const JointVector& seed,
                   const IkRequest& request);
+
+// Why a result with no solution has none, for an error message: how far beyond reach the target
+// is, or how close the best attempt came.
+std::string unreachable_reason(const IkResult& result);
 
 }  // namespace porthos::planning
