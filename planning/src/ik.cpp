@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -115,7 +116,10 @@ double beyond_reach(const RobotModel& model, const std::vector<int>& group, cons
     if (links[l].joint_type == JointType::prismatic) {
       const auto& limits = model.variables()[links[l].variable].limits;
       if (!limits.bounded) return 0.0;
-      reach += std::max(std::abs(limits.lower), std::abs(limits.upper)) * links[l].axis.norm();
+      // A joint the group leaves alone stays where the seed has it, which may be past a limit.
+      const double longest = std::max(
+          {std::abs(limits.lower), std::abs(limits.upper), std::abs(seed[links[l].variable])});
+      reach += longest * links[l].axis.norm();
     }
   }
   if (links[first].joint_type == JointType::prismatic) return 0.0;  // it moves its own origin
@@ -195,9 +199,8 @@ IkResult solve_ik(const RobotModel& model, const std::vector<int>& group, const 
 
 std::string unreachable_reason(const IkResult& result) {
   std::ostringstream out;
-  out.precision(4);
   if (result.beyond_reach > 0.0) {
-    out << result.beyond_reach << " m beyond the arm's reach";
+    out << std::setprecision(4) << result.beyond_reach << " m beyond the arm's reach";
   } else {
     out << "closest: " << result.position_error * 1000 << " mm, " << result.orientation_error
         << " rad off after " << result.attempts << " IK attempts";

@@ -26,7 +26,8 @@ struct IkRequest {
   // Accepts or rejects a full joint vector (e.g. collision-free); empty: accept all.
   std::function<bool(const JointVector&)> accept;
   // Second choice, asked only of what `accept` refused (e.g. a laxer check): its solutions are
-  // returned when `accept` takes none, as a second solve with it as `accept` would return them.
+  // returned when `accept` takes none, as a second solve with it as `accept` would return them
+  // (both share one hard_timeout).
   std::function<bool(const JointVector&)> accept_otherwise;
 };
 
