@@ -31,12 +31,16 @@ def main(argv=None):
     parser.add_argument("--url", default="http://127.0.0.1:8080")
     parser.add_argument("--object", default="can")
     parser.add_argument("--to", nargs=3, type=float, default=[0.10, 2.28, 0.44], metavar=("X", "Y", "Z"))
+    parser.add_argument("--timeout", type=float, default=60.0,
+                        help="s of simulated time each task may take (default 60; at --rtf max the "
+                             "time its checks take on a slow machine passes in the simulation too)")
     args = parser.parse_args(argv)
     client = Porthos(args.url)
     try:
-        for name, run in (("pick", lambda: client.pick(args.object, wait=True)),
-                          ("place", lambda: client.place(args.object, args.to, wait=True))):
-            job = run()
+        for name, run in (("pick", lambda: client.pick(args.object, timeout=args.timeout)),
+                          ("place", lambda: client.place(args.object, args.to, timeout=args.timeout))):
+            # Polled, not held open with "wait": the task's own timeout bounds how long it runs.
+            job = client.wait_job(run()["id"], timeout=None)
             print(f"{name}: {job['status']} in {job['result']['figures']['sim_time']:.2f} s (simulated)")
             print_stages(job)
             if job["status"] != "succeeded":

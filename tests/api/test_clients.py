@@ -15,7 +15,7 @@ import time
 import numpy as np
 import pytest
 
-from porthos_testing import REPO, SLOWDOWN, scene_object, wait_until
+from porthos_testing import FAST_RTF, REPO, SLOWDOWN, scene_object, task_timeout, wait_until
 from readers import read_octomap_bt, read_octomap_ot, read_pcd, read_png
 
 sys.path.insert(0, str(REPO / "clients"))
@@ -178,10 +178,11 @@ def test_pick_and_place_example_moves_the_can(start_server):
     """clients/examples/pick_and_place.py in two_tables, as its help says: it drives to the can,
     picks it, drives it to the other table and places it, printing every stage and the final
     error; the simulation agrees that the can stands at the default target (0.10, 2.28)."""
-    _, client = start_server(scene="two_tables", rtf="max", extra=("--no-octomap",))
+    _, client = start_server(scene="two_tables", rtf=FAST_RTF, extra=("--no-octomap",))
     script = str(REPO / "clients" / "examples" / "pick_and_place.py")
-    out = subprocess.run([sys.executable, script, "--url", f"http://127.0.0.1:{client.port}"],
-                         capture_output=True, text=True, timeout=300)
+    out = subprocess.run([sys.executable, script, "--url", f"http://127.0.0.1:{client.port}",
+                          "--timeout", str(task_timeout())],
+                         capture_output=True, text=True, timeout=300 * SLOWDOWN)
     assert out.returncode == 0, out.stdout + out.stderr
     for stage in ("base placement", "carry", "drive", "open", "pre-grasp", "approach", "close", "lift",
                   "transport", "lower", "release", "retreat"):
