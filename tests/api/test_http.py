@@ -1,5 +1,6 @@
 """The HTTP layer's documented limits and behaviours, over raw sockets: the 16 KiB header limit
-(431), `Expect: 100-continue`, the idle timeout of keep-alive connections, --http-threads."""
+(431), `Expect: 100-continue`, the idle timeout of keep-alive connections, the request deadline,
+--http-threads."""
 
 import socket
 import threading
@@ -114,6 +115,37 @@ def test_an_idle_keep_alive_connection_is_closed_after_15_s(http_server):
         idle = time.monotonic() - idle_from
     # 15 s of idle time; a loaded machine may close it late, never early.
     assert 14.5 < idle < 20, idle
+
+
+def test_a_header_trickled_byte_by_byte_is_cut_off_30_s_after_its_first_byte(http_server):
+    """The request timeout is a deadline from a request's first byte, not an idle timer that
+    every byte re-arms: a client sending its header a byte every half second (a slowloris) is
+    closed 30 s after it began, without an answer, while other clients are served meanwhile."""
+    port = http_server.port
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as sock:
+        began = time.monotonic()
+        sock.sendall(b"GET /v1/health HTTP/1.1\r\n")
+        trickle = b"X-Slow: " + b"a" * 200  # never ends: no CRLF CRLF within a minute
+        sock.settimeout(0.5)
+        closed_after = None
+        for byte in trickle:
+            try:
+                sock.sendall(bytes([byte]))
+                if sock.recv(1) == b"":
+                    closed_after = time.monotonic() - began
+                    break
+            except socket.timeout:
+                pass  # still open: nothing to read
+            except (ConnectionResetError, BrokenPipeError):
+                closed_after = time.monotonic() - began
+                break
+            if 10 < time.monotonic() - began < 11:  # meanwhile another client is served at once
+                served = time.monotonic()
+                assert exchange_on(port, request_bytes("GET", "/v1/health", port=port)).status == 200
+                assert time.monotonic() - served < 1.0
+    assert closed_after is not None, "the server never cut the trickled header off"
+    # 30 s from the first byte; a loaded machine may close it late, never early.
+    assert 29.5 < closed_after < 36, closed_after
 
 
 @pytest.mark.parametrize("threads", ["1", "4"])
