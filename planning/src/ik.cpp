@@ -148,12 +148,12 @@ IkResult solve_ik(const RobotModel& model, const std::vector<int>& group, const 
                             std::chrono::duration<double>(request.hard_timeout));
   std::mt19937_64 rng(request.seed);
   IkResult result;
-  result.beyond_reach = beyond_reach(model, group, seed, link, request.target.translation());
-  if (result.beyond_reach > request.position_tolerance) {
-    result.position_error = result.beyond_reach;  // no pose of the chain comes closer
+  if (const double beyond = beyond_reach(model, group, seed, link, request.target.translation());
+      beyond > request.position_tolerance) {
+    result.beyond_reach = beyond;
+    result.position_error = beyond;  // no pose of the chain comes closer
     return result;
   }
-  result.beyond_reach = 0.0;
   double best = std::numeric_limits<double>::infinity();
   const auto enough = [&](const std::vector<JointVector>& found) {
     return static_cast<int>(found.size()) >= request.max_solutions;

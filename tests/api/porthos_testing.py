@@ -22,18 +22,13 @@ REPO = Path(__file__).resolve().parents[2]
 # How much slower than a release build on an idle machine this run may be (scripts/sanitize.sh
 # sets it): waits scale by it, never the bounds a test asserts.
 SLOWDOWN = max(1.0, float(os.environ.get("PORTHOS_TEST_SLOWDOWN", "1")))
-
-
 # The rate of scenes that would run as fast as they can: at rtf max a task's checks (their wall
 # time) pass in the simulation too, about 50 times over; under a sanitizer, whose checks take tens
 # of seconds, that is hours of simulated time, during which a parked base creeps. Real time then.
 FAST_RTF = "max" if SLOWDOWN <= 1 else "1"
-
-
-def task_timeout():
-    """A task's timeout (s of simulated time): the default 60 s, or the largest allowed (600)
-    when a sanitizer slows the checks a task makes after its drive (about 14 s under ASan)."""
-    return 60.0 if SLOWDOWN <= 1 else 600.0
+# A task's timeout (s of simulated time): the default 60 s, or the largest allowed (600) when a
+# sanitizer slows the checks a task makes after its drive (about 14 s under ASan).
+TASK_TIMEOUT = 60.0 if SLOWDOWN <= 1 else 600.0
 SPEC_PATH = REPO / "api" / "openapi.yaml"
 
 

@@ -15,7 +15,7 @@ import time
 import numpy as np
 import pytest
 
-from porthos_testing import FAST_RTF, REPO, SLOWDOWN, scene_object, task_timeout, wait_until
+from porthos_testing import FAST_RTF, REPO, SLOWDOWN, TASK_TIMEOUT, scene_object, wait_until
 from readers import read_octomap_bt, read_octomap_ot, read_pcd, read_png
 
 sys.path.insert(0, str(REPO / "clients"))
@@ -181,7 +181,7 @@ def test_pick_and_place_example_moves_the_can(start_server):
     _, client = start_server(scene="two_tables", rtf=FAST_RTF, extra=("--no-octomap",))
     script = str(REPO / "clients" / "examples" / "pick_and_place.py")
     out = subprocess.run([sys.executable, script, "--url", f"http://127.0.0.1:{client.port}",
-                          "--timeout", str(task_timeout())],
+                          "--timeout", str(TASK_TIMEOUT)],
                          capture_output=True, text=True, timeout=300 * SLOWDOWN)
     assert out.returncode == 0, out.stdout + out.stderr
     for stage in ("base placement", "carry", "drive", "open", "pre-grasp", "approach", "close", "lift",

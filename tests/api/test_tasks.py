@@ -5,7 +5,7 @@ position; refusals come before anything moves; cancel stops the robot safely."""
 import numpy as np
 import pytest
 
-from porthos_testing import FAST_RTF, scene_object, task_timeout, tilt, wait_job, wait_until
+from porthos_testing import FAST_RTF, TASK_TIMEOUT, scene_object, tilt, wait_job, wait_until
 
 CAN_HOME = [0.48, -0.20, 0.44]
 PLACE = [0.50, -0.08, 0.44]
@@ -160,7 +160,7 @@ def test_out_of_reach_the_tasks_drive_the_base_first(two_tables):
     """Pick drives to table_a, place drives the held can to table_b: base placement, carry and
     drive come first, the arm's stages follow from where the base stopped, and the can ends
     upright within 1 cm of the place on the other table."""
-    picked = run_task(two_tables, "/v1/tasks/pick", {"object": "can", "timeout": task_timeout()})
+    picked = run_task(two_tables, "/v1/tasks/pick", {"object": "can", "timeout": TASK_TIMEOUT})
     assert picked["status"] == "succeeded", picked
     assert picked["group"] == "whole_body"
     assert [s["name"] for s in picked["result"]["stages"]] == [
@@ -184,7 +184,7 @@ def test_out_of_reach_the_tasks_drive_the_base_first(two_tables):
     assert np.hypot(after["x"] - before["x"], after["y"] - before["y"]) < 1e-3
 
     placed = run_task(two_tables, "/v1/tasks/place",
-                      {"object": "can", "position": PLACE_B, "timeout": task_timeout()})
+                      {"object": "can", "position": PLACE_B, "timeout": TASK_TIMEOUT})
     assert placed["status"] == "succeeded", placed
     assert [s["name"] for s in placed["result"]["stages"]] == [
         "base placement", "carry", "drive", "transport", "lower", "release", "retreat"]
