@@ -11,6 +11,7 @@ add_executable(porthos_unit_tests
   unit/test_jobs.cpp
   unit/test_joint_setpoint.cpp
   unit/test_model.cpp
+  unit/test_obb.cpp
   unit/test_octomap_fast.cpp
   unit/test_perception.cpp
   unit/test_planning.cpp
@@ -23,6 +24,8 @@ add_executable(porthos_unit_tests
 target_compile_definitions(porthos_unit_tests PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}"
                            PORTHOS_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 target_link_libraries(porthos_unit_tests PRIVATE porthos_server GTest::gtest_main)
+# The planning library's internals with tests of their own (obb.hpp).
+target_include_directories(porthos_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/planning/src)
 # Every test has a timeout, so a hang fails in minutes. The tests that measure wall-clock time
 # (the simulation loop's pacing, the job manager's watchdog) never run beside the API or sweep
 # suites, which load both cores.

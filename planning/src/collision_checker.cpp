@@ -17,6 +17,7 @@
 #include <octomap/OcTree.h>
 
 #include "fcl_geometry.hpp"
+#include "obb.hpp"
 #include "voxel_grid.hpp"
 
 namespace porthos::planning {
@@ -39,6 +40,13 @@ struct Part {
   bool moving = true;
   std::unique_ptr<fcl::CollisionObjectd> object;       // padded: against the world
   std::unique_ptr<fcl::CollisionObjectd> self_object;  // unpadded: against the robot
+  // Boxes holding the padded and the unpadded shape (none for a plane): where they are apart
+  // from something, FCL need not be asked.
+  std::optional<Eigen::Vector3d> padded_half;
+  std::optional<Eigen::Vector3d> bare_half;
+  Obb padded_box;
+  Obb bare_box;
+  const Obb* padded_bound() const { return padded_half ? &padded_box : nullptr; }
 };
 
 // Per-object labels for contacts against the world.
@@ -148,6 +156,8 @@ struct CollisionChecker::Impl {
         part.object->setUserData(nullptr);
         // Padding keeps a margin from the world; the robot's own links touch by design.
         part.self_object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0));
+        part.padded_half = bounding_half_extents(shape, options.padding);
+        part.bare_half = bounding_half_extents(shape, 0.0);
         parts.push_back(std::move(part));
       }
     }
@@ -165,6 +175,8 @@ struct CollisionChecker::Impl {
             std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, options.padding));
         part.object->setUserData(nullptr);
         part.self_object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0));
+        part.padded_half = bounding_half_extents(shape, options.padding);
+        part.bare_half = bounding_half_extents(shape, 0.0);
         parts.push_back(std::move(part));
       }
     }
@@ -255,6 +267,10 @@ struct CollisionChecker::Impl {
         auto* a = parts[i].self_object.get();
         auto* b = parts[j].self_object.get();
         if (!a->getAABB().overlap(b->getAABB())) continue;
+        if (parts[i].bare_half && parts[j].bare_half &&
+            apart(parts[i].bare_box, parts[j].bare_box)) {
+          continue;
+        }
         fcl::CollisionResultd result;
         if (fcl::collide(a, b, request, result) > 0) return true;
       }
@@ -288,6 +304,8 @@ struct CollisionChecker::Impl {
       part.object->computeAABB();
       part.self_object->setTransform(world);
       part.self_object->computeAABB();
+      if (part.padded_half) part.padded_box = place(*part.padded_half, world);
+      if (part.bare_half) part.bare_box = place(*part.bare_half, world);
     }
     if (group_boxes.empty()) return;
     for (auto& box : group_boxes) box = fcl::AABBd();
@@ -332,7 +350,9 @@ bool CollisionChecker::valid(const JointVector& q) {
     if (!part.moving) continue;
     FirstContact state;
     if (s.collides_with_world(part, state)) return false;
-    if (s.voxels && s.voxels->collides(*part.object, *s.voxel_cell)) return false;
+    if (s.voxels && s.voxels->collides(*part.object, *s.voxel_cell, part.padded_bound())) {
+      return false;
+    }
   }
   return true;
 }

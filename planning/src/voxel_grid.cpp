@@ -27,7 +27,8 @@ VoxelGrid::VoxelGrid(const octomap::OcTree& tree) : resolution_(tree.getResoluti
   origin_ = lo;
   for (int k = 0; k < 3; ++k)
     dims_[k] = static_cast<int>(std::lround((hi[k] - lo[k]) / resolution_));
-  bits_.assign((static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2] + 63) / 64, 0);
+  for (int k = 0; k < 3; ++k) bricks_[k] = (dims_[k] + kBrick - 1) / kBrick;
+  bits_.assign(static_cast<std::size_t>(bricks_[0]) * bricks_[1] * bricks_[2], 0);
   for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
     const int n = static_cast<int>(std::lround(it.getSize() / resolution_));
@@ -64,11 +65,11 @@ std::unique_ptr<fcl::CollisionObjectd> VoxelGrid::make_cell() const {
 
 void VoxelGrid::set(int x, int y, int z) {
   if (x < 0 || y < 0 || z < 0 || x >= dims_[0] || y >= dims_[1] || z >= dims_[2]) return;
-  const std::size_t i = index(x, y, z);
-  bits_[i / 64] |= std::uint64_t{1} << (i % 64);
+  bits_[brick(x / kBrick, y / kBrick, z / kBrick)] |= std::uint64_t{1} << bit(x, y, z);
 }
 
-bool VoxelGrid::collides(const fcl::CollisionObjectd& part, fcl::CollisionObjectd& cell) const {
+bool VoxelGrid::collides(const fcl::CollisionObjectd& part, fcl::CollisionObjectd& cell,
+                         const Obb* bound) const {
   if (bits_.empty()) return false;
   const auto& box = part.getAABB();
   int lo[3];
@@ -80,15 +81,31 @@ bool VoxelGrid::collides(const fcl::CollisionObjectd& part, fcl::CollisionObject
     if (lo[k] > hi[k]) return false;
   }
   fcl::CollisionRequestd request;
-  for (int x = lo[0]; x <= hi[0]; ++x) {
-    for (int y = lo[1]; y <= hi[1]; ++y) {
-      for (int z = lo[2]; z <= hi[2]; ++z) {
-        if (!get(x, y, z)) continue;
-        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-        t.translation() = origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
-        cell.setTransform(t);
-        fcl::CollisionResultd result;
-        if (fcl::collide(&part, &cell, request, result) > 0) return true;
+  Obb voxel;
+  voxel.half = Eigen::Vector3d::Constant(resolution_ / 2);
+  const auto occupied_cell_collides = [&](int x, int y, int z) {
+    voxel.center = origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
+    if (bound != nullptr && apart(*bound, voxel)) return false;
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = voxel.center;
+    cell.setTransform(t);
+    fcl::CollisionResultd result;
+    return fcl::collide(&part, &cell, request, result) > 0;
+  };
+  for (int bz = lo[2] / kBrick; bz <= hi[2] / kBrick; ++bz) {
+    for (int by = lo[1] / kBrick; by <= hi[1] / kBrick; ++by) {
+      for (int bx = lo[0] / kBrick; bx <= hi[0] / kBrick; ++bx) {
+        const std::uint64_t word = bits_[brick(bx, by, bz)];
+        if (word == 0) continue;  // 64 empty cells
+        for (int z = std::max(lo[2], bz * kBrick); z <= std::min(hi[2], bz * kBrick + 3); ++z) {
+          for (int y = std::max(lo[1], by * kBrick); y <= std::min(hi[1], by * kBrick + 3); ++y) {
+            for (int x = std::max(lo[0], bx * kBrick); x <= std::min(hi[0], bx * kBrick + 3); ++x) {
+              if (((word >> bit(x, y, z)) & 1) != 0 && occupied_cell_collides(x, y, z)) {
+                return true;
+              }
+            }
+          }
+        }
       }
     }
   }

@@ -2,6 +2,8 @@
 // The OctoMap's occupied leaves as a dense bit grid at its finest resolution: a robot part's
 // bounding box indexes straight into it, and only the occupied cells inside get a narrow-phase
 // test (as boxes, like FCL's own OcTree collision). About 4x faster than the tree traversal.
+// The bits are kept in bricks of 4 x 4 x 4 cells, one 64-bit word each, so empty space is skipped
+// a brick at a time; a cell is handed to FCL only when a box around the part may touch it.
 
 #include <cstdint>
 #include <memory>
@@ -9,6 +11,8 @@
 
 #include <fcl/narrowphase/collision_object.h>
 #include <Eigen/Geometry>
+
+#include "obb.hpp"
 
 namespace octomap {
 class OcTree;
@@ -27,23 +31,24 @@ class VoxelGrid {
   // A box the size of one cell, for `collides` (one per checker: its pose is scratch).
   std::unique_ptr<fcl::CollisionObjectd> make_cell() const;
 
-  // True when `part` collides with an occupied cell; `cell` comes from make_cell().
-  bool collides(const fcl::CollisionObjectd& part, fcl::CollisionObjectd& cell) const;
+  // True when `part` collides with an occupied cell; `cell` comes from make_cell(). `bound`, when
+  // given, is a box holding the part: cells it is apart from need no exact test.
+  bool collides(const fcl::CollisionObjectd& part, fcl::CollisionObjectd& cell,
+                const Obb* bound = nullptr) const;
 
  private:
-  std::size_t index(int x, int y, int z) const {
-    return (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
+  static constexpr int kBrick = 4;  // cells per brick edge: 4^3 = 64 bits
+  std::size_t brick(int bx, int by, int bz) const {
+    return (static_cast<std::size_t>(bz) * bricks_[1] + by) * bricks_[0] + bx;
   }
+  static int bit(int x, int y, int z) { return (x & 3) | (y & 3) << 2 | (z & 3) << 4; }
   void set(int x, int y, int z);
-  bool get(int x, int y, int z) const {
-    const std::size_t i = index(x, y, z);
-    return (bits_[i / 64] >> (i % 64)) & 1;
-  }
 
   double resolution_ = 0.0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
-  int dims_[3] = {0, 0, 0};
-  std::vector<std::uint64_t> bits_;
+  int dims_[3] = {0, 0, 0};          // cells
+  int bricks_[3] = {0, 0, 0};        // bricks
+  std::vector<std::uint64_t> bits_;  // a word per brick
 };
 
 }  // namespace porthos::planning

@@ -282,6 +282,49 @@ TEST(Planning, CollisionsAgainstAnOctomap) {
   EXPECT_TRUE(blind.valid(down));  // the source selection really selects
 }
 
+// The checker proves most parts apart with boxes and asks FCL only where they may touch; its
+// answers must still be FCL's. contacts() asks FCL alone (the OcTree itself, every self pair), so
+// the two agree on every configuration, colliding or not.
+TEST(Planning, BoxProofsLeaveEveryAnswerToFcl) {
+  auto octree = std::make_shared<octomap::OcTree>(0.03);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> x(-0.2, 0.8), y(-0.6, 0.6), z(0.3, 1.0);
+  const auto& shoulder = link_pose(*robot_model(), robot_model()->default_positions(),
+                                   robot_model()->link_index("link1"));
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::Vector3d at(x(random), y(random), z(random));
+    // Clear of the links that turn in place at the shoulder, which would always collide.
+    if ((at - shoulder.translation()).norm() > 0.2)
+      octree->updateNode(at.x(), at.y(), at.z(), true);
+  }
+  octree->updateInnerOccupancy();
+  auto scene = std::make_shared<PlanningScene>();
+  scene->robot = robot_model();
+  scene->acm = acm();
+  scene->current = robot_model()->default_positions();
+  scene->octree = octree;
+  CollisionOptions options;
+  options.moving_variables = robot_model()->group("arm");
+  options.padding = 0.012;
+  CollisionChecker checker(scene, options);
+  const auto& robot = *robot_model();
+  int colliding = 0;
+  const int trials = 1500;
+  for (int t = 0; t < trials; ++t) {
+    JointVector q = scene->current;
+    for (int v : options.moving_variables) {
+      const auto& limits = robot.variables()[v].limits;
+      q[v] = std::uniform_real_distribution<double>(limits.lower, limits.upper)(random);
+    }
+    const bool valid = checker.valid(q);
+    ASSERT_EQ(valid, checker.contacts(q, 1).empty()) << "trial " << t;
+    colliding += valid ? 0 : 1;
+  }
+  // Both answers are common, so the agreement means something.
+  EXPECT_GT(colliding, trials / 5);
+  EXPECT_LT(colliding, trials * 4 / 5);
+}
+
 TEST(Planning, AnEmptyOctomapIsNoObstacleAndNoCrash) {
   // FCL dereferences the missing root of an empty tree in distance queries (a SIGSEGV that
   // POST /v1/collision/check reached in the first second after start-up).

@@ -1,0 +1,79 @@
+#pragma once
+// Oriented boxes around the planning model's shapes, and a separating-axis test between two of
+// them: a cheap proof that two shapes are apart, so that FCL's exact test runs only where they
+// may touch. A proof needs a gap of a micrometre, far above the test's rounding, so every answer
+// the checker gives is still FCL's.
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "porthos/planning/robot_model.hpp"
+
+namespace porthos::planning {
+
+struct Obb {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // world
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // columns: the box's axes in the world
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();      // m, half extents along them
+};
+
+// Half extents, in the shape's frame, of a box holding `shape` grown by `padding` as
+// make_geometry grows it; none for a plane (a slab that needs no help).
+inline std::optional<Eigen::Vector3d> bounding_half_extents(const Shape& shape, double padding) {
+  const Eigen::Vector3d& s = shape.size;
+  switch (shape.type) {
+    case Shape::Type::box:
+      return s + Eigen::Vector3d::Constant(padding);
+    case Shape::Type::cylinder:
+      return Eigen::Vector3d(s.x() + padding, s.x() + padding, s.y() + padding);
+    case Shape::Type::capsule:  // FCL's capsule: radius + padding, the segment unchanged
+      return Eigen::Vector3d(s.x() + padding, s.x() + padding, s.y() + s.x() + padding);
+    case Shape::Type::sphere:
+      return Eigen::Vector3d::Constant(s.x() + padding);
+    case Shape::Type::plane:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+inline Obb place(const Eigen::Vector3d& half, const Isometry& pose) {
+  return {pose.translation(), pose.linear(), half};
+}
+
+constexpr double kApartGap = 1e-6;  // m: what a proof of separation must leave between the boxes
+
+// True when some axis separates a and b by more than kApartGap (Gottschalk's 15 axes).
+inline bool apart(const Obb& a, const Obb& b) {
+  const Eigen::Matrix3d r = a.axes.transpose() * b.axes;  // b's axes in a's frame
+  const Eigen::Vector3d t = a.axes.transpose() * (b.center - a.center);
+  // Near-parallel edges make the cross axes degenerate; the epsilon keeps them conservative.
+  const Eigen::Matrix3d abs_r = r.cwiseAbs().array() + 1e-9;
+  const Eigen::Vector3d& ha = a.half;
+  const Eigen::Vector3d& hb = b.half;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(t[i]) > ha[i] + abs_r.row(i).dot(hb) + kApartGap) return true;
+  }
+  for (int j = 0; j < 3; ++j) {
+    if (std::abs(t.dot(r.col(j))) > abs_r.col(j).dot(ha) + hb[j] + kApartGap) return true;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3;
+    const int i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3;
+      const int j2 = (j + 2) % 3;
+      // The axis a_i x b_j, whose length is at most 1: the gap scales with it.
+      const double length = std::sqrt(std::max(0.0, 1.0 - r(i, j) * r(i, j)));
+      const double distance = std::abs(t[i2] * r(i1, j) - t[i1] * r(i2, j));
+      const double radius = ha[i1] * abs_r(i2, j) + ha[i2] * abs_r(i1, j) +
+                            hb[j1] * abs_r(i, j2) + hb[j2] * abs_r(i, j1);
+      if (distance > radius + kApartGap * length + 1e-9) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace porthos::planning
