@@ -1,6 +1,8 @@
 #include "porthos/planning/collision_checker.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
 #include <map>
@@ -53,6 +55,7 @@ struct Part {
 struct WorldEntry {
   std::string label;
   std::unique_ptr<fcl::CollisionObjectd> object;
+  std::optional<Obb> box;  // holds the object's shape (for free_travel); none: no proofs
 };
 
 struct FirstContact {
@@ -125,6 +128,9 @@ struct CollisionChecker::Impl {
   };
   std::vector<GroupPair> self_pairs;
   std::vector<int> part_group;  // a robot part's link, or links + attached index
+  // Per part, a bit per robot variable that moves it (of those checked): for free_travel.
+  std::vector<std::uint64_t> part_mask;
+  bool masks_fit = true;  // the robot has at most 64 variables
   std::vector<fcl::AABBd> group_boxes;
   std::vector<Isometry> link_poses;  // world; only the moving links change per query
   Isometry base_pose;                // the root link in the world
@@ -180,6 +186,18 @@ struct CollisionChecker::Impl {
         parts.push_back(std::move(part));
       }
     }
+    masks_fit = robot.variables().size() <= 64;
+    std::vector<std::uint64_t> mask(robot.links().size(), 0);
+    for (std::size_t l = 0; l < robot.links().size() && masks_fit; ++l) {
+      const auto& link = robot.links()[l];
+      mask[l] = link.parent >= 0 ? mask[link.parent] : 0;
+      const bool checked =
+          options.moving_variables.empty() ||
+          std::find(options.moving_variables.begin(), options.moving_variables.end(),
+                    link.variable) != options.moving_variables.end();
+      if (link.variable >= 0 && checked) mask[l] |= std::uint64_t{1} << link.variable;
+    }
+    for (const auto& part : parts) part_mask.push_back(mask[part.link]);
     if (options.self) build_self_pairs();
 
     if (options.objects) {
@@ -192,6 +210,10 @@ struct CollisionChecker::Impl {
             pose.translate(Eigen::Vector3d(0, 0, -kPlaneHalfDepth));
           entry.object->setTransform(pose);
           entry.object->computeAABB();
+          const auto half = shape.type == Shape::Type::plane
+                                ? Eigen::Vector3d(kPlaneHalfWidth, kPlaneHalfWidth, kPlaneHalfDepth)
+                                : bounding_half_extents(shape, 0.0);
+          if (half) entry.box = place(*half, pose);
           world.push_back(std::move(entry));
         }
       }
@@ -355,6 +377,63 @@ bool CollisionChecker::valid(const JointVector& q) {
     }
   }
   return true;
+}
+
+double CollisionChecker::free_travel(const JointVector& q, const std::vector<double>& rates,
+                                     double cap) {
+  auto& s = *impl_;
+  ++s.checks;
+  if (s.parts.size() > 0 && !s.masks_fit) return 0.0;
+  s.pose(q, true);
+  const auto rate_of = [&](std::uint64_t mask) {
+    double rate = 0.0;
+    for (; mask != 0; mask &= mask - 1) rate += rates[std::countr_zero(mask)];
+    return rate;
+  };
+  double limit = cap;
+  // Two parts that may not touch come closer by at most the motion of the joints between them
+  // (those that move one and not the other).
+  for (const auto& group : s.self_pairs) {
+    for (const auto& [i, j] : group.parts) {
+      const Part& a = s.parts[i];
+      const Part& b = s.parts[j];
+      if (!a.bare_half || !b.bare_half) return 0.0;
+      const double rate = rate_of(s.part_mask[i] ^ s.part_mask[j]);
+      const Eigen::Vector3d apart_by = (a.bare_box.center - b.bare_box.center).cwiseAbs() -
+                                       aabb_half(a.bare_box) - aabb_half(b.bare_box);
+      if (rate > 0.0 && apart_by.maxCoeff() >= limit * rate) continue;  // far enough apart
+      const double gap = box_gap(a.bare_box, b.bare_box);
+      if (gap <= 0.0) return 0.0;
+      if (rate > 0.0) limit = std::min(limit, gap / rate);  // rate 0: they keep their distance
+    }
+  }
+  // The padded parts against the world: the padding holds while they move less than the gap.
+  for (std::size_t p = 0; p < s.parts.size(); ++p) {
+    const Part& part = s.parts[p];
+    if (!part.moving) continue;
+    if (!part.padded_half) return 0.0;
+    // Without motion, a distance above 0 here is one all along.
+    const double rate = std::max(rate_of(s.part_mask[p]), 1e-9);
+    const Eigen::Vector3d half = aabb_half(part.padded_box);
+    const Eigen::Vector3d lo = part.padded_box.center - half;
+    const Eigen::Vector3d hi = part.padded_box.center + half;
+    for (const auto& entry : s.world) {
+      if (!entry.box) return 0.0;
+      const auto& bounds = entry.object->getAABB();
+      const double apart_by =
+          (bounds.min_ - hi).cwiseMax(lo - bounds.max_).maxCoeff();  // per axis, the larger gap
+      if (apart_by >= limit * rate) continue;
+      const double gap = box_gap(part.padded_box, *entry.box);
+      if (gap <= 0.0) return 0.0;
+      limit = std::min(limit, gap / rate);
+    }
+    if (s.voxels) {
+      const double gap = s.voxels->gap(part.padded_box, limit * rate);
+      if (gap <= 0.0) return 0.0;
+      limit = std::min(limit, gap / rate);
+    }
+  }
+  return limit;
 }
 
 std::vector<Contact> CollisionChecker::contacts(const JointVector& q, int max_contacts) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include <Eigen/Core>
@@ -45,6 +46,15 @@ inline Obb place(const Eigen::Vector3d& half, const Isometry& pose) {
 
 constexpr double kApartGap = 1e-6;  // m: what a proof of separation must leave between the boxes
 
+// True when the point keeps more than `radius` + kApartGap from the box: a cheaper proof for a
+// small cube (a sphere around it) far from a large box.
+inline bool point_apart(const Obb& box, const Eigen::Vector3d& point, double radius) {
+  const Eigen::Vector3d local = box.axes.transpose() * (point - box.center);
+  const Eigen::Vector3d outside = (local.cwiseAbs() - box.half).cwiseMax(0.0);
+  const double limit = radius + kApartGap;
+  return outside.squaredNorm() > limit * limit;
+}
+
 // True when some axis separates a and b by more than kApartGap (Gottschalk's 15 axes).
 inline bool apart(const Obb& a, const Obb& b) {
   const Eigen::Matrix3d r = a.axes.transpose() * b.axes;  // b's axes in a's frame
@@ -75,5 +85,38 @@ inline bool apart(const Obb& a, const Obb& b) {
   }
   return false;
 }
+
+// m: a lower bound on the distance between a and b (the widest separation over the 15 axes,
+// which for two boxes is their distance), less kApartGap; <= 0 when they may touch.
+inline double box_gap(const Obb& a, const Obb& b) {
+  const Eigen::Matrix3d r = a.axes.transpose() * b.axes;
+  const Eigen::Vector3d t = a.axes.transpose() * (b.center - a.center);
+  const Eigen::Matrix3d abs_r = r.cwiseAbs().array() + 1e-9;
+  const Eigen::Vector3d& ha = a.half;
+  const Eigen::Vector3d& hb = b.half;
+  double gap = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) gap = std::max(gap, std::abs(t[i]) - ha[i] - abs_r.row(i).dot(hb));
+  for (int j = 0; j < 3; ++j) {
+    gap = std::max(gap, std::abs(t.dot(r.col(j))) - abs_r.col(j).dot(ha) - hb[j]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3;
+    const int i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3;
+      const int j2 = (j + 2) % 3;
+      const double length = std::sqrt(std::max(0.0, 1.0 - r(i, j) * r(i, j)));
+      if (length < 1e-3) continue;  // near-parallel edges: a face axis bounds it already
+      const double distance = std::abs(t[i2] * r(i1, j) - t[i1] * r(i2, j));
+      const double radius = ha[i1] * abs_r(i2, j) + ha[i2] * abs_r(i1, j) +
+                            hb[j1] * abs_r(i, j2) + hb[j2] * abs_r(i, j1);
+      gap = std::max(gap, (distance - radius) / length);
+    }
+  }
+  return gap - kApartGap;
+}
+
+// The axis-aligned bounds of a box: its centre +- these half extents.
+inline Eigen::Vector3d aabb_half(const Obb& box) { return box.axes.cwiseAbs() * box.half; }
 
 }  // namespace porthos::planning

@@ -172,7 +172,31 @@ bool SweptPathChecker::check_motion(const std::vector<double>& a, const std::vec
     return full(q);
   };
   int advances = 0;
+  // Leaps: where boxes around the shapes prove the robot may move `free` from a configuration
+  // keeping the padding (CollisionChecker::free_travel), that one evaluation covers 2 x free of
+  // travel. Probes go as far ahead as the last leap reached; where the boxes prove too little,
+  // the padded checks below take over for a few spacings.
+  std::vector<double> rates(start_.size(), 0.0);  // m per m of travel, per variable
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    rates[variables_[k]] = std::abs(b[k] - a[k]) * bound_.reach()[k] / total;
+  }
+  double stride = spacing_ / 2;
+  double leap_from = 0.0;  // travel coordinate from which leaps are tried again
   while (frontier < goal) {
+    if (frontier >= leap_from) {
+      const double probe = std::min(frontier + stride, goal);
+      const double free = at_padding_.free_travel(at(probe), rates, kLeapCap);
+      if (free >= probe - frontier) {
+        frontier = probe + free;
+        stride = std::max(spacing_ / 2, free);
+        continue;
+      }
+      if (stride > spacing_ / 2) {  // a probe nearer the frontier may still leap
+        stride = spacing_ / 2;
+        continue;
+      }
+      leap_from = frontier + kLeapPause * spacing_;
+    }
     // Usually: one check half a spacing ahead, padded by half a spacing, covers a whole spacing.
     const double ahead = std::min(frontier + spacing_ / 2, goal);
     if (checker_.valid(at(ahead))) {
@@ -193,6 +217,12 @@ bool SweptPathChecker::check_motion(const std::vector<double>& a, const std::vec
     if (!advanced) return false;
   }
   return true;
+}
+
+std::size_t SweptPathChecker::checks() const {
+  std::size_t total = checker_.checks() + at_padding_.checks();
+  for (const auto& level : finer_) total += level.checker->checks();
+  return total;
 }
 
 bool SweptPathChecker::clear_path(const std::vector<std::vector<double>>& path) {

@@ -83,9 +83,13 @@ bool VoxelGrid::collides(const fcl::CollisionObjectd& part, fcl::CollisionObject
   fcl::CollisionRequestd request;
   Obb voxel;
   voxel.half = Eigen::Vector3d::Constant(resolution_ / 2);
+  const double cell_radius = resolution_ * std::sqrt(3.0) / 2;  // the sphere around a cell
   const auto occupied_cell_collides = [&](int x, int y, int z) {
     voxel.center = origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
-    if (bound != nullptr && apart(*bound, voxel)) return false;
+    if (bound != nullptr &&
+        (point_apart(*bound, voxel.center, cell_radius) || apart(*bound, voxel))) {
+      return false;
+    }
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.translation() = voxel.center;
     cell.setTransform(t);
@@ -110,6 +114,46 @@ bool VoxelGrid::collides(const fcl::CollisionObjectd& part, fcl::CollisionObject
     }
   }
   return false;
+}
+
+double VoxelGrid::gap(const Obb& box, double cap) const {
+  if (bits_.empty()) return cap;
+  // Cells outside the box's bounds grown by `cap` are farther than `cap`.
+  const Eigen::Vector3d reach = aabb_half(box) + Eigen::Vector3d::Constant(cap);
+  int lo[3];
+  int hi[3];
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = std::max(0, static_cast<int>(std::floor((box.center[k] - reach[k] - origin_[k]) /
+                                                    resolution_)));
+    hi[k] = std::min(dims_[k] - 1, static_cast<int>(std::floor(
+                                       (box.center[k] + reach[k] - origin_[k]) / resolution_)));
+    if (lo[k] > hi[k]) return cap;
+  }
+  double best = cap;
+  Obb voxel;
+  voxel.half = Eigen::Vector3d::Constant(resolution_ / 2);
+  const double cell_radius = resolution_ * std::sqrt(3.0) / 2;
+  for (int bz = lo[2] / kBrick; bz <= hi[2] / kBrick; ++bz) {
+    for (int by = lo[1] / kBrick; by <= hi[1] / kBrick; ++by) {
+      for (int bx = lo[0] / kBrick; bx <= hi[0] / kBrick; ++bx) {
+        const std::uint64_t word = bits_[brick(bx, by, bz)];
+        if (word == 0) continue;
+        for (int z = std::max(lo[2], bz * kBrick); z <= std::min(hi[2], bz * kBrick + 3); ++z) {
+          for (int y = std::max(lo[1], by * kBrick); y <= std::min(hi[1], by * kBrick + 3); ++y) {
+            for (int x = std::max(lo[0], bx * kBrick); x <= std::min(hi[0], bx * kBrick + 3);
+                 ++x) {
+              if (((word >> bit(x, y, z)) & 1) == 0) continue;
+              voxel.center = origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
+              if (point_apart(box, voxel.center, cell_radius + best)) continue;  // no nearer
+              best = std::min(best, box_gap(box, voxel));
+              if (best <= 0.0) return 0.0;
+            }
+          }
+        }
+      }
+    }
+  }
+  return best;
 }
 
 }  // namespace porthos::planning

@@ -35,6 +35,8 @@ class VoxelGrid {
   // given, is a box holding the part: cells it is apart from need no exact test.
   bool collides(const fcl::CollisionObjectd& part, fcl::CollisionObjectd& cell,
                 const Obb* bound = nullptr) const;
+  // m: a lower bound on the distance from `box` to the occupied cells, at most `cap`.
+  double gap(const Obb& box, double cap) const;
 
  private:
   static constexpr int kBrick = 4;  // cells per brick edge: 4^3 = 64 bits

@@ -46,6 +46,8 @@ TEST(Obb, ApartIsAProofAndFindsWhatFclFinds) {
     const bool collide = fcl::collide(&a, &b, request, result) > 0;
     const bool is_apart = apart(place(ha, pa), place(hb, pb));
     ASSERT_FALSE(collide && is_apart) << "trial " << t;
+    // A sphere around b, as the voxel grid proves its cells apart.
+    ASSERT_FALSE(collide && point_apart(place(ha, pa), pb.translation(), hb.norm())) << "trial " << t;
     touching += collide ? 1 : 0;
     if (!collide) {
       fcl::DistanceRequestd distance_request;
@@ -55,6 +57,11 @@ TEST(Obb, ApartIsAProofAndFindsWhatFclFinds) {
       if (distance.min_distance > 1e-4) {
         EXPECT_TRUE(is_apart) << "trial " << t << ", distance " << distance.min_distance;
       }
+      // The gap is a lower bound on the distance (not the distance: a vertex nearest a vertex
+      // is nearest along none of the 15 axes), and positive where there is room.
+      const double gap = box_gap(place(ha, pa), place(hb, pb));
+      ASSERT_LE(gap, distance.min_distance + 1e-9) << "trial " << t;
+      if (distance.min_distance > 1e-4) EXPECT_GT(gap, 0.0) << "trial " << t;
     }
     proved += is_apart ? 1 : 0;
   }

@@ -13,6 +13,9 @@
 // spacing / 32 while none passes: conservative advancement with padded collision checks, no
 // distance queries. The start and goals need only keep `padding` themselves (they are where the
 // robot is, or must be). Self-collision is checked at the same configurations, unpadded.
+// Where boxes around the shapes prove that the robot may move farther than that from a
+// configuration (CollisionChecker::free_travel: the world kept at the padding, the parts that
+// may not touch apart), one evaluation covers that stretch instead.
 // Elsewhere the planner keeps half a spacing more than the padding, so a failed check there
 // means a motion too close to the world.
 
@@ -54,6 +57,10 @@ class SweptPathChecker {
   static constexpr double kNearEndSpacings = 8.0;
   static constexpr int kFinerLevels = 4;  // steps down to spacing / 2^(kFinerLevels + 1)
   static constexpr int kMaximumAdvances = 64;
+  // Leaps by boxes' proofs go at most this far (m) and pause for this many spacings where they
+  // fail.
+  static constexpr double kLeapCap = 0.1;
+  static constexpr double kLeapPause = 4.0;
 
   // True when every point of the straight motion from a to b keeps options.padding (a is
   // assumed checked already).
@@ -63,7 +70,7 @@ class SweptPathChecker {
   // along the path (m; the padding not included).
   double min_clearance(const std::vector<std::vector<double>>& path, int samples = 12);
 
-  std::size_t checks() const { return checker_.checks(); }
+  std::size_t checks() const;  // configurations checked or proved free (free_travel)
   double spacing() const { return spacing_; }
   // m: a lower bound on each endpoint's distance to the world beyond the padding (the largest
   // check padding it passes beyond it; 0 when it keeps no more).
