@@ -691,6 +691,62 @@ TEST(Planning, SweptChecksAdvanceAlongAWorldThatKeepsJustThePadding) {
   }
 }
 
+TEST(Planning, SweptLeapsKeepThePaddingEverywhereTheyClear) {
+  // Random voxels around the arm, self-collision on: every motion the swept check clears (mostly
+  // by free_travel's leaps) keeps the padding at dense samples, checked by FCL alone.
+  auto octree = std::make_shared<octomap::OcTree>(0.03);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> x(-0.2, 0.8), y(-0.6, 0.6), z(0.3, 1.0);
+  const auto& robot = *robot_model();
+  const auto shoulder =
+      link_pose(robot, robot.default_positions(), robot.link_index("link1")).translation();
+  for (int i = 0; i < 60; ++i) {
+    const Eigen::Vector3d at(x(rng), y(rng), z(rng));
+    if ((at - shoulder).norm() > 0.2) octree->updateNode(at.x(), at.y(), at.z(), true);
+  }
+  octree->updateInnerOccupancy();
+  auto scene = std::make_shared<PlanningScene>();
+  scene->robot = robot_model();
+  scene->acm = acm();
+  scene->current = robot.default_positions();
+  scene->octree = octree;
+  scene->objects.push_back(box_object("shelf", {0.45, 0.0, 0.35}, {0.15, 0.3, 0.01}));
+  const auto arm = robot.group("arm");
+  CollisionOptions options;
+  options.moving_variables = arm;
+  options.padding = 0.01;
+  CollisionChecker exact(scene, options);
+  const TravelBound bound(robot, arm);
+  std::uniform_real_distribution<double> step(-0.4, 0.4);
+  int cleared = 0;
+  double spacings = 0.0;  // the checks the swept check would make without leaps
+  std::size_t checks = 0;
+  for (int trial = 0; trial < 300 && cleared < 60; ++trial) {
+    const JointVector q = random_arm(rng);
+    if (!exact.valid(q)) continue;
+    std::vector<double> a, b;
+    for (int v : arm) {
+      a.push_back(q[v]);
+      b.push_back(q[v] + step(rng));
+    }
+    SweptPathChecker swept(scene, options, arm, scene->current, {a}, 0.004);
+    if (!swept.clear_motion(a, b)) continue;
+    ++cleared;
+    const double travel = bound.travel(a, b);
+    spacings += travel / 0.004;
+    checks += swept.checks();
+    const int samples = static_cast<int>(std::ceil(travel / 0.0005));
+    for (int k = 0; k <= samples; ++k) {
+      JointVector p = scene->current;
+      for (std::size_t j = 0; j < arm.size(); ++j) p[arm[j]] = a[j] + (b[j] - a[j]) * k / samples;
+      ASSERT_TRUE(exact.valid(p)) << "trial " << trial << " sample " << k << " of " << samples;
+    }
+  }
+  EXPECT_GE(cleared, 30);
+  // The leaps do the work: far fewer evaluations than one per spacing.
+  EXPECT_LT(static_cast<double>(checks), 0.5 * spacings);
+}
+
 TEST(Planning, PlannedPathsKeepThePaddingAtEveryPoint) {
   // A 1 cm plate over the can: paths from one side of the can to the other pass close to it.
   const auto& robot = *robot_model();
