@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <map>
@@ -94,6 +95,9 @@ bool collect(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
   }
   return state->found.size() >= state->max;
 }
+
+// m: world_clearance looks for the OctoMap's nearest cell this far around each part in the grid.
+constexpr double kNearCells = 0.15;
 
 struct Nearest {
   fcl::DistanceRequestd request;
@@ -516,8 +520,19 @@ Clearance CollisionChecker::world_clearance(const JointVector& q) {
       Nearest state;
       if (s.has_world) s.manager.distance(part.object.get(), &state, nearest);
       if (s.octree_entry) {
-        double unused = 0.0;
-        nearest(part.object.get(), s.octree_entry->object.get(), &state, unused);
+        // The grid's cells near the part first; the tree itself only when none is near.
+        const double near = part.padded_half ? s.voxels->distance(*part.object, part.padded_box,
+                                                                  *s.voxel_cell, kNearCells)
+                                             : std::numeric_limits<double>::infinity();
+        if (std::isfinite(near)) {
+          if (near < state.distance) {
+            state.distance = near;
+            state.other = s.octree_entry->object.get();
+          }
+        } else {
+          double unused = 0.0;
+          nearest(part.object.get(), s.octree_entry->object.get(), &state, unused);
+        }
       }
       if (state.other != nullptr && state.distance < best.distance) {
         const auto* label = static_cast<const std::string*>(state.other->getUserData());

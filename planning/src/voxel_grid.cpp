@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <utility>
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 #include <octomap/OcTree.h>
 
 namespace porthos::planning {
@@ -114,6 +116,58 @@ bool VoxelGrid::collides(const fcl::CollisionObjectd& part, fcl::CollisionObject
     }
   }
   return false;
+}
+
+double VoxelGrid::distance(const fcl::CollisionObjectd& part, const Obb& bound,
+                           fcl::CollisionObjectd& cell, double cap) const {
+  const double infinity = std::numeric_limits<double>::infinity();
+  if (bits_.empty()) return infinity;
+  const Eigen::Vector3d reach = aabb_half(bound) + Eigen::Vector3d::Constant(cap);
+  int lo[3];
+  int hi[3];
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = std::max(0, static_cast<int>(std::floor((bound.center[k] - reach[k] - origin_[k]) /
+                                                    resolution_)));
+    hi[k] = std::min(dims_[k] - 1, static_cast<int>(std::floor(
+                                       (bound.center[k] + reach[k] - origin_[k]) / resolution_)));
+    if (lo[k] > hi[k]) return infinity;
+  }
+  std::vector<std::pair<double, Eigen::Vector3d>> near;  // (lower bound, cell centre)
+  Obb voxel;
+  voxel.half = Eigen::Vector3d::Constant(resolution_ / 2);
+  for (int bz = lo[2] / kBrick; bz <= hi[2] / kBrick; ++bz) {
+    for (int by = lo[1] / kBrick; by <= hi[1] / kBrick; ++by) {
+      for (int bx = lo[0] / kBrick; bx <= hi[0] / kBrick; ++bx) {
+        const std::uint64_t word = bits_[brick(bx, by, bz)];
+        if (word == 0) continue;
+        for (int z = std::max(lo[2], bz * kBrick); z <= std::min(hi[2], bz * kBrick + 3); ++z) {
+          for (int y = std::max(lo[1], by * kBrick); y <= std::min(hi[1], by * kBrick + 3); ++y) {
+            for (int x = std::max(lo[0], bx * kBrick); x <= std::min(hi[0], bx * kBrick + 3);
+                 ++x) {
+              if (((word >> bit(x, y, z)) & 1) == 0) continue;
+              voxel.center = origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
+              const double lower = std::max(0.0, box_gap(bound, voxel));
+              if (lower < cap) near.emplace_back(lower, voxel.center);
+            }
+          }
+        }
+      }
+    }
+  }
+  std::sort(near.begin(), near.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  double best = infinity;
+  fcl::DistanceRequestd request;
+  for (const auto& [lower, centre] : near) {
+    if (lower >= best) break;  // no farther cell can be nearer
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = centre;
+    cell.setTransform(t);
+    fcl::DistanceResultd result;
+    best = std::min(best, fcl::distance(&part, &cell, request, result));
+    if (best <= 0.0) break;
+  }
+  return best < cap ? best : infinity;
 }
 
 double VoxelGrid::gap(const Obb& box, double cap) const {

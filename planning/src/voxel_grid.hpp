@@ -35,6 +35,10 @@ class VoxelGrid {
   // given, is a box holding the part: cells it is apart from need no exact test.
   bool collides(const fcl::CollisionObjectd& part, fcl::CollisionObjectd& cell,
                 const Obb* bound = nullptr) const;
+  // m: FCL's distance from `part` (held by `bound`) to the nearest occupied cell, when one is
+  // nearer than `cap`; infinity otherwise. Cells are tried nearest bound first.
+  double distance(const fcl::CollisionObjectd& part, const Obb& bound, fcl::CollisionObjectd& cell,
+                  double cap) const;
   // m: a lower bound on the distance from `box` to the occupied cells, at most `cap`.
   double gap(const Obb& box, double cap) const;
 

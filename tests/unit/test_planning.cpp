@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fcl/geometry/octree/octree.h>
+#include <fcl/narrowphase/distance.h>
 #include <octomap/OcTree.h>
 
 #include <atomic>
@@ -19,6 +21,7 @@
 #include "porthos/planning/swept_path.hpp"
 #include "porthos/planning/trajectory.hpp"
 #include "porthos/planning/urdf.hpp"
+#include "fcl_geometry.hpp"
 #include "test_support.hpp"
 
 using namespace porthos;
@@ -323,6 +326,52 @@ TEST(Planning, BoxProofsLeaveEveryAnswerToFcl) {
   // Both answers are common, so the agreement means something.
   EXPECT_GT(colliding, trials / 5);
   EXPECT_LT(colliding, trials * 4 / 5);
+}
+
+// world_clearance finds the OctoMap's nearest cell in the voxel grid: the distance FCL's own
+// OcTree query gives, for every moving part, near the map or far from it.
+TEST(Planning, GridClearanceIsTheOctreesDistance) {
+  auto octree = std::make_shared<octomap::OcTree>(0.03);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(-0.2, 0.8), y(-0.6, 0.6), z(0.3, 1.0);
+  for (int i = 0; i < 80; ++i) octree->updateNode(x(rng), y(rng), z(rng), true);
+  octree->updateInnerOccupancy();
+  auto scene = std::make_shared<PlanningScene>();
+  scene->robot = robot_model();
+  scene->acm = acm();
+  scene->current = robot_model()->default_positions();
+  scene->octree = octree;
+  const auto& robot = *robot_model();
+  CollisionOptions options;
+  options.moving_variables = robot.group("arm");
+  options.padding = 0.01;
+  options.self = false;
+  CollisionChecker checker(scene, options);
+  fcl::CollisionObjectd tree(std::make_shared<fcl::OcTreed>(octree));
+  const auto moved = robot.links_moved_by(options.moving_variables);
+  int near = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const JointVector q = random_arm(rng);
+    const auto poses = forward_kinematics(robot, q);
+    double reference = std::numeric_limits<double>::infinity();
+    for (std::size_t l = 0; l < poses.size(); ++l) {
+      if (!moved[l]) continue;
+      for (const auto& shape : robot.links()[l].shapes) {
+        fcl::CollisionObjectd part(make_geometry(shape, options.padding), poses[l] * shape.origin);
+        fcl::DistanceRequestd request;
+        fcl::DistanceResultd result;
+        reference = std::min(reference, fcl::distance(&part, &tree, request, result));
+      }
+    }
+    const double found = checker.world_clearance(q).distance;
+    if (reference > 0.0) {
+      EXPECT_NEAR(found, reference, 1e-6) << "trial " << trial;
+    } else {
+      EXPECT_LE(found, 0.0) << "trial " << trial;
+    }
+    near += reference > 0.0 && reference < 0.05 ? 1 : 0;
+  }
+  EXPECT_GT(near, 20);
 }
 
 TEST(Planning, AnEmptyOctomapIsNoObstacleAndNoCrash) {
