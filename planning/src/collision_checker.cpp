@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
 #include <map>
@@ -50,6 +50,8 @@ struct Part {
   Obb padded_box;
   Obb bare_box;
   const Obb* padded_bound() const { return padded_half ? &padded_box : nullptr; }
+  Isometry world = Isometry::Identity();  // the shape's pose
+  bool synced = false;  // the FCL objects stand at `world` (valid() moves them only when asked)
 };
 
 // Per-object labels for contacts against the world.
@@ -136,6 +138,7 @@ struct CollisionChecker::Impl {
   std::vector<std::uint64_t> part_mask;
   bool masks_fit = true;  // the robot has at most 64 variables
   std::vector<fcl::AABBd> group_boxes;
+  std::vector<bool> group_started;   // scratch for pose()
   std::vector<Isometry> link_poses;  // world; only the moving links change per query
   Isometry base_pose;                // the root link in the world
   std::vector<bool> link_moving;
@@ -257,6 +260,7 @@ struct CollisionChecker::Impl {
     const auto& acm = *scene->acm;
     const std::size_t links = scene->robot->links().size();
     group_boxes.resize(links + scene->attached.size());
+    group_started.resize(group_boxes.size());
     for (const auto& part : parts) part_group.push_back(group_of(part));
     std::map<std::pair<int, int>, std::size_t> index;
     for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -290,15 +294,18 @@ struct CollisionChecker::Impl {
     for (const auto& group : self_pairs) {
       if (!group_boxes[group.a].overlap(group_boxes[group.b])) continue;
       for (const auto& [i, j] : group.parts) {
-        auto* a = parts[i].self_object.get();
-        auto* b = parts[j].self_object.get();
-        if (!a->getAABB().overlap(b->getAABB())) continue;
+        if (!bare_aabb(parts[i]).overlap(bare_aabb(parts[j]))) continue;
         if (parts[i].bare_half && parts[j].bare_half &&
             apart(parts[i].bare_box, parts[j].bare_box)) {
           continue;
         }
+        sync(parts[i]);
+        sync(parts[j]);
         fcl::CollisionResultd result;
-        if (fcl::collide(a, b, request, result) > 0) return true;
+        if (fcl::collide(parts[i].self_object.get(), parts[j].self_object.get(), request, result) >
+            0) {
+          return true;
+        }
       }
     }
     return false;
@@ -311,7 +318,9 @@ struct CollisionChecker::Impl {
     }
   }
 
-  void pose(const JointVector& q, bool moving_only) {
+  // Places the links and parts for q. `lazy`: the FCL objects of parts with boxes move only when
+  // sync() asks (valid() and free_travel() mostly need only the boxes).
+  void pose(const JointVector& q, bool moving_only, bool lazy = false) {
     const auto& links = scene->robot->links();
     if (link_poses.empty()) link_poses.resize(links.size());
     for (std::size_t l = 0; l < links.size(); ++l) {
@@ -325,30 +334,51 @@ struct CollisionChecker::Impl {
     for (std::size_t p = 0; p < parts.size(); ++p) {
       auto& part = parts[p];
       if (moving_only && !part.moving) continue;
-      const Isometry world = link_poses[part.link] * part.local;
-      part.object->setTransform(world);
-      part.object->computeAABB();
-      part.self_object->setTransform(world);
-      part.self_object->computeAABB();
-      if (part.padded_half) part.padded_box = place(*part.padded_half, world);
-      if (part.bare_half) part.bare_box = place(*part.bare_half, world);
+      part.world = link_poses[part.link] * part.local;
+      if (part.padded_half) part.padded_box = place(*part.padded_half, part.world);
+      if (part.bare_half) part.bare_box = place(*part.bare_half, part.world);
+      part.synced = false;
+      if (!lazy || !part.bare_half || !part.padded_half) sync(part);
     }
     if (group_boxes.empty()) return;
-    for (auto& box : group_boxes) box = fcl::AABBd();
-    std::vector<bool> started(group_boxes.size(), false);
+    std::fill(group_started.begin(), group_started.end(), false);
     for (std::size_t p = 0; p < parts.size(); ++p) {
       const int g = part_group[p];
-      if (!started[g]) {
-        group_boxes[g] = parts[p].self_object->getAABB();
-        started[g] = true;
+      const fcl::AABBd box = bare_aabb(parts[p]);
+      if (!group_started[g]) {
+        group_boxes[g] = box;
+        group_started[g] = true;
       } else {
-        group_boxes[g] += parts[p].self_object->getAABB();
+        group_boxes[g] += box;
       }
     }
   }
 
+  // Moves the part's FCL objects to where pose() put it.
+  static void sync(Part& part) {
+    if (part.synced) return;
+    part.object->setTransform(part.world);
+    part.object->computeAABB();
+    part.self_object->setTransform(part.world);
+    part.self_object->computeAABB();
+    part.synced = true;
+  }
+
+  static fcl::AABBd aabb_of(const Obb& box) {
+    const Eigen::Vector3d half = aabb_half(box);
+    return fcl::AABBd(box.center - half, box.center + half);
+  }
+
+  // Axis-aligned bounds of the unpadded shape (of its box, which holds it).
+  static fcl::AABBd bare_aabb(Part& part) {
+    if (part.bare_half) return aabb_of(part.bare_box);
+    sync(part);
+    return part.self_object->getAABB();
+  }
+
   bool collides_with_world(Part& part, FirstContact& state) {
     if (!has_world) return false;
+    sync(part);
     manager.collide(part.object.get(), &state, stop_at_first);
     return state.found;
   }
@@ -370,15 +400,20 @@ std::size_t CollisionChecker::checks() const { return impl_->checks; }
 bool CollisionChecker::valid(const JointVector& q) {
   auto& s = *impl_;
   ++s.checks;
-  s.pose(q, true);
+  s.pose(q, true, /*lazy=*/true);
   if (s.self_collides()) return false;
   for (auto& part : s.parts) {
     if (!part.moving) continue;
     FirstContact state;
     if (s.collides_with_world(part, state)) return false;
-    if (s.voxels && s.voxels->collides(*part.object, *s.voxel_cell, part.padded_bound())) {
-      return false;
-    }
+    if (!s.voxels) continue;
+    const auto exact = [&part]() -> const fcl::CollisionObjectd& {
+      Impl::sync(part);
+      return *part.object;
+    };
+    const fcl::AABBd range = part.padded_half ? Impl::aabb_of(part.padded_box)
+                                              : (Impl::sync(part), part.object->getAABB());
+    if (s.voxels->collides(range, part.padded_bound(), exact, *s.voxel_cell)) return false;
   }
   return true;
 }
@@ -388,7 +423,7 @@ double CollisionChecker::free_travel(const JointVector& q, const std::vector<dou
   auto& s = *impl_;
   ++s.checks;
   if (s.parts.size() > 0 && !s.masks_fit) return 0.0;
-  s.pose(q, true);
+  s.pose(q, true, /*lazy=*/true);
   const auto rate_of = [&](std::uint64_t mask) {
     double rate = 0.0;
     for (; mask != 0; mask &= mask - 1) rate += rates[std::countr_zero(mask)];
@@ -514,30 +549,40 @@ Clearance CollisionChecker::world_clearance(const JointVector& q) {
   auto& s = *impl_;
   s.pose(q, true);
   Clearance best{std::numeric_limits<double>::infinity(), "", ""};
+  const auto keep = [&](const Part& part, const Nearest& state) {
+    if (state.other != nullptr && state.distance < best.distance) {
+      const auto* label = static_cast<const std::string*>(state.other->getUserData());
+      best = {state.distance, part.label, label != nullptr ? *label : "world"};
+    }
+  };
+  // The OctoMap's nearest cell is looked for in the grid, kNearCells around each part; a part
+  // with none that near needs the tree itself only if nothing else is nearer than that.
+  std::vector<Part*> far_from_cells;
   if (s.has_world || s.octree_entry) {
     for (auto& part : s.parts) {
       if (!part.moving) continue;
       Nearest state;
       if (s.has_world) s.manager.distance(part.object.get(), &state, nearest);
       if (s.octree_entry) {
-        // The grid's cells near the part first; the tree itself only when none is near.
         const double near = part.padded_half ? s.voxels->distance(*part.object, part.padded_box,
                                                                   *s.voxel_cell, kNearCells)
                                              : std::numeric_limits<double>::infinity();
-        if (std::isfinite(near)) {
-          if (near < state.distance) {
-            state.distance = near;
-            state.other = s.octree_entry->object.get();
-          }
-        } else {
-          double unused = 0.0;
-          nearest(part.object.get(), s.octree_entry->object.get(), &state, unused);
+        if (!std::isfinite(near)) {
+          far_from_cells.push_back(&part);
+        } else if (near < state.distance) {
+          state.distance = near;
+          state.other = s.octree_entry->object.get();
         }
       }
-      if (state.other != nullptr && state.distance < best.distance) {
-        const auto* label = static_cast<const std::string*>(state.other->getUserData());
-        best = {state.distance, part.label, label != nullptr ? *label : "world"};
-      }
+      keep(part, state);
+    }
+  }
+  if (best.distance >= kNearCells) {
+    for (Part* part : far_from_cells) {
+      Nearest state;
+      double unused = 0.0;
+      nearest(part->object.get(), s.octree_entry->object.get(), &state, unused);
+      keep(*part, state);
     }
   }
   return best;

@@ -16,7 +16,7 @@
 namespace porthos::planning {
 
 struct Obb {
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // world
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();    // world
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // columns: the box's axes in the world
   Eigen::Vector3d half = Eigen::Vector3d::Zero();      // m, half extents along them
 };
@@ -78,8 +78,8 @@ inline bool apart(const Obb& a, const Obb& b) {
       // The axis a_i x b_j, whose length is at most 1: the gap scales with it.
       const double length = std::sqrt(std::max(0.0, 1.0 - r(i, j) * r(i, j)));
       const double distance = std::abs(t[i2] * r(i1, j) - t[i1] * r(i2, j));
-      const double radius = ha[i1] * abs_r(i2, j) + ha[i2] * abs_r(i1, j) +
-                            hb[j1] * abs_r(i, j2) + hb[j2] * abs_r(i, j1);
+      const double radius = ha[i1] * abs_r(i2, j) + ha[i2] * abs_r(i1, j) + hb[j1] * abs_r(i, j2) +
+                            hb[j2] * abs_r(i, j1);
       if (distance > radius + kApartGap * length + 1e-9) return true;
     }
   }
@@ -108,8 +108,8 @@ inline double box_gap(const Obb& a, const Obb& b) {
       const double length = std::sqrt(std::max(0.0, 1.0 - r(i, j) * r(i, j)));
       if (length < 1e-3) continue;  // near-parallel edges: a face axis bounds it already
       const double distance = std::abs(t[i2] * r(i1, j) - t[i1] * r(i2, j));
-      const double radius = ha[i1] * abs_r(i2, j) + ha[i2] * abs_r(i1, j) +
-                            hb[j1] * abs_r(i, j2) + hb[j2] * abs_r(i, j1);
+      const double radius = ha[i1] * abs_r(i2, j) + ha[i2] * abs_r(i1, j) + hb[j1] * abs_r(i, j2) +
+                            hb[j2] * abs_r(i, j1);
       gap = std::max(gap, (distance - radius) / length);
     }
   }

@@ -70,10 +70,15 @@ void VoxelGrid::set(int x, int y, int z) {
   bits_[brick(x / kBrick, y / kBrick, z / kBrick)] |= std::uint64_t{1} << bit(x, y, z);
 }
 
-bool VoxelGrid::collides(const fcl::CollisionObjectd& part, fcl::CollisionObjectd& cell,
-                         const Obb* bound) const {
+bool VoxelGrid::collides(const fcl::CollisionObjectd& part, fcl::CollisionObjectd& cell) const {
+  return collides(
+      part.getAABB(), nullptr, [&part]() -> const fcl::CollisionObjectd& { return part; }, cell);
+}
+
+bool VoxelGrid::collides(const fcl::AABBd& box, const Obb* bound,
+                         const std::function<const fcl::CollisionObjectd&()>& exact,
+                         fcl::CollisionObjectd& cell) const {
   if (bits_.empty()) return false;
-  const auto& box = part.getAABB();
   int lo[3];
   int hi[3];
   for (int k = 0; k < 3; ++k) {
@@ -96,7 +101,7 @@ bool VoxelGrid::collides(const fcl::CollisionObjectd& part, fcl::CollisionObject
     t.translation() = voxel.center;
     cell.setTransform(t);
     fcl::CollisionResultd result;
-    return fcl::collide(&part, &cell, request, result) > 0;
+    return fcl::collide(&exact(), &cell, request, result) > 0;
   };
   for (int bz = lo[2] / kBrick; bz <= hi[2] / kBrick; ++bz) {
     for (int by = lo[1] / kBrick; by <= hi[1] / kBrick; ++by) {
@@ -126,10 +131,11 @@ double VoxelGrid::distance(const fcl::CollisionObjectd& part, const Obb& bound,
   int lo[3];
   int hi[3];
   for (int k = 0; k < 3; ++k) {
-    lo[k] = std::max(0, static_cast<int>(std::floor((bound.center[k] - reach[k] - origin_[k]) /
-                                                    resolution_)));
-    hi[k] = std::min(dims_[k] - 1, static_cast<int>(std::floor(
-                                       (bound.center[k] + reach[k] - origin_[k]) / resolution_)));
+    lo[k] = std::max(
+        0, static_cast<int>(std::floor((bound.center[k] - reach[k] - origin_[k]) / resolution_)));
+    hi[k] = std::min(
+        dims_[k] - 1,
+        static_cast<int>(std::floor((bound.center[k] + reach[k] - origin_[k]) / resolution_)));
     if (lo[k] > hi[k]) return infinity;
   }
   std::vector<std::pair<double, Eigen::Vector3d>> near;  // (lower bound, cell centre)
@@ -142,8 +148,7 @@ double VoxelGrid::distance(const fcl::CollisionObjectd& part, const Obb& bound,
         if (word == 0) continue;
         for (int z = std::max(lo[2], bz * kBrick); z <= std::min(hi[2], bz * kBrick + 3); ++z) {
           for (int y = std::max(lo[1], by * kBrick); y <= std::min(hi[1], by * kBrick + 3); ++y) {
-            for (int x = std::max(lo[0], bx * kBrick); x <= std::min(hi[0], bx * kBrick + 3);
-                 ++x) {
+            for (int x = std::max(lo[0], bx * kBrick); x <= std::min(hi[0], bx * kBrick + 3); ++x) {
               if (((word >> bit(x, y, z)) & 1) == 0) continue;
               voxel.center = origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
               const double lower = std::max(0.0, box_gap(bound, voxel));
@@ -177,10 +182,11 @@ double VoxelGrid::gap(const Obb& box, double cap) const {
   int lo[3];
   int hi[3];
   for (int k = 0; k < 3; ++k) {
-    lo[k] = std::max(0, static_cast<int>(std::floor((box.center[k] - reach[k] - origin_[k]) /
-                                                    resolution_)));
-    hi[k] = std::min(dims_[k] - 1, static_cast<int>(std::floor(
-                                       (box.center[k] + reach[k] - origin_[k]) / resolution_)));
+    lo[k] = std::max(
+        0, static_cast<int>(std::floor((box.center[k] - reach[k] - origin_[k]) / resolution_)));
+    hi[k] = std::min(
+        dims_[k] - 1,
+        static_cast<int>(std::floor((box.center[k] + reach[k] - origin_[k]) / resolution_)));
     if (lo[k] > hi[k]) return cap;
   }
   double best = cap;
@@ -194,8 +200,7 @@ double VoxelGrid::gap(const Obb& box, double cap) const {
         if (word == 0) continue;
         for (int z = std::max(lo[2], bz * kBrick); z <= std::min(hi[2], bz * kBrick + 3); ++z) {
           for (int y = std::max(lo[1], by * kBrick); y <= std::min(hi[1], by * kBrick + 3); ++y) {
-            for (int x = std::max(lo[0], bx * kBrick); x <= std::min(hi[0], bx * kBrick + 3);
-                 ++x) {
+            for (int x = std::max(lo[0], bx * kBrick); x <= std::min(hi[0], bx * kBrick + 3); ++x) {
               if (((word >> bit(x, y, z)) & 1) == 0) continue;
               voxel.center = origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
               if (point_apart(box, voxel.center, cell_radius + best)) continue;  // no nearer

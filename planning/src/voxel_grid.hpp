@@ -6,6 +6,7 @@
 // a brick at a time; a cell is handed to FCL only when a box around the part may touch it.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -31,10 +32,13 @@ class VoxelGrid {
   // A box the size of one cell, for `collides` (one per checker: its pose is scratch).
   std::unique_ptr<fcl::CollisionObjectd> make_cell() const;
 
-  // True when `part` collides with an occupied cell; `cell` comes from make_cell(). `bound`, when
-  // given, is a box holding the part: cells it is apart from need no exact test.
-  bool collides(const fcl::CollisionObjectd& part, fcl::CollisionObjectd& cell,
-                const Obb* bound = nullptr) const;
+  // True when `part` collides with an occupied cell; `cell` comes from make_cell().
+  bool collides(const fcl::CollisionObjectd& part, fcl::CollisionObjectd& cell) const;
+  // The same for a part within `range` (world bounds), held by `bound` when given; `exact` gives
+  // its FCL object, asked for only when a cell may touch it.
+  bool collides(const fcl::AABBd& range, const Obb* bound,
+                const std::function<const fcl::CollisionObjectd&()>& exact,
+                fcl::CollisionObjectd& cell) const;
   // m: FCL's distance from `part` (held by `bound`) to the nearest occupied cell, when one is
   // nearer than `cap`; infinity otherwise. Cells are tried nearest bound first.
   double distance(const fcl::CollisionObjectd& part, const Obb& bound, fcl::CollisionObjectd& cell,

@@ -36,9 +36,9 @@ TEST(Obb, ApartIsAProofAndFindsWhatFclFinds) {
     const Eigen::Vector3d hb(extent(random), extent(random), extent(random));
     const Isometry pa = random_pose(random, 0.01);
     // Some exactly axis-aligned, as the OctoMap's cells are.
-    const Isometry pb = t % 4 == 0 ? Isometry(Eigen::Translation3d(random_pose(random, 0.15)
-                                                                        .translation()))
-                                   : random_pose(random, 0.15);
+    const Isometry pb =
+        t % 4 == 0 ? Isometry(Eigen::Translation3d(random_pose(random, 0.15).translation()))
+                   : random_pose(random, 0.15);
     fcl::CollisionObjectd a(std::make_shared<fcl::Boxd>(2 * ha), pa);
     fcl::CollisionObjectd b(std::make_shared<fcl::Boxd>(2 * hb), pb);
     fcl::CollisionRequestd request;
@@ -47,7 +47,8 @@ TEST(Obb, ApartIsAProofAndFindsWhatFclFinds) {
     const bool is_apart = apart(place(ha, pa), place(hb, pb));
     ASSERT_FALSE(collide && is_apart) << "trial " << t;
     // A sphere around b, as the voxel grid proves its cells apart.
-    ASSERT_FALSE(collide && point_apart(place(ha, pa), pb.translation(), hb.norm())) << "trial " << t;
+    ASSERT_FALSE(collide && point_apart(place(ha, pa), pb.translation(), hb.norm()))
+        << "trial " << t;
     touching += collide ? 1 : 0;
     if (!collide) {
       fcl::DistanceRequestd distance_request;

@@ -12,6 +12,7 @@
 #include <random>
 #include <thread>
 
+#include "fcl_geometry.hpp"
 #include "porthos/planning/arm_planner.hpp"
 #include "porthos/planning/base_collision.hpp"
 #include "porthos/planning/ik.hpp"
@@ -21,7 +22,6 @@
 #include "porthos/planning/swept_path.hpp"
 #include "porthos/planning/trajectory.hpp"
 #include "porthos/planning/urdf.hpp"
-#include "fcl_geometry.hpp"
 #include "test_support.hpp"
 
 using namespace porthos;
