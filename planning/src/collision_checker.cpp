@@ -50,6 +50,8 @@ struct Part {
   Obb padded_box;
   Obb bare_box;
   const Obb* padded_bound() const { return padded_half ? &padded_box : nullptr; }
+  fcl::AABBd padded_bounds;  // world bounds of the boxes
+  fcl::AABBd bare_bounds;
   Isometry world = Isometry::Identity();  // the shape's pose
   bool synced = false;  // the FCL objects stand at `world` (valid() moves them only when asked)
 };
@@ -60,6 +62,11 @@ struct WorldEntry {
   std::unique_ptr<fcl::CollisionObjectd> object;
   std::optional<Obb> box;  // holds the object's shape (for free_travel); none: no proofs
 };
+
+// m: a lower bound on the distance between two axis-aligned boxes (the widest gap along an axis).
+double separation(const fcl::AABBd& a, const fcl::AABBd& b) {
+  return (a.min_ - b.max_).cwiseMax(b.min_ - a.max_).maxCoeff();
+}
 
 struct FirstContact {
   fcl::CollisionRequestd request;
@@ -335,8 +342,14 @@ struct CollisionChecker::Impl {
       auto& part = parts[p];
       if (moving_only && !part.moving) continue;
       part.world = link_poses[part.link] * part.local;
-      if (part.padded_half) part.padded_box = place(*part.padded_half, part.world);
-      if (part.bare_half) part.bare_box = place(*part.bare_half, part.world);
+      if (part.padded_half) {
+        part.padded_box = place(*part.padded_half, part.world);
+        part.padded_bounds = aabb_of(part.padded_box);
+      }
+      if (part.bare_half) {
+        part.bare_box = place(*part.bare_half, part.world);
+        part.bare_bounds = aabb_of(part.bare_box);
+      }
       part.synced = false;
       if (!lazy || !part.bare_half || !part.padded_half) sync(part);
     }
@@ -371,7 +384,7 @@ struct CollisionChecker::Impl {
 
   // Axis-aligned bounds of the unpadded shape (of its box, which holds it).
   static fcl::AABBd bare_aabb(Part& part) {
-    if (part.bare_half) return aabb_of(part.bare_box);
+    if (part.bare_half) return part.bare_bounds;
     sync(part);
     return part.self_object->getAABB();
   }
@@ -411,8 +424,8 @@ bool CollisionChecker::valid(const JointVector& q) {
       Impl::sync(part);
       return *part.object;
     };
-    const fcl::AABBd range = part.padded_half ? Impl::aabb_of(part.padded_box)
-                                              : (Impl::sync(part), part.object->getAABB());
+    const fcl::AABBd range =
+        part.padded_half ? part.padded_bounds : (Impl::sync(part), part.object->getAABB());
     if (s.voxels->collides(range, part.padded_bound(), exact, *s.voxel_cell)) return false;
   }
   return true;
@@ -438,9 +451,8 @@ double CollisionChecker::free_travel(const JointVector& q, const std::vector<dou
       const Part& b = s.parts[j];
       if (!a.bare_half || !b.bare_half) return 0.0;
       const double rate = rate_of(s.part_mask[i] ^ s.part_mask[j]);
-      const Eigen::Vector3d apart_by = (a.bare_box.center - b.bare_box.center).cwiseAbs() -
-                                       aabb_half(a.bare_box) - aabb_half(b.bare_box);
-      if (rate > 0.0 && apart_by.maxCoeff() >= limit * rate) continue;  // far enough apart
+      const double apart_by = separation(a.bare_bounds, b.bare_bounds);
+      if (rate > 0.0 && apart_by >= limit * rate) continue;  // far enough apart
       const double gap = box_gap(a.bare_box, b.bare_box);
       if (gap <= 0.0) return 0.0;
       if (rate > 0.0) limit = std::min(limit, gap / rate);  // rate 0: they keep their distance
@@ -453,15 +465,9 @@ double CollisionChecker::free_travel(const JointVector& q, const std::vector<dou
     if (!part.padded_half) return 0.0;
     // Without motion, a distance above 0 here is one all along.
     const double rate = std::max(rate_of(s.part_mask[p]), 1e-9);
-    const Eigen::Vector3d half = aabb_half(part.padded_box);
-    const Eigen::Vector3d lo = part.padded_box.center - half;
-    const Eigen::Vector3d hi = part.padded_box.center + half;
     for (const auto& entry : s.world) {
       if (!entry.box) return 0.0;
-      const auto& bounds = entry.object->getAABB();
-      const double apart_by =
-          (bounds.min_ - hi).cwiseMax(lo - bounds.max_).maxCoeff();  // per axis, the larger gap
-      if (apart_by >= limit * rate) continue;
+      if (separation(part.padded_bounds, entry.object->getAABB()) >= limit * rate) continue;
       const double gap = box_gap(part.padded_box, *entry.box);
       if (gap <= 0.0) return 0.0;
       limit = std::min(limit, gap / rate);
