@@ -155,6 +155,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> planners = {"RRTConnect", "RRT",       "PRM",      "KPIECE1", "EST",
                                        "BiTRRT",     "LBKPIECE1", "BKPIECE1", "SBL",     "BiEST"};
   if (const char* only = getenv("PORTHOS_PLANNERS")) planners = {only};
+  // The baseline in the same run: RRT-Connect with FCL alone answering every check, no leaps
+  // (CollisionOptions::box_proofs off), as the checker was before issue 18.
+  const std::string kBaseline = "RRTConnect_fcl_only";
+  planners.push_back(kBaseline);
   for (const bool constrained : {false, true}) {
     if (getenv("PORTHOS_FREE_ONLY") && constrained) break;
     std::printf("\n%s, %d runs per planner, timeout 10 s\n",
@@ -163,6 +167,7 @@ int main(int argc, char** argv) {
                 "plan mean", "plan med", "simp mean", "simp med", "total med", "call med",
                 "ee path", "checks", "thesis path/s");
     std::vector<std::pair<std::string, std::vector<Run>>> data;
+    std::pair<double, double> rrt_connect{0.0, 0.0};  // total median (s), checks per plan
     const auto begin = std::chrono::steady_clock::now();
     for (const auto& name : planners) {
       if (constrained && name == "BiTRRT") {
@@ -173,10 +178,11 @@ int main(int argc, char** argv) {
       std::vector<Run> list;
       for (int r = 0; r < runs; ++r) {
         ArmPlanRequest request;
-        request.planner = name;
+        request.planner = name == kBaseline ? "RRTConnect" : name;
         request.timeout = 10.0;
         request.seed = r + 1;
         request.collision = octomap_only;
+        request.collision.box_proofs = name != kBaseline;
         request.goal = PoseGoal{pose(0.45406, 0.18, 0.4447, kGripper)};
         if (getenv("PORTHOS_GOALS")) request.goal_samples = std::atoi(getenv("PORTHOS_GOALS"));
         if (getenv("PORTHOS_RES")) request.resolution = std::atof(getenv("PORTHOS_RES"));
@@ -229,6 +235,16 @@ int main(int argc, char** argv) {
           median(simplify) * 1e3, median(total) * 1e3, median(wall) * 1e3, mean(ee),
           solved ? checks / solved : 0.0, thesis_text);
       data.emplace_back(name, list);
+      if (name == "RRTConnect") rrt_connect = {median(total), solved ? checks / solved : 0.0};
+      if (name == kBaseline && rrt_connect.first > 0.0 && solved > 0) {
+        const double us_now = rrt_connect.first / rrt_connect.second * 1e6;
+        const double us_then = median(total) / (checks / solved) * 1e6;
+        std::printf(
+            "RRTConnect against FCL alone: total med %.2f vs %.2f ms, ratio %.3f; checks per plan "
+            "%.0f vs %.0f; total time per check %.2f vs %.2f us\n",
+            rrt_connect.first * 1e3, median(total) * 1e3, rrt_connect.first / median(total),
+            rrt_connect.second, checks / solved, us_now, us_then);
+      }
     }
     const double spent =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();

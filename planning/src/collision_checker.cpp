@@ -176,8 +176,10 @@ struct CollisionChecker::Impl {
         part.object->setUserData(nullptr);
         // Padding keeps a margin from the world; the robot's own links touch by design.
         part.self_object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0));
-        part.padded_half = bounding_half_extents(shape, options.padding);
-        part.bare_half = bounding_half_extents(shape, 0.0);
+        if (options.box_proofs) {
+          part.padded_half = bounding_half_extents(shape, options.padding);
+          part.bare_half = bounding_half_extents(shape, 0.0);
+        }
         parts.push_back(std::move(part));
       }
     }
@@ -195,8 +197,10 @@ struct CollisionChecker::Impl {
             std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, options.padding));
         part.object->setUserData(nullptr);
         part.self_object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0));
-        part.padded_half = bounding_half_extents(shape, options.padding);
-        part.bare_half = bounding_half_extents(shape, 0.0);
+        if (options.box_proofs) {
+          part.padded_half = bounding_half_extents(shape, options.padding);
+          part.bare_half = bounding_half_extents(shape, 0.0);
+        }
         parts.push_back(std::move(part));
       }
     }
@@ -570,9 +574,14 @@ Clearance CollisionChecker::world_clearance(const JointVector& q) {
       Nearest state;
       if (s.has_world) s.manager.distance(part.object.get(), &state, nearest);
       if (s.octree_entry) {
-        const double near = part.padded_half ? s.voxels->distance(*part.object, part.padded_box,
-                                                                  *s.voxel_cell, kNearCells)
-                                             : std::numeric_limits<double>::infinity();
+        if (!part.padded_half) {  // no box to search the grid with: the tree
+          double unused = 0.0;
+          nearest(part.object.get(), s.octree_entry->object.get(), &state, unused);
+          keep(part, state);
+          continue;
+        }
+        const double near =
+            s.voxels->distance(*part.object, part.padded_box, *s.voxel_cell, kNearCells);
         if (!std::isfinite(near)) {
           far_from_cells.push_back(&part);
         } else if (near < state.distance) {

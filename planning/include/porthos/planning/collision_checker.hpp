@@ -28,6 +28,10 @@ struct CollisionOptions {
   // Only links moved by these variables (and what they hold) are checked against the world and
   // each other; empty: every link.
   std::vector<int> moving_variables;
+  // Boxes around the shapes prove parts apart before FCL is asked, and prove room for the swept
+  // check's leaps (free_travel); false: FCL alone for every answer, no leaps (the reference the
+  // benchmarks compare with; the same answers from valid(), slower).
+  bool box_proofs = true;
 };
 
 struct Contact {
