@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
   // The baseline in the same run: RRT-Connect with FCL alone answering every check, no leaps
   // (CollisionOptions::box_proofs off), as the checker was before issue 18.
   const std::string kBaseline = "RRTConnect_fcl_only";
-  planners.push_back(kBaseline);
+  if (!getenv("PORTHOS_NO_BASELINE")) planners.push_back(kBaseline);  // e.g. for a profile
   for (const bool constrained : {false, true}) {
     if (getenv("PORTHOS_FREE_ONLY") && constrained) break;
     std::printf("\n%s, %d runs per planner, timeout 10 s\n",

@@ -145,7 +145,10 @@ struct CollisionChecker::Impl {
   std::vector<std::uint64_t> part_mask;
   bool masks_fit = true;  // the robot has at most 64 variables
   std::vector<fcl::AABBd> group_boxes;
-  std::vector<bool> group_started;   // scratch for pose()
+  std::vector<bool> group_started;  // scratch for pose()
+  JointVector posed_q;              // the moving links stand at this configuration (when `posed`)
+  bool posed = false;
+  bool posed_lazy = false;           // ... with the FCL objects of some parts left behind
   std::vector<Isometry> link_poses;  // world; only the moving links change per query
   Isometry base_pose;                // the root link in the world
   std::vector<bool> link_moving;
@@ -332,6 +335,11 @@ struct CollisionChecker::Impl {
   // Places the links and parts for q. `lazy`: the FCL objects of parts with boxes move only when
   // sync() asks (valid() and free_travel() mostly need only the boxes).
   void pose(const JointVector& q, bool moving_only, bool lazy = false) {
+    // Callers may ask more than one question of one configuration.
+    if (moving_only && posed && (lazy || !posed_lazy) && q == posed_q) return;
+    posed = moving_only;
+    posed_lazy = lazy;
+    if (moving_only) posed_q = q;
     const auto& links = scene->robot->links();
     if (link_poses.empty()) link_poses.resize(links.size());
     for (std::size_t l = 0; l < links.size(); ++l) {

@@ -141,6 +141,7 @@ double VoxelGrid::distance(const fcl::CollisionObjectd& part, const Obb& bound,
   std::vector<std::pair<double, Eigen::Vector3d>> near;  // (lower bound, cell centre)
   Obb voxel;
   voxel.half = Eigen::Vector3d::Constant(resolution_ / 2);
+  const double cell_radius = resolution_ * std::sqrt(3.0) / 2;
   for (int bz = lo[2] / kBrick; bz <= hi[2] / kBrick; ++bz) {
     for (int by = lo[1] / kBrick; by <= hi[1] / kBrick; ++by) {
       for (int bx = lo[0] / kBrick; bx <= hi[0] / kBrick; ++bx) {
@@ -151,8 +152,11 @@ double VoxelGrid::distance(const fcl::CollisionObjectd& part, const Obb& bound,
             for (int x = std::max(lo[0], bx * kBrick); x <= std::min(hi[0], bx * kBrick + 3); ++x) {
               if (((word >> bit(x, y, z)) & 1) == 0) continue;
               voxel.center = origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
-              const double lower = std::max(0.0, box_gap(bound, voxel));
-              if (lower < cap) near.emplace_back(lower, voxel.center);
+              // A cheap bound first (the cell's sphere to the box); the boxes' gap later.
+              const Eigen::Vector3d local = bound.axes.transpose() * (voxel.center - bound.center);
+              const double lower =
+                  (local.cwiseAbs() - bound.half).cwiseMax(0.0).norm() - cell_radius;
+              if (lower < cap) near.emplace_back(std::max(0.0, lower), voxel.center);
             }
           }
         }
@@ -165,6 +169,8 @@ double VoxelGrid::distance(const fcl::CollisionObjectd& part, const Obb& bound,
   fcl::DistanceRequestd request;
   for (const auto& [lower, centre] : near) {
     if (lower >= best) break;  // no farther cell can be nearer
+    voxel.center = centre;
+    if (box_gap(bound, voxel) >= best) continue;
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.translation() = centre;
     cell.setTransform(t);
