@@ -86,8 +86,9 @@ inline bool apart(const Obb& a, const Obb& b) {
   return false;
 }
 
-// m: a lower bound on the distance between a and b (the widest separation over the 15 axes,
-// which for two boxes is their distance), less kApartGap; <= 0 when they may touch.
+// m: a lower bound on the distance between a and b (the widest separation over the 15 axes;
+// not the distance itself, e.g. between two nearest corners), less kApartGap; <= 0 when they
+// may touch.
 inline double box_gap(const Obb& a, const Obb& b) {
   const Eigen::Matrix3d r = a.axes.transpose() * b.axes;
   const Eigen::Vector3d t = a.axes.transpose() * (b.center - a.center);

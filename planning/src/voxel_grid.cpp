@@ -75,34 +75,18 @@ bool VoxelGrid::collides(const fcl::CollisionObjectd& part, fcl::CollisionObject
       part.getAABB(), nullptr, [&part]() -> const fcl::CollisionObjectd& { return part; }, cell);
 }
 
-bool VoxelGrid::collides(const fcl::AABBd& box, const Obb* bound,
-                         const std::function<const fcl::CollisionObjectd&()>& exact,
-                         fcl::CollisionObjectd& cell) const {
+template <class Visit>
+bool VoxelGrid::any_occupied(const Eigen::Vector3d& low, const Eigen::Vector3d& high,
+                             Visit&& visit) const {
   if (bits_.empty()) return false;
   int lo[3];
   int hi[3];
   for (int k = 0; k < 3; ++k) {
-    lo[k] = std::max(0, static_cast<int>(std::floor((box.min_[k] - origin_[k]) / resolution_)));
-    hi[k] = std::min(dims_[k] - 1,
-                     static_cast<int>(std::floor((box.max_[k] - origin_[k]) / resolution_)));
+    lo[k] = std::max(0, static_cast<int>(std::floor((low[k] - origin_[k]) / resolution_)));
+    hi[k] =
+        std::min(dims_[k] - 1, static_cast<int>(std::floor((high[k] - origin_[k]) / resolution_)));
     if (lo[k] > hi[k]) return false;
   }
-  fcl::CollisionRequestd request;
-  Obb voxel;
-  voxel.half = Eigen::Vector3d::Constant(resolution_ / 2);
-  const double cell_radius = resolution_ * std::sqrt(3.0) / 2;  // the sphere around a cell
-  const auto occupied_cell_collides = [&](int x, int y, int z) {
-    voxel.center = origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
-    if (bound != nullptr &&
-        (point_apart(*bound, voxel.center, cell_radius) || apart(*bound, voxel))) {
-      return false;
-    }
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.translation() = voxel.center;
-    cell.setTransform(t);
-    fcl::CollisionResultd result;
-    return fcl::collide(&exact(), &cell, request, result) > 0;
-  };
   for (int bz = lo[2] / kBrick; bz <= hi[2] / kBrick; ++bz) {
     for (int by = lo[1] / kBrick; by <= hi[1] / kBrick; ++by) {
       for (int bx = lo[0] / kBrick; bx <= hi[0] / kBrick; ++bx) {
@@ -111,7 +95,8 @@ bool VoxelGrid::collides(const fcl::AABBd& box, const Obb* bound,
         for (int z = std::max(lo[2], bz * kBrick); z <= std::min(hi[2], bz * kBrick + 3); ++z) {
           for (int y = std::max(lo[1], by * kBrick); y <= std::min(hi[1], by * kBrick + 3); ++y) {
             for (int x = std::max(lo[0], bx * kBrick); x <= std::min(hi[0], bx * kBrick + 3); ++x) {
-              if (((word >> bit(x, y, z)) & 1) != 0 && occupied_cell_collides(x, y, z)) {
+              if (((word >> bit(x, y, z)) & 1) == 0) continue;
+              if (visit(origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5))) {
                 return true;
               }
             }
@@ -123,54 +108,48 @@ bool VoxelGrid::collides(const fcl::AABBd& box, const Obb* bound,
   return false;
 }
 
+Obb VoxelGrid::cell_box(const Eigen::Vector3d& centre) const {
+  return {centre, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Constant(resolution_ / 2)};
+}
+
+bool VoxelGrid::collides(const fcl::AABBd& box, const Obb* bound,
+                         const std::function<const fcl::CollisionObjectd&()>& exact,
+                         fcl::CollisionObjectd& cell) const {
+  fcl::CollisionRequestd request;
+  const double cell_radius = resolution_ * std::sqrt(3.0) / 2;  // the sphere around a cell
+  return any_occupied(box.min_, box.max_, [&](const Eigen::Vector3d& centre) {
+    if (bound != nullptr &&
+        (point_apart(*bound, centre, cell_radius) || apart(*bound, cell_box(centre)))) {
+      return false;
+    }
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = centre;
+    cell.setTransform(t);
+    fcl::CollisionResultd result;
+    return fcl::collide(&exact(), &cell, request, result) > 0;
+  });
+}
+
 double VoxelGrid::distance(const fcl::CollisionObjectd& part, const Obb& bound,
                            fcl::CollisionObjectd& cell, double cap) const {
   const double infinity = std::numeric_limits<double>::infinity();
-  if (bits_.empty()) return infinity;
   const Eigen::Vector3d reach = aabb_half(bound) + Eigen::Vector3d::Constant(cap);
-  int lo[3];
-  int hi[3];
-  for (int k = 0; k < 3; ++k) {
-    lo[k] = std::max(
-        0, static_cast<int>(std::floor((bound.center[k] - reach[k] - origin_[k]) / resolution_)));
-    hi[k] = std::min(
-        dims_[k] - 1,
-        static_cast<int>(std::floor((bound.center[k] + reach[k] - origin_[k]) / resolution_)));
-    if (lo[k] > hi[k]) return infinity;
-  }
-  std::vector<std::pair<double, Eigen::Vector3d>> near;  // (lower bound, cell centre)
-  Obb voxel;
-  voxel.half = Eigen::Vector3d::Constant(resolution_ / 2);
   const double cell_radius = resolution_ * std::sqrt(3.0) / 2;
-  for (int bz = lo[2] / kBrick; bz <= hi[2] / kBrick; ++bz) {
-    for (int by = lo[1] / kBrick; by <= hi[1] / kBrick; ++by) {
-      for (int bx = lo[0] / kBrick; bx <= hi[0] / kBrick; ++bx) {
-        const std::uint64_t word = bits_[brick(bx, by, bz)];
-        if (word == 0) continue;
-        for (int z = std::max(lo[2], bz * kBrick); z <= std::min(hi[2], bz * kBrick + 3); ++z) {
-          for (int y = std::max(lo[1], by * kBrick); y <= std::min(hi[1], by * kBrick + 3); ++y) {
-            for (int x = std::max(lo[0], bx * kBrick); x <= std::min(hi[0], bx * kBrick + 3); ++x) {
-              if (((word >> bit(x, y, z)) & 1) == 0) continue;
-              voxel.center = origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
-              // A cheap bound first (the cell's sphere to the box); the boxes' gap later.
-              const Eigen::Vector3d local = bound.axes.transpose() * (voxel.center - bound.center);
-              const double lower =
-                  (local.cwiseAbs() - bound.half).cwiseMax(0.0).norm() - cell_radius;
-              if (lower < cap) near.emplace_back(std::max(0.0, lower), voxel.center);
-            }
-          }
-        }
-      }
-    }
-  }
+  std::vector<std::pair<double, Eigen::Vector3d>> near;  // (lower bound, cell centre)
+  any_occupied(bound.center - reach, bound.center + reach, [&](const Eigen::Vector3d& centre) {
+    // A cheap bound first (the cell's sphere to the box); the boxes' gap later.
+    const Eigen::Vector3d local = bound.axes.transpose() * (centre - bound.center);
+    const double lower = (local.cwiseAbs() - bound.half).cwiseMax(0.0).norm() - cell_radius;
+    if (lower < cap) near.emplace_back(std::max(0.0, lower), centre);
+    return false;
+  });
   std::sort(near.begin(), near.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   double best = infinity;
   fcl::DistanceRequestd request;
   for (const auto& [lower, centre] : near) {
     if (lower >= best) break;  // no farther cell can be nearer
-    voxel.center = centre;
-    if (box_gap(bound, voxel) >= best) continue;
+    if (box_gap(bound, cell_box(centre)) >= best) continue;
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.translation() = centre;
     cell.setTransform(t);
@@ -182,43 +161,17 @@ double VoxelGrid::distance(const fcl::CollisionObjectd& part, const Obb& bound,
 }
 
 double VoxelGrid::gap(const Obb& box, double cap) const {
-  if (bits_.empty()) return cap;
   // Cells outside the box's bounds grown by `cap` are farther than `cap`.
   const Eigen::Vector3d reach = aabb_half(box) + Eigen::Vector3d::Constant(cap);
-  int lo[3];
-  int hi[3];
-  for (int k = 0; k < 3; ++k) {
-    lo[k] = std::max(
-        0, static_cast<int>(std::floor((box.center[k] - reach[k] - origin_[k]) / resolution_)));
-    hi[k] = std::min(
-        dims_[k] - 1,
-        static_cast<int>(std::floor((box.center[k] + reach[k] - origin_[k]) / resolution_)));
-    if (lo[k] > hi[k]) return cap;
-  }
-  double best = cap;
-  Obb voxel;
-  voxel.half = Eigen::Vector3d::Constant(resolution_ / 2);
   const double cell_radius = resolution_ * std::sqrt(3.0) / 2;
-  for (int bz = lo[2] / kBrick; bz <= hi[2] / kBrick; ++bz) {
-    for (int by = lo[1] / kBrick; by <= hi[1] / kBrick; ++by) {
-      for (int bx = lo[0] / kBrick; bx <= hi[0] / kBrick; ++bx) {
-        const std::uint64_t word = bits_[brick(bx, by, bz)];
-        if (word == 0) continue;
-        for (int z = std::max(lo[2], bz * kBrick); z <= std::min(hi[2], bz * kBrick + 3); ++z) {
-          for (int y = std::max(lo[1], by * kBrick); y <= std::min(hi[1], by * kBrick + 3); ++y) {
-            for (int x = std::max(lo[0], bx * kBrick); x <= std::min(hi[0], bx * kBrick + 3); ++x) {
-              if (((word >> bit(x, y, z)) & 1) == 0) continue;
-              voxel.center = origin_ + resolution_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
-              if (point_apart(box, voxel.center, cell_radius + best)) continue;  // no nearer
-              best = std::min(best, box_gap(box, voxel));
-              if (best <= 0.0) return 0.0;
-            }
-          }
-        }
-      }
-    }
-  }
-  return best;
+  double best = cap;
+  const bool touches =
+      any_occupied(box.center - reach, box.center + reach, [&](const Eigen::Vector3d& centre) {
+        if (point_apart(box, centre, cell_radius + best)) return false;  // no nearer
+        best = std::min(best, box_gap(box, cell_box(centre)));
+        return best <= 0.0;
+      });
+  return touches ? 0.0 : best;
 }
 
 }  // namespace porthos::planning

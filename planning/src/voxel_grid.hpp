@@ -53,6 +53,11 @@ class VoxelGrid {
   }
   static int bit(int x, int y, int z) { return (x & 3) | (y & 3) << 2 | (z & 3) << 4; }
   void set(int x, int y, int z);
+  // Calls visit(cell centre) for each occupied cell meeting the world box [low, high] until it
+  // returns true; true when one did.
+  template <class Visit>
+  bool any_occupied(const Eigen::Vector3d& low, const Eigen::Vector3d& high, Visit&& visit) const;
+  Obb cell_box(const Eigen::Vector3d& centre) const;
 
   double resolution_ = 0.0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();

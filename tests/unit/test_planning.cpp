@@ -742,7 +742,8 @@ TEST(Planning, SweptChecksAdvanceAlongAWorldThatKeepsJustThePadding) {
 
 TEST(Planning, SweptLeapsKeepThePaddingEverywhereTheyClear) {
   // Random voxels around the arm, self-collision on: every motion the swept check clears (mostly
-  // by free_travel's leaps) keeps the padding at dense samples, checked by FCL alone.
+  // by free_travel's leaps) keeps its promise at dense samples, checked by FCL alone: the robot's
+  // own shapes at least the padding from the world, and no self-collision.
   auto octree = std::make_shared<octomap::OcTree>(0.03);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> x(-0.2, 0.8), y(-0.6, 0.6), z(0.3, 1.0);
@@ -765,6 +766,10 @@ TEST(Planning, SweptLeapsKeepThePaddingEverywhereTheyClear) {
   options.moving_variables = arm;
   options.padding = 0.01;
   CollisionChecker exact(scene, options);
+  CollisionOptions bare = options;
+  bare.padding = 0.0;
+  bare.box_proofs = false;  // FCL alone
+  CollisionChecker fcl_alone(scene, bare);
   const TravelBound bound(robot, arm);
   std::uniform_real_distribution<double> step(-0.4, 0.4);
   int cleared = 0;
@@ -788,7 +793,9 @@ TEST(Planning, SweptLeapsKeepThePaddingEverywhereTheyClear) {
     for (int k = 0; k <= samples; ++k) {
       JointVector p = scene->current;
       for (std::size_t j = 0; j < arm.size(); ++j) p[arm[j]] = a[j] + (b[j] - a[j]) * k / samples;
-      ASSERT_TRUE(exact.valid(p)) << "trial " << trial << " sample " << k << " of " << samples;
+      ASSERT_TRUE(fcl_alone.valid(p)) << "trial " << trial << " sample " << k;
+      ASSERT_GE(fcl_alone.world_clearance(p).distance, options.padding - 1e-6)
+          << "trial " << trial << " sample " << k << " of " << samples;
     }
   }
   EXPECT_GE(cleared, 30);

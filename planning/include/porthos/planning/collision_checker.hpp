@@ -56,12 +56,13 @@ class CollisionChecker {
 
   // True when configuration q (a full RobotModel vector) collides with nothing checked.
   bool valid(const JointVector& q);
-  // How far a motion through q may go on either side of it with the checked parts keeping the
-  // padding from the world and the parts that may not touch apart, proved with boxes around the
-  // shapes. `rates`, per robot variable: m that any point downstream of that joint moves per unit
-  // of the motion's parameter (see TravelBound; 0 for joints that stay put); the answer is in
-  // that unit, a lower bound, at most `cap`; 0 when the boxes prove nothing (q may still be
-  // valid). Counted as a check.
+  // How far a motion through q may go on either side of it with the checked parts' shapes
+  // keeping the padding from the world (their padded boxes hold each shape grown by the padding
+  // all round, and the shapes move no faster than `rates`) and the parts that may not touch
+  // apart, proved with boxes around the shapes. `rates`, per robot variable: m that any point
+  // downstream of that joint moves per unit of the motion's parameter (see TravelBound; 0 for
+  // joints that stay put); the answer is in that unit, a lower bound, at most `cap`; 0 when the
+  // boxes prove nothing (q may still be valid). Counted as a check.
   double free_travel(const JointVector& q, const std::vector<double>& rates, double cap);
   // The contacts of q (up to max_contacts), empty when valid.
   std::vector<Contact> contacts(const JointVector& q, int max_contacts = 16);
