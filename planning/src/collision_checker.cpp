@@ -63,6 +63,19 @@ struct WorldEntry {
   std::optional<Obb> box;  // holds the object's shape (for free_travel); none: no proofs
 };
 
+// Per link, a bit per robot variable (of `moving`; empty: all) whose joint moves it.
+std::vector<std::uint64_t> moving_masks(const RobotModel& robot, const std::vector<int>& moving) {
+  std::vector<std::uint64_t> mask(robot.links().size(), 0);
+  for (std::size_t l = 0; l < robot.links().size(); ++l) {
+    const auto& link = robot.links()[l];
+    mask[l] = link.parent >= 0 ? mask[link.parent] : 0;
+    const bool checked =
+        moving.empty() || std::find(moving.begin(), moving.end(), link.variable) != moving.end();
+    if (link.variable >= 0 && checked) mask[l] |= std::uint64_t{1} << link.variable;
+  }
+  return mask;
+}
+
 // m: a lower bound on the distance between two axis-aligned boxes (the widest gap along an axis).
 double separation(const fcl::AABBd& a, const fcl::AABBd& b) {
   return (a.min_ - b.max_).cwiseMax(b.min_ - a.max_).maxCoeff();
@@ -174,71 +187,29 @@ struct CollisionChecker::Impl {
         part.label = robot.links()[l].name;
         part.local = shape.origin;
         part.moving = moved[l];
-        part.object =
-            std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, options.padding));
-        part.object->setUserData(nullptr);
-        // Padding keeps a margin from the world; the robot's own links touch by design.
-        part.self_object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0));
-        if (options.box_proofs) {
-          part.padded_half = bounding_half_extents(shape, options.padding);
-          part.bare_half = bounding_half_extents(shape, 0.0);
-        }
-        parts.push_back(std::move(part));
+        add_part(std::move(part), shape);
       }
     }
     for (std::size_t a = 0; a < scene->attached.size(); ++a) {
       const auto& held = scene->attached[a];
       for (const auto& shape : held.shapes) {
+        // What the robot holds keeps the same margin from the world as the robot itself.
         Part part;
         part.link = held.link;
         part.attached = static_cast<int>(a);
         part.label = "attached:" + held.name;
         part.local = held.link_to_object * shape.origin;
         part.moving = moved[held.link];
-        // What the robot holds keeps the same margin from the world as the robot itself.
-        part.object =
-            std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, options.padding));
-        part.object->setUserData(nullptr);
-        part.self_object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0));
-        if (options.box_proofs) {
-          part.padded_half = bounding_half_extents(shape, options.padding);
-          part.bare_half = bounding_half_extents(shape, 0.0);
-        }
-        parts.push_back(std::move(part));
+        add_part(std::move(part), shape);
       }
     }
     masks_fit = robot.variables().size() <= 64;
-    std::vector<std::uint64_t> mask(robot.links().size(), 0);
-    for (std::size_t l = 0; l < robot.links().size() && masks_fit; ++l) {
-      const auto& link = robot.links()[l];
-      mask[l] = link.parent >= 0 ? mask[link.parent] : 0;
-      const bool checked =
-          options.moving_variables.empty() ||
-          std::find(options.moving_variables.begin(), options.moving_variables.end(),
-                    link.variable) != options.moving_variables.end();
-      if (link.variable >= 0 && checked) mask[l] |= std::uint64_t{1} << link.variable;
-    }
+    const auto mask = masks_fit ? moving_masks(robot, options.moving_variables)
+                                : std::vector<std::uint64_t>(robot.links().size(), 0);
     for (const auto& part : parts) part_mask.push_back(mask[part.link]);
     if (options.self) build_self_pairs();
 
-    if (options.objects) {
-      for (const auto& object : scene->objects) {
-        for (const auto& shape : object.shapes) {
-          WorldEntry entry{"object:" + object.name,
-                           std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0))};
-          Isometry pose = object.pose * shape.origin;
-          if (shape.type == Shape::Type::plane)
-            pose.translate(Eigen::Vector3d(0, 0, -kPlaneHalfDepth));
-          entry.object->setTransform(pose);
-          entry.object->computeAABB();
-          const auto half = shape.type == Shape::Type::plane
-                                ? Eigen::Vector3d(kPlaneHalfWidth, kPlaneHalfWidth, kPlaneHalfDepth)
-                                : bounding_half_extents(shape, 0.0);
-          if (half) entry.box = place(*half, pose);
-          world.push_back(std::move(entry));
-        }
-      }
-    }
+    if (options.objects) add_objects();
     // An empty tree (no root: just after start-up or a reset) is left out: FCL dereferences its
     // missing root in distance queries.
     if (options.octomap && scene->octree && scene->octree->getRoot() != nullptr) {
@@ -263,6 +234,38 @@ struct CollisionChecker::Impl {
     }
     // Parts that never move stand where the base puts them.
     pose(scene->current, /*moving_only=*/false);
+  }
+
+  // `part`'s shapes for `shape`: padded against the world, bare against the robot (whose links
+  // touch by design), with the boxes that hold them.
+  void add_part(Part part, const Shape& shape) {
+    part.object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, options.padding));
+    part.object->setUserData(nullptr);
+    part.self_object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0));
+    if (options.box_proofs) {
+      part.padded_half = bounding_half_extents(shape, options.padding);
+      part.bare_half = bounding_half_extents(shape, 0.0);
+    }
+    parts.push_back(std::move(part));
+  }
+
+  void add_objects() {
+    for (const auto& object : scene->objects) {
+      for (const auto& shape : object.shapes) {
+        WorldEntry entry{"object:" + object.name,
+                         std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0))};
+        Isometry pose = object.pose * shape.origin;
+        if (shape.type == Shape::Type::plane)
+          pose.translate(Eigen::Vector3d(0, 0, -kPlaneHalfDepth));
+        entry.object->setTransform(pose);
+        entry.object->computeAABB();
+        const auto half = shape.type == Shape::Type::plane
+                              ? Eigen::Vector3d(kPlaneHalfWidth, kPlaneHalfWidth, kPlaneHalfDepth)
+                              : bounding_half_extents(shape, 0.0);
+        if (half) entry.box = place(*half, pose);
+        world.push_back(std::move(entry));
+      }
+    }
   }
 
   int group_of(const Part& part) const {
