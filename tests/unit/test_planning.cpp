@@ -748,7 +748,8 @@ TEST(Planning, SweptLeapsKeepThePaddingEverywhereTheyClear) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> x(-0.2, 0.8), y(-0.6, 0.6), z(0.3, 1.0);
   const auto& robot = *robot_model();
-  const auto shoulder =
+  // A vector, not an expression of the temporary pose.
+  const Eigen::Vector3d shoulder =
       link_pose(robot, robot.default_positions(), robot.link_index("link1")).translation();
   for (int i = 0; i < 60; ++i) {
     const Eigen::Vector3d at(x(rng), y(rng), z(rng));
