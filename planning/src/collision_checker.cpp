@@ -216,7 +216,8 @@ struct CollisionChecker::Impl {
       // The tree itself serves contacts and distances; the hot path uses its occupancy grid.
       octree_entry = std::make_unique<WorldEntry>(WorldEntry{
           "octomap",
-          std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(scene->octree))});
+          std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(scene->octree)),
+          std::nullopt});
       octree_entry->object->computeAABB();
       octree_entry->object->setUserData(&octree_entry->label);
       voxels = VoxelGrid::of(scene->octree);
@@ -253,7 +254,8 @@ struct CollisionChecker::Impl {
     for (const auto& object : scene->objects) {
       for (const auto& shape : object.shapes) {
         WorldEntry entry{"object:" + object.name,
-                         std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0))};
+                         std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0)),
+                         std::nullopt};
         Isometry pose = object.pose * shape.origin;
         if (shape.type == Shape::Type::plane)
           pose.translate(Eigen::Vector3d(0, 0, -kPlaneHalfDepth));
@@ -450,7 +452,7 @@ double CollisionChecker::free_travel(const JointVector& q, const std::vector<dou
                                      double cap) {
   auto& s = *impl_;
   ++s.checks;
-  if (s.parts.size() > 0 && !s.masks_fit) return 0.0;
+  if (!s.masks_fit) return 0.0;
   s.pose(q, true, /*lazy=*/true);
   const auto rate_of = [&](std::uint64_t mask) {
     double rate = 0.0;

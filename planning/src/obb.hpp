@@ -55,8 +55,11 @@ inline bool point_apart(const Obb& box, const Eigen::Vector3d& point, double rad
   return outside.squaredNorm() > limit * limit;
 }
 
-// True when some axis separates a and b by more than kApartGap (Gottschalk's 15 axes).
-inline bool apart(const Obb& a, const Obb& b) {
+// Gottschalk's 15 separating axes between a and b: calls visit(separation, length, cross) per
+// axis, where separation is the boxes' gap along it scaled by its length (1 for a face axis, at
+// most 1 for a cross axis a_i x b_j), until visit returns true. Returns whether one did.
+template <class Visit>
+bool visit_separating_axes(const Obb& a, const Obb& b, Visit visit) {
   const Eigen::Matrix3d r = a.axes.transpose() * b.axes;  // b's axes in a's frame
   const Eigen::Vector3d t = a.axes.transpose() * (b.center - a.center);
   // Near-parallel edges make the cross axes degenerate; the epsilon keeps them conservative.
@@ -64,10 +67,10 @@ inline bool apart(const Obb& a, const Obb& b) {
   const Eigen::Vector3d& ha = a.half;
   const Eigen::Vector3d& hb = b.half;
   for (int i = 0; i < 3; ++i) {
-    if (std::abs(t[i]) > ha[i] + abs_r.row(i).dot(hb) + kApartGap) return true;
+    if (visit(std::abs(t[i]) - ha[i] - abs_r.row(i).dot(hb), 1.0, false)) return true;
   }
   for (int j = 0; j < 3; ++j) {
-    if (std::abs(t.dot(r.col(j))) > abs_r.col(j).dot(ha) + hb[j] + kApartGap) return true;
+    if (visit(std::abs(t.dot(r.col(j))) - abs_r.col(j).dot(ha) - hb[j], 1.0, false)) return true;
   }
   for (int i = 0; i < 3; ++i) {
     const int i1 = (i + 1) % 3;
@@ -75,45 +78,33 @@ inline bool apart(const Obb& a, const Obb& b) {
     for (int j = 0; j < 3; ++j) {
       const int j1 = (j + 1) % 3;
       const int j2 = (j + 2) % 3;
-      // The axis a_i x b_j, whose length is at most 1: the gap scales with it.
       const double length = std::sqrt(std::max(0.0, 1.0 - r(i, j) * r(i, j)));
       const double distance = std::abs(t[i2] * r(i1, j) - t[i1] * r(i2, j));
       const double radius = ha[i1] * abs_r(i2, j) + ha[i2] * abs_r(i1, j) + hb[j1] * abs_r(i, j2) +
                             hb[j2] * abs_r(i, j1);
-      if (distance > radius + kApartGap * length + 1e-9) return true;
+      if (visit(distance - radius, length, true)) return true;
     }
   }
   return false;
+}
+
+// True when some axis separates a and b by more than kApartGap.
+inline bool apart(const Obb& a, const Obb& b) {
+  return visit_separating_axes(a, b, [](double separation, double length, bool cross) {
+    return separation > kApartGap * length + (cross ? 1e-9 : 0.0);
+  });
 }
 
 // m: a lower bound on the distance between a and b (the widest separation over the 15 axes;
 // not the distance itself, e.g. between two nearest corners), less kApartGap; <= 0 when they
 // may touch.
 inline double box_gap(const Obb& a, const Obb& b) {
-  const Eigen::Matrix3d r = a.axes.transpose() * b.axes;
-  const Eigen::Vector3d t = a.axes.transpose() * (b.center - a.center);
-  const Eigen::Matrix3d abs_r = r.cwiseAbs().array() + 1e-9;
-  const Eigen::Vector3d& ha = a.half;
-  const Eigen::Vector3d& hb = b.half;
   double gap = -std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 3; ++i) gap = std::max(gap, std::abs(t[i]) - ha[i] - abs_r.row(i).dot(hb));
-  for (int j = 0; j < 3; ++j) {
-    gap = std::max(gap, std::abs(t.dot(r.col(j))) - abs_r.col(j).dot(ha) - hb[j]);
-  }
-  for (int i = 0; i < 3; ++i) {
-    const int i1 = (i + 1) % 3;
-    const int i2 = (i + 2) % 3;
-    for (int j = 0; j < 3; ++j) {
-      const int j1 = (j + 1) % 3;
-      const int j2 = (j + 2) % 3;
-      const double length = std::sqrt(std::max(0.0, 1.0 - r(i, j) * r(i, j)));
-      if (length < 1e-3) continue;  // near-parallel edges: a face axis bounds it already
-      const double distance = std::abs(t[i2] * r(i1, j) - t[i1] * r(i2, j));
-      const double radius = ha[i1] * abs_r(i2, j) + ha[i2] * abs_r(i1, j) + hb[j1] * abs_r(i, j2) +
-                            hb[j2] * abs_r(i, j1);
-      gap = std::max(gap, (distance - radius) / length);
-    }
-  }
+  visit_separating_axes(a, b, [&gap](double separation, double length, bool cross) {
+    // Near-parallel edges: a face axis bounds the gap already.
+    if (!cross || length >= 1e-3) gap = std::max(gap, separation / length);
+    return false;
+  });
   return gap - kApartGap;
 }
 

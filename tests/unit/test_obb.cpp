@@ -62,7 +62,9 @@ TEST(Obb, ApartIsAProofAndFindsWhatFclFinds) {
       // is nearest along none of the 15 axes), and positive where there is room.
       const double gap = box_gap(place(ha, pa), place(hb, pb));
       ASSERT_LE(gap, distance.min_distance + 1e-9) << "trial " << t;
-      if (distance.min_distance > 1e-4) EXPECT_GT(gap, 0.0) << "trial " << t;
+      if (distance.min_distance > 1e-4) {
+        EXPECT_GT(gap, 0.0) << "trial " << t;
+      }
     }
     proved += is_apart ? 1 : 0;
   }

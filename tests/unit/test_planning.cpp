@@ -89,6 +89,38 @@ Isometry thesis_pose(double x, double y, double z) {
   return t;
 }
 
+// The robot in a world of this OctoMap alone (a test may add objects).
+std::shared_ptr<PlanningScene> octomap_scene(std::shared_ptr<octomap::OcTree> octree) {
+  auto scene = std::make_shared<PlanningScene>();
+  scene->robot = robot_model();
+  scene->acm = acm();
+  scene->current = robot_model()->default_positions();
+  scene->octree = std::move(octree);
+  return scene;
+}
+
+// An OctoMap of `count` random voxels in the arm's reach, none within `shoulder_clearance` of
+// the shoulder (the links that turn in place there would always collide with them).
+std::shared_ptr<octomap::OcTree> random_voxels(std::mt19937& rng, int count,
+                                               double shoulder_clearance) {
+  auto octree = std::make_shared<octomap::OcTree>(0.03);
+  std::uniform_real_distribution<double> x(-0.2, 0.8), y(-0.6, 0.6), z(0.3, 1.0);
+  const auto& robot = *robot_model();
+  // A vector, not an expression of the temporary pose.
+  const Eigen::Vector3d shoulder =
+      link_pose(robot, robot.default_positions(), robot.link_index("link1")).translation();
+  for (int i = 0; i < count; ++i) {
+    Eigen::Vector3d at;
+    at.x() = x(rng);  // one draw per statement: the same voxels with every compiler
+    at.y() = y(rng);
+    at.z() = z(rng);
+    if ((at - shoulder).norm() > shoulder_clearance)
+      octree->updateNode(at.x(), at.y(), at.z(), true);
+  }
+  octree->updateInnerOccupancy();
+  return octree;
+}
+
 }  // namespace
 
 TEST(Planning, RobotModelFromMujoco) {
@@ -262,11 +294,7 @@ TEST(Planning, CollisionsAgainstAnOctomap) {
     for (double y = -0.5; y <= 0.5; y += 0.015) octree->updateNode(x, y, 0.37, true);
   }
   octree->updateInnerOccupancy();
-  auto scene = std::make_shared<PlanningScene>();
-  scene->robot = robot_model();
-  scene->acm = acm();
-  scene->current = robot_model()->default_positions();
-  scene->octree = octree;
+  auto scene = octomap_scene(octree);
   CollisionOptions options;
   options.moving_variables = robot_model()->group("arm");
   options.self = false;  // the world only
@@ -289,23 +317,8 @@ TEST(Planning, CollisionsAgainstAnOctomap) {
 // answers must still be FCL's. contacts() asks FCL alone (the OcTree itself, every self pair), so
 // the two agree on every configuration, colliding or not.
 TEST(Planning, BoxProofsLeaveEveryAnswerToFcl) {
-  auto octree = std::make_shared<octomap::OcTree>(0.03);
   std::mt19937 random(7);
-  std::uniform_real_distribution<double> x(-0.2, 0.8), y(-0.6, 0.6), z(0.3, 1.0);
-  const auto& shoulder = link_pose(*robot_model(), robot_model()->default_positions(),
-                                   robot_model()->link_index("link1"));
-  for (int i = 0; i < 100; ++i) {
-    const Eigen::Vector3d at(x(random), y(random), z(random));
-    // Clear of the links that turn in place at the shoulder, which would always collide.
-    if ((at - shoulder.translation()).norm() > 0.2)
-      octree->updateNode(at.x(), at.y(), at.z(), true);
-  }
-  octree->updateInnerOccupancy();
-  auto scene = std::make_shared<PlanningScene>();
-  scene->robot = robot_model();
-  scene->acm = acm();
-  scene->current = robot_model()->default_positions();
-  scene->octree = octree;
+  auto scene = octomap_scene(random_voxels(random, 100, 0.2));
   CollisionOptions options;
   options.moving_variables = robot_model()->group("arm");
   options.padding = 0.012;
@@ -331,16 +344,9 @@ TEST(Planning, BoxProofsLeaveEveryAnswerToFcl) {
 // world_clearance finds the OctoMap's nearest cell in the voxel grid: the distance FCL's own
 // OcTree query gives, for every moving part, near the map or far from it.
 TEST(Planning, GridClearanceIsTheOctreesDistance) {
-  auto octree = std::make_shared<octomap::OcTree>(0.03);
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> x(-0.2, 0.8), y(-0.6, 0.6), z(0.3, 1.0);
-  for (int i = 0; i < 80; ++i) octree->updateNode(x(rng), y(rng), z(rng), true);
-  octree->updateInnerOccupancy();
-  auto scene = std::make_shared<PlanningScene>();
-  scene->robot = robot_model();
-  scene->acm = acm();
-  scene->current = robot_model()->default_positions();
-  scene->octree = octree;
+  const auto octree = random_voxels(rng, 80, 0.0);
+  auto scene = octomap_scene(octree);
   const auto& robot = *robot_model();
   CollisionOptions options;
   options.moving_variables = robot.group("arm");
@@ -377,11 +383,7 @@ TEST(Planning, GridClearanceIsTheOctreesDistance) {
 TEST(Planning, AnEmptyOctomapIsNoObstacleAndNoCrash) {
   // FCL dereferences the missing root of an empty tree in distance queries (a SIGSEGV that
   // POST /v1/collision/check reached in the first second after start-up).
-  auto scene = std::make_shared<PlanningScene>();
-  scene->robot = robot_model();
-  scene->acm = acm();
-  scene->current = robot_model()->default_positions();
-  scene->octree = std::make_shared<octomap::OcTree>(0.03);
+  auto scene = octomap_scene(std::make_shared<octomap::OcTree>(0.03));
   CollisionOptions options;
   options.moving_variables = robot_model()->group("arm");
   CollisionChecker checker(scene, options);
@@ -744,23 +746,9 @@ TEST(Planning, SweptLeapsKeepThePaddingEverywhereTheyClear) {
   // Random voxels around the arm, self-collision on: every motion the swept check clears (mostly
   // by free_travel's leaps) keeps its promise at dense samples, checked by FCL alone: the robot's
   // own shapes at least the padding from the world, and no self-collision.
-  auto octree = std::make_shared<octomap::OcTree>(0.03);
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> x(-0.2, 0.8), y(-0.6, 0.6), z(0.3, 1.0);
   const auto& robot = *robot_model();
-  // A vector, not an expression of the temporary pose.
-  const Eigen::Vector3d shoulder =
-      link_pose(robot, robot.default_positions(), robot.link_index("link1")).translation();
-  for (int i = 0; i < 60; ++i) {
-    const Eigen::Vector3d at(x(rng), y(rng), z(rng));
-    if ((at - shoulder).norm() > 0.2) octree->updateNode(at.x(), at.y(), at.z(), true);
-  }
-  octree->updateInnerOccupancy();
-  auto scene = std::make_shared<PlanningScene>();
-  scene->robot = robot_model();
-  scene->acm = acm();
-  scene->current = robot.default_positions();
-  scene->octree = octree;
+  auto scene = octomap_scene(random_voxels(rng, 60, 0.2));
   scene->objects.push_back(box_object("shelf", {0.45, 0.0, 0.35}, {0.15, 0.3, 0.01}));
   const auto arm = robot.group("arm");
   CollisionOptions options;
