@@ -12,6 +12,7 @@ add_executable(porthos_unit_tests
   unit/test_joint_setpoint.cpp
   unit/test_model.cpp
   unit/test_obb.cpp
+  unit/test_validity_memo.cpp
   unit/test_octomap_fast.cpp
   unit/test_perception.cpp
   unit/test_planning.cpp

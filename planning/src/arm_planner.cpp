@@ -1,6 +1,7 @@
 #include "porthos/planning/arm_planner.hpp"
 
 #include "arm_problem.hpp"
+#include "validity_memo.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -380,9 +381,12 @@ class PerThreadCheckers {
 
   bool valid(const double* x) {
     Entry& entry = mine();
+    if (const auto known = entry.memo.find(x)) return *known;
     const auto& vars = problem_.variables;
     for (std::size_t k = 0; k < vars.size(); ++k) entry.scratch[vars[k]] = x[k];
-    return entry.checker->valid(entry.scratch);
+    const bool answer = entry.checker->valid(entry.scratch);
+    entry.memo.store(x, answer);
+    return answer;
   }
 
   std::size_t checks() const {
@@ -397,6 +401,7 @@ class PerThreadCheckers {
     std::thread::id thread;
     std::unique_ptr<CollisionChecker> checker;
     JointVector scratch;
+    ValidityMemo memo;  // this thread's answers so far
   };
 
   Entry& mine() {
@@ -406,7 +411,8 @@ class PerThreadCheckers {
       if (entry->thread == id) return *entry;
     }
     entries_.push_back(std::make_unique<Entry>(
-        Entry{id, std::make_unique<CollisionChecker>(problem_.scene, options_), problem_.start}));
+        Entry{id, std::make_unique<CollisionChecker>(problem_.scene, options_), problem_.start,
+              ValidityMemo(problem_.variables.size())}));
     return *entries_.back();
   }
 

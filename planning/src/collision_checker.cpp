@@ -81,6 +81,11 @@ double separation(const fcl::AABBd& a, const fcl::AABBd& b) {
   return (a.min_ - b.max_).cwiseMax(b.min_ - a.max_).maxCoeff();
 }
 
+// fcl::AABBd::overlap, inline (FCL's is a call into the library on the hot path).
+bool overlap(const fcl::AABBd& a, const fcl::AABBd& b) {
+  return (a.min_.array() <= b.max_.array()).all() && (b.min_.array() <= a.max_.array()).all();
+}
+
 struct FirstContact {
   fcl::CollisionRequestd request;
   bool found = false;
@@ -311,9 +316,9 @@ struct CollisionChecker::Impl {
   bool self_collides() {
     fcl::CollisionRequestd request;
     for (const auto& group : self_pairs) {
-      if (!group_boxes[group.a].overlap(group_boxes[group.b])) continue;
+      if (!overlap(group_boxes[group.a], group_boxes[group.b])) continue;
       for (const auto& [i, j] : group.parts) {
-        if (!bare_aabb(parts[i]).overlap(bare_aabb(parts[j]))) continue;
+        if (!overlap(bare_aabb(parts[i]), bare_aabb(parts[j]))) continue;
         if (parts[i].bare_half && parts[j].bare_half &&
             apart(parts[i].bare_box, parts[j].bare_box)) {
           continue;
@@ -350,10 +355,9 @@ struct CollisionChecker::Impl {
     for (std::size_t l = 0; l < links.size(); ++l) {
       if (moving_only && !link_moving[l]) continue;
       const auto& link = links[l];
-      const Isometry parent = link.parent >= 0 ? link_poses[link.parent] : base_pose;
+      const Isometry& parent = link.parent >= 0 ? link_poses[link.parent] : base_pose;
       link_poses[l] = parent * link.origin;
-      if (link.variable >= 0)
-        link_poses[l] = link_poses[l] * joint_transform(link, q[link.variable]);
+      if (link.variable >= 0) apply_joint(link, q[link.variable], link_poses[l]);
     }
     for (std::size_t p = 0; p < parts.size(); ++p) {
       auto& part = parts[p];
@@ -374,12 +378,14 @@ struct CollisionChecker::Impl {
     std::fill(group_started.begin(), group_started.end(), false);
     for (std::size_t p = 0; p < parts.size(); ++p) {
       const int g = part_group[p];
-      const fcl::AABBd box = bare_aabb(parts[p]);
+      const fcl::AABBd& box = bare_aabb(parts[p]);
+      auto& group = group_boxes[g];
       if (!group_started[g]) {
-        group_boxes[g] = box;
+        group = box;
         group_started[g] = true;
       } else {
-        group_boxes[g] += box;
+        group.min_ = group.min_.cwiseMin(box.min_);
+        group.max_ = group.max_.cwiseMax(box.max_);
       }
     }
   }
@@ -396,11 +402,14 @@ struct CollisionChecker::Impl {
 
   static fcl::AABBd aabb_of(const Obb& box) {
     const Eigen::Vector3d half = aabb_half(box);
-    return fcl::AABBd(box.center - half, box.center + half);
+    fcl::AABBd bounds;  // FCL's two-point constructor sorts the corners: these are sorted
+    bounds.min_ = box.center - half;
+    bounds.max_ = box.center + half;
+    return bounds;
   }
 
   // Axis-aligned bounds of the unpadded shape (of its box, which holds it).
-  static fcl::AABBd bare_aabb(Part& part) {
+  static const fcl::AABBd& bare_aabb(Part& part) {
     if (part.bare_half) return part.bare_bounds;
     sync(part);
     return part.self_object->getAABB();

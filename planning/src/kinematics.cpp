@@ -4,20 +4,18 @@
 
 namespace porthos::planning {
 
-Isometry joint_transform(const Link& link, double value) {
-  Isometry motion = Isometry::Identity();
+void apply_joint(const Link& link, double value, Isometry& pose) {
   switch (link.joint_type) {
     case JointType::revolute:
     case JointType::continuous:
-      motion.linear() = Eigen::AngleAxisd(value, link.axis).toRotationMatrix();
+      pose.linear() = pose.linear() * Eigen::AngleAxisd(value, link.axis).toRotationMatrix();
       break;
     case JointType::prismatic:
-      motion.translation() = link.axis * value;
+      pose.translation() += pose.linear() * (link.axis * value);
       break;
     case JointType::fixed:
       break;
   }
-  return motion;
 }
 
 std::vector<Isometry> forward_kinematics(const RobotModel& model, const JointVector& q) {
@@ -27,7 +25,7 @@ std::vector<Isometry> forward_kinematics(const RobotModel& model, const JointVec
     const auto& link = links[i];
     const Isometry parent = link.parent >= 0 ? poses[link.parent] : Isometry::Identity();
     poses[i] = parent * link.origin;
-    if (link.variable >= 0) poses[i] = poses[i] * joint_transform(link, q[link.variable]);
+    if (link.variable >= 0) apply_joint(link, q[link.variable], poses[i]);
   }
   return poses;
 }
@@ -40,7 +38,7 @@ Isometry link_pose(const RobotModel& model, const JointVector& q, int link) {
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
     const auto& l = model.links()[*it];
     pose = pose * l.origin;
-    if (l.variable >= 0) pose = pose * joint_transform(l, q[l.variable]);
+    if (l.variable >= 0) apply_joint(l, q[l.variable], pose);
   }
   return pose;
 }

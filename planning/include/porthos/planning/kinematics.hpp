@@ -12,8 +12,9 @@ namespace porthos::planning {
 
 using JointVector = std::vector<double>;  // one value per RobotModel variable
 
-// The motion of a link's joint at `value` (identity for fixed joints).
-Isometry joint_transform(const Link& link, double value);
+// Moves `pose` by the link's joint at `value` (pose = pose * the joint's motion; nothing for a
+// fixed joint), without a whole product with the motion's identity parts.
+void apply_joint(const Link& link, double value, Isometry& pose);
 
 // Pose of every link in the root frame.
 std::vector<Isometry> forward_kinematics(const RobotModel& model, const JointVector& q);
