@@ -356,20 +356,20 @@ struct CollisionChecker::Impl {
       if (moving_only && !link_moving[l]) continue;
       const auto& link = links[l];
       const Isometry& parent = link.parent >= 0 ? link_poses[link.parent] : base_pose;
-      link_poses[l] = parent * link.origin;
+      compose(parent, link.origin, link_poses[l]);
       if (link.variable >= 0) apply_joint(link, q[link.variable], link_poses[l]);
     }
     for (std::size_t p = 0; p < parts.size(); ++p) {
       auto& part = parts[p];
       if (moving_only && !part.moving) continue;
-      part.world = link_poses[part.link] * part.local;
+      compose(link_poses[part.link], part.local, part.world);
       if (part.padded_half) {
         part.padded_box = place(*part.padded_half, part.world);
-        part.padded_bounds = aabb_of(part.padded_box);
+        set_aabb(part.padded_box, part.padded_bounds);
       }
       if (part.bare_half) {
         part.bare_box = place(*part.bare_half, part.world);
-        part.bare_bounds = aabb_of(part.bare_box);
+        set_aabb(part.bare_box, part.bare_bounds);
       }
       part.synced = false;
       if (!lazy || !part.bare_half || !part.padded_half) sync(part);
@@ -400,12 +400,18 @@ struct CollisionChecker::Impl {
     part.synced = true;
   }
 
-  static fcl::AABBd aabb_of(const Obb& box) {
+  // The box's axis-aligned bounds (in place: FCL's constructors are calls into the library).
+  static void set_aabb(const Obb& box, fcl::AABBd& bounds) {
     const Eigen::Vector3d half = aabb_half(box);
-    fcl::AABBd bounds;  // FCL's two-point constructor sorts the corners: these are sorted
     bounds.min_ = box.center - half;
     bounds.max_ = box.center + half;
-    return bounds;
+  }
+
+  // out = a * b for rigid motions, inline (Eigen's transform product is a call here); out must
+  // be neither a nor b.
+  static void compose(const Isometry& a, const Isometry& b, Isometry& out) {
+    out.translation().noalias() = a.linear() * b.translation() + a.translation();
+    out.linear().noalias() = a.linear() * b.linear();
   }
 
   // Axis-aligned bounds of the unpadded shape (of its box, which holds it).
