@@ -446,11 +446,13 @@ bool CollisionChecker::valid(const JointVector& q) {
   auto& s = *impl_;
   ++s.checks;
   s.pose(q, true, /*lazy=*/true);
-  if (s.self_collides()) return false;
+  // The world first: where the planner's states collide, it is mostly with the world.
   for (auto& part : s.parts) {
     if (!part.moving) continue;
-    FirstContact state;
-    if (s.collides_with_world(part, state)) return false;
+    if (s.has_world) {
+      FirstContact state;
+      if (s.collides_with_world(part, state)) return false;
+    }
     if (!s.voxels) continue;
     const auto exact = [&part]() -> const fcl::CollisionObjectd& {
       Impl::sync(part);
@@ -460,7 +462,7 @@ bool CollisionChecker::valid(const JointVector& q) {
         part.padded_half ? part.padded_bounds : (Impl::sync(part), part.object->getAABB());
     if (s.voxels->collides(range, part.padded_bound(), exact, *s.voxel_cell)) return false;
   }
-  return true;
+  return !s.self_collides();
 }
 
 double CollisionChecker::free_travel(const JointVector& q, const std::vector<double>& rates,
