@@ -2370,7 +2370,7 @@ components:
         planning_time: {type: number, description: s}
         simplify_time: {type: number, description: s}
         states_sampled: {type: integer, description: states in the planner's graph}
-        validity_checks: {type: integer}
+        validity_checks: {type: integer, description: configurations evaluated (checked or proved free); a repeated question answered from the planner's memo is not counted}
         joint_names:
           type: array
           items: {type: string}

@@ -81,9 +81,10 @@ double separation(const fcl::AABBd& a, const fcl::AABBd& b) {
   return (a.min_ - b.max_).cwiseMax(b.min_ - a.max_).maxCoeff();
 }
 
-// fcl::AABBd::overlap, inline (FCL's is a call into the library on the hot path).
+// fcl::AABBd::overlap, inline (FCL's is a call into the library on the hot path). As FCL's, a
+// NaN bound overlaps everything: the safe answer.
 bool overlap(const fcl::AABBd& a, const fcl::AABBd& b) {
-  return (a.min_.array() <= b.max_.array()).all() && (b.min_.array() <= a.max_.array()).all();
+  return !((a.min_.array() > b.max_.array()).any() || (a.max_.array() < b.min_.array()).any());
 }
 
 struct FirstContact {

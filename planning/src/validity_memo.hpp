@@ -5,6 +5,7 @@
 // segments were made from. Its answer is the checker's, so a hit changes nothing but the time.
 
 #include <bit>
+#include <cassert>
 #include <cstdint>
 #include <cstring>
 #include <optional>
@@ -15,7 +16,9 @@ namespace porthos::planning {
 class ValidityMemo {
  public:
   explicit ValidityMemo(std::size_t dimension, std::size_t slots = 2048)
-      : dimension_(dimension), keys_(dimension * slots), answers_(slots, kEmpty) {}
+      : dimension_(dimension), keys_(dimension * slots), answers_(slots, kEmpty) {
+    assert(dimension > 0 && slots > 0);
+  }
 
   // The answer stored for x (dimension values), if it is still there.
   std::optional<bool> find(const double* x) const {

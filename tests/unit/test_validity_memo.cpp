@@ -41,13 +41,13 @@ TEST(ValidityMemo, AnswersWhatItWasToldOrNothing) {
     ++found;
     EXPECT_EQ(*known, answer_for(x));
   }
-  EXPECT_GT(found, 20);  // the slots still hold most of the last ones
-  EXPECT_LE(found, 64);
-  // A state one bit away from a stored one is another state.
+  EXPECT_GT(found, 40);  // the slots still hold most of the last ones
+  // A state one bit away from a stored one, in its last value, is another state.
   std::vector<double> near = told.back();
-  near[3] = std::nextafter(near[3], 10.0);
+  near.back() = std::nextafter(near.back(), 10.0);
   EXPECT_FALSE(memo.find(near.data()).has_value());
-  // Never told: nothing.
+  // Never told: nothing, not even for the all-zero state its empty slots' keys look like.
   ValidityMemo empty(dimension, 64);
   EXPECT_FALSE(empty.find(told.front().data()).has_value());
+  EXPECT_FALSE(empty.find(std::vector<double>(dimension, 0.0).data()).has_value());
 }

@@ -95,6 +95,8 @@ struct ArmPlanResult {
   double planning_time = 0.0;  // s
   double simplify_time = 0.0;  // s
   std::size_t states_sampled = 0;
+  // Configurations evaluated (checked, or proved free by free_travel); answers the planner had
+  // already (its validity memo) are not counted again.
   std::size_t validity_checks = 0;
   std::vector<int> variables;  // the group's variables
   std::vector<std::string> joint_names;
