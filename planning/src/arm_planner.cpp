@@ -477,8 +477,10 @@ std::string failure_reason(ob::PlannerStatus status, bool cancelled) {
 }
 
 // Simplifies the planned path. Shortcut candidates are first checked twice as coarsely as the
-// planner's motions, which is cheap and almost always right: the exact check catches the rare
-// miss, and only then is the path simplified again at the planner's resolution.
+// planner's motions, which is cheap; the exact check refuses more than half of those paths (15
+// of 25 in a counting run), and then the path is simplified again at the planner's resolution.
+// Simplifying at that resolution at once was quicker but its paths were refused (and replanned)
+// twice as often, so the call was slower (docs/BENCHMARKS.md, issue 18).
 std::vector<std::vector<double>> simplify(const og::PathGeometric& planned, const ArmSpace& space,
                                           const ArmPlanProblem& problem,
                                           const std::shared_ptr<ob::GoalStates>& goals,
