@@ -357,8 +357,7 @@ struct CollisionChecker::Impl {
       if (moving_only && !link_moving[l]) continue;
       const auto& link = links[l];
       const Isometry& parent = link.parent >= 0 ? link_poses[link.parent] : base_pose;
-      compose(parent, link.origin, link_poses[l]);
-      if (link.variable >= 0) apply_joint(link, q[link.variable], link_poses[l]);
+      place_link(link, parent, q, link_poses[l]);
     }
     for (std::size_t p = 0; p < parts.size(); ++p) {
       auto& part = parts[p];
@@ -406,13 +405,6 @@ struct CollisionChecker::Impl {
     const Eigen::Vector3d half = aabb_half(box);
     bounds.min_ = box.center - half;
     bounds.max_ = box.center + half;
-  }
-
-  // out = a * b for rigid motions, inline (Eigen's transform product is a call here); out must
-  // be neither a nor b.
-  static void compose(const Isometry& a, const Isometry& b, Isometry& out) {
-    out.translation().noalias() = a.linear() * b.translation() + a.translation();
-    out.linear().noalias() = a.linear() * b.linear();
   }
 
   // Axis-aligned bounds of the unpadded shape (of its box, which holds it).

@@ -4,14 +4,17 @@
 
 namespace porthos::planning {
 
-void apply_joint(const Link& link, double value, Isometry& pose) {
+void place_link(const Link& link, const Isometry& parent, const JointVector& q, Isometry& out) {
+  compose(parent, link.origin, out);
+  if (link.variable < 0) return;
+  const double value = q[link.variable];
   switch (link.joint_type) {
     case JointType::revolute:
     case JointType::continuous:
-      pose.linear() = pose.linear() * Eigen::AngleAxisd(value, link.axis).toRotationMatrix();
+      out.linear() = out.linear() * Eigen::AngleAxisd(value, link.axis).toRotationMatrix();
       break;
     case JointType::prismatic:
-      pose.translation() += pose.linear() * (link.axis * value);
+      out.translation() += out.linear() * (link.axis * value);
       break;
     case JointType::fixed:
       break;
@@ -24,8 +27,7 @@ std::vector<Isometry> forward_kinematics(const RobotModel& model, const JointVec
   for (std::size_t i = 0; i < links.size(); ++i) {
     const auto& link = links[i];
     const Isometry parent = link.parent >= 0 ? poses[link.parent] : Isometry::Identity();
-    poses[i] = parent * link.origin;
-    if (link.variable >= 0) apply_joint(link, q[link.variable], poses[i]);
+    place_link(link, parent, q, poses[i]);
   }
   return poses;
 }
@@ -36,9 +38,9 @@ Isometry link_pose(const RobotModel& model, const JointVector& q, int link) {
   for (int i = link; i >= 0; i = model.links()[i].parent) chain.push_back(i);
   Isometry pose = Isometry::Identity();
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-    const auto& l = model.links()[*it];
-    pose = pose * l.origin;
-    if (l.variable >= 0) apply_joint(l, q[l.variable], pose);
+    Isometry child;
+    place_link(model.links()[*it], pose, q, child);
+    pose = child;
   }
   return pose;
 }

@@ -12,9 +12,17 @@ namespace porthos::planning {
 
 using JointVector = std::vector<double>;  // one value per RobotModel variable
 
-// Moves `pose` by the link's joint at `value` (pose = pose * the joint's motion; nothing for a
-// fixed joint), without a whole product with the motion's identity parts.
-void apply_joint(const Link& link, double value, Isometry& pose);
+// out = a * b for rigid motions, inline (Eigen's transform product is a call on the hot path);
+// out must be neither a nor b.
+inline void compose(const Isometry& a, const Isometry& b, Isometry& out) {
+  out.translation().noalias() = a.linear() * b.translation() + a.translation();
+  out.linear().noalias() = a.linear() * b.linear();
+}
+
+// out = the link's pose from its parent's: parent * origin * its joint's motion at q (rotating
+// or sliding the frame in place, not a product with the motion's identity parts); out must not
+// be parent.
+void place_link(const Link& link, const Isometry& parent, const JointVector& q, Isometry& out);
 
 // Pose of every link in the root frame.
 std::vector<Isometry> forward_kinematics(const RobotModel& model, const JointVector& q);
