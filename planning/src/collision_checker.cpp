@@ -40,6 +40,7 @@ struct Part {
   int attached = -1;  // index in scene.attached, -1 for the robot's own shapes
   std::string label;
   Isometry local = Isometry::Identity();  // link frame -> shape frame
+  bool local_turns = false;               // local is not a pure shift (most shapes are)
   bool moving = true;
   std::unique_ptr<fcl::CollisionObjectd> object;       // padded: against the world
   std::unique_ptr<fcl::CollisionObjectd> self_object;  // unpadded: against the robot
@@ -246,6 +247,7 @@ struct CollisionChecker::Impl {
   // `part`'s shapes for `shape`: padded against the world, bare against the robot (whose links
   // touch by design), with the boxes that hold them.
   void add_part(Part part, const Shape& shape) {
+    part.local_turns = part.local.linear() != Eigen::Matrix3d::Identity();
     part.object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, options.padding));
     part.object->setUserData(nullptr);
     part.self_object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0.0));
@@ -362,7 +364,14 @@ struct CollisionChecker::Impl {
     for (std::size_t p = 0; p < parts.size(); ++p) {
       auto& part = parts[p];
       if (moving_only && !part.moving) continue;
-      compose(link_poses[part.link], part.local, part.world);
+      const Isometry& link_pose = link_poses[part.link];
+      if (part.local_turns) {
+        compose(link_pose, part.local, part.world);
+      } else {
+        part.world.translation().noalias() =
+            link_pose.linear() * part.local.translation() + link_pose.translation();
+        part.world.linear() = link_pose.linear();
+      }
       if (part.padded_half) {
         part.padded_box = place(*part.padded_half, part.world);
         set_aabb(part.padded_box, part.padded_bounds);
@@ -377,6 +386,9 @@ struct CollisionChecker::Impl {
     if (group_boxes.empty()) return;
     std::fill(group_started.begin(), group_started.end(), false);
     for (std::size_t p = 0; p < parts.size(); ++p) {
+      // A group is one link's parts (and what it holds): all moving or all standing, and the
+      // standing ones keep the boxes of the last full pose.
+      if (moving_only && !parts[p].moving) continue;
       const int g = part_group[p];
       const fcl::AABBd& box = bare_aabb(parts[p]);
       auto& group = group_boxes[g];

@@ -1,8 +1,40 @@
 #include "porthos/planning/kinematics.hpp"
 
+#include <cmath>
+
 #include <Eigen/Geometry>
 
 namespace porthos::planning {
+
+namespace {
+
+// The index of the coordinate axis that `axis` lies along (+1 or -1 there, 0 elsewhere), or -1.
+int coordinate_axis(const Eigen::Vector3d& axis) {
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(axis[k]) == 1.0 && axis[(k + 1) % 3] == 0.0 && axis[(k + 2) % 3] == 0.0) return k;
+  }
+  return -1;
+}
+
+// frame = frame * rotation by `angle` about `axis`. About a coordinate axis (every arm joint in
+// the MJCF) only two columns mix: a quarter of the general product's work, and no rotation
+// matrix to build.
+void rotate_frame(Eigen::Matrix3d& frame, const Eigen::Vector3d& axis, double angle) {
+  const int k = coordinate_axis(axis);
+  if (k < 0) {
+    frame = frame * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+    return;
+  }
+  const double s = std::sin(angle) * axis[k];
+  const double c = std::cos(angle);
+  const int i = (k + 1) % 3;
+  const int j = (k + 2) % 3;
+  const Eigen::Vector3d col_i = frame.col(i);
+  frame.col(i) = c * col_i + s * frame.col(j);
+  frame.col(j) = c * frame.col(j) - s * col_i;
+}
+
+}  // namespace
 
 void place_link(const Link& link, const Isometry& parent, const JointVector& q, Isometry& out) {
   compose(parent, link.origin, out);
@@ -10,9 +42,12 @@ void place_link(const Link& link, const Isometry& parent, const JointVector& q, 
   const double value = q[link.variable];
   switch (link.joint_type) {
     case JointType::revolute:
-    case JointType::continuous:
-      out.linear() = out.linear() * Eigen::AngleAxisd(value, link.axis).toRotationMatrix();
+    case JointType::continuous: {
+      Eigen::Matrix3d frame = out.linear();
+      rotate_frame(frame, link.axis, value);
+      out.linear() = frame;
       break;
+    }
     case JointType::prismatic:
       out.translation() += out.linear() * (link.axis * value);
       break;

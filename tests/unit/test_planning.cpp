@@ -169,6 +169,38 @@ TEST(Planning, ForwardKinematicsMatchesMujoco) {
   }
 }
 
+TEST(Planning, PlaceLinkTurnsAboutEveryAxisAsTheGeneralRotation) {
+  // place_link turns about a coordinate axis without building a rotation: each signed axis, and
+  // a skewed one (the general path), must give parent * origin * AngleAxis(q, axis).
+  Isometry parent = Isometry::Identity();
+  parent.linear() =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  parent.translation() = Eigen::Vector3d(0.1, -0.2, 0.3);
+  Link link;
+  link.parent = 0;
+  link.variable = 0;
+  link.joint_type = JointType::revolute;
+  link.origin.linear() = Eigen::AngleAxisd(-0.4, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  link.origin.translation() = Eigen::Vector3d(0.02, 0.0, 0.05);
+  std::vector<Eigen::Vector3d> axes;
+  for (int k = 0; k < 3; ++k) {
+    axes.push_back(Eigen::Vector3d::Unit(k));
+    axes.push_back(-Eigen::Vector3d::Unit(k));
+  }
+  axes.push_back(Eigen::Vector3d(1, 0, 0.0026969).normalized());
+  for (const auto& axis : axes) {
+    link.axis = axis;
+    for (const double q : {-2.5, -0.3, 0.0, 1.1}) {
+      Isometry placed;
+      place_link(link, parent, JointVector{q}, placed);
+      const Isometry expected = parent * link.origin * Eigen::AngleAxisd(q, axis);
+      EXPECT_LT((placed.linear() - expected.linear()).norm(), 1e-12)
+          << axis.transpose() << " " << q;
+      EXPECT_LT((placed.translation() - expected.translation()).norm(), 1e-12);
+    }
+  }
+}
+
 TEST(Planning, JacobianMatchesFiniteDifferences) {
   const auto& robot = *robot_model();
   std::mt19937 rng(5);
