@@ -13,6 +13,7 @@ add_executable(porthos_unit_tests
   unit/test_model.cpp
   unit/test_obb.cpp
   unit/test_validity_memo.cpp
+  unit/test_stepped_motion_validator.cpp
   unit/test_octomap_fast.cpp
   unit/test_perception.cpp
   unit/test_planning.cpp

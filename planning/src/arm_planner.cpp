@@ -1,6 +1,7 @@
 #include "porthos/planning/arm_planner.hpp"
 
 #include "arm_problem.hpp"
+#include "stepped_motion_validator.hpp"
 #include "validity_memo.hpp"
 
 #include <algorithm>
@@ -488,14 +489,15 @@ std::vector<std::vector<double>> simplify(const og::PathGeometric& planned, cons
   const auto& request = problem.request;
   og::PathSimplifier simplifier(space.si, goals);
   const auto stop = ob::timedPlannerTerminationCondition(request.simplify_timeout);
-  // Motion checks every `fraction` of the space's extent (the space computes its segment
-  // length in setup()).
+  // Motion checks every `fraction` of the space's extent; the planner's own validator checks at
+  // `resolution` already.
+  const auto planner_validator = space.si->getMotionValidator();
   const auto simplified_at = [&](double fraction) {
     og::PathGeometric path = planned;
-    if (!space.manifold) {
-      space.si->setStateValidityCheckingResolution(fraction);
-      space.si->getStateSpace()->setup();
-    }
+    space.si->setMotionValidator(fraction == resolution
+                                     ? planner_validator
+                                     : std::make_shared<SteppedMotionValidator>(
+                                           space.si, fraction * space.si->getMaximumExtent()));
     switch (request.simplify) {
       case SimplifyMode::full:
         simplifier.simplify(path, stop);
@@ -514,6 +516,7 @@ std::vector<std::vector<double>> simplify(const og::PathGeometric& planned, cons
   if (space.manifold) return simplified_at(resolution);
   auto simplified = simplified_at(2 * resolution);
   if (!exact.clear_path(simplified)) simplified = simplified_at(resolution);
+  space.si->setMotionValidator(planner_validator);
   return simplified;
 }
 
