@@ -2156,7 +2156,7 @@ components:
         planner: {type: string, description: 'arm default RRTConnect, base RRT (control) or RRTConnect (dubins, reeds_shepp); GET /v1/planners; any letter case (rrtconnect is RRTConnect, as the result reports it)'}
         params:
           type: object
-          description: Planner parameters, passed through to OMPL.
+          description: Planner parameters, passed through to OMPL. For the arm without a path_constraint, RRTConnect's `range` defaults to 0.5 (rad, joint-space distance; OMPL's own default is a fifth of the space's extent, 1.52 rad here), which gives shorter gripper paths at the same cost.
           additionalProperties:
             oneOf: [{type: string}, {type: number}, {type: boolean}]
         timeout: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 300, default: 5, description: 's (the base defaults to 30)'}
@@ -2177,7 +2177,7 @@ components:
                 - {type: array, items: {type: number}, minItems: 3, maxItems: 3}
         velocity_scale: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 1, default: 1, description: group arm only}
         acceleration_scale: {type: number, exclusiveMinimum: true, minimum: 0, maximum: 1, default: 1, description: group arm only}
-        simplify_timeout: {type: number, minimum: 0, maximum: 60, default: 0.5, description: 's, group arm only'}
+        simplify_timeout: {type: number, minimum: 0, maximum: 60, default: 0.5, description: 's, group arm only: bounds the search for a better goal, and on the orientation constraint OMPL''s repeated simplification; one round of simplification always runs'}
         base: {$ref: '#/components/schemas/BasePlanOptions'}
     BasePlanOptions:
       type: object

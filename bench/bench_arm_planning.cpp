@@ -185,6 +185,7 @@ int main(int argc, char** argv) {
         request.collision.box_proofs = name != kBaseline;
         request.goal = PoseGoal{pose(0.45406, 0.18, 0.4447, kGripper)};
         if (getenv("PORTHOS_GOALS")) request.goal_samples = std::atoi(getenv("PORTHOS_GOALS"));
+        if (getenv("PORTHOS_RANGE")) request.params["range"] = getenv("PORTHOS_RANGE");
         if (getenv("PORTHOS_RES")) request.resolution = std::atof(getenv("PORTHOS_RES"));
         if (getenv("PORTHOS_PAD")) request.collision.padding = std::atof(getenv("PORTHOS_PAD"));
         if (constrained) {

@@ -77,6 +77,12 @@ std::string outside_limits(const std::string& which, const std::string& joint, d
   return out.str();
 }
 constexpr double kBlendRadius = 0.15;  // rad, joint-space distance of a corner blend
+// rad, joint-space distance: RRTConnect's longest extension in the arm's joint space unless the
+// request sets "range". OMPL's default, a fifth of the space's extent (1.52 rad), grows trees
+// whose paths the simplifier cannot straighten in one pass: 0.5 gave a 0.54 m gripper path
+// against 0.65 m at the same cost (table 4.2, docs/BENCHMARKS.md). Not on the constraint
+// manifold, where it made planning slower.
+constexpr double kJointSpaceRange = 0.5;
 
 // The end effector's orientation error against the constraint, in the target's axes.
 Eigen::Vector3d orientation_deviation(const RobotModel& robot, const Isometry& base,
@@ -455,8 +461,11 @@ void set_up(og::SimpleSetup& setup, const ArmSpace& space, const ArmPlanProblem&
     goals->addState(state);
   }
   setup.setGoal(goals);
-  setup.setPlanner(
-      make_geometric_planner(problem.request.planner, space.si, problem.request.params));
+  PlannerParams params = problem.request.params;
+  if (!space.manifold && problem.request.planner == "RRTConnect" && !params.contains("range")) {
+    params["range"] = std::to_string(kJointSpaceRange);
+  }
+  setup.setPlanner(make_geometric_planner(problem.request.planner, space.si, params));
 }
 
 // A failed plan says how much room its start and goal had: a start or goal that keeps little
@@ -477,6 +486,22 @@ std::string failure_reason(ob::PlannerStatus status, bool cancelled) {
   return "no solution found within the timeout (" + status.asString() + ")";
 }
 
+// One round of OMPL's simplification steps, as simplify() runs it first whatever its time
+// limit (the limit bounds its repeats, and here the search for a better goal): repeating them
+// until nothing changes cost three times as much in the joint space for a path 4% shorter
+// (table 4.2, docs/BENCHMARKS.md). simplify()'s checkAndRepair is left out: every state the
+// steps move is checked, and the swept check follows.
+void simplify_once(og::PathSimplifier& simplifier, og::PathGeometric& path,
+                   const ob::PlannerTerminationCondition& stop) {
+  simplifier.reduceVertices(path);
+  simplifier.collapseCloseVertices(path);
+  simplifier.shortcutPath(path);
+  simplifier.findBetterGoal(path, stop);
+  simplifier.shortcutPath(path);
+  simplifier.reduceVertices(path);
+  simplifier.smoothBSpline(path, 3, path.length() / 100.0);
+}
+
 // Simplifies the planned path. Shortcut candidates are first checked twice as coarsely as the
 // planner's motions, which is cheap; the exact check refuses more than half of those paths (15
 // of 25 in a counting run), and then the path is simplified again at the planner's resolution.
@@ -489,9 +514,16 @@ std::vector<std::vector<double>> simplify(const og::PathGeometric& planned, cons
   const auto& request = problem.request;
   og::PathSimplifier simplifier(space.si, goals);
   const auto stop = ob::timedPlannerTerminationCondition(request.simplify_timeout);
+  // The planner's validator goes back in place however this returns.
+  struct RestoreValidator {
+    const ob::SpaceInformationPtr& si;
+    const ob::MotionValidatorPtr validator;
+    ~RestoreValidator() { si->setMotionValidator(validator); }
+  };
+  const RestoreValidator restore{space.si, space.si->getMotionValidator()};
+  const auto& planner_validator = restore.validator;
   // Motion checks every `fraction` of the space's extent; the planner's own validator checks at
   // `resolution` already.
-  const auto planner_validator = space.si->getMotionValidator();
   const auto simplified_at = [&](double fraction) {
     og::PathGeometric path = planned;
     space.si->setMotionValidator(fraction == resolution
@@ -500,7 +532,11 @@ std::vector<std::vector<double>> simplify(const og::PathGeometric& planned, cons
                                            space.si, fraction * space.si->getMaximumExtent()));
     switch (request.simplify) {
       case SimplifyMode::full:
-        simplifier.simplify(path, stop);
+        if (space.manifold) {
+          simplifier.simplify(path, stop);
+        } else {
+          simplify_once(simplifier, path, stop);
+        }
         break;
       case SimplifyMode::shortcut:
         simplifier.reduceVertices(path);
@@ -516,7 +552,6 @@ std::vector<std::vector<double>> simplify(const og::PathGeometric& planned, cons
   if (space.manifold) return simplified_at(resolution);
   auto simplified = simplified_at(2 * resolution);
   if (!exact.clear_path(simplified)) simplified = simplified_at(resolution);
-  space.si->setMotionValidator(planner_validator);
   return simplified;
 }
 

@@ -5,6 +5,7 @@
 // re-estimates its projection's cells on every call: a quarter of a million instructions, a
 // twentieth of a plan (issue 18).
 
+#include <algorithm>
 #include <cmath>
 #include <queue>
 #include <utility>
@@ -38,9 +39,9 @@ class SteppedMotionValidator : public ompl::base::MotionValidator {
       if (!si_->isValid(test)) break;
     }
     si_->freeState(test);
-    const bool clear = j == n && si_->isValid(s2);
+    const bool clear = j >= n && si_->isValid(s2);  // n is 0 when s1 is s2
     if (!clear) {
-      last_valid.second = static_cast<double>(j - 1) / n;
+      last_valid.second = n > 0 ? static_cast<double>(std::min(j, n) - 1) / n : 0.0;
       if (last_valid.first != nullptr)
         space->interpolate(s1, s2, last_valid.second, last_valid.first);
     }

@@ -110,8 +110,9 @@ void post_execute(Context& context, const Request& request, const Responder& res
     throw Error(ErrorCode::wrong_group,
                 "explicit trajectories are for the arm; the base executes plans");
   }
-  context.motion.execute_arm({trajectory_of(*spec.trajectory), spec.trajectory->joint_names}, body,
-                             respond_job(respond, spec.wait));
+  context.motion.execute_arm(
+      {trajectory_of(*spec.trajectory), spec.trajectory->joint_names, /*plan=*/nullptr}, body,
+      respond_job(respond, spec.wait));
 }
 
 }  // namespace

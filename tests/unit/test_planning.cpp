@@ -373,6 +373,49 @@ TEST(Planning, BoxProofsLeaveEveryAnswerToFcl) {
   EXPECT_LT(colliding, trials * 4 / 5);
 }
 
+// A checker told that only the arm moves poses only the arm's parts and keeps the standing
+// parts' boxes from its last full pose: its self-collision answers (the arm against the base and
+// the Kinect included) must be those of a checker that poses the whole robot every time, before
+// and after the base moves. (Against the world they differ by design: standing parts are not
+// checked there.)
+TEST(Planning, ArmOnlyCheckerAnswersAsTheWholeRobotChecker) {
+  const auto scene = table_scene();  // its objects are not checked: self collisions only
+  const auto& robot = *robot_model();
+  CollisionOptions arm_only;
+  arm_only.moving_variables = robot.group("arm");
+  arm_only.objects = false;
+  arm_only.octomap = false;
+  CollisionOptions whole_robot = arm_only;
+  whole_robot.moving_variables.clear();
+  CollisionChecker arm_checker(scene, arm_only);
+  CollisionChecker whole_checker(scene, whole_robot);
+  std::mt19937 random(13);
+  int colliding = 0;
+  const int trials = 1200;
+  for (int t = 0; t < trials; ++t) {
+    if (t == trials / 2) {
+      Isometry base = scene->base_pose;
+      base.translation() += Eigen::Vector3d(0.05, -0.03, 0.0);
+      base.rotate(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()));
+      arm_checker.set_base_pose(base);
+      whole_checker.set_base_pose(base);
+    }
+    JointVector q = scene->current;
+    for (int v : arm_only.moving_variables) {
+      const auto& limits = robot.variables()[v].limits;
+      q[v] = std::uniform_real_distribution<double>(limits.lower, limits.upper)(random);
+    }
+    const bool valid = arm_checker.valid(q);
+    ASSERT_EQ(valid, whole_checker.valid(q)) << "trial " << t;
+    ASSERT_EQ(arm_checker.contacts(q, 8).size(), whole_checker.contacts(q, 8).size())
+        << "trial " << t;
+    colliding += valid ? 0 : 1;
+  }
+  // Both answers are common, so the agreement means something.
+  EXPECT_GT(colliding, trials / 20);
+  EXPECT_LT(colliding, trials * 19 / 20);
+}
+
 // world_clearance finds the OctoMap's nearest cell in the voxel grid: the distance FCL's own
 // OcTree query gives, for every moving part, near the map or far from it.
 TEST(Planning, GridClearanceIsTheOctreesDistance) {

@@ -57,7 +57,7 @@ TEST(SteppedMotionValidator, AsksWhatOmplsDiscreteValidatorAsksAtTheSameStep) {
     for (int trial = 0; trial < 200; ++trial) {
       for (int k = 0; k < 3; ++k) {
         a[k] = coordinate(rng);
-        b[k] = coordinate(rng);
+        b[k] = trial % 10 == 0 ? a[k] : coordinate(rng);  // some motions go nowhere
       }
       const bool clear = ompl_validator.checkMotion(a.get(), b.get());
       EXPECT_EQ(ours.checkMotion(a.get(), b.get()), clear);
@@ -67,6 +67,11 @@ TEST(SteppedMotionValidator, AsksWhatOmplsDiscreteValidatorAsksAtTheSameStep) {
       const bool walked_clear = ompl_validator.checkMotion(a.get(), b.get(), ompl_last);
       EXPECT_EQ(ours.checkMotion(a.get(), b.get(), our_last), walked_clear);
       if (walked_clear) continue;  // the last clear state is set only for a blocked motion
+      // A motion that goes nowhere: OMPL's fraction is -1/0; ours is the start, 0.
+      if (trial % 10 == 0) {
+        EXPECT_EQ(our_last.second, 0.0);
+        continue;
+      }
       EXPECT_DOUBLE_EQ(our_last.second, ompl_last.second);
       for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(last_ours[k], last_ompl[k]);
     }

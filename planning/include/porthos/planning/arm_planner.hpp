@@ -26,8 +26,10 @@
 
 namespace porthos::planning {
 
-// How a planned path is simplified: full is OMPL's simplify (vertex reduction, shortcuts, better
-// goals, B-spline smoothing); shortcut is vertex reduction and shortcuts only.
+// How a planned path is simplified: full is OMPL's simplification steps (vertex reduction,
+// shortcuts, better goals, B-spline smoothing), each once in the joint space and repeated to a
+// fixed point (OMPL's simplify) on the constraint manifold; shortcut is vertex reduction and
+// shortcuts only.
 enum class SimplifyMode { full, shortcut, none };
 
 struct JointGoal {
