@@ -2,8 +2,8 @@
 // OMPL's discrete motion check (the end state first, then the interior states by halving, as
 // DiscreteMotionValidator does) at a step length of its own. The simplifier checks twice as
 // coarsely as the planner this way without re-running the state space's setup(), which
-// re-estimates its projection's cells on every call: a quarter of a million instructions, a
-// twentieth of a plan (issue 18).
+// re-estimates its projection's cells on every call: a quarter of a million instructions, twice
+// a plan, about 4% of its planning and simplification (issue 18).
 
 #include <algorithm>
 #include <cmath>
