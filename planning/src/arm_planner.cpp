@@ -521,15 +521,10 @@ std::vector<std::vector<double>> simplify(const og::PathGeometric& planned, cons
     ~RestoreValidator() { si->setMotionValidator(validator); }
   };
   const RestoreValidator restore{space.si, space.si->getMotionValidator()};
-  const auto& planner_validator = restore.validator;
-  // Motion checks every `fraction` of the space's extent; the planner's own validator checks at
-  // `resolution` already.
-  const auto simplified_at = [&](double fraction) {
+  // Simplifies with `validator` checking the shortcuts' motions.
+  const auto simplified_with = [&](const ob::MotionValidatorPtr& validator) {
     og::PathGeometric path = planned;
-    space.si->setMotionValidator(fraction == resolution
-                                     ? planner_validator
-                                     : std::make_shared<SteppedMotionValidator>(
-                                           space.si, fraction * space.si->getMaximumExtent()));
+    space.si->setMotionValidator(validator);
     switch (request.simplify) {
       case SimplifyMode::full:
         if (space.manifold) {
@@ -549,9 +544,11 @@ std::vector<std::vector<double>> simplify(const og::PathGeometric& planned, cons
     if (space.manifold) path.interpolate();  // keep the timed path on the constraint manifold
     return space.points(path);
   };
-  if (space.manifold) return simplified_at(resolution);
-  auto simplified = simplified_at(2 * resolution);
-  if (!exact.clear_path(simplified)) simplified = simplified_at(resolution);
+  // The planner's own validator checks at `resolution`.
+  if (space.manifold) return simplified_with(restore.validator);
+  auto simplified = simplified_with(std::make_shared<SteppedMotionValidator>(
+      space.si, 2 * resolution * space.si->getMaximumExtent()));
+  if (!exact.clear_path(simplified)) simplified = simplified_with(restore.validator);
   return simplified;
 }
 

@@ -16,22 +16,22 @@ int coordinate_axis(const Eigen::Vector3d& axis) {
   return -1;
 }
 
-// frame = frame * rotation by `angle` about `axis`. About a coordinate axis (every arm joint in
-// the MJCF) only two columns mix: a quarter of the general product's work, and no rotation
-// matrix to build.
-void rotate_frame(Eigen::Matrix3d& frame, const Eigen::Vector3d& axis, double angle) {
+// pose's frame = its frame * rotation by `angle` about `axis`. About a coordinate axis (every
+// arm joint in the MJCF) only two columns mix: a quarter of the general product's work, and no
+// rotation matrix to build.
+void rotate_frame(Isometry& pose, const Eigen::Vector3d& axis, double angle) {
   const int k = coordinate_axis(axis);
   if (k < 0) {
-    frame = frame * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+    pose.linear() = pose.linear() * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
     return;
   }
   const double s = std::sin(angle) * axis[k];
   const double c = std::cos(angle);
-  const int i = (k + 1) % 3;
-  const int j = (k + 2) % 3;
-  const Eigen::Vector3d col_i = frame.col(i);
-  frame.col(i) = c * col_i + s * frame.col(j);
-  frame.col(j) = c * frame.col(j) - s * col_i;
+  auto frame = pose.linear();
+  const Eigen::Vector3d col_i = frame.col((k + 1) % 3);
+  auto col_j = frame.col((k + 2) % 3);
+  frame.col((k + 1) % 3) = c * col_i + s * col_j;
+  col_j = c * col_j - s * col_i;
 }
 
 }  // namespace
@@ -42,12 +42,9 @@ void place_link(const Link& link, const Isometry& parent, const JointVector& q, 
   const double value = q[link.variable];
   switch (link.joint_type) {
     case JointType::revolute:
-    case JointType::continuous: {
-      Eigen::Matrix3d frame = out.linear();
-      rotate_frame(frame, link.axis, value);
-      out.linear() = frame;
+    case JointType::continuous:
+      rotate_frame(out, link.axis, value);
       break;
-    }
     case JointType::prismatic:
       out.translation() += out.linear() * (link.axis * value);
       break;
