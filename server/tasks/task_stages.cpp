@@ -20,6 +20,13 @@ Isometry translated(const Isometry& pose, const Eigen::Vector3d& by) {
 
 namespace {
 
+// m: the arm's links keep this from the known objects all along the lowering line (the object
+// it holds ends 2 mm above its support). The stage plans the line again from where the transport
+// stopped, a few millimetres off: an elbow that would end a hair above a table's edge there
+// leaves the swept check nothing to prove the motion with (it proves goals that keep at least
+// swept_spacing / 32 more than the padding), and a real arm would scrape the table.
+constexpr double kLoweringArmClearance = 0.01;
+
 // The arm's values of a full joint vector, and a full vector with the fingers open.
 std::vector<double> arm_values(const planning::RobotModel& robot, const planning::JointVector& q) {
   std::vector<double> out;
@@ -85,10 +92,14 @@ IkOutcome solve(const planning::PlanningScenePtr& scene, const Isometry& link7,
   return out;
 }
 
-// Whether the straight line from configuration `from` to link7 at `to` (root frame) can be
-// followed: the same Cartesian planning the stage will run, on the scene with the arm at `from`.
-bool line_works(const planning::PlanningScenePtr& scene, const planning::JointVector& from,
-                const Isometry& to, double padding, bool avoid_collisions, double min_fraction) {
+// The path (arm values) of the straight line from configuration `from` to link7 at `to` (root
+// frame) where it can be followed: the same Cartesian planning the stage will run, on the scene
+// with the arm at `from`.
+std::optional<std::vector<std::vector<double>>> line_path(const planning::PlanningScenePtr& scene,
+                                                          const planning::JointVector& from,
+                                                          const Isometry& to, double padding,
+                                                          bool avoid_collisions,
+                                                          double min_fraction) {
   auto moved = std::make_shared<planning::PlanningScene>(*scene);
   moved->current = from;
   planning::ArmPlanRequest request;
@@ -100,10 +111,37 @@ bool line_works(const planning::PlanningScenePtr& scene, const planning::JointVe
   request.collision.octomap = false;
   request.collision.padding = padding;
   try {
-    return planning::plan_arm(moved, request).success;
+    auto result = planning::plan_arm(moved, request);
+    if (!result.success) return std::nullopt;
+    return std::move(result.path);
   } catch (const Error&) {
-    return false;  // its start collides, say
+    return std::nullopt;  // its start collides, say
   }
+}
+
+bool line_works(const planning::PlanningScenePtr& scene, const planning::JointVector& from,
+                const Isometry& to, double padding, bool avoid_collisions, double min_fraction) {
+  return line_path(scene, from, to, padding, avoid_collisions, min_fraction).has_value();
+}
+
+// Whether the arm's own links (not what it holds) keep `clearance` from the known objects at
+// every configuration of `path` (arm values, written into `from`).
+bool arm_keeps_clear(const planning::PlanningScenePtr& scene, const planning::JointVector& from,
+                     const std::vector<std::vector<double>>& path, double clearance) {
+  auto bare = std::make_shared<planning::PlanningScene>(*scene);
+  bare->attached.clear();
+  planning::CollisionOptions options;
+  options.octomap = false;
+  options.self = false;
+  options.padding = clearance;
+  options.moving_variables = scene->robot->group("arm");
+  planning::CollisionChecker checker(bare, options);
+  planning::JointVector q = from;
+  for (const auto& values : path) {
+    for (std::size_t i = 0; i < values.size(); ++i) q[options.moving_variables[i]] = values[i];
+    if (!checker.valid(q)) return false;
+  }
+  return true;
 }
 
 double yaw_of(const Eigen::Matrix3d& rotation) {
@@ -263,7 +301,8 @@ std::optional<std::vector<Stage>> place_stages(const planning::PlanningScenePtr&
   const auto above_ik = solve(scene, above, hinted(robot, scene->current, hint), 0.01, 4);
   ++search.tried;
   for (const auto& q : above_ik.solutions) {
-    if (line_works(scene, q, at, 0.0, true, 1.0)) {
+    const auto lowering = line_path(scene, q, at, 0.0, true, 1.0);
+    if (lowering && arm_keeps_clear(scene, q, *lowering, kLoweringArmClearance)) {
       return place_sequence(settings, arm_values(robot, q), at);
     }
   }

@@ -120,30 +120,54 @@ TEST(TaskStages, TheTwoTablesCanIsPickedAfterDrivingToAPlacedBase) {
   EXPECT_LT(placement->tried, 20);
 }
 
+namespace {
+
+// table_pick's can in the hand, lifted 5 cm as the pick leaves it: the scene holding it.
+struct CanInHand {
+  sim::Simulation simulation{test::scene("table_pick")};
+  planning::PlanningScenePtr scene =
+      world::build_planning_scene(test::snapshot(simulation), nullptr);
+  planning::Isometry picked_from = scene->find_object("can")->pose;  // world
+  planning::AttachedObject held;
+  planning::PlanningScenePtr held_scene;
+
+  CanInHand() {
+    const auto& robot = *scene->robot;
+    const auto& can = *scene->find_object("can");
+    tasks::StageSearch search;
+    const auto stages = tasks::pick_stages(scene, can, tasks::gripper_geometry(simulation.scene()),
+                                           std::nullopt, tasks::TaskSettings{}, search);
+    if (!stages) return;
+    planning::IkRequest ik;
+    ik.target = (*stages)[2].line.waypoints.front();  // the approach's end: link7 at the grasp
+    ik.target.translation().z() += 0.05;
+    const auto grasp = planning::solve_ik(robot, robot.group("arm"), scene->current, ik);
+    if (grasp.solutions.empty()) return;
+    auto holding = std::make_shared<planning::PlanningScene>(*scene);
+    holding->current = grasp.solutions.front();
+    const int link7 = robot.link_index("link7");
+    held = {"can",
+            link7,
+            {},
+            can.shapes,
+            {link7, robot.link_index("claw1"), robot.link_index("claw2")}};
+    held.link_to_object =
+        (*stages)[2].line.waypoints.front().inverse() * scene->base_pose.inverse() * can.pose;
+    holding->attached.push_back(held);
+    std::erase_if(holding->objects, [](const auto& o) { return o.name == "can"; });
+    held_scene = holding;
+  }
+};
+
+}  // namespace
+
 TEST(TaskStages, HoldingTheCanTheArmCarriesItUprightPulledInOverTheBase) {
-  // table_pick's can in the hand, lifted 5 cm as the pick leaves it.
-  sim::Simulation simulation(test::scene("table_pick"));
-  const auto scene = world::build_planning_scene(test::snapshot(simulation), nullptr);
-  const auto& robot = *scene->robot;
-  const auto& can = *scene->find_object("can");
-  tasks::StageSearch search;
-  const auto stages = tasks::pick_stages(scene, can, tasks::gripper_geometry(simulation.scene()),
-                                         std::nullopt, tasks::TaskSettings{}, search);
-  ASSERT_TRUE(stages);
-  planning::IkRequest ik;
-  ik.target = (*stages)[2].line.waypoints.front();  // the approach's end: link7 at the grasp
-  ik.target.translation().z() += 0.05;
-  const auto grasp = planning::solve_ik(robot, robot.group("arm"), scene->current, ik);
-  ASSERT_FALSE(grasp.solutions.empty());
-  auto held_scene = std::make_shared<planning::PlanningScene>(*scene);
-  held_scene->current = grasp.solutions.front();
+  CanInHand hand;
+  ASSERT_TRUE(hand.held_scene);
+  const auto& robot = *hand.scene->robot;
   const int link7 = robot.link_index("link7");
-  planning::AttachedObject held{
-      "can", link7, {}, can.shapes, {link7, robot.link_index("claw1"), robot.link_index("claw2")}};
-  held.link_to_object =
-      (*stages)[2].line.waypoints.front().inverse() * scene->base_pose.inverse() * can.pose;
-  held_scene->attached.push_back(held);
-  std::erase_if(held_scene->objects, [](const auto& o) { return o.name == "can"; });
+  const auto& held = hand.held;
+  const auto& held_scene = hand.held_scene;
 
   const auto carry = tasks::carry_posture(held_scene, &held);
   ASSERT_TRUE(carry);
@@ -159,4 +183,63 @@ TEST(TaskStages, HoldingTheCanTheArmCarriesItUprightPulledInOverTheBase) {
       planning::link_pose(robot, held_scene->current, link7) * held.link_to_object;
   EXPECT_LT((object.translation() - shoulder).head<2>().norm(),
             (picked_at.translation() - shoulder).head<2>().norm());
+}
+
+TEST(TaskStages, ThePlacesLoweringStillPlansFromWhereTheTransportStoppedAFewMillimetresOff) {
+  // two_tables' place (the can at 0.10, 2.28 on table_b) from base poses around the one a CI run
+  // drove to. The lower stage plans its line again from where the transport stopped: the arm's
+  // joints a little off the posture checked (a gripper up to 7 mm off there). From each such
+  // start the line must still pass the exact swept check, and the arm's links keep clear of the
+  // table: in that run the elbow ended a tenth of a millimetre above table_b's edge, too little
+  // for the swept check to prove, and the place failed.
+  CanInHand hand;
+  ASSERT_TRUE(hand.held_scene);
+  TwoTables world;
+  const auto& robot = *world.scene->robot;
+  const auto& arm = robot.group("arm");
+  int placed = 0;
+  for (const double dx : {-0.015, 0.0, 0.015}) {
+    for (const double dy : {-0.015, 0.0, 0.015}) {
+      auto there = std::make_shared<planning::PlanningScene>(
+          *planning::with_base_at(*world.scene, {0.067 + dx, 1.769 + dy, 1.767}));
+      std::erase_if(there->objects, [](const auto& o) { return o.name == "can"; });
+      there->attached = {hand.held};
+      there->current = hand.held_scene->current;  // as it was lifted
+      const auto carry = tasks::carry_posture(there, &hand.held);
+      ASSERT_TRUE(carry);
+      const auto carrying = tasks::with_arm_at(*there, *carry);
+      tasks::StageSearch search;
+      const auto stages = tasks::place_stages(carrying, hand.held, {0.10, 2.28, 0.44},
+                                              tasks::TaskSettings{}, search);
+      if (!stages) continue;  // the base placement would try another pose
+      ++placed;
+      const auto& lower = (*stages)[1];
+      ASSERT_EQ(lower.name, "lower");
+      const auto above = tasks::with_arm_at(*carrying, (*stages)[0].joints);
+      planning::ArmPlanRequest request;
+      request.collision.octomap = false;
+      request.collision.padding = lower.padding;
+      request.goal = lower.line;
+      auto bare = std::make_shared<planning::PlanningScene>(*above);
+      bare->attached.clear();
+      planning::CollisionOptions arm_only;
+      arm_only.octomap = false;
+      arm_only.self = false;
+      arm_only.moving_variables = arm;
+      planning::CollisionChecker links(bare, arm_only);
+      for (int off = 0; off < 2 * static_cast<int>(arm.size()) + 1; ++off) {
+        auto start = std::make_shared<planning::PlanningScene>(*above);
+        if (off > 0) start->current[arm[(off - 1) / 2]] += off % 2 == 1 ? 0.01 : -0.01;  // rad
+        const auto line = planning::plan_arm(start, request);
+        ASSERT_TRUE(line.success) << dx << " " << dy << " joint offset " << off << ": "
+                                  << line.error;
+        for (const auto& values : line.path) {
+          planning::JointVector q = start->current;
+          for (std::size_t i = 0; i < arm.size(); ++i) q[arm[i]] = values[i];
+          EXPECT_GT(links.clearance(q).distance, 0.005) << dx << " " << dy << " offset " << off;
+        }
+      }
+    }
+  }
+  EXPECT_GE(placed, 5);
 }

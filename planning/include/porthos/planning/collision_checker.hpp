@@ -22,8 +22,8 @@ struct CollisionOptions {
   bool objects = true;  // check the known objects
   bool octomap = true;  // check the OctoMap
   bool self = true;     // check self-collision
-  // m added around the robot's shapes when checked against the world (not between its own links,
-  // which touch by design, nor around attached objects).
+  // m added around the robot's shapes, and those of what it holds, when checked against the world
+  // (not between its own links, which touch by design).
   double padding = 0.0;
   // Only links moved by these variables (and what they hold) are checked against the world and
   // each other; empty: every link.
