@@ -217,7 +217,15 @@ ArmPlanResult solve_cartesian(const ArmPlanProblem& problem,
     }
     result.max_line_deviation = std::max(result.max_line_deviation, nearest);
   }
-  if (!result.valid) result.error = "the path comes closer than the padding between its steps";
+  if (!result.valid) {
+    result.error = "the path comes closer than the padding between its steps";
+    // An end that barely keeps the padding cannot be proved: say so, it is not a near miss.
+    const double finest = request.swept_spacing / (2 << SweptPathChecker::kFinerLevels);
+    if (exact.endpoint_margins().back() <= 0.0) {
+      result.error += " (its end keeps less than " + format(finest * 1000) +
+                      " mm beyond the padding: too little to prove the motion into it)";
+    }
+  }
   result.success = result.valid;
   result.planning_time = elapsed();
   if (result.success && !stopped.empty()) result.error = "stopped early: " + stopped;

@@ -1099,6 +1099,46 @@ TEST(CartesianPath, ALineIntoTheTableStopsWhereItWouldCollide) {
   EXPECT_GT(partial.min_clearance, 0.0);
 }
 
+TEST(CartesianPath, AnEndABareHairFromTheTableCannotBeProvedAndSaysSo) {
+  // Lowering onto the table: the height where the line's end comes within a tenth of a
+  // millimetre of it (bisected on the planned lines). The end keeps the padding (0), but the
+  // swept check proves a motion into an end only where it keeps swept_spacing / 32 more; a
+  // millimetre higher the same line is proved.
+  const auto scene = table_scene(arm_at(above_the_table(0.15)));
+  CollisionOptions world;
+  world.octomap = false;
+  world.self = false;
+  world.moving_variables = scene->robot->group("arm");
+  CollisionChecker distance(scene, world);
+  const auto end_clearance = [&](double height) {
+    const auto line = plan_arm(scene, cartesian_request({above_the_table(height)}));
+    if (line.fraction < 1.0) return -1.0;
+    JointVector q = scene->current;
+    for (std::size_t k = 0; k < line.variables.size(); ++k)
+      q[line.variables[k]] = line.path.back()[k];
+    return distance.clearance(q).distance;
+  };
+  double touching = -0.05;
+  double clear = 0.08;
+  ASSERT_LT(end_clearance(touching), 0.0);
+  ASSERT_GT(end_clearance(clear), 0.0);
+  for (int i = 0; i < 40 && end_clearance(clear) > 1e-4; ++i) {
+    const double middle = (touching + clear) / 2;
+    (end_clearance(middle) > 0.0 ? clear : touching) = middle;
+  }
+  const double gap = end_clearance(clear);
+  ASSERT_GT(gap, 0.0);
+  ASSERT_LT(gap, 1e-4);
+  const auto unproved = plan_arm(scene, cartesian_request({above_the_table(clear)}));
+  EXPECT_FALSE(unproved.success);
+  EXPECT_DOUBLE_EQ(unproved.fraction, 1.0);
+  EXPECT_NE(unproved.error.find("its end keeps less than 0.125 mm beyond the padding"),
+            std::string::npos)
+      << unproved.error;
+  const auto proved = plan_arm(scene, cartesian_request({above_the_table(clear + 0.001)}));
+  EXPECT_TRUE(proved.success) << proved.error;
+}
+
 TEST(CartesianPath, RequestsOutsideTheLimitsAreRefusedBeforePlanning) {
   const auto scene = table_scene(arm_at(above_the_table(0.15)));
   auto request = cartesian_request({above_the_table(0.1)});
