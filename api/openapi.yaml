@@ -1041,7 +1041,7 @@ paths:
         not_graspable (it is welded by POST /v1/scene/attach, not held by the fingers: detach
         it), 422 invalid_goal (no surface under the position), 422 goal_unreachable (no
         straight lowering from above it in reach that keeps the arm's links 1 cm from the known
-        objects, from here or from any base pose tried).
+        objects and its hand 1 mm, from here or from any base pose tried).
         Out of reach from where the base stands, the place drives first as a pick does (stages
         base placement, carry, drive), carrying the object pulled in over the base, upright.
       operationId: postTaskPlace

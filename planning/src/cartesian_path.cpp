@@ -223,7 +223,8 @@ ArmPlanResult solve_cartesian(const ArmPlanProblem& problem,
     const double finest = request.swept_spacing / (2 << SweptPathChecker::kFinerLevels);
     if (exact.endpoint_margins().back() <= 0.0) {
       result.error += " (its end keeps less than " + format(finest * 1000) +
-                      " mm beyond the padding: too little to prove the motion into it)";
+                      " mm beyond the padding: the check proves the motion into an end only "
+                      "where it keeps that much more)";
     }
   }
   result.success = result.valid;

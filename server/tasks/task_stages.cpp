@@ -22,10 +22,13 @@ namespace {
 
 // m: the arm's links keep this from the known objects all along the lowering line (the object
 // it holds ends 2 mm above its support). The stage plans the line again from where the transport
-// stopped, a few millimetres off: an elbow that would end a hair above a table's edge there
-// leaves the swept check nothing to prove the motion with (it proves goals that keep at least
-// swept_spacing / 32 more than the padding), and a real arm would scrape the table.
+// stopped, a few millimetres off, and the arm is redundant: an elbow that would end a hair above
+// a table's edge there leaves the swept check nothing to prove the motion with (it proves ends
+// that keep at least swept_spacing / 32 more than the padding), and a real arm would scrape it.
 constexpr double kLoweringArmClearance = 0.01;
+// m: the hand (link7, the fingers) ends where the object's place puts it, from any start; it
+// may hold a short object near its support, but not closer than this.
+constexpr double kLoweringHandClearance = 0.001;
 
 // The arm's values of a full joint vector, and a full vector with the fingers open.
 std::vector<double> arm_values(const planning::RobotModel& robot, const planning::JointVector& q) {
@@ -124,22 +127,39 @@ bool line_works(const planning::PlanningScenePtr& scene, const planning::JointVe
   return line_path(scene, from, to, padding, avoid_collisions, min_fraction).has_value();
 }
 
-// Whether the arm's own links (not what it holds) keep `clearance` from the known objects at
-// every configuration of `path` (arm values, written into `from`).
-bool arm_keeps_clear(const planning::PlanningScenePtr& scene, const planning::JointVector& from,
-                     const std::vector<std::vector<double>>& path, double clearance) {
+// The robot without the shapes of `links`.
+std::shared_ptr<const planning::RobotModel> without_shapes(const planning::RobotModel& robot,
+                                                           const std::vector<int>& links) {
+  auto kept = robot.links();
+  for (int l : links) kept[l].shapes.clear();
+  return std::make_shared<planning::RobotModel>(robot.name(), std::move(kept), robot.variables(),
+                                                robot.groups(),
+                                                robot.links()[robot.end_effector()].name);
+}
+
+// Whether, at every configuration of `path` (arm values, written into `from`), the hand holding
+// `held` (its touch links: link7, the claws) keeps kLoweringHandClearance from the known objects
+// and the rest of the arm kLoweringArmClearance. What it holds is not checked here.
+bool lowering_keeps_clear(const planning::PlanningScenePtr& scene,
+                          const planning::JointVector& from,
+                          const std::vector<std::vector<double>>& path,
+                          const planning::AttachedObject& held) {
   auto bare = std::make_shared<planning::PlanningScene>(*scene);
   bare->attached.clear();
+  auto arm_alone = std::make_shared<planning::PlanningScene>(*bare);
+  arm_alone->robot = without_shapes(*scene->robot, held.touch_links);
   planning::CollisionOptions options;
   options.octomap = false;
   options.self = false;
-  options.padding = clearance;
   options.moving_variables = scene->robot->group("arm");
-  planning::CollisionChecker checker(bare, options);
+  options.padding = kLoweringHandClearance;
+  planning::CollisionChecker hand(bare, options);
+  options.padding = kLoweringArmClearance;
+  planning::CollisionChecker arm(arm_alone, options);
   planning::JointVector q = from;
   for (const auto& values : path) {
     for (std::size_t i = 0; i < values.size(); ++i) q[options.moving_variables[i]] = values[i];
-    if (!checker.valid(q)) return false;
+    if (!hand.valid(q) || !arm.valid(q)) return false;
   }
   return true;
 }
@@ -297,12 +317,13 @@ std::optional<std::vector<Stage>> place_stages(const planning::PlanningScenePtr&
       Eigen::AngleAxisd(yaw_of(object_now.linear()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Isometry at = scene->base_pose.inverse() * object_at * held.link_to_object.inverse();
   const Isometry above = translated(at, Eigen::Vector3d(0, 0, settings.lift));
-  // A posture above the place from which lowering it in a straight line works.
+  // A posture above the place from which lowering it in a straight line works, the arm clear
+  // of the tables.
   const auto above_ik = solve(scene, above, hinted(robot, scene->current, hint), 0.01, 4);
   ++search.tried;
   for (const auto& q : above_ik.solutions) {
     const auto lowering = line_path(scene, q, at, 0.0, true, 1.0);
-    if (lowering && arm_keeps_clear(scene, q, *lowering, kLoweringArmClearance)) {
+    if (lowering && lowering_keeps_clear(scene, q, *lowering, held)) {
       return place_sequence(settings, arm_values(robot, q), at);
     }
   }

@@ -1121,13 +1121,18 @@ TEST(CartesianPath, AnEndABareHairFromTheTableCannotBeProvedAndSaysSo) {
   double touching = -0.05;
   double clear = 0.08;
   ASSERT_LT(end_clearance(touching), 0.0);
-  ASSERT_GT(end_clearance(clear), 0.0);
-  for (int i = 0; i < 40 && end_clearance(clear) > 1e-4; ++i) {
-    const double middle = (touching + clear) / 2;
-    (end_clearance(middle) > 0.0 ? clear : touching) = middle;
-  }
-  const double gap = end_clearance(clear);
+  double gap = end_clearance(clear);
   ASSERT_GT(gap, 0.0);
+  for (int i = 0; i < 40 && gap > 1e-4; ++i) {
+    const double middle = (touching + clear) / 2;
+    const double at_middle = end_clearance(middle);
+    if (at_middle > 0.0) {
+      clear = middle;
+      gap = at_middle;
+    } else {
+      touching = middle;
+    }
+  }
   ASSERT_LT(gap, 1e-4);
   const auto unproved = plan_arm(scene, cartesian_request({above_the_table(clear)}));
   EXPECT_FALSE(unproved.success);

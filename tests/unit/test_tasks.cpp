@@ -127,7 +127,6 @@ struct CanInHand {
   sim::Simulation simulation{test::scene("table_pick")};
   planning::PlanningScenePtr scene =
       world::build_planning_scene(test::snapshot(simulation), nullptr);
-  planning::Isometry picked_from = scene->find_object("can")->pose;  // world
   planning::AttachedObject held;
   planning::PlanningScenePtr held_scene;
 

@@ -9,10 +9,12 @@
 // robot padded by `padding + spacing / 2`: any configuration between two checked ones lies within
 // spacing / 2 of one of them, so the robot keeps `padding` from the world all the way. Where
 // such a check fails next to a start or goal that keeps little more than the padding, the check
-// advances by finer steps (a check at padding + l covers travel 2 l), halving the step down to
+// advances by finer steps (a check at padding + l covers travel 2 l), halving l down to
 // spacing / 32 while none passes: conservative advancement with padded collision checks, no
 // distance queries. The start and goals need only keep `padding` themselves (they are where the
-// robot is, or must be). Self-collision is checked at the same configurations, unpadded.
+// robot is, or must be), but a goal that keeps less than spacing / 32 more leaves the last
+// stretch into it unproved, and its motion is refused. Self-collision is checked at the same
+// configurations, unpadded.
 // Where boxes around the shapes prove that the robot may move farther than that from a
 // configuration (CollisionChecker::free_travel: the world kept at the padding, the parts that
 // may not touch apart), one evaluation covers that stretch instead.
