@@ -220,9 +220,8 @@ ArmPlanResult solve_cartesian(const ArmPlanProblem& problem,
   if (!result.valid) {
     result.error = "the path comes closer than the padding between its steps";
     // An end that barely keeps the padding cannot be proved: say so, it is not a near miss.
-    const double finest = request.swept_spacing / (2 << SweptPathChecker::kFinerLevels);
     if (exact.endpoint_margins().back() <= 0.0) {
-      result.error += " (its end keeps less than " + format(finest * 1000) +
+      result.error += " (its end keeps less than " + format(exact.finest_level() * 1000) +
                       " mm beyond the padding: the check proves the motion into an end only "
                       "where it keeps that much more)";
     }

@@ -45,13 +45,19 @@ planning::JointVector with_open_fingers(const planning::RobotModel& robot,
   return q;
 }
 
+// `q` with the arm at `arm` (group order).
+planning::JointVector with_arm(const planning::RobotModel& robot, planning::JointVector q,
+                               const std::vector<double>& arm) {
+  const auto& group = robot.group("arm");
+  for (std::size_t i = 0; i < group.size() && i < arm.size(); ++i) q[group[i]] = arm[i];
+  return q;
+}
+
 // `q` with the arm at `hint`, when there is one.
 planning::JointVector hinted(const planning::RobotModel& robot, planning::JointVector q,
                              const IkHint& hint) {
   if (!hint) return q;
-  const auto& group = robot.group("arm");
-  for (std::size_t i = 0; i < group.size() && i < hint->size(); ++i) q[group[i]] = (*hint)[i];
-  return q;
+  return with_arm(robot, std::move(q), *hint);
 }
 
 struct IkOutcome {
@@ -156,9 +162,8 @@ bool lowering_keeps_clear(const planning::PlanningScenePtr& scene,
   planning::CollisionChecker hand(bare, options);
   options.padding = kLoweringArmClearance;
   planning::CollisionChecker arm(arm_alone, options);
-  planning::JointVector q = from;
   for (const auto& values : path) {
-    for (std::size_t i = 0; i < values.size(); ++i) q[options.moving_variables[i]] = values[i];
+    const auto q = with_arm(*scene->robot, from, values);
     if (!hand.valid(q) || !arm.valid(q)) return false;
   }
   return true;
@@ -249,9 +254,7 @@ planning::Grasp grasp_at(const Isometry& tcp, const planning::GripperGeometry& g
 planning::PlanningScenePtr with_arm_at(const planning::PlanningScene& scene,
                                        const std::vector<double>& arm) {
   auto moved = std::make_shared<planning::PlanningScene>(scene);
-  const auto& group = scene.robot->group("arm");
-  for (std::size_t i = 0; i < group.size() && i < arm.size(); ++i)
-    moved->current[group[i]] = arm[i];
+  moved->current = with_arm(*scene.robot, std::move(moved->current), arm);
   return moved;
 }
 

@@ -233,9 +233,9 @@ TEST(TaskStages, ThePlacesLoweringStillPlansFromWhereTheTransportStoppedAFewMill
         ASSERT_TRUE(line.success) << dx << " " << dy << " joint offset " << off << ": "
                                   << line.error;
         for (const auto& values : line.path) {
-          planning::JointVector q = start->current;
-          for (std::size_t i = 0; i < arm.size(); ++i) q[arm[i]] = values[i];
-          EXPECT_GT(links.clearance(q).distance, 0.005) << dx << " " << dy << " offset " << off;
+          const auto at = tasks::with_arm_at(*start, values);
+          EXPECT_GT(links.clearance(at->current).distance, 0.005)
+              << dx << " " << dy << " offset " << off;
         }
       }
     }

@@ -74,6 +74,8 @@ class SweptPathChecker {
 
   std::size_t checks() const;  // configurations checked or proved free (free_travel)
   double spacing() const { return spacing_; }
+  // m beyond the padding: the least margin an end must keep for the motion into it to be proved.
+  double finest_level() const { return finer_.back().extra; }
   // m: a lower bound on each endpoint's distance to the world beyond the padding (the largest
   // check padding it passes beyond it; 0 when it keeps no more).
   const std::vector<double>& endpoint_margins() const { return endpoint_margins_; }
