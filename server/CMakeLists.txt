@@ -62,7 +62,8 @@ porthos_layer(tasks
   SOURCES tasks/task_run.cpp tasks/task_runner.cpp tasks/task_stages.cpp
   DEPENDS porthos_motion)
 porthos_layer(http
-  SOURCES http/access_policy.cpp http/framing.cpp http/message.cpp http/router.cpp http/server.cpp
+  SOURCES http/access_policy.cpp http/framing.cpp http/message.cpp http/response_head.cpp
+          http/router.cpp http/server.cpp
           http/websocket_session.cpp
   DEPENDS porthos_api Boost::headers spdlog::spdlog Threads::Threads)
 porthos_layer(routes

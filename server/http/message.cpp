@@ -68,6 +68,13 @@ Response Response::bytes(std::string body, std::string content_type) {
   return response;
 }
 
+Response Response::shared(std::shared_ptr<const std::string> body, std::string content_type) {
+  Response response;
+  response.shared_body = std::move(body);
+  response.content_type = std::move(content_type);
+  return response;
+}
+
 bool is_clean_utf8(std::string_view text) {
   std::size_t i = 0;
   while (i < text.size()) {

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -44,11 +45,18 @@ struct Response {
   unsigned status = 200;
   std::string content_type = "application/json";
   std::string body;
+  // When set, the body instead of `body`: a document many answers share (the state), sent
+  // without a copy.
+  std::shared_ptr<const std::string> shared_body;
   std::vector<std::pair<std::string, std::string>> headers;
+
+  // The bytes the body holds, whichever of the two carries them.
+  std::string_view payload() const { return shared_body ? *shared_body : body; }
 
   static Response json(const nlohmann::json& body, unsigned status = 200);
   static Response error(const Error& error);
   static Response bytes(std::string body, std::string content_type);
+  static Response shared(std::shared_ptr<const std::string> body, std::string content_type);
 };
 
 using Responder = std::function<void(Response)>;

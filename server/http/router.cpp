@@ -93,7 +93,7 @@ void Router::run(const Route& route, Request request, const Responder& respond) 
   }
 }
 
-void Router::dispatch(const Request& request, const Responder& respond) const {
+void Router::dispatch(Request request, const Responder& respond) const {
   std::string allowed;
   for (const auto& route : routes_) {
     std::map<std::string, std::string> params;
@@ -103,9 +103,8 @@ void Router::dispatch(const Request& request, const Responder& respond) const {
       allowed += to_string(route.method);
       continue;
     }
-    Request matched = request;
-    matched.params = std::move(params);
-    run(route, std::move(matched), respond);
+    request.params = std::move(params);
+    run(route, std::move(request), respond);
     return;
   }
   if (!allowed.empty()) {

@@ -32,7 +32,8 @@ class Router {
   // A WebSocket route: upgrade requests go to `route`; a plain GET is a 426 upgrade_required.
   void add_websocket(const std::string& pattern, WebSocketRoute route);
 
-  void dispatch(const Request& request, const Responder& respond) const;
+  // Takes the request (a session moves its own in: no copy per request).
+  void dispatch(Request request, const Responder& respond) const;
   // The WebSocket route `segments` name, or nullptr.
   const WebSocketRoute* websocket(const std::vector<std::string>& segments) const;
 

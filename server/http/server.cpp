@@ -19,6 +19,7 @@
 #include <boost/beast/websocket/rfc6455.hpp>
 
 #include "http/framing.hpp"
+#include "http/response_head.hpp"
 #include "http/websocket_session.hpp"
 
 namespace porthos::http {
@@ -117,6 +118,10 @@ class Session : public std::enable_shared_from_this<Session> {
         slot_(std::make_shared<ConnectionSlot>(shared_, remote_)) {}
 
   void start() {
+    // Writes are tried at once (write_answer): a full socket says would_block instead of blocking
+    // the I/O thread. Asynchronous operations are unaffected.
+    beast::error_code ignored;
+    socket_.non_blocking(true, ignored);
     asio::dispatch(socket_.get_executor(), [self = shared_from_this()] { self->read_request(); });
   }
 
@@ -251,6 +256,8 @@ class Session : public std::enable_shared_from_this<Session> {
       return refuse(Error(ErrorCode::internal, error.what()));
     }
     stop_timer();  // the WebSocket session keeps its own time
+    beast::error_code ignored;
+    socket_.non_blocking(false, ignored);  // as Beast's WebSocket stream expects it
     auto connection = start_websocket(std::move(socket_), parser_->release(), std::move(slot_),
                                       remote_, shared_->options.websocket, std::move(accept));
     parser_.reset();
@@ -300,7 +307,7 @@ class Session : public std::enable_shared_from_this<Session> {
       if (answer->done.exchange(true)) return;
       answer->session->answer(std::move(response));
     };
-    shared_->router.dispatch(request_, respond);
+    shared_->router.dispatch(std::move(request_), respond);
   }
 
   // Never throws: it runs inline from handlers and from the Answer guard's destructor. An answer
@@ -314,35 +321,62 @@ class Session : public std::enable_shared_from_this<Session> {
     }
   }
 
+  // The head and the body go out in one gather write, tried at once: on loopback and fast links
+  // the socket takes a whole answer, with no asynchronous operation, no queued completion and no
+  // wake-up of the other I/O thread for it. What the socket does not take is written
+  // asynchronously, under the request timeout and the response budget.
   void write_answer(Response response) {
-    const std::size_t size = response.body.size();
+    const std::size_t size = response.payload().size();
     if (size > kLargeResponse &&
         shared_->in_flight.load() + size > shared_->options.response_budget) {
       ++shared_->overloaded;
       response = Response::error(
           Error(ErrorCode::overloaded, "the server is sending too much to slow clients; retry"));
     }
-    auto message = std::make_shared<bhttp::response<bhttp::string_body>>(
-        static_cast<bhttp::status>(response.status), version_);
-    message->set(bhttp::field::server, "porthos");
-    if (!response.content_type.empty()) {
-      message->set(bhttp::field::content_type, response.content_type);
+    answer_ = std::move(response);
+    const bool keep_alive = keep_alive_ && !shared_->stopping.load();
+    const std::string_view body = answer_.payload();
+    write_response_head(head_, answer_, body.size(), version_, keep_alive);
+    const std::array<asio::const_buffer, 2> buffers{asio::buffer(head_), asio::buffer(body)};
+    const std::size_t total = head_.size() + body.size();
+    beast::error_code ec;
+    const std::size_t written = socket_.write_some(buffers, ec);
+    if (ec && ec != asio::error::would_block) return close();
+    if (!ec && written == total) return on_written(keep_alive);
+    write_rest(ec ? 0 : written, keep_alive);
+  }
+
+  void write_rest(std::size_t written, bool keep_alive) {
+    const std::string_view body = answer_.payload();
+    std::array<asio::const_buffer, 2> rest{asio::buffer(head_), asio::buffer(body)};
+    if (written < head_.size()) {
+      rest[0] += written;
+    } else {
+      rest[0] = asio::const_buffer();
+      rest[1] += written - head_.size();
     }
-    message->set("X-Content-Type-Options", "nosniff");
-    for (const auto& [name, value] : response.headers) message->set(name, value);
-    message->body() = std::move(response.body);
-    message->keep_alive(keep_alive_ && !shared_->stopping.load());
-    message->prepare_payload();
-    const std::size_t counted = message->body().size();
+    const std::size_t counted = body.size();
     shared_->in_flight += counted;
     expires_after(shared_->options.request_timeout);
-    bhttp::async_write(
-        socket_, *message,
-        [self = shared_from_this(), message, counted](beast::error_code ec, std::size_t) {
+    asio::async_write(
+        socket_, rest,
+        [self = shared_from_this(), counted, keep_alive](beast::error_code ec, std::size_t) {
           self->shared_->in_flight -= counted;
-          if (ec || !message->keep_alive()) return self->close();
-          self->read_request();
+          if (ec) return self->close();
+          self->on_written(keep_alive);
         });
+  }
+
+  void on_written(bool keep_alive) {
+    answer_ = Response{};  // frees a large body now, not at the next answer
+    if (!keep_alive) return close();
+    // A request already in the buffer (pipelined) is taken from the queue, not by recursion: a
+    // client pipelining thousands of requests must not deepen the stack per request.
+    if (buffer_.size() > 0) {
+      return asio::post(socket_.get_executor(),
+                        [self = shared_from_this()] { self->read_request(); });
+    }
+    read_request();
   }
 
   // Answers an error and closes: the rest of the stream cannot be trusted to be framed.
@@ -435,6 +469,8 @@ class Session : public std::enable_shared_from_this<Session> {
   Clock::time_point drain_deadline_;
   std::size_t drained_ = 0;
   std::array<char, 16384> drain_buffer_{};
+  Response answer_;   // the answer being written (its body must outlive the write)
+  std::string head_;  // its status line and fields, the buffer reused from answer to answer
   unsigned version_ = 11;
 };
 

@@ -14,7 +14,7 @@ using http::Response;
 void add_state_routes(http::Router& router, Context& context) {
   auto cache = std::make_shared<StateDocumentCache>();
   router.add(Method::get, "/v1/state", [&context, cache](const Request&, const Responder& respond) {
-    respond(Response::bytes(*cache->document(context.sim.latest()), "application/json"));
+    respond(Response::shared(cache->document(context.sim.latest()), "application/json"));
   });
 
   router.add(Method::get, "/v1/control", [&context](const Request&, const Responder& respond) {

@@ -7,10 +7,12 @@ import time
 
 
 class RawResponse:
-    def __init__(self, status, headers, body):
+    def __init__(self, status, headers, body, status_line="", rest=b""):
         self.status = status
         self.headers = headers
         self.body = body
+        self.status_line = status_line  # "HTTP/1.1 200 OK"
+        self.rest = rest  # bytes read past this answer (the next pipelined one's)
 
     def json(self):
         return json.loads(self.body)
@@ -21,7 +23,8 @@ class RawResponse:
 
 def read_response(sock, timeout=10.0, data=b""):
     """Reads one response (Content-Length framed, as this server always sends); None when the
-    server closed the connection without answering. `data`: its first bytes, already read."""
+    server closed the connection without answering. `data`: its first bytes, already read; a
+    body cut short by a close comes back short."""
     sock.settimeout(timeout)
     while b"\r\n\r\n" not in data:
         chunk = sock.recv(65536)
@@ -41,7 +44,7 @@ def read_response(sock, timeout=10.0, data=b""):
         if not chunk:
             break
         rest += chunk
-    return RawResponse(status, headers, rest[:length])
+    return RawResponse(status, headers, rest[:length], lines[0], rest[length:])
 
 
 def exchange(port, data, timeout=10.0):

@@ -1,6 +1,6 @@
 """The HTTP layer's documented limits and behaviours, over raw sockets: the 16 KiB header limit
 (431), `Expect: 100-continue`, the idle timeout of keep-alive connections, the request deadline,
---http-threads."""
+--http-threads; pipelined requests, HTTP/1.0, and a large answer to a slow reader."""
 
 import socket
 import threading
@@ -9,7 +9,7 @@ import time
 import pytest
 
 from porthos_testing import Server
-from raw_http import read_response, request_bytes, send, wait_alive
+from raw_http import RawResponse, read_response, request_bytes, send, wait_alive
 
 HEADER_LIMIT = 16 * 1024
 
@@ -146,6 +146,85 @@ def test_a_header_trickled_byte_by_byte_is_cut_off_30_s_after_its_first_byte(htt
     assert closed_after is not None, "the server never cut the trickled header off"
     # 30 s from the first byte; a loaded machine may close it late, never early.
     assert 29.5 < closed_after < 36, closed_after
+
+
+def test_pipelined_requests_are_answered_in_order(http_server):
+    """Thousands of requests sent at once on one connection, before any answer is read: each is
+    answered, in order, the shared state document whole every time, and the last one's
+    Connection: close closes the connection after its answer (answers written at once never
+    recurse per buffered request, so the server survives any number)."""
+    port = http_server.port
+    targets = ["/v1/health", "/v1/state", "/v1/no-such-route"] * 1000
+    data = b"".join(request_bytes("GET", t, port=port) for t in targets[:-1])
+    data += request_bytes("GET", targets[-1], port=port, headers={"Connection": "close"})
+    with socket.create_connection(("127.0.0.1", port), timeout=30) as sock:
+        # Sent beside the reading: the answers (megabytes) fill the socket before the requests
+        # are all sent.
+        sender = threading.Thread(target=sock.sendall, args=(data,))
+        sender.start()
+        answer = RawResponse(0, {}, b"")
+        statuses = []
+        for target in targets:
+            answer = read_response(sock, timeout=30, data=answer.rest)
+            assert answer is not None, f"closed after {len(statuses)} answers"
+            statuses.append(answer.status)
+            if target == "/v1/state":
+                assert answer.json()["paused"] is True
+        sender.join()
+        assert statuses == [200, 200, 404] * 1000
+        assert answer.headers.get("connection") == "close"
+        assert answer.rest == b"" and sock.recv(1) == b""  # closed after the last answer
+    assert wait_alive(port)
+
+
+def test_http_1_0_closes_unless_asked_to_keep_the_connection(http_server):
+    port = http_server.port
+    request = b"GET /v1/health HTTP/1.0\r\nHost: 127.0.0.1:%d\r\n\r\n" % port
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as sock:
+        sock.sendall(request)
+        answer = read_response(sock)
+        assert answer.status_line == "HTTP/1.0 200 OK"
+        assert "connection" not in answer.headers  # 1.0 closes by default
+        assert answer.json()["status"] == "ok"
+        assert answer.rest == b"" and sock.recv(1) == b""
+    keep = request.replace(b"\r\n\r\n", b"\r\nConnection: keep-alive\r\n\r\n")
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as sock:
+        for _ in range(3):  # the same connection serves each
+            sock.sendall(keep)
+            answer = read_response(sock)
+            assert answer.status_line == "HTTP/1.0 200 OK"
+            assert answer.headers["connection"] == "keep-alive"
+            assert answer.rest == b""
+
+
+def test_a_large_answer_to_a_slow_reader_arrives_whole(http_server):
+    """An answer larger than the socket takes at once (a 1 MB vendored script, a 4 KiB receive
+    window, read in small pieces with pauses) goes out in parts, byte for byte the answer a
+    fast reader gets, and the connection then serves the next request."""
+    port = http_server.port
+    target = "/vendor/three.core.js"
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as sock:
+        sock.sendall(request_bytes("GET", target, port=port))
+        expected = read_response(sock).body
+    assert len(expected) > 500_000
+    sock = socket.socket()
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+    sock.settimeout(10)
+    with sock:
+        sock.connect(("127.0.0.1", port))
+        sock.sendall(request_bytes("GET", target, port=port))
+        data = b""
+        while b"\r\n\r\n" not in data or len(data) < len(expected):
+            chunk = sock.recv(8192)
+            assert chunk, "closed mid-answer"
+            data += chunk
+            if len(data) < 64 * 1024:
+                time.sleep(0.001)  # slow at first, while the server's write waits on the window
+        answer = read_response(sock, data=data)
+        assert answer.status_line == "HTTP/1.1 200 OK"
+        assert answer.body == expected
+        sock.sendall(request_bytes("GET", "/v1/health", port=port))
+        assert read_response(sock, data=answer.rest).status == 200
 
 
 @pytest.mark.parametrize("threads", ["1", "4"])

@@ -125,13 +125,13 @@ class Answer {
   void check(const http::Response& response) const {
     if (response.status < 100 || response.status > 599 ||
         (response.status >= 500 && response.status != 503)) {
-      fail("status " + std::to_string(response.status) + ": " + response.body);
+      fail("status " + std::to_string(response.status) + ": " + std::string(response.payload()));
     }
     if (response.status >= 400) {
-      const auto body = nlohmann::json::parse(response.body, nullptr, false);
+      const auto body = nlohmann::json::parse(response.payload(), nullptr, false);
       if (body.is_discarded() || !body.contains("error") || !body["error"].contains("code") ||
           !body["error"]["code"].is_string()) {
-        fail("not an error body: " + response.body);
+        fail("not an error body: " + std::string(response.payload()));
       }
     }
   }

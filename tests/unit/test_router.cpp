@@ -1,9 +1,11 @@
-// The HTTP layer's pure parts: routing, request targets, header framing, the access policy.
+// The HTTP layer's pure parts: routing, request targets, header framing, the access policy,
+// answer heads.
 
 #include <gtest/gtest.h>
 
 #include "http/access_policy.hpp"
 #include "http/framing.hpp"
+#include "http/response_head.hpp"
 #include "http/router.hpp"
 
 using namespace porthos::http;
@@ -187,4 +189,70 @@ TEST(AccessPolicy, HostOriginAndToken) {
   EXPECT_TRUE(constant_time_equal("abc", "abc"));
   EXPECT_FALSE(constant_time_equal("abc", "abd"));
   EXPECT_FALSE(constant_time_equal("abc", "abcd"));
+}
+
+namespace {
+
+std::string head_of(const Response& response, unsigned version = 11, bool keep_alive = true) {
+  std::string out = "left over from the last answer";
+  write_response_head(out, response, response.payload().size(), version, keep_alive);
+  return out;
+}
+
+}  // namespace
+
+TEST(ResponseHead, StatusFieldsAndLengthEndedByABlankLine) {
+  auto response =
+      Response::shared(std::make_shared<const std::string>("{\"a\":1}"), "application/json");
+  response.headers.emplace_back("Location", "/v1/jobs/7");
+  EXPECT_EQ(head_of(response),
+            "HTTP/1.1 200 OK\r\nServer: porthos\r\nContent-Type: application/json\r\n"
+            "X-Content-Type-Options: nosniff\r\nLocation: /v1/jobs/7\r\n"
+            "Content-Length: 7\r\n\r\n");
+  EXPECT_EQ(response.payload(), "{\"a\":1}");
+}
+
+TEST(ResponseHead, ConnectionTokensFollowTheVersionAndKeepAlive) {
+  const auto error = Response::error(porthos::Error(ErrorCode::not_found, "no"));
+  EXPECT_EQ(head_of(error).find("Connection"), std::string::npos);  // 1.1 stays open
+  EXPECT_NE(head_of(error, 11, false).find("\r\nConnection: close\r\n"), std::string::npos);
+  EXPECT_NE(head_of(error, 10, true).find("\r\nConnection: keep-alive\r\n"), std::string::npos);
+  EXPECT_EQ(head_of(error, 10, false).find("Connection"), std::string::npos);  // 1.0 closes
+  EXPECT_EQ(head_of(error, 10, false).rfind("HTTP/1.0 404 Not Found\r\n", 0), 0u);
+  // A route's own token (426's Upgrade) and the close share one field.
+  const auto upgrade = Response::error(porthos::Error(ErrorCode::upgrade_required, "ws"));
+  const auto closing = head_of(upgrade, 11, false);
+  EXPECT_NE(closing.find("\r\nConnection: Upgrade, close\r\n"), std::string::npos);
+  EXPECT_NE(closing.find("\r\nUpgrade: websocket\r\n"), std::string::npos);
+  EXPECT_NE(head_of(upgrade).find("\r\nConnection: Upgrade\r\n"), std::string::npos);
+}
+
+TEST(ResponseHead, NoContentHasNoLengthAndNoBody) {
+  Response options;
+  options.status = 204;
+  options.content_type.clear();
+  const auto head = head_of(options);
+  EXPECT_EQ(head.rfind("HTTP/1.1 204 No Content\r\n", 0), 0u);
+  EXPECT_EQ(head.find("Content-Length"), std::string::npos);
+  EXPECT_EQ(head.find("\r\nContent-Type:"), std::string::npos);
+  options.body = "x";
+  EXPECT_THROW(head_of(options), std::invalid_argument);
+}
+
+TEST(ResponseHead, RefusesFieldsThatCouldSplitTheHeadOrReframeIt) {
+  for (const auto& [name, value] :
+       std::vector<std::pair<std::string, std::string>>{{"X-Sim-Time", "1\r\nSet-Cookie: a=b"},
+                                                        {"X-Sim-Time", "1\nx"},
+                                                        {"X-Sim-Time", std::string("1\0", 2)},
+                                                        {"Bad Name", "1"},
+                                                        {"", "1"},
+                                                        {"content-length", "5"},
+                                                        {"Transfer-Encoding", "chunked"}}) {
+    Response response;
+    response.headers.emplace_back(name, value);
+    EXPECT_THROW(head_of(response), std::invalid_argument) << name << ": " << value;
+  }
+  Response content_type;
+  content_type.content_type = "text/html\r\nX-Evil: 1";
+  EXPECT_THROW(head_of(content_type), std::invalid_argument);
 }

@@ -1,0 +1,97 @@
+#include "http/response_head.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <stdexcept>
+#include <string_view>
+
+#include <boost/beast/http/status.hpp>
+
+namespace porthos::http {
+
+namespace {
+
+bool is_token_char(unsigned char c) {  // RFC 9110 5.6.2 tchar
+  if (c >= '0' && c <= '9') return true;
+  if ((c | 0x20) >= 'a' && (c | 0x20) <= 'z') return true;
+  return std::string_view("!#$%&'*+-.^_`|~").find(static_cast<char>(c)) != std::string_view::npos;
+}
+
+bool is_field_name(std::string_view name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return is_token_char(static_cast<unsigned char>(c));
+  });
+}
+
+bool same_name(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return (x | 0x20) == (y | 0x20);
+         });
+}
+
+void append_field(std::string& out, std::string_view name, std::string_view value) {
+  if (!is_field_name(name)) {
+    throw std::invalid_argument("response header name '" + std::string(name) + "' is not a token");
+  }
+  if (value.find_first_of(std::string_view("\r\n\0", 3)) != std::string_view::npos) {
+    throw std::invalid_argument("response header " + std::string(name) +
+                                " holds a line break or NUL");
+  }
+  out.append(name).append(": ").append(value).append("\r\n");
+}
+
+void append_number(std::string& out, std::size_t value) {
+  char digits[24];
+  const auto end = std::to_chars(digits, digits + sizeof digits, value).ptr;
+  out.append(digits, end);
+}
+
+}  // namespace
+
+void write_response_head(std::string& out, const Response& response, std::size_t body_size,
+                         unsigned version, bool keep_alive) {
+  const unsigned status = response.status;
+  // RFC 9110 6.4.1, 8.6: these never carry content, nor a Content-Length.
+  const bool bodiless = (status >= 100 && status < 200) || status == 204 || status == 304;
+  if (bodiless && body_size > 0) {
+    throw std::invalid_argument("a " + std::to_string(status) + " answer cannot have a body");
+  }
+  out.clear();
+  out.append(version == 10 ? "HTTP/1.0 " : "HTTP/1.1 ");
+  append_number(out, status);
+  out.push_back(' ');
+  const auto reason =
+      boost::beast::http::obsolete_reason(static_cast<boost::beast::http::status>(status));
+  out.append(reason.data(), reason.size()).append("\r\n");
+  out.append("Server: porthos\r\n");
+  if (!response.content_type.empty()) append_field(out, "Content-Type", response.content_type);
+  out.append("X-Content-Type-Options: nosniff\r\n");
+  std::string_view connection;  // a route's own tokens (an Upgrade hint)
+  for (const auto& [name, value] : response.headers) {
+    if (same_name(name, "Content-Length") || same_name(name, "Transfer-Encoding")) {
+      throw std::invalid_argument("response header " + name + " is the framing's to set");
+    }
+    if (same_name(name, "Connection")) {
+      connection = value;
+      continue;
+    }
+    append_field(out, name, value);
+  }
+  if (!bodiless) {
+    out.append("Content-Length: ");
+    append_number(out, body_size);
+    out.append("\r\n");
+  }
+  // HTTP/1.1 keeps a connection open unless told "close"; HTTP/1.0 closes it unless told
+  // "keep-alive" (RFC 9112 9.3).
+  const std::string_view persistence =
+      version == 10 ? (keep_alive ? "keep-alive" : "") : (keep_alive ? "" : "close");
+  if (!connection.empty() && !persistence.empty()) {
+    append_field(out, "Connection", std::string(connection) + ", " + std::string(persistence));
+  } else if (!connection.empty() || !persistence.empty()) {
+    append_field(out, "Connection", connection.empty() ? persistence : connection);
+  }
+  out.append("\r\n");
+}
+
+}  // namespace porthos::http
