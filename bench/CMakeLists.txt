@@ -7,6 +7,9 @@ add_executable(porthos-bench-http bench_http.cpp)
 target_link_libraries(porthos-bench-http PRIVATE Boost::headers nlohmann_json::nlohmann_json
                       Threads::Threads)
 
+add_executable(porthos-bench-http-floor http_floor_server.cpp)
+target_link_libraries(porthos-bench-http-floor PRIVATE Boost::headers Threads::Threads)
+
 add_executable(porthos-bench-perception bench_perception.cpp)
 target_compile_definitions(porthos-bench-perception PRIVATE PORTHOS_MJCF_DIR="${PORTHOS_MJCF_DIR}")
 target_link_libraries(porthos-bench-perception PRIVATE porthos_server)

@@ -32,6 +32,8 @@ echo "== /v1/state under load with --no-octomap (for comparison)"
 start_server --no-octomap
 build/bin/porthos-bench-http "$port" 16 10 /v1/state
 stop_server
+echo "== /v1/state under load beside the floor, a minimal Asio server, alternating (issue 18)"
+scripts/bench_state_api.sh 5
 
 echo "== perception in the render thread (issue 3)"
 build/bin/porthos-bench-perception
