@@ -17,11 +17,13 @@ trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; rm -rf "$wo
 
 # Starts a command that prints "listening on HOST:PORT"; sets $pid and $port.
 start() {
-  "$@" >"$work/log" 2>/dev/null &
+  local log
+  log=$(mktemp "$work/log.XXXX")  # a fresh one: never the last run's port
+  "$@" >"$log" 2>/dev/null &
   pid=$!
   pids+=("$pid")
-  for _ in $(seq 100); do grep -q listening "$work/log" && break; sleep 0.1; done
-  port=$(sed -n 's/.*:\([0-9]*\)$/\1/p' "$work/log")
+  for _ in $(seq 100); do grep -q listening "$log" && break; sleep 0.1; done
+  port=$(sed -n 's/.*:\([0-9]*\)$/\1/p' "$log")
   [ -n "$port" ] || { echo "no port from: $*" >&2; exit 1; }
 }
 stop() { kill "$pid" 2>/dev/null || true; wait "$pid" 2>/dev/null || true; }
@@ -30,6 +32,7 @@ load() {  # appends "throughput p99" of one run to file $1, and prints the run
   out=$(build/bin/porthos-bench-http "$port" 16 10 /v1/state)
   echo "$out" | grep -E "throughput|p99" | tr '\n' ' '
   echo
+  echo "$out" | grep -q "(0 failed clients)" || { echo "a client failed" >&2; exit 1; }
   echo "$out" | sed -n 's/.*throughput \([0-9.]*\) req\/s.*/\1/p' | tr '\n' ' ' >>"$1"
   echo "$out" | sed -n 's/.*p99 \([0-9.]*\).*/\1/p' >>"$1"
 }

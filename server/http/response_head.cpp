@@ -29,13 +29,21 @@ bool same_name(std::string_view a, std::string_view b) {
          });
 }
 
+// RFC 9110 5.5: a field value is visible characters, spaces and tabs (and obs-text).
+bool is_field_value(std::string_view value) {
+  return std::none_of(value.begin(), value.end(), [](char c) {
+    const auto byte = static_cast<unsigned char>(c);
+    return (byte < 0x20 && byte != '\t') || byte == 0x7f;
+  });
+}
+
 void append_field(std::string& out, std::string_view name, std::string_view value) {
   if (!is_field_name(name)) {
     throw std::invalid_argument("response header name '" + std::string(name) + "' is not a token");
   }
-  if (value.find_first_of(std::string_view("\r\n\0", 3)) != std::string_view::npos) {
+  if (!is_field_value(value)) {
     throw std::invalid_argument("response header " + std::string(name) +
-                                " holds a line break or NUL");
+                                " holds a control character");
   }
   out.append(name).append(": ").append(value).append("\r\n");
 }
@@ -66,12 +74,19 @@ void write_response_head(std::string& out, const Response& response, std::size_t
   out.append("Server: porthos\r\n");
   if (!response.content_type.empty()) append_field(out, "Content-Type", response.content_type);
   out.append("X-Content-Type-Options: nosniff\r\n");
-  std::string_view connection;  // a route's own tokens (an Upgrade hint)
+  std::string_view connection;  // a route's own token: an Upgrade hint (426)
   for (const auto& [name, value] : response.headers) {
-    if (same_name(name, "Content-Length") || same_name(name, "Transfer-Encoding")) {
-      throw std::invalid_argument("response header " + name + " is the framing's to set");
+    if (same_name(name, "Content-Length") || same_name(name, "Transfer-Encoding") ||
+        same_name(name, "Server") || same_name(name, "Content-Type") ||
+        same_name(name, "X-Content-Type-Options")) {
+      throw std::invalid_argument("response header " + name + " is the writer's to set");
     }
     if (same_name(name, "Connection")) {
+      // Persistence is the session's (keep_alive); a route may only hint at an upgrade.
+      if (!connection.empty() || !same_name(value, "Upgrade")) {
+        throw std::invalid_argument("response header Connection: " + value +
+                                    " (only one 'Upgrade' is a route's to set)");
+      }
       connection = value;
       continue;
     }

@@ -7,6 +7,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 
 #include <spdlog/spdlog.h>
 #include <boost/asio/dispatch.hpp>
@@ -120,8 +121,9 @@ class Session : public std::enable_shared_from_this<Session> {
   void start() {
     // Writes are tried at once (write_answer): a full socket says would_block instead of blocking
     // the I/O thread. Asynchronous operations are unaffected.
-    beast::error_code ignored;
-    socket_.non_blocking(true, ignored);
+    beast::error_code failed;
+    socket_.non_blocking(true, failed);
+    write_at_once_ = !failed;  // else a write at once could block the strand: all asynchronous
     asio::dispatch(socket_.get_executor(), [self = shared_from_this()] { self->read_request(); });
   }
 
@@ -335,10 +337,17 @@ class Session : public std::enable_shared_from_this<Session> {
     }
     answer_ = std::move(response);
     const bool keep_alive = keep_alive_ && !shared_->stopping.load();
+    try {
+      write_response_head(head_, answer_, answer_.payload().size(), version_, keep_alive);
+    } catch (const std::invalid_argument& error) {  // nothing sent yet: a clean 500 instead
+      spdlog::error("an answer could not be framed: {}", error.what());
+      answer_ = Response::error(Error(ErrorCode::internal, "the answer could not be framed"));
+      write_response_head(head_, answer_, answer_.payload().size(), version_, keep_alive);
+    }
     const std::string_view body = answer_.payload();
-    write_response_head(head_, answer_, body.size(), version_, keep_alive);
     const std::array<asio::const_buffer, 2> buffers{asio::buffer(head_), asio::buffer(body)};
     const std::size_t total = head_.size() + body.size();
+    if (!write_at_once_) return write_rest(0, keep_alive);
     beast::error_code ec;
     const std::size_t written = socket_.write_some(buffers, ec);
     if (ec && ec != asio::error::would_block) return close();
@@ -368,7 +377,10 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void on_written(bool keep_alive) {
-    answer_ = Response{};  // frees a large body now, not at the next answer
+    // Frees a large body now, not at the next answer (field by field: no allocation).
+    answer_.body = std::string();
+    answer_.shared_body.reset();
+    answer_.headers.clear();
     if (!keep_alive) return close();
     // A request already in the buffer (pipelined) is taken from the queue, not by recursion: a
     // client pipelining thousands of requests must not deepen the stack per request.
@@ -471,6 +483,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::array<char, 16384> drain_buffer_{};
   Response answer_;   // the answer being written (its body must outlive the write)
   std::string head_;  // its status line and fields, the buffer reused from answer to answer
+  bool write_at_once_ = true;  // the socket is non-blocking: answers are tried at once
   unsigned version_ = 11;
 };
 

@@ -151,8 +151,7 @@ def test_a_header_trickled_byte_by_byte_is_cut_off_30_s_after_its_first_byte(htt
 def test_pipelined_requests_are_answered_in_order(http_server):
     """Thousands of requests sent at once on one connection, before any answer is read: each is
     answered, in order, the shared state document whole every time, and the last one's
-    Connection: close closes the connection after its answer (answers written at once never
-    recurse per buffered request, so the server survives any number)."""
+    Connection: close closes the connection after its answer."""
     port = http_server.port
     targets = ["/v1/health", "/v1/state", "/v1/no-such-route"] * 1000
     data = b"".join(request_bytes("GET", t, port=port) for t in targets[:-1])
@@ -198,9 +197,10 @@ def test_http_1_0_closes_unless_asked_to_keep_the_connection(http_server):
 
 
 def test_a_large_answer_to_a_slow_reader_arrives_whole(http_server):
-    """An answer larger than the socket takes at once (a 1 MB vendored script, a 4 KiB receive
-    window, read in small pieces with pauses) goes out in parts, byte for byte the answer a
-    fast reader gets, and the connection then serves the next request."""
+    """An answer far larger than the socket buffers (a 1 MB vendored script to a 4 KiB receive
+    window, read in small pieces with pauses at first, so the rest of the write waits on the
+    reader) arrives byte for byte as a fast reader gets it, and the connection then serves the
+    next request."""
     port = http_server.port
     target = "/vendor/three.core.js"
     with socket.create_connection(("127.0.0.1", port), timeout=10) as sock:

@@ -244,6 +244,12 @@ TEST(ResponseHead, RefusesFieldsThatCouldSplitTheHeadOrReframeIt) {
        std::vector<std::pair<std::string, std::string>>{{"X-Sim-Time", "1\r\nSet-Cookie: a=b"},
                                                         {"X-Sim-Time", "1\nx"},
                                                         {"X-Sim-Time", std::string("1\0", 2)},
+                                                        {"X-Sim-Time", "1\x01"},
+                                                        {"X-Sim-Time", "1\x7f"},
+                                                        {"Connection", "close"},
+                                                        {"Connection", "keep-alive"},
+                                                        {"Content-Type", "text/plain"},
+                                                        {"Server", "other"},
                                                         {"Bad Name", "1"},
                                                         {"", "1"},
                                                         {"content-length", "5"},
@@ -255,4 +261,10 @@ TEST(ResponseHead, RefusesFieldsThatCouldSplitTheHeadOrReframeIt) {
   Response content_type;
   content_type.content_type = "text/html\r\nX-Evil: 1";
   EXPECT_THROW(head_of(content_type), std::invalid_argument);
+  Response two_upgrades = Response::error(porthos::Error(ErrorCode::upgrade_required, "ws"));
+  two_upgrades.headers.emplace_back("Connection", "Upgrade");
+  EXPECT_THROW(head_of(two_upgrades), std::invalid_argument);
+  Response tab;  // a tab is a field value's own character
+  tab.headers.emplace_back("X-Depth-Units", "mm\tmm");
+  EXPECT_NE(head_of(tab).find("\r\nX-Depth-Units: mm\tmm\r\n"), std::string::npos);
 }
